@@ -1,0 +1,56 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchChromium, type LaunchedBrowser } from './chromium';
+import { canvasPixelStats, openPage, saveScreenshot } from './page';
+
+let chromium: LaunchedBrowser;
+beforeAll(async () => {
+  chromium = await launchChromium();
+});
+afterAll(async () => {
+  await chromium?.close();
+});
+
+describe('home page', () => {
+  it('loads with no console error and draws a live, non-blank scene', async () => {
+    const { page, errors } = await openPage(chromium.browser, '/?lang=en');
+    await expect(page.locator('h1').textContent()).resolves.toBe('Quaternion Lab');
+    await page.locator('[data-testid="scene"] canvas').waitFor();
+    await page.waitForFunction(() => document.querySelector('[data-testid="orientation"]')?.textContent);
+
+    const stats = await canvasPixelStats(page, '[data-testid="scene"] canvas');
+    expect(stats.width).toBeGreaterThan(100);
+    // A blank canvas has one colour; the lit box, arrows and grid give many.
+    expect(stats.opaque).toBeGreaterThan(stats.width * stats.height * 0.01);
+    expect(stats.distinctColors).toBeGreaterThan(20);
+
+    // The orientation readout comes from src/math and changes as the slerp loop runs.
+    const first = await page.locator('[data-testid="orientation"]').textContent();
+    await page.waitForFunction(
+      (before) => document.querySelector('[data-testid="orientation"]')?.textContent !== before,
+      first,
+    );
+    await saveScreenshot(page, 'home-en');
+    expect(errors).toEqual([]);
+  });
+
+  it('shows German text with ?lang=de and switches language on click', async () => {
+    const { page, errors } = await openPage(chromium.browser, '/?lang=de');
+    await expect(page.locator('.tagline').textContent()).resolves.toContain('Schritt für Schritt');
+    await expect(page.locator('html').getAttribute('lang')).resolves.toBe('de');
+    await page.getByRole('button', { name: 'EN' }).click();
+    await expect(page.locator('.tagline').textContent()).resolves.toContain('step by step');
+    await saveScreenshot(page, 'home-de-switched');
+    expect(errors).toEqual([]);
+  });
+
+  it('explains itself when WebGL is unavailable', async () => {
+    const noGl = await launchChromium(['--disable-webgl', '--disable-3d-apis']);
+    try {
+      const { page, errors } = await openPage(noGl.browser, '/?lang=en');
+      await expect(page.getByRole('alert').textContent()).resolves.toContain('needs WebGL');
+      expect(errors).toEqual([]);
+    } finally {
+      await noGl.close();
+    }
+  });
+});
