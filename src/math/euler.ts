@@ -1,0 +1,302 @@
+/**
+ * Euler angles for all 12 axis sequences, intrinsic and extrinsic, both directions.
+ *
+ * Conventions (the ones of Diebel 2006, "Representing Attitude", and of three.js for intrinsic):
+ * - A sequence names the axes in the order the angles are listed: 'XYZ' with angles [a₁, a₂, a₃]
+ *   means a₁ about X, a₂ about Y, a₃ about Z. Six Tait–Bryan sequences use three different axes
+ *   (XYZ XZY YXZ YZX ZXY ZYX), six proper Euler sequences repeat the first axis (XYX ... ZYZ).
+ * - intrinsic: each turn is about the axis of the already turned body, first a₁, then a₂, then a₃:
+ *   R = R₁(a₁)·R₂(a₂)·R₃(a₃) and q = q₁(a₁)·q₂(a₂)·q₃(a₃) (three.js `Euler` orders are intrinsic).
+ * - extrinsic: each turn is about a fixed world axis, first a₁, then a₂, then a₃:
+ *   R = R₃(a₃)·R₂(a₂)·R₁(a₁). Extrinsic 'XYZ' [a₁, a₂, a₃] is the same rotation as intrinsic 'ZYX'
+ *   [a₃, a₂, a₁].
+ * - Elementary rotations turn counter-clockwise about the axis (right-hand rule), see `axisRotationMat3`.
+ *
+ * Angles from a rotation: the middle angle is in [−π/2, π/2] (Tait–Bryan) or [0, π] (proper Euler),
+ * the outer two in (−π, π]. At a singularity (gimbal lock, paper §4: middle angle ±π/2 for
+ * Tait–Bryan, 0 or π for proper Euler) only the sum or difference of the outer angles is
+ * determined; the result then has `singular: true` and its third listed angle is set to 0, so it is
+ * deterministic.
+ */
+import { normSq, quat } from './quat';
+import type { Quat } from './quat';
+import { axisRotationMat3, mulMat3 } from './mat3';
+import type { AxisName, Mat3 } from './mat3';
+
+/** The six Tait–Bryan sequences (three different axes). */
+export type TaitBryanSequence = 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX';
+/** The six proper Euler sequences (first and last axis the same). */
+export type ProperEulerSequence = 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
+/** Any of the 12 Euler angle sequences. */
+export type EulerSequence = TaitBryanSequence | ProperEulerSequence;
+/** Intrinsic (body axes, turned along) or extrinsic (fixed world axes). */
+export type EulerConvention = 'intrinsic' | 'extrinsic';
+/** Three angles in radians, in the order of the sequence's letters. */
+export type EulerTriple = readonly [number, number, number];
+
+export const TAIT_BRYAN_SEQUENCES: readonly TaitBryanSequence[] = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+export const PROPER_EULER_SEQUENCES: readonly ProperEulerSequence[] = [
+  'XYX',
+  'XZX',
+  'YXY',
+  'YZY',
+  'ZXZ',
+  'ZYZ',
+];
+export const EULER_SEQUENCES: readonly EulerSequence[] = [...TAIT_BRYAN_SEQUENCES, ...PROPER_EULER_SEQUENCES];
+
+/** A set of Euler angles: which axes, how they are read, and the angles. */
+export interface EulerAngles {
+  readonly sequence: EulerSequence;
+  readonly convention: EulerConvention;
+  readonly angles: EulerTriple;
+}
+
+/** Euler angles computed from a rotation, with the gimbal-lock flag. */
+export interface EulerResult extends EulerAngles {
+  /** True at (within the tolerance of) gimbal lock: then angles[2] is 0 by convention. */
+  readonly singular: boolean;
+}
+
+/** Default tolerance of the singularity test: |cos β| (Tait–Bryan) or |sin β| (proper) below this is gimbal lock. */
+export const DEFAULT_SINGULARITY_TOLERANCE = 1e-7;
+
+/** Per-sequence axis indices: first i, middle j, the third axis index, the axis not in {i, j}, and ε_ijk. */
+interface SequenceSpec {
+  readonly i: number;
+  readonly j: number;
+  readonly third: number;
+  readonly k: number;
+  readonly proper: boolean;
+  /** Levi-Civita sign ε_ijk: +1 when (i, j, k) is cyclic (X→Y→Z), −1 otherwise. */
+  readonly sigma: 1 | -1;
+}
+
+const AXIS_INDEX: Readonly<Record<AxisName, number>> = { X: 0, Y: 1, Z: 2 };
+
+function specOf(sequence: EulerSequence): SequenceSpec {
+  const i = AXIS_INDEX[sequence[0] as AxisName];
+  const j = AXIS_INDEX[sequence[1] as AxisName];
+  const third = AXIS_INDEX[sequence[2] as AxisName];
+  const k = 3 - i - j;
+  return { i, j, third, k, proper: third === i, sigma: (j - i + 3) % 3 === 1 ? 1 : -1 };
+}
+
+const SPECS = Object.fromEntries(EULER_SEQUENCES.map((s) => [s, specOf(s)])) as Record<
+  EulerSequence,
+  SequenceSpec
+>;
+
+/** Scratch buffer [s, x, y, z] for the products in {@link fromEuler}: no intermediate quaternions are allocated. */
+const scratch = new Float64Array(4);
+
+/** scratch ← scratch·(c + s·e_axis), the Hamilton product with an elementary rotation about a basis axis. */
+function mulByAxis(axis: number, c: number, s: number): void {
+  const w = scratch[0]!,
+    x = scratch[1]!,
+    y = scratch[2]!,
+    z = scratch[3]!;
+  // [w, v]·[c, s·e] = [w·c − s·(v·e), c·v + w·s·e + s·(v × e)]
+  if (axis === 0) {
+    scratch[0] = w * c - s * x;
+    scratch[1] = x * c + w * s;
+    scratch[2] = y * c + z * s;
+    scratch[3] = z * c - y * s;
+  } else if (axis === 1) {
+    scratch[0] = w * c - s * y;
+    scratch[1] = x * c - z * s;
+    scratch[2] = y * c + w * s;
+    scratch[3] = z * c + x * s;
+  } else {
+    scratch[0] = w * c - s * z;
+    scratch[1] = x * c + y * s;
+    scratch[2] = y * c - x * s;
+    scratch[3] = z * c + w * s;
+  }
+}
+
+/**
+ * Unit quaternion of a set of Euler angles: the product of the three elementary rotations
+ * q_axis(θ) = [cos(θ/2), sin(θ/2)·e_axis], q = q₁(a₁)·q₂(a₂)·q₃(a₃) for intrinsic and
+ * q = q₃(a₃)·q₂(a₂)·q₁(a₁) for extrinsic angles (see the file comment; q₂·q₁ is "first q₁, then q₂",
+ * paper §3.4).
+ * @example fromEuler({ sequence: 'XYZ', convention: 'intrinsic', angles: [0, 0, Math.PI / 2] }) // 90° about z
+ */
+export function fromEuler(e: EulerAngles): Quat {
+  const { i, j, third } = SPECS[e.sequence];
+  const [a1, a2, a3] = e.angles;
+  scratch[0] = 1;
+  scratch[1] = 0;
+  scratch[2] = 0;
+  scratch[3] = 0;
+  if (e.convention === 'intrinsic') {
+    mulByAxis(i, Math.cos(a1 / 2), Math.sin(a1 / 2));
+    mulByAxis(j, Math.cos(a2 / 2), Math.sin(a2 / 2));
+    mulByAxis(third, Math.cos(a3 / 2), Math.sin(a3 / 2));
+  } else {
+    mulByAxis(third, Math.cos(a3 / 2), Math.sin(a3 / 2));
+    mulByAxis(j, Math.cos(a2 / 2), Math.sin(a2 / 2));
+    mulByAxis(i, Math.cos(a1 / 2), Math.sin(a1 / 2));
+  }
+  return quat(scratch[0]!, scratch[1]!, scratch[2]!, scratch[3]!);
+}
+
+/**
+ * Rotation matrix of a set of Euler angles as the product of the elementary matrices
+ * (R₁(a₁)·R₂(a₂)·R₃(a₃) intrinsic, R₃(a₃)·R₂(a₂)·R₁(a₁) extrinsic), computed without quaternions.
+ */
+export function eulerToMat3(e: EulerAngles): Mat3 {
+  const [a1, a2, a3] = e.angles;
+  const r1 = axisRotationMat3(e.sequence[0] as AxisName, a1);
+  const r2 = axisRotationMat3(e.sequence[1] as AxisName, a2);
+  const r3 = axisRotationMat3(e.sequence[2] as AxisName, a3);
+  return e.convention === 'intrinsic' ? mulMat3(mulMat3(r1, r2), r3) : mulMat3(mulMat3(r3, r2), r1);
+}
+
+/** Entry (r, c) of the rotation matrix of q (the formula of `toMat3`, with k = 2/|q|²). */
+function rotationEntry(q: Quat, k: number, r: number, c: number): number {
+  const { s, x, y, z } = q;
+  switch (3 * r + c) {
+    case 0:
+      return 1 - k * (y * y + z * z);
+    case 1:
+      return k * (x * y - s * z);
+    case 2:
+      return k * (x * z + s * y);
+    case 3:
+      return k * (x * y + s * z);
+    case 4:
+      return 1 - k * (x * x + z * z);
+    case 5:
+      return k * (y * z - s * x);
+    case 6:
+      return k * (x * z - s * y);
+    case 7:
+      return k * (y * z + s * x);
+    default:
+      return 1 - k * (x * x + y * y);
+  }
+}
+
+/**
+ * Intrinsic angles (a, b, c) with R = R_i(a)·R_j(b)·R_third(c) for the rotation of q, written to
+ * `angleScratch`; returns whether the rotation is (within `tolerance`) in gimbal lock.
+ * With k the remaining axis and σ = ε_ijk, expanding the product gives
+ *   Tait–Bryan: R_ii = cos b·cos c, R_ij = −σ cos b·sin c, R_ik = σ sin b, R_jk = −σ sin a·cos b, R_kk = cos a·cos b;
+ *   proper:     R_ii = cos b, R_ij = sin b·sin c, R_ik = σ sin b·cos c, R_ji = sin a·sin b, R_ki = −σ cos a·sin b.
+ * In gimbal lock one outer angle is fixed to 0 and the other read from the part of R that no longer
+ * depends on the middle angle: with c = 0 column j is R_i(a)·e_j, so a = atan2(σ R_kj, R_jj);
+ * with a = 0 row j is row j of R_third(c), so c = atan2(σ R_ji, R_jj) (Tait–Bryan) or
+ * atan2(−σ R_jk, R_jj) (proper).
+ */
+function intrinsicAngles(
+  q: Quat,
+  spec: SequenceSpec,
+  zeroFirstWhenSingular: boolean,
+  tolerance: number,
+): boolean {
+  const n2 = normSq(q);
+  if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
+  const k2 = 2 / n2;
+  const { i, j, k, sigma } = spec;
+  const rii = rotationEntry(q, k2, i, i);
+  const rij = rotationEntry(q, k2, i, j);
+  const rik = rotationEntry(q, k2, i, k);
+  let spread: number; // |sin b| (proper) or |cos b| (Tait–Bryan)
+  if (spec.proper) {
+    spread = Math.sqrt(rij * rij + rik * rik);
+    angleScratch[1] = Math.atan2(spread, rii);
+  } else {
+    spread = Math.sqrt(rii * rii + rij * rij);
+    angleScratch[1] = Math.atan2(sigma * rik, spread);
+  }
+  if (spread > tolerance) {
+    if (spec.proper) {
+      angleScratch[0] = Math.atan2(rotationEntry(q, k2, j, i), -sigma * rotationEntry(q, k2, k, i));
+      angleScratch[2] = Math.atan2(rij, sigma * rik);
+    } else {
+      angleScratch[0] = Math.atan2(-sigma * rotationEntry(q, k2, j, k), rotationEntry(q, k2, k, k));
+      angleScratch[2] = Math.atan2(-sigma * rij, rii);
+    }
+    return false;
+  }
+  const rjj = rotationEntry(q, k2, j, j);
+  if (zeroFirstWhenSingular) {
+    angleScratch[0] = 0;
+    angleScratch[2] = spec.proper
+      ? Math.atan2(-sigma * rotationEntry(q, k2, j, k), rjj)
+      : Math.atan2(sigma * rotationEntry(q, k2, j, i), rjj);
+  } else {
+    angleScratch[0] = Math.atan2(sigma * rotationEntry(q, k2, k, j), rjj);
+    angleScratch[2] = 0;
+  }
+  return true;
+}
+
+/** Output buffer [a, b, c] of {@link intrinsicAngles}, so that only the final result is allocated. */
+const angleScratch = new Float64Array(3);
+
+/** Each sequence with its axes in reverse order ('XYZ' → 'ZYX'); a sequence reversed is again a sequence. */
+const REVERSED = Object.fromEntries(
+  EULER_SEQUENCES.map((s) => [s, `${s[2]}${s[1]}${s[0]}` as EulerSequence]),
+) as Record<EulerSequence, EulerSequence>;
+
+/**
+ * Euler angles of the rotation of q (normalized first) for any sequence and convention, read from
+ * its rotation matrix entries (see the file comment for ranges). Extrinsic angles are the intrinsic
+ * angles of the reversed sequence, in reverse order. At gimbal lock (|cos β| resp. |sin β| ≤
+ * tolerance) the result has `singular: true` and angles[2] = 0.
+ * @throws Error for the zero quaternion.
+ * @example toEuler(fromAxisAngle(vec3(0, 0, 1), 0.5), 'XYZ') // angles [0, 0, 0.5], singular false
+ */
+export function toEuler(
+  q: Quat,
+  sequence: EulerSequence,
+  convention: EulerConvention = 'intrinsic',
+  tolerance: number = DEFAULT_SINGULARITY_TOLERANCE,
+): EulerResult {
+  const intrinsic = convention === 'intrinsic';
+  // Extrinsic angles are the intrinsic angles of the reversed sequence, listed in reverse order; with
+  // zeroFirst there, the third listed angle is the one set to 0 in both conventions.
+  const singular = intrinsicAngles(
+    q,
+    SPECS[intrinsic ? sequence : REVERSED[sequence]],
+    !intrinsic,
+    tolerance,
+  );
+  const a = angleScratch[0]!,
+    b = angleScratch[1]!,
+    c = angleScratch[2]!;
+  return { sequence, convention, angles: intrinsic ? [a, b, c] : [c, b, a], singular };
+}
+
+/**
+ * The paper's Euler angles (§3.4): M = Rx(γ)·Ry(β)·Rz(α), "first about z, then about y, last about x".
+ * As a product acting on column vectors, Rz(α) acts first, about the fixed z axis, then Ry(β) about
+ * the fixed y axis, then Rx(γ) about the fixed x axis: the extrinsic sequence 'ZYX' with angles
+ * [α, β, γ], which is the same rotation as the intrinsic sequence 'XYZ' with angles [γ, β, α]
+ * (three.js `new Euler(γ, β, α, 'XYZ')`). The matrix the paper prints for M is right.
+ * Gimbal lock at β = ±90° (paper §4); there γ is reported as 0.
+ */
+export function paperEuler(alpha: number, beta: number, gamma: number): EulerAngles {
+  return { sequence: 'ZYX', convention: 'extrinsic', angles: [alpha, beta, gamma] };
+}
+
+/** The paper's angles (§3.4): α about z (applied first), β about y, γ about x (applied last). */
+export interface PaperEulerResult {
+  readonly alpha: number;
+  readonly beta: number;
+  readonly gamma: number;
+  readonly singular: boolean;
+}
+
+/** Unit quaternion of the paper's M = Rx(γ)·Ry(β)·Rz(α): qx(γ)·qy(β)·qz(α). See {@link paperEuler}. */
+export function fromPaperEuler(alpha: number, beta: number, gamma: number): Quat {
+  return fromEuler(paperEuler(alpha, beta, gamma));
+}
+
+/** The paper's angles α, β ∈ [−π/2, π/2], γ of the rotation of q (γ = 0 in gimbal lock). See {@link paperEuler}. */
+export function toPaperEuler(q: Quat, tolerance: number = DEFAULT_SINGULARITY_TOLERANCE): PaperEulerResult {
+  const { angles, singular } = toEuler(q, 'ZYX', 'extrinsic', tolerance);
+  return { alpha: angles[0], beta: angles[1], gamma: angles[2], singular };
+}

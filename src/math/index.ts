@@ -1,0 +1,98 @@
+/**
+ * Quaternion Lab's floating-point quaternion module: pure TypeScript functions over immutable
+ * plain data, no DOM, no three.js (the adapter lives in `src/scene/three-adapter.ts`).
+ * Conventions: q = [s, (x, y, z)] scalar first (the paper's order); matrices row-major acting on
+ * column vectors; angles in radians; rotations counter-clockwise by the right-hand rule.
+ */
+export {
+  DEFAULT_EPSILON,
+  IDENTITY,
+  ZERO,
+  add,
+  angleBetween,
+  conj,
+  dot,
+  equals,
+  exactEquals,
+  exp,
+  inverse,
+  log,
+  mul,
+  negate,
+  norm,
+  normSq,
+  normalize,
+  pow,
+  quat,
+  sameRotation,
+  scale,
+  sub,
+} from './quat';
+export type { Quat } from './quat';
+export {
+  addVec3,
+  cross,
+  dotVec3,
+  equalsVec3,
+  lengthVec3,
+  normalizeVec3,
+  scaleVec3,
+  subVec3,
+  vec3,
+} from './vec3';
+export type { Vec3 } from './vec3';
+export {
+  IDENTITY_MAT3,
+  axisRotationMat3,
+  detMat3,
+  entry3,
+  isOrthonormal,
+  mat3FromMat4,
+  mat4FromMat3,
+  mulMat3,
+  mulMat3Vec3,
+  mulMat4,
+  orthonormalityError,
+  transposeMat3,
+  transposeMat4,
+} from './mat3';
+export type { AxisName, Mat3, Mat4 } from './mat3';
+export { DEFAULT_AXIS, degToRad, fromAxisAngle, fromPolar, radToDeg, toAxisAngle, toPolar } from './polar';
+export type { AxisAngle, PolarForm } from './polar';
+export { fromUnitVectors, rotateVector, rotateVectorFast } from './rotate';
+export { DEFAULT_MATRIX_TOLERANCE, fromMat3, fromMat4, toMat3, toMat4 } from './matrix';
+export type { FromMatrixResult, NotRotationReason } from './matrix';
+export {
+  DEFAULT_SINGULARITY_TOLERANCE,
+  EULER_SEQUENCES,
+  PROPER_EULER_SEQUENCES,
+  TAIT_BRYAN_SEQUENCES,
+  eulerToMat3,
+  fromEuler,
+  fromPaperEuler,
+  paperEuler,
+  toEuler,
+  toPaperEuler,
+} from './euler';
+export type {
+  EulerAngles,
+  EulerConvention,
+  EulerResult,
+  EulerSequence,
+  EulerTriple,
+  PaperEulerResult,
+  ProperEulerSequence,
+  TaitBryanSequence,
+} from './euler';
+export {
+  evaluateSquadSpline,
+  nlerp,
+  slerp,
+  slerpNoFlip,
+  squad,
+  squadControlPoint,
+  squadSpline,
+} from './interpolate';
+export type { SquadSpline } from './interpolate';
+export { randomUnit } from './random';
+export type { RandomSource } from './random';

@@ -1,0 +1,149 @@
+/**
+ * Interpolation of rotations (paper §5.1: "glattere Interpolationen"): slerp, nlerp and squad
+ * after Shoemake 1985 ("Animating rotation with quaternion curves", SIGGRAPH '85) as presented in
+ * Dam, Koch, Lillholm 1998 ("Quaternions, Interpolation and Animation", the paper's source [5]).
+ * Inputs are unit quaternions; results are normalized.
+ */
+import { exp, inverse, log, mul, quat, add, scale } from './quat';
+import type { Quat } from './quat';
+
+/**
+ * Weights and result of slerp from a to ±b. With Ω the angle between a and b' (b' = b, or −b when
+ * `shortest` and a·b < 0), slerp(a, b', t) = a·sin((1−t)Ω)/sin Ω + b'·sin(tΩ)/sin Ω.
+ * Ω is taken as 2·atan2(|a − b'|, |a + b'|), accurate to the last bit also for nearly equal
+ * inputs, where acos(a·b) loses half its digits; below Ω = 1e-9 (where sin(tΩ)/sin Ω = t to
+ * double precision) the weights are (1 − t, t).
+ */
+function slerpWith(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
+  const sign = shortest && a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1;
+  const bs = sign * b.s,
+    bx = sign * b.x,
+    by = sign * b.y,
+    bz = sign * b.z;
+  const ds = a.s - bs,
+    dx = a.x - bx,
+    dy = a.y - by,
+    dz = a.z - bz;
+  const ps = a.s + bs,
+    px = a.x + bx,
+    py = a.y + by,
+    pz = a.z + bz;
+  const omega =
+    2 *
+    Math.atan2(
+      Math.sqrt(ds * ds + dx * dx + dy * dy + dz * dz),
+      Math.sqrt(ps * ps + px * px + py * py + pz * pz),
+    );
+  let wa: number, wb: number;
+  if (omega < 1e-9) {
+    wa = 1 - t;
+    wb = t;
+  } else {
+    const sinOmega = Math.sin(omega);
+    wa = Math.sin((1 - t) * omega) / sinOmega;
+    wb = Math.sin(t * omega) / sinOmega;
+  }
+  const s = wa * a.s + wb * bs,
+    x = wa * a.x + wb * bx,
+    y = wa * a.y + wb * by,
+    z = wa * a.z + wb * bz;
+  const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
+  return quat(s * k, x * k, y * k, z * k);
+}
+
+/**
+ * Spherical linear interpolation along the shorter arc (Shoemake 1985; Dam et al. 1998, §6.2):
+ * slerp(a, b, t) = a·(a⁻¹b)^t = [a·sin((1−t)Ω) + b·sin(tΩ)]/sin Ω with cos Ω = a·b, and b replaced by
+ * −b when a·b < 0 (the same rotation, the shorter way). It turns at constant angular speed,
+ * hits a at t = 0 and (±)b at t = 1, and is stable for nearly equal inputs. Result normalized.
+ * @example slerp(IDENTITY, fromAxisAngle(vec3(0, 0, 1), Math.PI / 2), 0.5) // 45° about z
+ */
+export function slerp(a: Quat, b: Quat, t: number): Quat {
+  return slerpWith(a, b, t, true);
+}
+
+/**
+ * Slerp on the great arc from a to b exactly as given, without choosing the shorter of q and −q
+ * (used inside squad, whose control points are built for one fixed hemisphere; Dam et al. 1998, §6.2).
+ */
+export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
+  return slerpWith(a, b, t, false);
+}
+
+/**
+ * Normalized linear interpolation: normalize((1 − t)·a + t·b'), b' = ±b on the shorter side.
+ * Same path as slerp but not at constant speed; cheaper.
+ */
+export function nlerp(a: Quat, b: Quat, t: number): Quat {
+  const wb = a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -t : t;
+  const wa = 1 - t;
+  const s = wa * a.s + wb * b.s,
+    x = wa * a.x + wb * b.x,
+    y = wa * a.y + wb * b.y,
+    z = wa * a.z + wb * b.z;
+  const n = Math.sqrt(s * s + x * x + y * y + z * z);
+  if (n === 0) throw new Error('nlerp of opposite quaternions at t = 1/2 has no direction');
+  return quat(s / n, x / n, y / n, z / n);
+}
+
+/**
+ * Shoemake's spherical cubic (Dam et al. 1998, §6.2.2, eq. 6.14):
+ * squad(qᵢ, qᵢ₊₁, sᵢ, sᵢ₊₁, h) = slerp(slerp(qᵢ, qᵢ₊₁, h), slerp(sᵢ, sᵢ₊₁, h), 2h(1 − h)), h ∈ [0, 1],
+ * with control points sᵢ from {@link squadControlPoint}. Uses slerp without hemisphere flips, so
+ * the keys must already lie in one hemisphere (as {@link squadSpline} arranges).
+ */
+export function squad(qi: Quat, qi1: Quat, si: Quat, si1: Quat, h: number): Quat {
+  return slerpNoFlip(slerpNoFlip(qi, qi1, h), slerpNoFlip(si, si1, h), 2 * h * (1 - h));
+}
+
+/**
+ * Inner control point of squad at key qᵢ (Dam et al. 1998, eq. 6.15):
+ * sᵢ = qᵢ·exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4); it makes the curve C¹ across qᵢ.
+ */
+export function squadControlPoint(prev: Quat, qi: Quat, next: Quat): Quat {
+  const inv = inverse(qi);
+  const sum = add(log(mul(inv, next)), log(mul(inv, prev)));
+  return mul(qi, exp(scale(sum, -0.25)));
+}
+
+/** A squad spline through keyframes: the keys (in one hemisphere) and one control point per key. */
+export interface SquadSpline {
+  readonly keys: readonly Quat[];
+  readonly controls: readonly Quat[];
+}
+
+/**
+ * Builds a squad spline through unit keyframes q₀ … qₙ₋₁. Each key is first replaced by −qᵢ when
+ * that is nearer to its predecessor (same rotation, no detour); inner control points are
+ * {@link squadControlPoint}, the end points use sᵢ = qᵢ (the curve starts and ends like slerp).
+ * @throws Error for fewer than two keys.
+ */
+export function squadSpline(keys: readonly Quat[]): SquadSpline {
+  if (keys.length < 2) throw new Error('a squad spline needs at least two keyframes');
+  const aligned: Quat[] = [];
+  for (const key of keys) {
+    const prev = aligned[aligned.length - 1];
+    aligned.push(
+      prev !== undefined && prev.s * key.s + prev.x * key.x + prev.y * key.y + prev.z * key.z < 0
+        ? scale(key, -1)
+        : key,
+    );
+  }
+  const last = aligned.length - 1;
+  const controls = aligned.map((q, i) =>
+    i === 0 || i === last ? q : squadControlPoint(aligned[i - 1]!, q, aligned[i + 1]!),
+  );
+  return { keys: aligned, controls };
+}
+
+/**
+ * Evaluates a squad spline at u ∈ [0, n − 1]: segment ⌊u⌋ at h = u − ⌊u⌋ (u is clamped to the
+ * range, so u = i gives key i exactly).
+ */
+export function evaluateSquadSpline(spline: SquadSpline, u: number): Quat {
+  const last = spline.keys.length - 1;
+  const clamped = Math.min(Math.max(u, 0), last);
+  const i = Math.min(Math.floor(clamped), last - 1);
+  const h = clamped - i;
+  return squad(spline.keys[i]!, spline.keys[i + 1]!, spline.controls[i]!, spline.controls[i + 1]!, h);
+}

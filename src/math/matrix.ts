@@ -1,0 +1,140 @@
+/**
+ * Quaternion ↔ rotation matrix (paper §3.4). Matrices are row-major and act on column vectors
+ * (see `mat3.ts`), so toMat3(q)·v = q·v·q⁻¹ and toMat3(q₂·q₁) = toMat3(q₂)·toMat3(q₁).
+ */
+import { normSq, quat } from './quat';
+import type { Quat } from './quat';
+import { detMat3, mat3FromMat4, orthonormalityError } from './mat3';
+import type { Mat3, Mat4 } from './mat3';
+
+/**
+ * Rotation matrix of q·p·q⁻¹ for q = [s, (x, y, z)] (Shoemake 1985; Dam et al. 1998, §4.3):
+ *
+ *     | 1 − 2(y² + z²)   2(xy − sz)       2(xz + sy)     |
+ *     | 2(xy + sz)       1 − 2(x² + z²)   2(yz − sx)     |
+ *     | 2(xz − sy)       2(yz + sx)       1 − 2(x² + y²) |
+ *
+ * The paper (§3.4) prints `s(xz − sy)` in row 1, column 3; the right entry is 2(xz + sy)
+ * (the rotation matrix is R = I + 2s[u]× + 2[u]×², and its (1,3) entry is 2(xz + sy)).
+ * Every other printed entry is right. Any non-zero q works: 2 is replaced by 2/|q|².
+ * @throws Error for the zero quaternion.
+ */
+export function toMat3(q: Quat): Mat3 {
+  const n2 = normSq(q);
+  if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
+  const k = 2 / n2;
+  const { s, x, y, z } = q;
+  return [
+    1 - k * (y * y + z * z),
+    k * (x * y - s * z),
+    k * (x * z + s * y),
+    k * (x * y + s * z),
+    1 - k * (x * x + z * z),
+    k * (y * z - s * x),
+    k * (x * z - s * y),
+    k * (y * z + s * x),
+    1 - k * (x * x + y * y),
+  ];
+}
+
+/**
+ * 4×4 homogeneous rotation matrix (row-major, no translation): the entries of {@link toMat3} in the
+ * upper-left block, last row and column (0, 0, 0, 1). Written out rather than built from a Mat3, so
+ * that only the result is allocated.
+ * @throws Error for the zero quaternion.
+ */
+export function toMat4(q: Quat): Mat4 {
+  const n2 = normSq(q);
+  if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
+  const k = 2 / n2;
+  const { s, x, y, z } = q;
+  // prettier-ignore
+  return [
+    1 - k * (y * y + z * z), k * (x * y - s * z), k * (x * z + s * y), 0,
+    k * (x * y + s * z), 1 - k * (x * x + z * z), k * (y * z - s * x), 0,
+    k * (x * z - s * y), k * (y * z + s * x), 1 - k * (x * x + y * y), 0,
+    0, 0, 0, 1,
+  ];
+}
+
+/** Why a matrix is not accepted as a rotation. */
+export type NotRotationReason = 'not-orthonormal' | 'reflection';
+
+/** Result of {@link fromMat3}: the quaternion, or why the matrix is not a rotation. */
+export type FromMatrixResult =
+  | { readonly ok: true; readonly quat: Quat }
+  | {
+      readonly ok: false;
+      readonly reason: NotRotationReason;
+      /** max |(MᵀM − I)ᵣ꜀|, how far M is from orthonormal. */
+      readonly orthonormalityError: number;
+      /** det M: +1 for a rotation, −1 for a reflection. */
+      readonly det: number;
+    };
+
+/** Default tolerance of {@link fromMat3}: max deviation of MᵀM from I per entry. */
+export const DEFAULT_MATRIX_TOLERANCE = 1e-6;
+
+/**
+ * Unit quaternion of a rotation matrix by Shepperd's method (Shepperd 1978, "Quaternion from
+ * rotation matrix", J. Guidance and Control 1(3)): of the four candidates
+ * 4s² = 1 + tr, 4x² = 1 + m00 − m11 − m22, 4y² = 1 − m00 + m11 − m22, 4z² = 1 − m00 − m11 + m22
+ * it takes the largest, so the square root is at least 1/2 and the divisions below are never by a
+ * small number, whatever the trace (also for 180° turns, where tr = −1 and s = 0). The other three
+ * components come from the off-diagonal sums and differences:
+ * 4sx = m21 − m12, 4sy = m02 − m20, 4sz = m10 − m01, 4xy = m01 + m10, 4xz = m02 + m20, 4yz = m12 + m21.
+ * The result is normalized and has s ≥ 0 (q and −q are the same rotation).
+ *
+ * The input is checked first: a matrix with max |(MᵀM − I)ᵣ꜀| > tolerance is reported as
+ * 'not-orthonormal', one with det < 0 as 'reflection'; neither is silently turned into a rotation.
+ * @example fromMat3([0, -1, 0, 1, 0, 0, 0, 0, 1]) // { ok: true, quat: [√2/2, (0, 0, √2/2)] }
+ */
+export function fromMat3(m: Mat3, tolerance: number = DEFAULT_MATRIX_TOLERANCE): FromMatrixResult {
+  const error = orthonormalityError(m);
+  if (!(error <= tolerance))
+    return { ok: false, reason: 'not-orthonormal', orthonormalityError: error, det: detMat3(m) };
+  const det = detMat3(m);
+  if (det < 0) return { ok: false, reason: 'reflection', orthonormalityError: error, det };
+  return { ok: true, quat: shepperd(m) };
+}
+
+/** Shepperd's branch selection and formulas (see {@link fromMat3}); m must be a rotation. */
+function shepperd(m: Mat3): Quat {
+  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
+  const trace = m00 + m11 + m22;
+  let s: number, x: number, y: number, z: number;
+  if (trace >= m00 && trace >= m11 && trace >= m22) {
+    s = 0.5 * Math.sqrt(1 + trace);
+    const k = 0.25 / s;
+    x = (m21 - m12) * k;
+    y = (m02 - m20) * k;
+    z = (m10 - m01) * k;
+  } else if (m00 >= m11 && m00 >= m22) {
+    x = 0.5 * Math.sqrt(1 + m00 - m11 - m22);
+    const k = 0.25 / x;
+    s = (m21 - m12) * k;
+    y = (m01 + m10) * k;
+    z = (m02 + m20) * k;
+  } else if (m11 >= m22) {
+    y = 0.5 * Math.sqrt(1 - m00 + m11 - m22);
+    const k = 0.25 / y;
+    s = (m02 - m20) * k;
+    x = (m01 + m10) * k;
+    z = (m12 + m21) * k;
+  } else {
+    z = 0.5 * Math.sqrt(1 - m00 - m11 + m22);
+    const k = 0.25 / z;
+    s = (m10 - m01) * k;
+    x = (m02 + m20) * k;
+    y = (m12 + m21) * k;
+  }
+  // Normalize (the input is orthonormal only within the tolerance) and pick the sign with s ≥ 0.
+  const n = Math.sqrt(s * s + x * x + y * y + z * z);
+  const k = s < 0 ? -1 / n : 1 / n;
+  return quat(s * k, x * k, y * k, z * k);
+}
+
+/** {@link fromMat3} applied to the upper-left 3×3 block of a 4×4 matrix (the translation is ignored). */
+export function fromMat4(m: Mat4, tolerance: number = DEFAULT_MATRIX_TOLERANCE): FromMatrixResult {
+  return fromMat3(mat3FromMat4(m), tolerance);
+}

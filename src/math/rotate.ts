@@ -1,0 +1,80 @@
+/**
+ * Rotating vectors with quaternions (paper §3.2): p' = q·p·q⁻¹ with p = [0, v] a pure quaternion.
+ */
+import { normSq, quat } from './quat';
+import type { Quat } from './quat';
+import { vec3 } from './vec3';
+import type { Vec3 } from './vec3';
+
+/**
+ * Rotates v by q as the paper defines it, p' = q·p·q⁻¹ with p = [0, v] (§3.2): two Hamilton
+ * products, q⁻¹ = q* / |q|², so any non-zero q works (q and k·q give the same turn).
+ * The two products are written out on local numbers instead of calling `mul`, so the only
+ * allocation is the result.
+ * @throws Error for the zero quaternion (no inverse).
+ * @example rotateVector(fromAxisAngle(vec3(0, 0, -1), degToRad(60)), vec3(0, 2, 6)) // (√3, 1, 6), §3.3
+ */
+export function rotateVector(q: Quat, v: Vec3): Vec3 {
+  const n2 = normSq(q);
+  if (n2 === 0) throw new Error('inverse of the zero quaternion is undefined');
+  // t = q·p = [s, u]·[0, v] = [−u·v, s·v + u × v]
+  const ts = -(q.x * v.x + q.y * v.y + q.z * v.z);
+  const tx = q.s * v.x + q.y * v.z - q.z * v.y;
+  const ty = q.s * v.y + q.z * v.x - q.x * v.z;
+  const tz = q.s * v.z + q.x * v.y - q.y * v.x;
+  // t·q* = [ts, tv]·[s, −u] = [ts·s + tv·u, −ts·u + s·tv − tv × u]; its scalar part is 0.
+  const ix = -ts * q.x + q.s * tx - (ty * q.z - tz * q.y);
+  const iy = -ts * q.y + q.s * ty - (tz * q.x - tx * q.z);
+  const iz = -ts * q.z + q.s * tz - (tx * q.y - ty * q.x);
+  const k = 1 / n2; // q⁻¹ = q* / |q|²
+  return vec3(ix * k, iy * k, iz * k);
+}
+
+/**
+ * Rotates v by a UNIT quaternion q = [s, u] with the expanded form of q·p·q*:
+ * v' = v + 2s·(u × v) + 2·u × (u × v), i.e. with t = 2·(u × v): v' = v + s·t + u × t
+ * (15 multiplications instead of 28; e.g. Eberly, "Rotation Representations and Performance
+ * Issues", and three.js `Vector3.applyQuaternion`). Equal to {@link rotateVector} for |q| = 1.
+ */
+export function rotateVectorFast(q: Quat, v: Vec3): Vec3 {
+  const tx = 2 * (q.y * v.z - q.z * v.y);
+  const ty = 2 * (q.z * v.x - q.x * v.z);
+  const tz = 2 * (q.x * v.y - q.y * v.x);
+  return vec3(
+    v.x + q.s * tx + (q.y * tz - q.z * ty),
+    v.y + q.s * ty + (q.z * tx - q.x * tz),
+    v.z + q.s * tz + (q.x * ty - q.y * tx),
+  );
+}
+
+/**
+ * The shortest rotation that turns unit vector a into unit vector b: q = normalize([1 + a·b, a × b])
+ * (the half-way-vector construction; the same as three.js `setFromUnitVectors`). For opposite
+ * vectors (a·b = −1) every axis ⟂ a works; this picks a deterministic one, ⟂ to a and to the
+ * coordinate axis a is least aligned with, and returns the 180° turn [0, n̂].
+ * @example fromUnitVectors(vec3(1, 0, 0), vec3(0, 1, 0)) // [√2/2, (0, 0, √2/2)], 90° about z
+ */
+export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
+  const r = 1 + a.x * b.x + a.y * b.y + a.z * b.z;
+  let s: number, x: number, y: number, z: number;
+  if (r < 1e-8) {
+    // a and b (almost) opposite: a × b is (almost) zero and gives no axis.
+    s = 0;
+    if (Math.abs(a.x) > Math.abs(a.z)) {
+      x = -a.y;
+      y = a.x;
+      z = 0;
+    } else {
+      x = 0;
+      y = -a.z;
+      z = a.y;
+    }
+  } else {
+    s = r;
+    x = a.y * b.z - a.z * b.y;
+    y = a.z * b.x - a.x * b.z;
+    z = a.x * b.y - a.y * b.x;
+  }
+  const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
+  return quat(s * k, x * k, y * k, z * k);
+}
