@@ -44,11 +44,21 @@ export const DEFAULT_AXIS: Vec3 = vec3(1, 0, 0);
  * @example toPolar(quat(0, 0, 0, 2)) // { norm: 2, angle: π/2, axis: (0, 0, 1) }
  */
 export function toPolar(q: Quat): PolarForm {
-  const v = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  const n = Math.sqrt(q.s * q.s + v * v);
+  // hypot, not √(x² + …): no underflow for tiny components.
+  const v = Math.hypot(q.x, q.y, q.z);
+  const n = Math.hypot(q.s, v);
   const angle = Math.atan2(v, q.s);
-  const axis = v === 0 ? DEFAULT_AXIS : vec3(q.x / v, q.y / v, q.z / v);
-  return { norm: n, angle, axis };
+  return { norm: n, angle, axis: v === 0 ? DEFAULT_AXIS : direction(q.x, q.y, q.z) };
+}
+
+/** (x, y, z)/|(x, y, z)|, scaled by the largest component first so that subnormal input still gives a unit vector. */
+function direction(x: number, y: number, z: number): Vec3 {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  const ux = x / m,
+    uy = y / m,
+    uz = z / m;
+  const len = Math.sqrt(ux * ux + uy * uy + uz * uz);
+  return vec3(ux / len, uy / len, uz / len);
 }
 
 /**
@@ -56,10 +66,10 @@ export function toPolar(q: Quat): PolarForm {
  * @throws Error for a zero axis.
  */
 export function fromPolar(norm: number, angle: number, axis: Vec3): Quat {
-  const len = Math.sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+  const len = Math.hypot(axis.x, axis.y, axis.z);
   if (len === 0) throw new Error('the axis of a polar form must not be the zero vector');
-  const k = (norm * Math.sin(angle)) / len;
-  return quat(norm * Math.cos(angle), k * axis.x, k * axis.y, k * axis.z);
+  const k = norm * Math.sin(angle);
+  return quat(norm * Math.cos(angle), (axis.x / len) * k, (axis.y / len) * k, (axis.z / len) * k);
 }
 
 /**

@@ -114,9 +114,12 @@ export function inverse(q: Quat): Quat {
   return quat(q.s * k, -q.x * k, -q.y * k, -q.z * k);
 }
 
-/** Length of the vector part |v| = √(x² + y² + z²). */
+/**
+ * Length of the vector part |v| = √(x² + y² + z²), by `Math.hypot` so that tiny components
+ * (below 1e-154, whose squares underflow) still give their true length in exp and log.
+ */
 function vectorLength(q: Quat): number {
-  return Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  return Math.hypot(q.x, q.y, q.z);
 }
 
 /**
@@ -142,12 +145,19 @@ export function exp(q: Quat): Quat {
  * @throws Error for the zero quaternion (ln 0 is undefined).
  */
 export function log(q: Quat): Quat {
-  const n = norm(q);
+  const n = Math.hypot(q.s, q.x, q.y, q.z);
   if (n === 0) throw new Error('logarithm of the zero quaternion is undefined');
   const a = vectorLength(q);
   if (a === 0) return q.s > 0 ? quat(Math.log(n), 0, 0, 0) : quat(Math.log(n), Math.PI, 0, 0);
-  const k = Math.atan2(a, q.s) / a;
-  return quat(Math.log(n), k * q.x, k * q.y, k * q.z);
+  const theta = Math.atan2(a, q.s);
+  // v̂ = v/|v| computed on v scaled by its largest component, so v̂ stays a unit vector even when
+  // the components are subnormal (where hypot and the division would round badly).
+  const m = Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z));
+  const ux = q.x / m,
+    uy = q.y / m,
+    uz = q.z / m;
+  const k = theta / Math.sqrt(ux * ux + uy * uy + uz * uz);
+  return quat(Math.log(n), ux * k, uy * k, uz * k);
 }
 
 /**
