@@ -58,7 +58,11 @@ export interface EulerResult extends EulerAngles {
   readonly singular: boolean;
 }
 
-/** Default tolerance of the singularity test: |cos β| (Tait–Bryan) or |sin β| (proper) below this is gimbal lock. */
+/**
+ * Default tolerance of the singularity test: |cos β| (Tait–Bryan) or |sin β| (proper) below this is
+ * gimbal lock. Near the lock the outer angles are read from matrix entries of size |cos β|, so
+ * they carry errors of about 1e-16/|cos β|; at 1e-7 that is still 1e-9.
+ */
 export const DEFAULT_SINGULARITY_TOLERANCE = 1e-7;
 
 /** Per-sequence axis indices: first i, middle j, the third axis index, the axis not in {i, j}, and ε_ijk. */
