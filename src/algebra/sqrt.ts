@@ -1,0 +1,47 @@
+/**
+ * Square roots in normal form. Of a rational: √(p/q) = √(p·q)/q = (k/q)·√r with p·q = k²·r and r
+ * squarefree (√12 = 2√3, √(1/3) = √3/3). Of anything else: the rational content c is taken out,
+ * √(c·u) = √c·√u, and √u stays a sqrt atom (√(a² + b²)); a denominator d is moved out first,
+ * √(n/d) = √(n·d)/d.
+ */
+import type { Scalar } from './types';
+import type { Rational } from './rational';
+import * as Q from './rational';
+import { AlgebraError } from './errors';
+import { squareDecomposition } from './integer-roots';
+import { sqrtAtom } from './atom';
+import { makeTerm, polyContent, polyMul, polyScale } from './polynomial';
+import { SCALAR_ZERO, polynomialScalar } from './fraction';
+import { asRational, div, mul } from './scalar';
+import { toNumber } from './numeric';
+
+/** √r for a rational r ≥ 0; throws 'sqrt-of-negative' for r < 0. */
+export function sqrtRational(r: Rational): Scalar {
+  if (Q.isNegative(r)) throw new AlgebraError('sqrt-of-negative', { value: Q.toString(r) });
+  if (Q.isZero(r)) return SCALAR_ZERO;
+  const { outside, inside } = squareDecomposition(r.num * r.den);
+  return polynomialScalar([makeTerm(Q.rat(outside, r.den), inside, [])]);
+}
+
+/** √n of a number: sqrtOf(12) = 2√3, sqrtOf(rat(1, 2)) = √2/2. */
+export function sqrtOf(n: number | bigint | Rational): Scalar {
+  return sqrtRational(typeof n === 'object' ? n : Q.rat(n));
+}
+
+/**
+ * √s, exact when s is a rational, else with a sqrt atom. Throws 'sqrt-of-negative' when s is a
+ * negative rational or has no free symbol and a clearly negative decimal value.
+ */
+export function sqrt(s: Scalar): Scalar {
+  const r = asRational(s);
+  if (r !== null) return sqrtRational(r);
+  const value = toNumber(s);
+  if (value !== null && value < -1e-12 * Math.max(1, Math.abs(value)))
+    throw new AlgebraError('sqrt-of-negative', { value: String(value) });
+  const radicand = s.den.length === 1 ? s.num : polyMul(s.num, s.den);
+  const content = polyContent(radicand);
+  const primitive = polyScale(radicand, Q.inv(content));
+  const root = polynomialScalar([makeTerm(Q.R_ONE, 1n, [{ atom: sqrtAtom(primitive), exp: 1 }])]);
+  const scaled = mul(sqrtRational(content), root);
+  return s.den.length === 1 ? scaled : div(scaled, polynomialScalar(s.den));
+}
