@@ -1,0 +1,25 @@
+// Explicit limits of the quaternion language, so that no input can hang the page or exhaust the
+// stack. The parser enforces the first four and reports them as ParseErrors; the evaluator enforces
+// MAX_TERMS and MAX_POWER.
+
+/** Longest input the parser reads, in UTF-16 code units ('too-long'). */
+export const MAX_INPUT_LENGTH = 2000;
+
+/**
+ * Deepest nesting the parser descends into ('too-deep'): brackets, bars, function arguments, signs,
+ * radicals and exponents each count one level. Checked with an explicit counter, so deeply nested
+ * input is an error message, never a stack overflow.
+ */
+export const MAX_NESTING = 64;
+
+/** Most statements (separated by `;` or newlines) in one input ('too-many-statements'). */
+export const MAX_STATEMENTS = 50;
+
+/** Most digits in one number literal ('number-too-long'). */
+export const MAX_NUMBER_DIGITS = 40;
+
+/** Most terms an expansion may produce (enforced by the evaluator). */
+export const MAX_TERMS = 2000;
+
+/** Largest absolute integer exponent of q^n (enforced by the evaluator). */
+export const MAX_POWER = 64;
