@@ -2,13 +2,14 @@
  * Normal form of num/den. A constant or monomial denominator is folded into the numerator
  * (1/√2 = √2/2, a/b = a·b⁻¹). Otherwise the denominator is kept and
  *   1. numeric roots in it are rationalized with conjugates: d = A + B√p ↦ d·(A − B√p) = A² − p·B²,
- *      repeated for each prime p under a root (1/(1 + √2) = √2 − 1);
+ *      repeated for each prime p under a root (1/(1 + √2) = √2 − 1), and so are sqrt atoms
+ *      (1/(1 + √a) = (1 − √a)/(1 − a));
  *   2. its monomial factor is moved into the numerator (so its exponents start at 0);
  *   3. it is made primitive: integer coefficients, gcd 1, positive leading coefficient;
  *   4. if it divides the numerator exactly (num = q·den for a polynomial q) the result is q.
  * Full multivariate gcd cancellation is not attempted.
  */
-import type { Factor, Polynomial, Scalar, Term } from './types';
+import type { Factor, Polynomial, Scalar, SqrtAtom, Term } from './types';
 import * as Q from './rational';
 import { AlgebraError } from './errors';
 import { smallPrimeFactor } from './integer-roots';
@@ -48,6 +49,15 @@ export function fraction(num: Polynomial, den: Polynomial): Scalar {
     d = polyMul(d, conjugate);
     if (d.length === 1) return divideByTerm(n, d[0]!);
   }
+  // 1b. the same for sqrt atoms: d = A + B·√u ↦ d·(A − B·√u) = A² − u·B² (bounded for nested roots)
+  for (let pass = 0, atom = sqrtAtomOf(d); atom !== null && pass < MAX_SQRT_RATIONALIZATIONS; pass++, atom = sqrtAtomOf(d)) {
+    const root = atom;
+    const conjugate = d.map((t) => (t.factors.some((f) => f.atom === root) ? withCoef(t, Q.neg(t.coef)) : t));
+    n = polyMul(n, conjugate);
+    d = polyMul(d, conjugate);
+    if (d.length === 0) throw new AlgebraError('division-by-zero');
+    if (d.length === 1) return divideByTerm(n, d[0]!);
+  }
   // 2. move the monomial factor of d into n
   const content = monomialContent(d);
   if (content.length > 0) {
@@ -83,6 +93,14 @@ export function divideByTerm(num: Polynomial, t: Term): Scalar {
   const coef = Q.inv(Q.mul(t.coef, { num: t.radical, den: 1n }));
   const n = polyMul(num, [makeTerm(coef, t.radical, factors)]);
   return radicands === null ? polynomialScalar(n) : fraction(n, radicands);
+}
+
+/** Rationalizing nested sqrt atoms in a denominator stops after this many conjugations. */
+const MAX_SQRT_RATIONALIZATIONS = 4;
+
+function sqrtAtomOf(d: Polynomial): SqrtAtom | null {
+  for (const t of d) for (const f of t.factors) if (f.atom.kind === 'sqrt') return f.atom;
+  return null;
 }
 
 function rootPrimeOf(d: Polynomial): bigint | null {
@@ -144,8 +162,7 @@ function mergeExponents(a: readonly Factor[], b: readonly Factor[], sign: 1 | -1
 
 /** Order of the monomial parts only (degree, then atoms), ignoring coefficients and roots. */
 function compareMonomials(a: Term, b: Term): number {
-  const c = compareTerms(withRadicalOne(a), withRadicalOne(b));
-  return c;
+  return compareTerms(withRadicalOne(a), withRadicalOne(b));
 }
 
 function withRadicalOne(t: Term): Term {
@@ -153,13 +170,14 @@ function withRadicalOne(t: Term): Term {
 }
 
 /**
- * q with num = q·den, by multivariate division on leading terms, or null. Only for a den without
- * roots (the term order is then compatible with multiplication). Bounded: every quotient term must
- * lie between lead(num)/lead(den) and last(num)/last(den), and the number of steps is capped.
+ * q with num = q·den, by multivariate division on leading terms, or null. The term order is
+ * compatible with multiplication for monomials, so every quotient term lies between
+ * lead(num)/lead(den) and last(num)/last(den); a candidate below that bound means "not divisible".
+ * Roots can break the compatibility, so the number of steps is capped as well.
  */
 function exactQuotient(num: Polynomial, den: Polynomial): Polynomial | null {
-  if (den.some((t) => t.radical !== 1n || t.factors.some((f) => f.atom.kind === 'sqrt'))) return null;
   const lead = den[0]!;
+  if (lead.radical !== 1n || lead.factors.some((f) => f.atom.kind === 'sqrt')) return null;
   const lastNum = num[num.length - 1]!;
   const lastDen = den[den.length - 1]!;
   const lowest = makeTerm(Q.R_ONE, 1n, mergeExponents(lastNum.factors, lastDen.factors, -1));

@@ -45,7 +45,7 @@ export { sqrt, sqrtOf, sqrtRational } from './sqrt';
 export { cos, sin, tan, fromDegrees, toDegreesIfNice, asPiMultiple } from './trig';
 export { simplifyTrig } from './simplify-trig';
 export { toNumber, toDecimal } from './numeric';
-export type { DecimalOptions } from './numeric';
+export type { DecimalOptions, SymbolValues } from './numeric';
 export type { PrintOptions } from './print-core';
 export { toInfix } from './print-infix';
 export { toText } from './print-text';

@@ -6,17 +6,14 @@ import { SQRT_TRIAL_DIVISION_LIMIT } from './limits';
 /** ⌊√n⌋ for n ≥ 0 (Newton's method on BigInt). */
 export function isqrt(n: bigint): bigint {
   if (n < 2n) return n;
-  let x = BigInt(Math.floor(Math.sqrt(Number(n))));
-  // The float guess can be far off for huge n; Newton's iteration converges from above.
-  if (x === 0n || !Number.isFinite(Number(n))) x = 1n << BigInt(Math.ceil(n.toString(2).length / 2));
+  // Newton's iteration for ⌊√n⌋ must start at or above √n. g is a rough guess (a float while n fits
+  // a double, else a power of two); (g + n/g)/2 ≥ √n by AM-GM, +1 covers the integer division.
+  const asFloat = Number(n);
+  const g = asFloat < 2 ** 1000 ? BigInt(Math.max(1, Math.floor(Math.sqrt(asFloat)))) : 1n << BigInt(n.toString(2).length >> 1);
+  let x = ((g + n / g) >> 1n) + 1n;
   for (;;) {
     const y = (x + n / x) >> 1n;
-    if (y >= x) {
-      // x may still be one too large or too small after the float guess: fix up.
-      while (x * x > n) x--;
-      while ((x + 1n) * (x + 1n) <= n) x++;
-      return x;
-    }
+    if (y >= x) return x;
     x = y;
   }
 }

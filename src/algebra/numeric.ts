@@ -5,31 +5,40 @@
 import type { Atom, Polynomial, Scalar } from './types';
 import * as Q from './rational';
 
-function atomValue(a: Atom): number | null {
+/** Values for free symbols, by name. */
+export type SymbolValues = Readonly<Record<string, number>> | ReadonlyMap<string, number>;
+
+function lookup(values: SymbolValues | undefined, name: string): number | null {
+  if (values === undefined) return null;
+  const v = values instanceof Map ? values.get(name) : (values as Readonly<Record<string, number>>)[name];
+  return typeof v === 'number' ? v : null;
+}
+
+function atomValue(a: Atom, values: SymbolValues | undefined): number | null {
   switch (a.kind) {
     case 'symbol':
-      return null;
+      return lookup(values, a.name);
     case 'pi':
       return Math.PI;
     case 'sqrt': {
-      const v = polyValue(a.radicand);
+      const v = polyValue(a.radicand, values);
       return v === null ? null : Math.sqrt(v);
     }
     case 'trig': {
-      const v = toNumber(a.arg);
+      const v = toNumber(a.arg, values);
       if (v === null) return null;
       return a.fn === 'cos' ? Math.cos(v) : a.fn === 'sin' ? Math.sin(v) : Math.tan(v);
     }
   }
 }
 
-function polyValue(p: Polynomial): number | null {
+function polyValue(p: Polynomial, values: SymbolValues | undefined): number | null {
   let total = 0;
   for (const t of p) {
     let v = Q.toNumber(t.coef);
     if (t.radical !== 1n) v *= Math.sqrt(Number(t.radical));
     for (const f of t.factors) {
-      const a = atomValue(f.atom);
+      const a = atomValue(f.atom, values);
       if (a === null) return null;
       v *= a ** f.exp;
     }
@@ -38,12 +47,15 @@ function polyValue(p: Polynomial): number | null {
   return total;
 }
 
-/** The decimal value, or null when a free symbol remains. */
-export function toNumber(s: Scalar): number | null {
-  const n = polyValue(s.num);
+/**
+ * The decimal value, or null when a free symbol remains (one without a value in `values`).
+ * @example toNumber(add(symbol('a'), int(1)), { a: 2 }) // 3
+ */
+export function toNumber(s: Scalar, values?: SymbolValues): number | null {
+  const n = polyValue(s.num, values);
   if (n === null) return null;
   if (s.den.length === 1) return n;
-  const d = polyValue(s.den);
+  const d = polyValue(s.den, values);
   return d === null ? null : n / d;
 }
 
