@@ -50,7 +50,9 @@ const TEXT_STYLE: PrintStyle = {
         const degrees = printer.options.angles === 'degrees' ? toDegreesIfNice(a.arg) : null;
         if (degrees !== null) return `${a.fn}${power}(${degreesText(degrees, printer.options.decimalSeparator ?? '.', '°')})`;
         const l = layoutScalar(a.arg);
-        return isBareSymbol(l) ? `${a.fn}${power} ${printer.layout(l)}` : `${a.fn}${power}(${printer.layout(l)})`;
+        // cos θ, cos²θ, cos(θ/2)
+        if (isBareSymbol(l)) return `${a.fn}${power}${power === '' ? ' ' : ''}${printer.layout(l)}`;
+        return `${a.fn}${power}(${printer.layout(l)})`;
       }
     }
   },
