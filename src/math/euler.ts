@@ -59,9 +59,8 @@ export interface EulerResult extends EulerAngles {
 }
 
 /**
- * Default tolerance of the singularity test: |cos β| (Tait–Bryan) or |sin β| (proper) below this is
- * gimbal lock. Near the lock the outer angles are read from matrix entries of size |cos β|, so
- * they carry errors of about 1e-16/|cos β|; at 1e-7 that is still 1e-9.
+ * Default tolerance of the singularity test: |cos β| (Tait–Bryan) or |sin β| (proper) at or below this
+ * is gimbal lock (β within about 1e-7 rad of the lock).
  */
 export const DEFAULT_SINGULARITY_TOLERANCE = 1e-7;
 
@@ -157,88 +156,81 @@ export function eulerToMat3(e: EulerAngles): Mat3 {
   return e.convention === 'intrinsic' ? mulMat3(mulMat3(r1, r2), r3) : mulMat3(mulMat3(r3, r2), r1);
 }
 
-/** Entry (r, c) of the rotation matrix of q (the formula of `toMat3`, with k = 2/|q|²). */
-function rotationEntry(q: Quat, k: number, r: number, c: number): number {
-  const { s, x, y, z } = q;
-  switch (3 * r + c) {
-    case 0:
-      return 1 - k * (y * y + z * z);
-    case 1:
-      return k * (x * y - s * z);
-    case 2:
-      return k * (x * z + s * y);
-    case 3:
-      return k * (x * y + s * z);
-    case 4:
-      return 1 - k * (x * x + z * z);
-    case 5:
-      return k * (y * z - s * x);
-    case 6:
-      return k * (x * z - s * y);
-    case 7:
-      return k * (y * z + s * x);
-    default:
-      return 1 - k * (x * x + y * y);
-  }
+/** Component x (0), y (1) or z (2) of the vector part of q. */
+function component(q: Quat, axis: number): number {
+  return axis === 0 ? q.x : axis === 1 ? q.y : q.z;
 }
+
+/** Wraps an angle in (−2π, 2π] into (−π, π]. */
+function wrap(angle: number): number {
+  if (angle > Math.PI) return angle - 2 * Math.PI;
+  if (angle <= -Math.PI) return angle + 2 * Math.PI;
+  return angle;
+}
+
+/** Output buffer [A₁, A₂, A₃] of {@link extrinsicAngles}, so that only the final result is allocated. */
+const angleScratch = new Float64Array(3);
 
 /**
- * Intrinsic angles (a, b, c) with R = R_i(a)·R_j(b)·R_third(c) for the rotation of q, written to
- * `angleScratch`; returns whether the rotation is (within `tolerance`) in gimbal lock.
- * With k the remaining axis and σ = ε_ijk, expanding the product gives
- *   Tait–Bryan: R_ii = cos b·cos c, R_ij = −σ cos b·sin c, R_ik = σ sin b, R_jk = −σ sin a·cos b, R_kk = cos a·cos b;
- *   proper:     R_ii = cos b, R_ij = sin b·sin c, R_ik = σ sin b·cos c, R_ji = sin a·sin b, R_ki = −σ cos a·sin b.
- * In gimbal lock one outer angle is fixed to 0 and the other read from the part of R that no longer
- * depends on the middle angle: with c = 0 column j is R_i(a)·e_j, so a = atan2(σ R_kj, R_jj);
- * with a = 0 row j is row j of R_third(c), so c = atan2(σ R_ji, R_jj) (Tait–Bryan) or
- * atan2(−σ R_jk, R_jj) (proper).
+ * Extrinsic angles (A₁, A₂, A₃), R = R_k(A₃)·R_j(A₂)·R_i(A₁), of the rotation of q for the sequence
+ * with axes i, j, third, written to `angleScratch`; returns whether q is in gimbal lock.
+ *
+ * Direct quaternion method of Bernardes and Viollet ("Quaternion to Euler angles conversion: a direct,
+ * general and computationally efficient method", PLoS ONE 17(11), 2022; also used by SciPy): a
+ * Tait–Bryan sequence is first turned into a proper one by a 45°-rotation of the components
+ * (a, b, c, d) = (s − v_j, v_i + ε·v_k, v_j + s, ε·v_k − v_i), proper: (s, v_i, v_j, ε·v_k), with
+ * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] and the half sum and half difference
+ * of the outer angles are atan2(b, a) and atan2(d, c). Near gimbal lock one of those pairs is tiny
+ * and its angle ill-conditioned, but it enters the rotation only with that tiny weight, so the
+ * rotation rebuilt from the angles stays accurate to rounding (a matrix-based extraction loses
+ * accuracy like 1e-16/|cos β| there).
+ * In gimbal lock (|sin θ₂| ≤ tolerance) only the sum (θ₂ ≈ 0) or the difference (θ₂ ≈ π) of the
+ * outer angles is known; one outer angle is set to 0 (A₁ when `zeroFirst`, else A₃) and the other
+ * carries the whole known combination.
  */
-function intrinsicAngles(
-  q: Quat,
-  spec: SequenceSpec,
-  zeroFirstWhenSingular: boolean,
-  tolerance: number,
-): boolean {
-  const n2 = normSq(q);
-  if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
-  const k2 = 2 / n2;
-  const { i, j, k, sigma } = spec;
-  const rii = rotationEntry(q, k2, i, i);
-  const rij = rotationEntry(q, k2, i, j);
-  const rik = rotationEntry(q, k2, i, k);
-  let spread: number; // |sin b| (proper) or |cos b| (Tait–Bryan)
-  if (spec.proper) {
-    spread = Math.sqrt(rij * rij + rik * rik);
-    angleScratch[1] = Math.atan2(spread, rii);
+function extrinsicAngles(q: Quat, spec: SequenceSpec, zeroFirst: boolean, tolerance: number): boolean {
+  if (normSq(q) === 0) throw new Error('the zero quaternion is not a rotation');
+  const { i, j, k, sigma, proper } = spec;
+  // q and −q are the same rotation: use the one whose first non-zero component is positive, so both
+  // give bit-identical angles.
+  const flip =
+    q.s < 0 || (q.s === 0 && (q.x < 0 || (q.x === 0 && (q.y < 0 || (q.y === 0 && q.z < 0))))) ? -1 : 1;
+  const w = flip * q.s,
+    vi = flip * component(q, i),
+    vj = flip * component(q, j),
+    vk = flip * sigma * component(q, k);
+  const a = proper ? w : w - vj;
+  const b = proper ? vi : vi + vk;
+  const c = proper ? vj : vj + w;
+  const d = proper ? vk : vk - vi;
+  const ab = Math.hypot(a, b);
+  const cd = Math.hypot(c, d);
+  const theta2 = 2 * Math.atan2(cd, ab);
+  const halfSum = Math.atan2(b, a);
+  const halfDiff = Math.atan2(d, c);
+  // sin θ₂ = 2·|ab|·|cd|/(|ab|² + |cd|²): |cos β| (Tait–Bryan) or |sin β| (proper)
+  const spread = (2 * ab * cd) / (ab * ab + cd * cd);
+  const singular = spread <= tolerance;
+  // φ₁, φ₃: outer angles of the proper sequence; for Tait–Bryan A₃ = ε·φ₃ and A₂ = θ₂ − π/2.
+  let phi1: number, phi3: number;
+  if (!singular) {
+    phi1 = halfSum - halfDiff;
+    phi3 = halfSum + halfDiff;
+  } else if (theta2 < Math.PI / 2) {
+    // θ₂ ≈ 0: φ₁ + φ₃ = 2·halfSum
+    phi1 = zeroFirst ? 0 : 2 * halfSum;
+    phi3 = zeroFirst ? 2 * halfSum : 0;
   } else {
-    spread = Math.sqrt(rii * rii + rij * rij);
-    angleScratch[1] = Math.atan2(sigma * rik, spread);
+    // θ₂ ≈ π: φ₃ − φ₁ = 2·halfDiff
+    phi1 = zeroFirst ? 0 : -2 * halfDiff;
+    phi3 = zeroFirst ? 2 * halfDiff : 0;
   }
-  if (spread > tolerance) {
-    if (spec.proper) {
-      angleScratch[0] = Math.atan2(rotationEntry(q, k2, j, i), -sigma * rotationEntry(q, k2, k, i));
-      angleScratch[2] = Math.atan2(rij, sigma * rik);
-    } else {
-      angleScratch[0] = Math.atan2(-sigma * rotationEntry(q, k2, j, k), rotationEntry(q, k2, k, k));
-      angleScratch[2] = Math.atan2(-sigma * rij, rii);
-    }
-    return false;
-  }
-  const rjj = rotationEntry(q, k2, j, j);
-  if (zeroFirstWhenSingular) {
-    angleScratch[0] = 0;
-    angleScratch[2] = spec.proper
-      ? Math.atan2(-sigma * rotationEntry(q, k2, j, k), rjj)
-      : Math.atan2(sigma * rotationEntry(q, k2, j, i), rjj);
-  } else {
-    angleScratch[0] = Math.atan2(sigma * rotationEntry(q, k2, k, j), rjj);
-    angleScratch[2] = 0;
-  }
-  return true;
+  // `+ 0` turns −0 into 0, so a zeroed angle is exactly 0.
+  angleScratch[0] = wrap(phi1) + 0;
+  angleScratch[1] = proper ? theta2 : theta2 - Math.PI / 2;
+  angleScratch[2] = wrap(proper ? phi3 : sigma * phi3) + 0;
+  return singular;
 }
-
-/** Output buffer [a, b, c] of {@link intrinsicAngles}, so that only the final result is allocated. */
-const angleScratch = new Float64Array(3);
 
 /** Each sequence with its axes in reverse order ('XYZ' → 'ZYX'); a sequence reversed is again a sequence. */
 const REVERSED = Object.fromEntries(
@@ -246,10 +238,11 @@ const REVERSED = Object.fromEntries(
 ) as Record<EulerSequence, EulerSequence>;
 
 /**
- * Euler angles of the rotation of q (normalized first) for any sequence and convention, read from
- * its rotation matrix entries (see the file comment for ranges). Extrinsic angles are the intrinsic
- * angles of the reversed sequence, in reverse order. At gimbal lock (|cos β| resp. |sin β| ≤
- * tolerance) the result has `singular: true` and angles[2] = 0.
+ * Euler angles of the rotation of q for any sequence and convention (see the file comment for the
+ * ranges), by the direct quaternion method of Bernardes and Viollet 2022. Intrinsic angles of a
+ * sequence are the extrinsic angles of the reversed sequence in reverse order. At gimbal lock
+ * (|cos β| resp. |sin β| ≤ tolerance) the result has `singular: true` and angles[2] = 0.
+ * Scale-invariant: q need not be unit.
  * @throws Error for the zero quaternion.
  * @example toEuler(fromAxisAngle(vec3(0, 0, 1), 0.5), 'XYZ') // angles [0, 0, 0.5], singular false
  */
@@ -260,18 +253,12 @@ export function toEuler(
   tolerance: number = DEFAULT_SINGULARITY_TOLERANCE,
 ): EulerResult {
   const intrinsic = convention === 'intrinsic';
-  // Extrinsic angles are the intrinsic angles of the reversed sequence, listed in reverse order; with
-  // zeroFirst there, the third listed angle is the one set to 0 in both conventions.
-  const singular = intrinsicAngles(
-    q,
-    SPECS[intrinsic ? sequence : REVERSED[sequence]],
-    !intrinsic,
-    tolerance,
-  );
-  const a = angleScratch[0]!,
-    b = angleScratch[1]!,
-    c = angleScratch[2]!;
-  return { sequence, convention, angles: intrinsic ? [a, b, c] : [c, b, a], singular };
+  // For intrinsic angles the listed third angle is the extrinsic first one: zero that one at a lock.
+  const singular = extrinsicAngles(q, SPECS[intrinsic ? REVERSED[sequence] : sequence], intrinsic, tolerance);
+  const a1 = angleScratch[0]!,
+    a2 = angleScratch[1]!,
+    a3 = angleScratch[2]!;
+  return { sequence, convention, angles: intrinsic ? [a3, a2, a1] : [a1, a2, a3], singular };
 }
 
 /**

@@ -65,6 +65,7 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
 /**
  * Slerp on the great arc from a to b exactly as given, without choosing the shorter of q and −q
  * (used inside squad, whose control points are built for one fixed hemisphere; Dam et al. 1998, §6.2).
+ * For antipodal inputs (b = −a) no arc is distinguished and the result is ±a.
  */
 export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
   return slerpWith(a, b, t, false);
@@ -116,6 +117,8 @@ export interface SquadSpline {
  * Builds a squad spline through unit keyframes q₀ … qₙ₋₁. Each key is first replaced by −qᵢ when
  * that is nearer to its predecessor (same rotation, no detour); inner control points are
  * {@link squadControlPoint}, the end points use sᵢ = qᵢ (the curve starts and ends like slerp).
+ * Consecutive keys should be less than 180° apart as rotations; at exactly 180° the direction of
+ * the turn between them is undefined.
  * @throws Error for fewer than two keys.
  */
 export function squadSpline(keys: readonly Quat[]): SquadSpline {

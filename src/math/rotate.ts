@@ -49,16 +49,21 @@ export function rotateVectorFast(q: Quat, v: Vec3): Vec3 {
 
 /**
  * The shortest rotation that turns unit vector a into unit vector b: q = normalize([1 + a·b, a × b])
- * (the half-way-vector construction; the same as three.js `setFromUnitVectors`). For opposite
- * vectors (a·b = −1) every axis ⟂ a works; this picks a deterministic one, ⟂ to a and to the
- * coordinate axis a is least aligned with, and returns the 180° turn [0, n̂].
+ * (the half-way-vector construction, as three.js `setFromUnitVectors`). Computed with h = a + b as
+ * [|h|²/2, a × h], which is the same for unit vectors (1 + a·b = |a + b|²/2, a × b = a × (a + b)) but
+ * free of cancellation when a and b are nearly opposite. For opposite vectors (h = 0) every axis ⟂ a
+ * works; this picks a deterministic one, ⟂ to a and to the coordinate axis a is least aligned
+ * with, and returns the 180° turn [0, n̂].
  * @example fromUnitVectors(vec3(1, 0, 0), vec3(0, 1, 0)) // [√2/2, (0, 0, √2/2)], 90° about z
  */
 export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
-  const r = 1 + a.x * b.x + a.y * b.y + a.z * b.z;
+  const hx = a.x + b.x,
+    hy = a.y + b.y,
+    hz = a.z + b.z;
+  const h2 = hx * hx + hy * hy + hz * hz;
   let s: number, x: number, y: number, z: number;
-  if (r < 1e-8) {
-    // a and b (almost) opposite: a × b is (almost) zero and gives no axis.
+  if (h2 < 1e-30) {
+    // a and b opposite (to rounding): a × b is zero and gives no axis.
     s = 0;
     if (Math.abs(a.x) > Math.abs(a.z)) {
       x = -a.y;
@@ -70,10 +75,10 @@ export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
       z = a.y;
     }
   } else {
-    s = r;
-    x = a.y * b.z - a.z * b.y;
-    y = a.z * b.x - a.x * b.z;
-    z = a.x * b.y - a.y * b.x;
+    s = h2 / 2;
+    x = a.y * hz - a.z * hy;
+    y = a.z * hx - a.x * hz;
+    z = a.x * hy - a.y * hx;
   }
   const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
   return quat(s * k, x * k, y * k, z * k);

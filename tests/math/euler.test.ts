@@ -234,10 +234,9 @@ describe('singularity tolerance', () => {
     expect(toEuler(q, 'XYZ').singular).toBe(true);
     const strict = toEuler(q, 'XYZ', 'intrinsic', 1e-12);
     expect(strict.singular).toBe(false);
-    // So close to the lock the outer angles are ill-conditioned (read from entries of size cos β ≈ 1e-9
-    // with rounding errors ≈ 1e-16), so the rotation comes back only to ≈ 1e-16/cos β: the reason for
-    // the default tolerance of 1e-7.
-    expectSameRotation(fromEuler(strict), q, 1e-6);
+    // So close to the lock each outer angle alone is ill-conditioned, but the rotation rebuilt from
+    // them is still exact to rounding (a matrix-based extraction would lose about 1e-16/cos β ≈ 1e-7 here).
+    expectSameRotation(fromEuler(strict), q, 1e-14);
   });
 
   it('the zero quaternion has no Euler angles', () => {

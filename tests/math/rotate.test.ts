@@ -187,7 +187,7 @@ describe('fromUnitVectors', () => {
           }
           const q = fromUnitVectors(a, b);
           expectClose(Math.hypot(q.s, q.x, q.y, q.z), 1, 1e-14);
-          expectVec3Close(rotateVector(q, a), b, kind === 'nearly' ? 1e-6 : 1e-10);
+          expectVec3Close(rotateVector(q, a), b, 1e-12);
         },
       ),
     );
