@@ -11,14 +11,15 @@
 // `foo(1)` is 'unknown-function'. A function name followed in the same run by more than one letter
 // (`conjugate`, `sinxy`) is 'unknown-function' too.
 //
-// Decimal comma. `0,5` (a comma with a digit directly on each side) is a decimal comma where it cannot
-// be a separator: when no `(` is open (function arguments and tuples are in parentheses), and the
-// innermost open `[` (if any) holds no other comma at its own level. So `cos(30°) - 0,5k` and the
-// paper's `[cos(30°) - 0,5k]` read 0.5, while `rot((0,0,1), 60°)`, `[1,(0,1,1)]` and `[1,2,3,4]` have
-// separators. `|…|` does not count as a bracket here.
+// Decimal comma. `0,5` (a comma with a digit directly on each side) is a decimal comma wherever it
+// cannot be a separator, decided by the innermost open bracket (`|…|` does not count): at top level
+// always; inside `( )` or `[ ]` only when it is the one comma directly inside that bracket and the
+// bracket is not the argument list of a function of several arguments. So `cos(30°) - 0,5k`,
+// `(cos(30°) - 0,5k) · (2j + 6k)`, `[cos(30°) - 0,5k]` and `cos(0,5)` read 0.5, while
+// `rot((0,0,1), 60°)`, `rot(1,5)`, `[1,(0,1,1)]`, `[0,5, (1, 2, 3)]` and `[1,2,3,4]` have separators.
 //
 // Newlines separate statements, except inside `(…)` or `[…]`, where they are white space.
-import { isFunctionName, type FunctionName, type UnitName, FUNCTION_NAMES } from './ast';
+import { FUNCTION_ARITY, FUNCTION_NAMES, isFunctionName, type FunctionName, type UnitName } from './ast';
 import { parseError, type ParseError } from './errors';
 import { MAX_NUMBER_DIGITS } from './limits';
 
@@ -224,11 +225,11 @@ function isValuePiece(piece: Piece): boolean {
 
 interface OpenBracket {
   readonly bracket: '(' | '[';
-  /** commas directly inside this bracket (not inside a nested ( or [) */
-  readonly commas: number;
+  /** whether a comma between digits directly inside this bracket is a decimal comma */
+  readonly decimalComma: boolean;
 }
 
-/** Commas directly inside each `[`, keyed by its offset (a first pass, for the decimal-comma rule). */
+/** Commas directly inside each `(` and `[`, keyed by its offset (a first pass, for the decimal comma). */
 function countBracketCommas(input: string): Map<number, number> {
   const counts = new Map<number, number>();
   const stack: { bracket: string; at: number }[] = [];
@@ -236,13 +237,13 @@ function countBracketCommas(input: string): Map<number, number> {
     const ch = input[i];
     if (ch === '(' || ch === '[') {
       stack.push({ bracket: ch, at: i });
-      if (ch === '[') counts.set(i, 0);
+      counts.set(i, 0);
     } else if (ch === ')' || ch === ']') {
       const top = stack[stack.length - 1];
       if (top && top.bracket === (ch === ')' ? '(' : '[')) stack.pop();
     } else if (ch === ',') {
       const top = stack[stack.length - 1];
-      if (top && top.bracket === '[') counts.set(top.at, (counts.get(top.at) ?? 0) + 1);
+      if (top) counts.set(top.at, (counts.get(top.at) ?? 0) + 1);
     }
   }
   return counts;
@@ -271,11 +272,7 @@ export function tokenize(input: string): Token[] {
     });
     return tokens;
   };
-  const decimalCommaAllowed = (): boolean => {
-    if (stack.some((b) => b.bracket === '(')) return false;
-    const top = stack[stack.length - 1];
-    return top === undefined || top.commas === 1;
-  };
+  const decimalCommaAllowed = (): boolean => stack[stack.length - 1]?.decimalComma ?? true;
 
   while (pos < input.length) {
     const start = pos;
@@ -430,10 +427,16 @@ export function tokenize(input: string): Token[] {
         push({ kind: 'degree', start, end: pos, text });
         continue;
       case '(':
-      case '[':
-        stack.push({ bracket: ch, commas: ch === '[' ? (bracketCommas.get(start) ?? 0) : 0 });
+      case '[': {
+        // the comma can be a separator in a call of a function of several arguments, or when the
+        // bracket holds more than one comma: (x, y, z), [s, x, y, z], slerp(a, b, t)
+        const previous = tokens[tokens.length - 1];
+        const multiArgCall = previous?.kind === 'function' && FUNCTION_ARITY[previous.name] > 1;
+        const decimalComma = !multiArgCall && bracketCommas.get(start) === 1;
+        stack.push({ bracket: ch, decimalComma });
         push({ kind: 'open', bracket: ch, start, end: pos, text });
         continue;
+      }
       case ')':
       case ']': {
         const top = stack[stack.length - 1];
@@ -480,6 +483,16 @@ function checkWord(
   end: number,
   beforeParen: boolean,
 ): ParseError | null {
+  if (beforeParen && pieces.length >= 2) {
+    const last = pieces[pieces.length - 1];
+    const factorsBefore = pieces.slice(0, -1).every(isValuePiece);
+    if (last?.kind !== 'function' || !factorsBefore) {
+      const suggestion = suggestFunction(run);
+      if (suggestion !== null) return parseError('unknown-function', start, end, { name: run, suggestion });
+      const product = pieces.map((p) => run.slice(p.start - start, p.end - start)).join('·');
+      return parseError('unknown-function', start, end, { name: run, hint: 'product', product });
+    }
+  }
   for (let idx = 0; idx < pieces.length - 1; idx++) {
     const piece = pieces[idx];
     const next = pieces[idx + 1];
@@ -491,17 +504,6 @@ function checkWord(
         suggestion: piece.name,
         hint: 'parentheses',
       });
-    }
-  }
-  if (beforeParen && pieces.length >= 2) {
-    const last = pieces[pieces.length - 1];
-    const factorsBefore = pieces.slice(0, -1).every(isValuePiece);
-    if (last?.kind !== 'function' || !factorsBefore) {
-      const params: Record<string, string | number> = { name: run, hint: 'product' };
-      const suggestion = suggestFunction(run);
-      if (suggestion !== null) params.suggestion = suggestion;
-      params.product = pieces.map((p) => run.slice(p.start - start, p.end - start)).join('·');
-      return parseError('unknown-function', start, end, params);
     }
   }
   return null;

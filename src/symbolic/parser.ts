@@ -210,6 +210,14 @@ class Parser {
     return fail('unexpected-token', token, params);
   }
 
+  /** Right after an opening bracket: the input must not end here. */
+  private expectContent(open: Token, close: ')' | ']' | Bar): void {
+    if (this.token().kind === 'end') {
+      const params = { ...this.positionParams(open.start), bracket: open.text, close };
+      throw fail('unclosed-paren', open, params);
+    }
+  }
+
   private expectClose(open: Token, close: ')' | ']' | Bar): Token {
     const token = this.token();
     const closes =
@@ -471,6 +479,7 @@ class Parser {
   private parseParen(): Expr {
     const open = this.advance();
     this.enter(open);
+    this.expectContent(open, ')');
     const { items, digitComma, close } = this.inBrackets(() => {
       const closing = this.token();
       if (closing.kind === 'close' && closing.bracket === ')') {
@@ -494,6 +503,7 @@ class Parser {
   private parseBracket(): Expr {
     const open = this.advance();
     this.enter(open);
+    this.expectContent(open, ']');
     const { items, digitComma, close } = this.inBrackets(() => {
       const closing = this.token();
       if (closing.kind === 'close' && closing.bracket === ']') {
@@ -522,6 +532,7 @@ class Parser {
   private parseBars(bar: Bar): Expr {
     const open = this.advance();
     this.enter(open);
+    this.expectContent(open, bar);
     this.openBars[bar] += 1;
     const arg = this.parseSum();
     const close = this.expectClose(open, bar);
@@ -542,6 +553,7 @@ class Parser {
     if (next.kind === 'open' && next.bracket === '(') {
       this.advance();
       this.enter(next);
+      this.expectContent(next, ')');
       const list = this.inBrackets(() => {
         const closing = this.token();
         const found =
