@@ -17,7 +17,12 @@ function intern<A extends Atom>(key: string, make: (id: number) => A): A {
 }
 
 export function symbolAtom(name: string): SymbolAtom {
-  return intern(`S${JSON.stringify(name)}`, (id) => ({ kind: 'symbol', name, key: `S${JSON.stringify(name)}`, id }));
+  return intern(`S${JSON.stringify(name)}`, (id) => ({
+    kind: 'symbol',
+    name,
+    key: `S${JSON.stringify(name)}`,
+    id,
+  }));
 }
 
 export const PI_ATOM: PiAtom = intern('P', (id) => ({ kind: 'pi', key: 'P', id }));

@@ -50,7 +50,11 @@ export function fraction(num: Polynomial, den: Polynomial): Scalar {
     if (d.length === 1) return divideByTerm(n, d[0]!);
   }
   // 1b. the same for sqrt atoms: d = A + B·√u ↦ d·(A − B·√u) = A² − u·B² (bounded for nested roots)
-  for (let pass = 0, atom = sqrtAtomOf(d); atom !== null && pass < MAX_SQRT_RATIONALIZATIONS; pass++, atom = sqrtAtomOf(d)) {
+  for (
+    let pass = 0, atom = sqrtAtomOf(d);
+    atom !== null && pass < MAX_SQRT_RATIONALIZATIONS;
+    pass++, atom = sqrtAtomOf(d)
+  ) {
     const root = atom;
     const conjugate = d.map((t) => (t.factors.some((f) => f.atom === root) ? withCoef(t, Q.neg(t.coef)) : t));
     n = polyMul(n, conjugate);

@@ -3,7 +3,18 @@
  * symbols, π, trig atoms, canonical polynomials over a polynomial denominator, and three printers.
  * Every failure throws an `AlgebraError` with a `code` (see errors.ts); limits are in limits.ts.
  */
-export type { Atom, Factor, PiAtom, Polynomial, Scalar, SqrtAtom, SymbolAtom, Term, TrigAtom, TrigFunction } from './types';
+export type {
+  Atom,
+  Factor,
+  PiAtom,
+  Polynomial,
+  Scalar,
+  SqrtAtom,
+  SymbolAtom,
+  Term,
+  TrigAtom,
+  TrigFunction,
+} from './types';
 export type { Rational } from './rational';
 export { rat, fromDecimalString } from './rational';
 export * as rational from './rational';

@@ -9,7 +9,10 @@ export function isqrt(n: bigint): bigint {
   // Newton's iteration for ⌊√n⌋ must start at or above √n. g is a rough guess (a float while n fits
   // a double, else a power of two); (g + n/g)/2 ≥ √n by AM-GM, +1 covers the integer division.
   const asFloat = Number(n);
-  const g = asFloat < 2 ** 1000 ? BigInt(Math.max(1, Math.floor(Math.sqrt(asFloat)))) : 1n << BigInt(n.toString(2).length >> 1);
+  const g =
+    asFloat < 2 ** 1000
+      ? BigInt(Math.max(1, Math.floor(Math.sqrt(asFloat))))
+      : 1n << BigInt(n.toString(2).length >> 1);
   let x = ((g + n / g) >> 1n) + 1n;
   for (;;) {
     const y = (x + n / x) >> 1n;

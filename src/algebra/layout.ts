@@ -59,7 +59,11 @@ export function layoutScalar(s: Scalar): ScalarLayout {
   let l = 1n;
   for (const t of s.num) l = Q.lcm(l, t.coef.den);
   const scale = Q.rat(l);
-  return { kind: 'fraction', num: s.num.map((t) => layoutTerm(t, scale)), den: s.den.map((t) => layoutTerm(t, scale)) };
+  return {
+    kind: 'fraction',
+    num: s.num.map((t) => layoutTerm(t, scale)),
+    den: s.den.map((t) => layoutTerm(t, scale)),
+  };
 }
 
 /** A polynomial (such as a radicand) laid out as a scalar. */

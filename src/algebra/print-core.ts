@@ -50,7 +50,12 @@ export function makePrinter(style: PrintStyle, options: PrintOptions): Printer {
     let out = '';
     parts.forEach((p, i) => {
       if (i > 0) out += style.join(parts[i - 1]!, p);
-      out += p.kind === 'number' ? style.number(p.value) : p.kind === 'radical' ? style.radical(p.value) : style.atom(p.atom, p.exp, printer);
+      out +=
+        p.kind === 'number'
+          ? style.number(p.value)
+          : p.kind === 'radical'
+            ? style.radical(p.value)
+            : style.atom(p.atom, p.exp, printer);
     });
     return out;
   }
@@ -64,7 +69,11 @@ export function makePrinter(style: PrintStyle, options: PrintOptions): Printer {
   function sum(terms: readonly TermLayout[]): string {
     if (terms.length === 0) return style.number(0n);
     return terms
-      .map((t, i) => (i === 0 ? (t.negative ? style.unaryMinus : '') : t.negative ? style.minus : style.plus) + termBody(t))
+      .map(
+        (t, i) =>
+          (i === 0 ? (t.negative ? style.unaryMinus : '') : t.negative ? style.minus : style.plus) +
+          termBody(t),
+      )
       .join('');
   }
 
@@ -84,7 +93,14 @@ export function isBareSymbol(l: ScalarLayout): boolean {
   if (l.kind !== 'sum' || l.over !== 1n || l.terms.length !== 1) return false;
   const t = l.terms[0]!;
   const p = t.up[0];
-  return !t.negative && t.down.length === 0 && t.up.length === 1 && p?.kind === 'atom' && p.atom.kind === 'symbol' && p.exp === 1;
+  return (
+    !t.negative &&
+    t.down.length === 0 &&
+    t.up.length === 1 &&
+    p?.kind === 'atom' &&
+    p.atom.kind === 'symbol' &&
+    p.exp === 1
+  );
 }
 
 export function isNumberLike(p: Part): boolean {

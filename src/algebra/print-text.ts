@@ -48,7 +48,8 @@ const TEXT_STYLE: PrintStyle = {
       }
       case 'trig': {
         const degrees = printer.options.angles === 'degrees' ? toDegreesIfNice(a.arg) : null;
-        if (degrees !== null) return `${a.fn}${power}(${degreesText(degrees, printer.options.decimalSeparator ?? '.', '°')})`;
+        if (degrees !== null)
+          return `${a.fn}${power}(${degreesText(degrees, printer.options.decimalSeparator ?? '.', '°')})`;
         const l = layoutScalar(a.arg);
         // cos θ, cos²θ, cos(θ/2)
         if (isBareSymbol(l)) return `${a.fn}${power}${power === '' ? ' ' : ''}${printer.layout(l)}`;

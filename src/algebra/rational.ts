@@ -24,7 +24,8 @@ export function gcd(a: bigint, b: bigint): bigint {
 }
 
 function checkSize(n: bigint): void {
-  if (n >= DIGIT_BOUND || n <= -DIGIT_BOUND) throw new AlgebraError('number-too-large', { limit: MAX_DIGITS });
+  if (n >= DIGIT_BOUND || n <= -DIGIT_BOUND)
+    throw new AlgebraError('number-too-large', { limit: MAX_DIGITS });
 }
 
 /** Builds num/den without gcd reduction; the caller guarantees it is already normalized. */
@@ -189,7 +190,8 @@ export function fromDecimalString(text: string): Rational {
   const intPart = m?.[2] ?? '';
   const fracPart = m?.[3] ?? '';
   if (!m || intPart.length + fracPart.length === 0) throw new AlgebraError('invalid-number', { text });
-  if (intPart.length + fracPart.length > MAX_DIGITS) throw new AlgebraError('number-too-large', { limit: MAX_DIGITS });
+  if (intPart.length + fracPart.length > MAX_DIGITS)
+    throw new AlgebraError('number-too-large', { limit: MAX_DIGITS });
   const exponent = m[4] === undefined ? 0 : Number(m[4]);
   if (!Number.isSafeInteger(exponent) || Math.abs(exponent) > MAX_DIGITS)
     throw new AlgebraError('number-too-large', { limit: MAX_DIGITS });

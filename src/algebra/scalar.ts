@@ -90,7 +90,8 @@ export function inverse(x: Scalar): Scalar {
  */
 export function pow(x: Scalar, n: number): Scalar {
   if (!Number.isInteger(n)) throw new AlgebraError('exponent-not-integer', { exponent: n });
-  if (Math.abs(n) > MAX_EXPONENT) throw new AlgebraError('exponent-too-large', { exponent: n, limit: MAX_EXPONENT });
+  if (Math.abs(n) > MAX_EXPONENT)
+    throw new AlgebraError('exponent-too-large', { exponent: n, limit: MAX_EXPONENT });
   if (n === 0) return ONE;
   if (n < 0) return div(ONE, pow(x, -n));
   if (n === 1) return x;

@@ -55,7 +55,9 @@ function piTimes(q: Rational): Scalar {
 }
 
 function atomScalar(fn: TrigFunction, arg: Scalar, negative: boolean): Scalar {
-  const s = polynomialScalar([makeTerm(negative ? Q.neg(Q.R_ONE) : Q.R_ONE, 1n, [{ atom: trigAtom(fn, arg), exp: 1 }])]);
+  const s = polynomialScalar([
+    makeTerm(negative ? Q.neg(Q.R_ONE) : Q.R_ONE, 1n, [{ atom: trigAtom(fn, arg), exp: 1 }]),
+  ]);
   return s;
 }
 
@@ -90,7 +92,8 @@ function trig(fn: TrigFunction, angle: Scalar): Scalar {
       if (fn === 'cos') return cosOfTwelfths(k);
       if (fn === 'sin') return cosOfTwelfths(6 - k); // sin x = cos(π/2 − x)
       const c = cosOfTwelfths(k);
-      if (isZero(c)) throw new AlgebraError('tan-undefined', { angle: `${Q.toString(Q.mul(q, Q.rat(180)))}°` });
+      if (isZero(c))
+        throw new AlgebraError('tan-undefined', { angle: `${Q.toString(Q.mul(q, Q.rat(180)))}°` });
       return div(cosOfTwelfths(6 - k), c);
     }
     return reducedAtom(fn, q);

@@ -1,7 +1,22 @@
 // fast-check generators of exact scalars for the property tests.
 import fc from 'fast-check';
 import type { Scalar } from '../../src/algebra';
-import { AlgebraError, PI, add, cos, div, int, mul, neg, ratio, sin, sqrt, sqrtOf, symbol, sub } from '../../src/algebra';
+import {
+  AlgebraError,
+  PI,
+  add,
+  cos,
+  div,
+  int,
+  mul,
+  neg,
+  ratio,
+  sin,
+  sqrt,
+  sqrtOf,
+  symbol,
+  sub,
+} from '../../src/algebra';
 
 export const SYMBOLS = ['a', 'b', 'θ', "x'"] as const;
 

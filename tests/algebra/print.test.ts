@@ -57,16 +57,34 @@ const CASES: [string, () => Scalar, string, string, string][] = [
     '\\cos\\left(\\frac{\\theta}{2}\\right)',
   ],
   ['cos²θ', () => pow(cos(theta), 2), 'cos(θ)^2', 'cos²θ', '\\cos^{2}\\theta'],
-  ['2 cos θ sin θ', () => mul(int(2), mul(cos(theta), sin(theta))), '2*cos(θ)*sin(θ)', '2·cos θ·sin θ', '2 \\cos\\theta \\sin\\theta'],
+  [
+    '2 cos θ sin θ',
+    () => mul(int(2), mul(cos(theta), sin(theta))),
+    '2*cos(θ)*sin(θ)',
+    '2·cos θ·sin θ',
+    '2 \\cos\\theta \\sin\\theta',
+  ],
   ['π/6', () => div(PI, int(6)), 'pi/6', 'π/6', '\\frac{\\pi}{6}'],
   ['2π', () => mul(int(2), PI), '2*pi', '2π', '2\\pi'],
   ["x'", () => symbol("x'"), "x'", "x'", "x'"],
   ["x'²", () => pow(symbol("x'"), 2), "x'^2", "x'²", "{x'}^{2}"],
   ['q1', () => symbol('q1'), 'q1', 'q1', 'q_{1}'],
   ['(a + b)²', () => pow(add(a, b), 2), 'a^2 + 2*a*b + b^2', 'a² + 2a·b + b²', 'a^{2} + 2a b + b^{2}'],
-  ['a/2 − b/3', () => sub(div(a, int(2)), div(b, int(3))), 'a/2 - b/3', 'a/2 − b/3', '\\frac{a}{2} - \\frac{b}{3}'],
+  [
+    'a/2 − b/3',
+    () => sub(div(a, int(2)), div(b, int(3))),
+    'a/2 - b/3',
+    'a/2 − b/3',
+    '\\frac{a}{2} - \\frac{b}{3}',
+  ],
   ['(a + b)/2', () => div(add(a, b), int(2)), '(a + b)/2', '(a + b)/2', '\\frac{a + b}{2}'],
-  ['3a/(2b²)', () => div(mul(int(3), a), mul(int(2), pow(b, 2))), '3*a/(2*b^2)', '3a/(2b²)', '\\frac{3a}{2b^{2}}'],
+  [
+    '3a/(2b²)',
+    () => div(mul(int(3), a), mul(int(2), pow(b, 2))),
+    '3*a/(2*b^2)',
+    '3a/(2b²)',
+    '\\frac{3a}{2b^{2}}',
+  ],
   ['1/a', () => div(ONE, a), '1/a', '1/a', '\\frac{1}{a}'],
   [
     'a/(a² + b²)',
@@ -107,7 +125,9 @@ describe('printers: exact strings', () => {
     const c = cos(fromDegrees(ratio(45, 2)));
     expect(toText(c, { angles: 'degrees' })).toBe('cos(22.5°)');
     expect(toText(c, { angles: 'degrees', decimalSeparator: ',' })).toBe('cos(22,5°)');
-    expect(toLatex(c, { angles: 'degrees', decimalSeparator: ',' })).toBe('\\cos\\left(22{,}5^{\\circ}\\right)');
+    expect(toLatex(c, { angles: 'degrees', decimalSeparator: ',' })).toBe(
+      '\\cos\\left(22{,}5^{\\circ}\\right)',
+    );
     expect(toText(cos(div(PI, int(7))), { angles: 'degrees' })).toBe('cos((180/7)°)');
     expect(toInfix(c)).toBe('cos(pi/8)');
   });

@@ -101,7 +101,9 @@ describe('Rational helpers', () => {
     expect(() => Q.mul(rat(10n ** 600n), rat(10n ** 600n))).toThrow(
       expect.objectContaining({ code: 'number-too-large' }),
     );
-    expect(() => Q.pow(rat(10), MAX_DIGITS + 1)).toThrow(expect.objectContaining({ code: 'number-too-large' }));
+    expect(() => Q.pow(rat(10), MAX_DIGITS + 1)).toThrow(
+      expect.objectContaining({ code: 'number-too-large' }),
+    );
   });
 });
 
@@ -128,7 +130,9 @@ describe('fromDecimalString', () => {
   });
 
   it('rejects exponents beyond the digit limit without computing them', () => {
-    expect(() => fromDecimalString('1e999999999')).toThrow(expect.objectContaining({ code: 'number-too-large' }));
+    expect(() => fromDecimalString('1e999999999')).toThrow(
+      expect.objectContaining({ code: 'number-too-large' }),
+    );
     expect(() => fromDecimalString('1e-5000')).toThrow(expect.objectContaining({ code: 'number-too-large' }));
   });
 

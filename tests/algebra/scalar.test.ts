@@ -165,7 +165,9 @@ describe('canonical form: equal values print equally', () => {
 
   it('fractions over polynomials: common rational and monomial factors cancel', () => {
     // (2a)/(2a² + 2ab) = 1/(a + b): the factor 2a is common
-    expect(toInfix(div(mul(int(2), a), add(mul(int(2), mul(a, a)), mul(int(2), mul(a, b)))))).toBe('1/(a + b)');
+    expect(toInfix(div(mul(int(2), a), add(mul(int(2), mul(a, a)), mul(int(2), mul(a, b)))))).toBe(
+      '1/(a + b)',
+    );
     // num = c·den
     expect(toInfix(div(add(mul(int(3), a), mul(int(3), b)), add(a, b)))).toBe('3');
     // the denominator gets integer coefficients and a positive leading term

@@ -45,7 +45,9 @@ describe('square roots of rationals in normal form', () => {
     expect(() => sqrtOf(-4)).toThrow(expect.objectContaining({ code: 'sqrt-of-negative' }));
     expect(() => sqrt(int(-4))).toThrow(expect.objectContaining({ code: 'sqrt-of-negative' }));
     // no symbol, clearly negative decimal value
-    expect(() => sqrt(add(sqrtOf(2), int(-3)))).toThrow(expect.objectContaining({ code: 'sqrt-of-negative' }));
+    expect(() => sqrt(add(sqrtOf(2), int(-3)))).toThrow(
+      expect.objectContaining({ code: 'sqrt-of-negative' }),
+    );
   });
 
   it('(√n)² = n and √n ≥ 0 for random rationals', () => {
@@ -90,7 +92,8 @@ describe('integer square decomposition', () => {
       const r = isqrt(n);
       expect(r * r <= n && (r + 1n) * (r + 1n) > n).toBe(true);
     };
-    for (const n of [0n, 1n, 2n, 3n, 4n, 15n, 16n, 17n, 10n ** 40n, 10n ** 40n - 1n, 2n ** 127n, 10n ** 900n]) check(n);
+    for (const n of [0n, 1n, 2n, 3n, 4n, 15n, 16n, 17n, 10n ** 40n, 10n ** 40n - 1n, 2n ** 127n, 10n ** 900n])
+      check(n);
     fc.assert(fc.property(fc.bigInt({ min: 0n, max: 2n ** 2100n }), check));
   });
 });

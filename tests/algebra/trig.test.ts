@@ -57,16 +57,19 @@ describe('exact cos, sin, tan at every multiple of 15° (−720° … 720°)', (
     expect(equals(sin(radians), sin(fromDegrees(int(d))))).toBe(true);
   });
 
-  it.each(multiplesOf15)('%i°: sin² + cos² = 1, cos 2x = 2cos²x − 1, sin 2x = 2 sin x cos x, exactly', (d) => {
-    const x = fromDegrees(int(d));
-    const c = cos(x);
-    const s = sin(x);
-    expect(equals(add(mul(s, s), mul(c, c)), ONE)).toBe(true);
-    const twoX = fromDegrees(int(2 * d));
-    expect(equals(cos(twoX), sub(mul(int(2), mul(c, c)), ONE))).toBe(true);
-    expect(equals(sin(twoX), mul(int(2), mul(s, c)))).toBe(true);
-    if (!equals(c, int(0))) expect(equals(mul(tan(x), c), s)).toBe(true);
-  });
+  it.each(multiplesOf15)(
+    '%i°: sin² + cos² = 1, cos 2x = 2cos²x − 1, sin 2x = 2 sin x cos x, exactly',
+    (d) => {
+      const x = fromDegrees(int(d));
+      const c = cos(x);
+      const s = sin(x);
+      expect(equals(add(mul(s, s), mul(c, c)), ONE)).toBe(true);
+      const twoX = fromDegrees(int(2 * d));
+      expect(equals(cos(twoX), sub(mul(int(2), mul(c, c)), ONE))).toBe(true);
+      expect(equals(sin(twoX), mul(int(2), mul(s, c)))).toBe(true);
+      if (!equals(c, int(0))) expect(equals(mul(tan(x), c), s)).toBe(true);
+    },
+  );
 
   // Worked by hand with the half-angle formula: cos²15° = (1 + cos 30°)/2 = (2 + √3)/4, and
   // ((√6 + √2)/4)² = (6 + 2 + 2√12)/16 = (8 + 4√3)/16 = (2 + √3)/4; sin 15° = √((1 − cos 30°)/2) =
