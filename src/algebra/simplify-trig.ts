@@ -6,6 +6,7 @@
  */
 import type { Polynomial, Scalar, Term, TrigAtom } from './types';
 import { trigAtom } from './atom';
+import { AlgebraError } from './errors';
 import { makeTerm } from './polynomial';
 import { polynomialScalar, fraction } from './fraction';
 import { ONE, mul, pow, sub, sum, termCount } from './scalar';
@@ -50,6 +51,16 @@ function rewrite(s: Scalar, from: TrigAtom, to: TrigAtom): Scalar {
   return mul(num, fraction(den.den, den.num));
 }
 
+/** A rewrite that hits a limit (too many terms) is simply not taken. */
+function tryRewrite(s: Scalar, from: TrigAtom, to: TrigAtom): Scalar | null {
+  try {
+    return rewrite(s, from, to);
+  } catch (e) {
+    if (e instanceof AlgebraError) return null;
+    throw e;
+  }
+}
+
 /** s with sin²u + cos²u = 1 applied where it reduces the number of terms. */
 export function simplifyTrig(s: Scalar): Scalar {
   let best = s;
@@ -58,8 +69,13 @@ export function simplifyTrig(s: Scalar): Scalar {
     for (const arg of squaredTrigArgs(best)) {
       const sinAtom = trigAtom('sin', arg);
       const cosAtom = trigAtom('cos', arg);
-      for (const candidate of [rewrite(best, sinAtom, cosAtom), rewrite(best, cosAtom, sinAtom)])
-        if (termCount(candidate) < termCount(best)) best = candidate;
+      for (const [from, to] of [
+        [sinAtom, cosAtom],
+        [cosAtom, sinAtom],
+      ] as const) {
+        const candidate = tryRewrite(best, from, to);
+        if (candidate !== null && termCount(candidate) < termCount(best)) best = candidate;
+      }
     }
     if (best === before) break;
   }

@@ -1,6 +1,6 @@
 /**
  * The data of exact scalars. All plain, readonly, canonical: two equal values have the same data
- * (up to the limits documented in limits.ts and in README of this folder), so equality is structural.
+ * (with the exceptions listed in README.md of this folder), so equality is structural.
  *
  * value of a Scalar = (Σ numerator terms) / (Σ denominator terms)
  * value of a Term   = coef · √radical · Π atomᵉˣᵖ
