@@ -1,4 +1,4 @@
-// The first page: name, a short bilingual intro, and the live slerp view.
+// The welcome: a short bilingual intro and the live slerp view, whose orientation comes from src/math.
 import type { Quat } from '../math';
 import type { Lang } from '../i18n/lang';
 import { ui } from '../i18n/ui-strings';
@@ -7,12 +7,12 @@ import { h } from './dom';
 /** `[s, (x, y, z)]` rounded for the live readout, in the paper's bracket notation. */
 function formatOrientation(q: Quat, lang: Lang): string {
   const n = (v: number) => v.toLocaleString(lang, { minimumFractionDigits: 3, maximumFractionDigits: 3 });
-  return `q = [${n(q.s)}; (${n(q.x)}; ${n(q.y)}; ${n(q.z)})]`;
+  const sep = lang === 'de' ? ';' : ',';
+  return `q = [${n(q.s)}${sep} (${n(q.x)}${sep} ${n(q.y)}${sep} ${n(q.z)})]`;
 }
 
-/** Renders the page; returns a function that releases the scene (WebGL context, animation loop). */
-export function renderHome(root: HTMLElement, lang: Lang, setLang: (lang: Lang) => void): () => void {
-  document.documentElement.lang = lang;
+/** Renders the welcome into `container`; returns a function that releases the scene. */
+export function renderWelcome(container: HTMLElement, lang: Lang): () => void {
   const readout = h('output', { class: 'readout', 'data-testid': 'orientation' });
   const scene = h('div', {
     class: 'scene',
@@ -20,38 +20,21 @@ export function renderHome(root: HTMLElement, lang: Lang, setLang: (lang: Lang) 
     role: 'img',
     'aria-label': ui.sceneLabel[lang],
   });
-  const langButtons = (['de', 'en'] as const).map((code) =>
+  container.append(
     h(
-      'button',
-      { type: 'button', class: 'lang', 'aria-pressed': String(code === lang), lang: code },
-      code.toUpperCase(),
-    ),
-  );
-  langButtons.forEach((button, index) =>
-    button.addEventListener('click', () => setLang(index === 0 ? 'de' : 'en')),
-  );
-
-  root.replaceChildren(
-    h(
-      'header',
-      { class: 'top' },
-      h('h1', {}, 'Quaternion Lab'),
-      h('nav', { 'aria-label': ui.languageSwitch[lang] }, ...langButtons),
-    ),
-    h(
-      'main',
-      {},
+      'section',
+      { class: 'welcome' },
       h('p', { class: 'tagline' }, ui.tagline[lang]),
       h('p', { class: 'intro' }, ui.intro[lang]),
       h('figure', { class: 'card' }, scene, h('figcaption', {}, ui.sceneCaption[lang], ' ', readout)),
     ),
   );
 
-  // three.js is loaded only when a view needs it, so text appears at once.
   let disposed = false;
   let dispose = () => {
     disposed = true;
   };
+  // three.js is loaded only when this view needs it, so the text appears at once.
   import('../scene/spin-view')
     .then(({ mountSpinView }) => {
       if (disposed) return;

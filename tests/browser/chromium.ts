@@ -1,8 +1,6 @@
 // Launching Debian's Chromium through playwright-core. Playwright cannot download its own browser on
 // our machines, so the binary comes from the system: CHROMIUM_PATH, or /usr/bin/chromium by default.
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { existsSync } from 'node:fs';
 import { chromium, type Browser } from 'playwright-core';
 
 export const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -22,10 +20,12 @@ export interface LaunchedBrowser {
   close(): Promise<void>;
 }
 
-/** Headless Chromium with a fresh profile; WebGL runs on SwiftShader. */
+/**
+ * Headless Chromium; WebGL runs on SwiftShader. Playwright gives every launch a fresh temporary
+ * profile (its own --user-data-dir) and removes it on close.
+ */
 export async function launchChromium(extraArgs: string[] = []): Promise<LaunchedBrowser> {
   assertChromiumInstalled();
-  const userDataDir = mkdtempSync(join(tmpdir(), 'qlab-chromium-'));
   const browser = await chromium.launch({
     executablePath: CHROMIUM_PATH,
     headless: true,
@@ -38,15 +38,11 @@ export async function launchChromium(extraArgs: string[] = []): Promise<Launched
       '--no-first-run',
       '--disable-quic',
       '--enable-unsafe-swiftshader',
-      `--user-data-dir=${userDataDir}`,
       ...extraArgs,
     ],
   });
   return {
     browser,
-    async close() {
-      await browser.close();
-      rmSync(userDataDir, { recursive: true, force: true });
-    },
+    close: () => browser.close(),
   };
 }

@@ -1,0 +1,132 @@
+// The app shell: header with navigation and language switch, and one view at a time, chosen by the
+// URL (`?view=`). Views are loaded on demand, so three.js never delays the calculator.
+import { isLang, langFromNavigator, type Lang } from '../i18n/lang';
+import { shell, viewTitles } from '../i18n/shell-strings';
+import { h } from './dom';
+import { readState, writeState, VIEWS, type AppState, type ViewName } from './url-state';
+import type { MountView, ViewHandle } from './view-contract';
+import { loadView } from './view-registry';
+
+const LANG_KEY = 'qlab.lang';
+
+/** URL language, else the one remembered from last time, else the browser's. */
+function resolveLang(state: AppState): Lang {
+  if (state.lang) return state.lang;
+  const stored = safeStorageGet(LANG_KEY);
+  return isLang(stored) ? stored : langFromNavigator(navigator.languages);
+}
+
+/** localStorage can throw (disabled storage, sandboxed iframes); the app works without it. */
+export function safeStorageGet(key: string): string | null {
+  try {
+    return localStorage.getItem(key);
+  } catch {
+    return null;
+  }
+}
+
+export function safeStorageSet(key: string, value: string): void {
+  try {
+    localStorage.setItem(key, value);
+  } catch {
+    // Not remembering is fine; the URL still carries the state.
+  }
+}
+
+function urlFor(changes: Partial<AppState>): string {
+  const state = { ...readState(location.search), ...changes };
+  // A view's own parameters belong to that view: leave them behind when switching views.
+  const params = changes.view ? new URLSearchParams() : new URLSearchParams(location.search);
+  const query = writeState(state, params).toString();
+  return query ? `?${query}` : location.pathname;
+}
+
+export function startApp(root: HTMLElement): void {
+  let current: ViewHandle | null = null;
+  let generation = 0;
+
+  const render = () => {
+    const state = readState(location.search);
+    const lang = resolveLang(state);
+    safeStorageSet(LANG_KEY, lang);
+    document.documentElement.lang = lang;
+    document.documentElement.dataset.theme = state.theme;
+    document.body.classList.toggle('embedded', state.embed);
+    document.title = `${viewTitles[state.view][lang]} · Quaternion Lab`;
+
+    current?.dispose();
+    current = null;
+    const container = h('div', { class: `view view-${state.view}` });
+    const main = h('main', { id: 'main', tabindex: '-1' }, container);
+    root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
+
+    const mine = ++generation;
+    loadView(state.view)
+      .then((mount: MountView) => {
+        if (mine !== generation) return; // the user navigated on while the view loaded
+        current = mount(container, {
+          lang,
+          params: new URLSearchParams(location.search),
+          embedded: state.embed,
+          setParams(changes) {
+            const params = new URLSearchParams(location.search);
+            for (const [name, value] of Object.entries(changes)) {
+              if (value === null) params.delete(name);
+              else params.set(name, value);
+            }
+            const query = params.toString();
+            history.replaceState(null, '', query ? `?${query}` : location.pathname);
+          },
+        });
+      })
+      .catch(() => {
+        if (mine !== generation) return;
+        container.replaceChildren(h('p', { class: 'load-error', role: 'alert' }, shell.loadFailed[lang]));
+      });
+  };
+
+  const navigate = (url: string) => {
+    history.pushState(null, '', url);
+    render();
+  };
+
+  function renderHeader(state: AppState, lang: Lang): HTMLElement {
+    const link = (view: ViewName) => {
+      const a = h('a', { href: urlFor({ view }), class: 'nav-link' }, viewTitles[view][lang]);
+      if (view === state.view) a.setAttribute('aria-current', 'page');
+      return a;
+    };
+    const langButton = (code: Lang) => {
+      const button = h(
+        'button',
+        { type: 'button', class: 'lang', lang: code, 'aria-pressed': String(code === lang) },
+        code.toUpperCase(),
+      );
+      button.addEventListener('click', () => navigate(urlFor({ lang: code })));
+      return button;
+    };
+    const nav = h('nav', { class: 'nav', 'aria-label': shell.navigation[lang] }, ...VIEWS.map(link));
+    nav.addEventListener('click', (event) => {
+      const anchor = (event.target as Element).closest('a');
+      if (!anchor || event.ctrlKey || event.metaKey || event.shiftKey) return;
+      event.preventDefault();
+      navigate(anchor.getAttribute('href') ?? '');
+    });
+    return h(
+      'header',
+      { class: 'top' },
+      h('a', { class: 'skip', href: '#main' }, shell.skipToContent[lang]),
+      h('h1', {}, 'Quaternion Lab'),
+      nav,
+      h(
+        'div',
+        { class: 'lang-switch', role: 'group', 'aria-label': shell.language[lang] },
+        langButton('de'),
+        langButton('en'),
+      ),
+    );
+  }
+
+  window.addEventListener('popstate', render);
+  render();
+}

@@ -1,0 +1,21 @@
+// What the app shell gives every view and gets back. A view owns its container's contents; its
+// settings live in the URL (so a reload, a shared link or a slide shows the same thing), which the
+// shell reads into `params` and writes back through `setParams`.
+import type { Lang } from '../i18n/lang';
+
+export interface ViewContext {
+  readonly lang: Lang;
+  /** The URL's query parameters when the view was mounted (read-only snapshot). */
+  readonly params: URLSearchParams;
+  /** Merges parameters into the URL (history.replaceState); `null` removes one. */
+  setParams(changes: Record<string, string | null>): void;
+  /** True inside `?embed=1`: no page chrome, the view fills its frame. */
+  readonly embedded: boolean;
+}
+
+export interface ViewHandle {
+  /** Releases everything the view holds: animation loops, WebGL contexts, listeners. */
+  dispose(): void;
+}
+
+export type MountView = (container: HTMLElement, context: ViewContext) => ViewHandle;
