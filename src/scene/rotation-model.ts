@@ -1,0 +1,73 @@
+/**
+ * What the rotation view shows, computed with src/math only (three.js merely draws it): the unit
+ * quaternion q = [cos(θ/2), sin(θ/2)·n̂] of a turn by θ about n̂ (paper §3.3), the image q·p·q* of
+ * the point p (§3.2), and the arc p travels, which lies on a circle about the axis.
+ */
+import {
+  IDENTITY,
+  degToRad,
+  dotVec3,
+  fromAxisAngle,
+  lengthVec3,
+  normalizeVec3,
+  rotateVector,
+  scaleVec3,
+  slerp,
+  subVec3,
+} from '../math';
+import type { Quat, Vec3 } from '../math';
+
+export interface RotationModel {
+  /** Unit rotation axis n̂. */
+  readonly axis: Vec3;
+  /** Angle θ in radians. */
+  readonly angle: number;
+  readonly q: Quat;
+  readonly point: Vec3;
+  /** q·p·q*. */
+  readonly image: Vec3;
+  /** Centre of the circle p moves on: the foot of p on the axis, (p·n̂)·n̂. */
+  readonly centre: Vec3;
+  /** Distance of p from the axis (the circle's radius). */
+  readonly radius: number;
+}
+
+/** The model of a turn by `angleDeg` degrees about `axis` (must not be zero) applied to `point`. */
+export function rotationModel(axis: Vec3, angleDeg: number, point: Vec3): RotationModel {
+  const n = normalizeVec3(axis);
+  const angle = degToRad(angleDeg);
+  const q = fromAxisAngle(n, angle);
+  const centre = scaleVec3(n, dotVec3(point, n));
+  return {
+    axis: n,
+    angle,
+    q,
+    point,
+    image: rotateVector(q, point),
+    centre,
+    radius: lengthVec3(subVec3(point, centre)),
+  };
+}
+
+/**
+ * The orientation at fraction t ∈ [0, 1] of the turn: slerp(1, q, t), the turn by t·θ (the "Play"
+ * animation). Slerp takes the shorter of q and −q, so for |θ| > 180° it is computed from the
+ * angle directly, which keeps the animation going the long way round as asked.
+ */
+export function turnAt(model: RotationModel, t: number): Quat {
+  return Math.abs(model.angle) <= Math.PI
+    ? slerp(IDENTITY, model.q, t)
+    : fromAxisAngle(model.axis, t * model.angle);
+}
+
+/**
+ * `segments + 1` points of the arc from p (t = 0) to its image (t = 1), each p turned by t·θ with
+ * {@link turnAt}; with `upTo` < 1 the arc stops at that fraction (the animated part).
+ */
+export function arcPoints(model: RotationModel, segments = 64, upTo = 1): Vec3[] {
+  const points: Vec3[] = [];
+  for (let i = 0; i <= segments; i++) {
+    points.push(rotateVector(turnAt(model, (i / segments) * upTo), model.point));
+  }
+  return points;
+}
