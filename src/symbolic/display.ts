@@ -45,6 +45,11 @@ export type Display =
       readonly y: Display;
       readonly z: Display;
     }
+  /**
+   * The bracket notation [s, v] with a vector part that is one expression (v × v' + s v' + s' v,
+   * sin(θ/2)·n̂); printed as [s, v] in both notations.
+   */
+  | { readonly type: 'pair'; readonly scalar: Display; readonly vector: Display }
   /** A column vector (x, y, z). */
   | { readonly type: 'vector'; readonly items: readonly Display[] }
   | { readonly type: 'matrix'; readonly rows: readonly (readonly Display[])[] }
