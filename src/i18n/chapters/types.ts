@@ -1,0 +1,71 @@
+// The chapters of the guided path (issue 4 §3) as plain data: a chapter is a list of sections, a
+// section a list of blocks. The view (src/ui/chapters/chapter-view.ts) is a function over this data;
+// tests check every formula against KaTeX and every example against the engine, so the text can
+// never show something the calculator would refuse.
+import type { Bilingual } from '../lang';
+
+/** A piece of running text: prose in both languages, or inline math (LaTeX, the same in both). */
+export type Inline = { readonly text: Bilingual } | { readonly math: string };
+
+/** The scene views a chapter can open, with the URL parameters of src/scene/view-params.ts. */
+export type SceneViewName = 'rotation' | 'gimbal' | 'interpolation' | 'hamilton';
+
+export interface ParagraphBlock {
+  readonly type: 'paragraph';
+  readonly parts: readonly Inline[];
+}
+
+export interface ListBlock {
+  readonly type: 'list';
+  readonly items: readonly (readonly Inline[])[];
+}
+
+/** A display formula (LaTeX, rendered with KaTeX in display mode). */
+export interface FormulaBlock {
+  readonly type: 'formula';
+  readonly latex: string;
+}
+
+/** A worked example, computed live by the engine and shown as a derivation. */
+export interface ExampleBlock {
+  readonly type: 'example';
+  /** An expression of the calculator's language (src/symbolic/parser.ts). */
+  readonly expr: string;
+  /** What the example shows, one short sentence. */
+  readonly caption: Bilingual;
+  readonly notation?: 'sum' | 'bracket';
+}
+
+/** The paper-check notes (src/symbolic/paper-check.ts) of one section of the paper. */
+export interface PaperCheckBlock {
+  readonly type: 'paper-check';
+  /** The paper's section whose claims are shown, e.g. '2.3'. */
+  readonly paperCheck: string;
+}
+
+/** A link to (or a small embedded copy of) a scene view, set up for this example. */
+export interface SceneBlock {
+  readonly type: 'scene';
+  readonly view: SceneViewName;
+  readonly params: Readonly<Record<string, string>>;
+  readonly caption: Bilingual;
+}
+
+export type Block = ParagraphBlock | ListBlock | FormulaBlock | ExampleBlock | PaperCheckBlock | SceneBlock;
+
+export interface Section {
+  /** The paper's numbering, e.g. '2.3' (or '4' for a chapter without subsections). */
+  readonly number: string;
+  readonly title: Bilingual;
+  readonly blocks: readonly Block[];
+}
+
+export type ChapterNumber = 2 | 3 | 4 | 5;
+
+export interface Chapter {
+  readonly number: ChapterNumber;
+  readonly title: Bilingual;
+  /** One or two sentences: what the chapter is about and what a reader takes away. */
+  readonly summary: Bilingual;
+  readonly sections: readonly Section[];
+}
