@@ -1,0 +1,183 @@
+/**
+ * Display trees and derivations as LaTeX, for KaTeX in the browser and for a lecturer's Beamer
+ * slides: `\frac{\sqrt{3}}{2} i`, `q^{*}`, `\lVert q \rVert`, `\cos(30^{\circ})`,
+ * `\left[ s, \begin{pmatrix} x \\ y \\ z \end{pmatrix} \right]` (the paper's typesetting, §2.1).
+ * Marks become `\htmlClass{qlab-mark qlab-mark-<id>}{…}` with `marks: 'html'`; export uses 'none'.
+ */
+import type { Scalar } from '../algebra';
+import { latexSymbol, toLatex } from '../algebra';
+import type { Display, Unit } from '../symbolic/display';
+import type { Derivation, Step } from '../symbolic/derivation';
+import type { RenderOptions, ResolvedOptions } from './options';
+import { resolveOptions } from './options';
+import type { Piece } from './piece';
+import { Prec, piece } from './piece';
+import type { Style } from './display-printer';
+import { DisplayPrinter, fullText } from './display-printer';
+import type { ExactShape } from './exact-shape';
+import { latexText } from './latex-text';
+
+/** Functions LaTeX has an operator for (upright, with the right spacing). */
+const LATEX_OPERATORS = new Set(['cos', 'sin', 'tan', 'exp', 'log', 'ln', 'det']);
+
+/** Content that is taller than a line gets growing delimiters. */
+function isTall(tex: string): boolean {
+  return /\\frac|\\begin|\\left|\\sqrt/.test(tex);
+}
+
+function functionName(name: string): string {
+  if (LATEX_OPERATORS.has(name)) return `\\${name}`;
+  const sub = /^([A-Za-z])_([A-Za-z0-9]+)$/.exec(name);
+  if (sub) return `${sub[1]}_{${sub[2]}}`;
+  if (/^[A-Za-z]$/.test(name)) return name;
+  if (/^[A-Za-z]+$/.test(name)) return `\\operatorname{${name}}`;
+  return latexSymbol(name).tex;
+}
+
+/** A class name from a mark id: letters, digits, '-' and '_' only (it goes into an HTML attribute). */
+function classSafe(id: string): string {
+  return id.replace(/[^A-Za-z0-9_-]/g, '_');
+}
+
+const paren = (t: string): string => (isTall(t) ? `\\left(${t}\\right)` : `(${t})`);
+
+const pmatrix = (rows: readonly (readonly string[])[]): string =>
+  `\\begin{pmatrix} ${rows.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{pmatrix}`;
+
+const SHAPE_PREC: Readonly<Record<ExactShape, Prec>> = {
+  integer: Prec.atom,
+  symbol: Prec.atom,
+  scripted: Prec.scripted,
+  radical: Prec.closed,
+  function: Prec.product,
+  juxtaposed: Prec.product,
+  over: Prec.closed,
+  sum: Prec.sum,
+};
+
+export const LATEX_STYLE: Style = {
+  unaryMinus: '-',
+  plus: ' + ',
+  minus: ' - ',
+  dot: ' \\cdot ',
+  cross: ' \\times ',
+  conjugate: '^{*}',
+  degree: '^{\\circ}',
+  relation: { '=': '=', '≠': '\\neq', '≈': '\\approx' },
+  pi: '\\pi',
+  shapePrec: (shape) => SHAPE_PREC[shape],
+  exact: (value: Scalar, o: ResolvedOptions) =>
+    toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator }),
+  // a comma in math mode is punctuation with a space after it; {,} is the decimal comma
+  decimal: (text) => text.replace(',', '{,}'),
+  name(name) {
+    const { tex, simple } = latexSymbol(name);
+    return piece(tex, Prec.atom, simple ? {} : { braceBeforeScript: true });
+  },
+  unit: (u: Unit) => u,
+  paren,
+  juxtapose(left: Piece, right: Piece) {
+    // 2 · 3 and 2 · \frac{1}{2} (not the mixed number 2½) need the dot
+    if (/^[0-9]/.test(right.body) || right.body.startsWith('\\frac')) return ' \\cdot ';
+    if (/^[0-9]+$/.test(left.body) && /^[A-Za-z\\]/.test(right.body)) return '';
+    if (left.body.endsWith(')') && /^(\(|\\left\()/.test(right.body)) return '';
+    return ' ';
+  },
+  fraction(num, den) {
+    const lift = num.sign && num.prec >= Prec.product;
+    const top = lift ? num.body : fullText(num, LATEX_STYLE);
+    return { body: `\\frac{${top}}{${fullText(den, LATEX_STYLE)}}`, sign: lift, prec: Prec.closed };
+  },
+  power: (base, _exponent, e) => `${base}^{${fullText(e, LATEX_STYLE)}}`,
+  trigPower: (fn, n, args) => `\\${fn}^{${n}}${args}`,
+  norm: (t) => (isTall(t) ? `\\left\\lVert ${t} \\right\\rVert` : `\\lVert ${t} \\rVert`),
+  sqrt: (arg) => piece(`\\sqrt{${fullText(arg, LATEX_STYLE)}}`, Prec.closed),
+  call: (name, args) => functionName(name) + paren(args.join(', ')),
+  args: (items) => paren(items.join(', ')),
+  bracket: (s, v) => `\\left[ ${s}, ${v} \\right]`,
+  vector: (items) => pmatrix(items.map((x) => [x])),
+  matrix: (rows) => pmatrix(rows),
+  mark(body, id, o) {
+    if (o.marks !== 'html') return body;
+    const highlight = o.highlight.has(id) ? ' qlab-highlight' : '';
+    return `\\htmlClass{qlab-mark qlab-mark-${classSafe(id)}${highlight}}{${body}}`;
+  },
+  scriptBase: (p) => (p.braceBeforeScript ? `{${p.body}}` : p.body),
+};
+
+/**
+ * @example displayToLatex({ type: 'conjugate', arg: { type: 'name', name: 'q' } }) // 'q^{*}'
+ */
+export function displayToLatex(d: Display, opts: Partial<RenderOptions> = {}): string {
+  return new DisplayPrinter(LATEX_STYLE, resolveOptions(opts)).text(d);
+}
+
+export interface DerivationLatexOptions extends RenderOptions {
+  /** add each step's explanation in a column on the right (`&& \text{…}`) */
+  readonly explain?: boolean;
+}
+
+/** The options for one step: the 'write-as-sum' step shows zero components (1 + 0i + j + k). */
+function stepOptions(st: Step, opts: Partial<DerivationLatexOptions>): Partial<RenderOptions> {
+  return {
+    ...opts,
+    showZeros: opts.showZeros === true || st.rule === 'write-as-sum',
+    highlight: opts.highlight ?? (opts.marks === 'html' ? st.touched : []),
+  };
+}
+
+/**
+ * The rows of an aligned block: `lhs &= expr` starts a line of working, `&= expr` continues it, a
+ * step without lhs at the start of a line is the left side of the next row (`q·p &= …`), a relation
+ * aligns at its own sign, and a stage heading is a row of its own.
+ */
+export function derivationRows(der: Derivation, opts: Partial<DerivationLatexOptions> = {}): string[] {
+  const lang = opts.lang ?? 'en';
+  const rows: string[] = [];
+  let pending: string | null = null;
+  let lineOpen = false;
+  const flush = (): void => {
+    if (pending !== null) rows.push(pending);
+    pending = null;
+  };
+  const note = (st: Step): string => (opts.explain ? ` && \\text{${latexText(st.explanation[lang])}}` : '');
+  for (const st of der.steps) {
+    const o = stepOptions(st, opts);
+    if (st.stage !== undefined) {
+      flush();
+      rows.push(`& \\text{\\textbf{${latexText(st.stage[lang])}}}`);
+      lineOpen = false;
+    }
+    const expr = displayToLatex(st.expr, o);
+    if (st.lhs !== undefined) {
+      flush();
+      rows.push(`${displayToLatex(st.lhs, o)} &= ${expr}${note(st)}`);
+      lineOpen = true;
+    } else if (st.expr.type === 'relation') {
+      flush();
+      const { left, op, right } = st.expr;
+      rows.push(
+        `${displayToLatex(left, o)} &${LATEX_STYLE.relation[op]} ${displayToLatex(right, o)}${note(st)}`,
+      );
+      lineOpen = true;
+    } else if (pending !== null) {
+      rows.push(`${pending} &= ${expr}${note(st)}`);
+      pending = null;
+      lineOpen = true;
+    } else if (!lineOpen) {
+      pending = expr;
+    } else {
+      rows.push(`&= ${expr}${note(st)}`);
+    }
+  }
+  flush();
+  return rows;
+}
+
+/**
+ * The derivation as a lecturer typesets it: one `\begin{aligned} … \end{aligned}` block (put it in
+ * display math; KaTeX renders it as it is).
+ */
+export function derivationToLatex(der: Derivation, opts: Partial<DerivationLatexOptions> = {}): string {
+  return `\\begin{aligned}\n${derivationRows(der, opts).join(' \\\\\n')}\n\\end{aligned}`;
+}
