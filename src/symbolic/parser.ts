@@ -47,7 +47,9 @@
 // Brackets. `(a)` is a group, `(x, y, z)` a vector; `[s, v]` and `[s, (x, y, z)]` a quaternion
 // (form 'pair'), `[s, x, y, z]` a quaternion (form 'components'); `[a]` around a single expression is
 // only a grouping, as the paper writes `[cos(30°) - 0,5k]` and `[2 · j + 6 · k]`. `|q|` and `‖q‖` are the
-// norm; inside bars a `|` in operand position opens a nested bar (`||q||`), elsewhere it closes.
+// norm. Where an operand must come (at the start, after an operator or an opening bracket) a bar
+// opens (`||q||`, `|a - |b||`); after an operand it closes when a bar of its kind is open in the
+// current bracket, and otherwise opens a juxtaposed norm (`2|q|`, `|p||q|`).
 import {
   FUNCTION_ARITY,
   TRIG_FUNCTIONS,
@@ -180,7 +182,8 @@ class Parser {
   /** After consuming operator `op`, make sure an operand (possibly signed) follows. */
   private expectOperandAfter(op: Token): void {
     const next = this.token();
-    if (this.startsOperand(next) || isSign(next)) return;
+    // after an operator a bar can only open (`|a - |b||`)
+    if (this.startsOperand(next) || isSign(next) || next.kind === 'bar') return;
     const params: Record<string, string | number> = { op: op.text };
     const before = this.tokens[this.pos - 2];
     const closes =
