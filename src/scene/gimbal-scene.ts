@@ -1,0 +1,183 @@
+/**
+ * The gimbal scene (paper §4) and its quaternion twin. The rings' world orientations and the axes
+ * the sliders turn about come from the gimbal model (src/math); three.js only draws them.
+ * Ring planes: each ring contains its own pivot axis and the pivots of the ring inside it — the
+ * outer ring (about x) holds the middle ring's y pivots, so it lies in the xy plane; the middle
+ * ring (about y) holds the inner ring's z pivots: the yz plane; the inner ring (about z) the xz plane.
+ */
+import * as THREE from 'three';
+import { vec3 } from '../math';
+import type { Quat, Vec3 } from '../math';
+import type { GimbalModel } from './gimbal-model';
+import { createRendererHost, type RendererHost } from './renderer-host';
+import {
+  COLORS,
+  addLights,
+  attachOrbit,
+  disposeTree,
+  makeAirplane,
+  makeArrow,
+  makeAxes,
+  makeCamera,
+  makeLabel,
+  material,
+  textColor,
+} from './scene-kit';
+import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
+
+export interface GimbalSceneOptions {
+  readonly label: string;
+  readonly lostMessage: string;
+  readonly camera: Vec3 | null;
+  readonly saveCamera: (cam: string) => void;
+}
+
+export interface GimbalScene {
+  readonly host: RendererHost;
+  update(model: GimbalModel): void;
+  dispose(): void;
+}
+
+const RADII = { outer: 2.5, middle: 2.05, inner: 1.6 } as const;
+
+function ring(
+  radius: number,
+  color: number,
+  planeTurn: (m: THREE.Mesh) => void,
+  pivot: Vec3,
+  pivotReach: number,
+) {
+  const group = new THREE.Group();
+  const torus = new THREE.Mesh(
+    new THREE.TorusGeometry(radius, 0.07, 16, 96),
+    material(color, { roughness: 0.35 }),
+  );
+  planeTurn(torus);
+  group.add(torus);
+  // The two pins this ring turns on, reaching out to its parent (or the fixed frame).
+  for (const sign of [1, -1]) {
+    const from = vec3(pivot.x * radius * sign, pivot.y * radius * sign, pivot.z * radius * sign);
+    const to = vec3(pivot.x * pivotReach * sign, pivot.y * pivotReach * sign, pivot.z * pivotReach * sign);
+    const pin = makeArrow(from, to, 0x9aa3ad, 0.05);
+    pin.children.pop();
+    group.add(pin);
+  }
+  return group;
+}
+
+export function createGimbalScene(
+  container: HTMLElement,
+  model: GimbalModel,
+  options: GimbalSceneOptions,
+): GimbalScene {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const ink = textColor(container);
+  const camera = makeCamera(options.camera ?? vec3(7.5, -6.5, 4.5));
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera);
+
+  const outer = ring(RADII.outer, COLORS.x, () => {}, vec3(1, 0, 0), RADII.outer + 0.45);
+  const middle = ring(
+    RADII.middle,
+    COLORS.y,
+    (m) => (m.rotation.y = Math.PI / 2),
+    vec3(0, 1, 0),
+    RADII.outer,
+  );
+  const inner = ring(RADII.inner, COLORS.z, (m) => (m.rotation.x = Math.PI / 2), vec3(0, 0, 1), RADII.middle);
+  const plane = makeAirplane(1.2);
+  inner.add(plane);
+  // The fixed frame: two posts holding the outer ring's x pivots.
+  const frameMat = material(0x6b7280);
+  for (const sign of [1, -1]) {
+    const post = new THREE.Mesh(new THREE.BoxGeometry(0.18, 0.18, 3.4), frameMat);
+    post.position.set(sign * (RADII.outer + 0.5), 0, -1.6);
+    scene.add(post);
+  }
+  scene.add(outer, middle, inner);
+
+  const axisGroup = new THREE.Group();
+  scene.add(axisGroup);
+  const drawAxes = (m: GimbalModel) => {
+    scene.remove(axisGroup);
+    disposeTree(axisGroup);
+    axisGroup.clear();
+    const aligned = m.state !== 'free';
+    const entries: [string, Vec3, number, boolean, number][] = [
+      ['γ', m.axisGamma, COLORS.x, aligned, 3.5],
+      ['β', m.axisBeta, COLORS.y, false, 3.2],
+      ['α', m.axisAlpha, COLORS.z, aligned, 2.9],
+    ];
+    for (const [name, axis, color, hot, reach] of entries) {
+      const tip = vec3(axis.x * reach, axis.y * reach, axis.z * reach);
+      axisGroup.add(
+        makeArrow(vec3(-tip.x, -tip.y, -tip.z), tip, hot ? COLORS.highlight : color, hot ? 0.05 : 0.025),
+      );
+      const label = makeLabel(name, ink, 0.45);
+      toThreeVector3(vec3(tip.x * 1.1, tip.y * 1.1, tip.z * 1.1 + (name === 'α' ? 0.35 : 0)), label.position);
+      axisGroup.add(label);
+    }
+    scene.add(axisGroup);
+  };
+
+  const apply = (m: GimbalModel) => {
+    toThreeQuaternion(m.outer, outer.quaternion);
+    toThreeQuaternion(m.middle, middle.quaternion);
+    toThreeQuaternion(m.inner, inner.quaternion);
+    drawAxes(m);
+    host.requestRender();
+  };
+  apply(model);
+  return {
+    host,
+    update: apply,
+    dispose() {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
+    },
+  };
+}
+
+export interface QuaternionScene {
+  readonly host: RendererHost;
+  update(q: Quat): void;
+  dispose(): void;
+}
+
+/** The same aeroplane turned by a quaternion, with the world axes x, y, z. */
+export function createQuaternionScene(
+  container: HTMLElement,
+  q: Quat,
+  options: GimbalSceneOptions,
+): QuaternionScene {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const camera = makeCamera(options.camera ?? vec3(5.2, -4.5, 3.2));
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera);
+  scene.add(makeAxes(2.3, textColor(container), 0.03));
+  const plane = makeAirplane(1.2);
+  scene.add(plane);
+  const apply = (next: Quat) => {
+    toThreeQuaternion(next, plane.quaternion);
+    host.requestRender();
+  };
+  apply(q);
+  return {
+    host,
+    update: apply,
+    dispose() {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
+    },
+  };
+}

@@ -1,0 +1,160 @@
+/**
+ * The interpolation scene (paper §5.1): four aeroplanes side by side, one per method, each inside a
+ * faint sphere on which the tip of its nose traces its path. Orientations and paths come from the
+ * interpolation model (src/math); three.js only draws them.
+ */
+import * as THREE from 'three';
+import { addVec3, rotateVector, vec3 } from '../math';
+import type { Vec3 } from '../math';
+import {
+  INTERPOLATION_METHODS,
+  orientationAt,
+  tipPath,
+  type InterpolationMethod,
+  type Keyframes,
+} from './interpolation-model';
+import { createRendererHost, type RendererHost } from './renderer-host';
+import {
+  addLights,
+  attachOrbit,
+  disposeTree,
+  makeAirplane,
+  makeCamera,
+  makeLabel,
+  makeTube,
+  material,
+  setTubePoints,
+  textColor,
+} from './scene-kit';
+import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
+
+/** Colour of each method, shared with the view's legend. */
+export const METHOD_COLORS: Readonly<Record<InterpolationMethod, number>> = {
+  euler: 0xd62828,
+  nlerp: 0xe07a00,
+  slerp: 0x1d4ed8,
+  squad: 0x2a9d40,
+};
+
+/** The nose tip in the aeroplane's frame: its path is drawn on a sphere of this radius. */
+export const NOSE = vec3(1.3, 0, 0);
+const SPACING = 3.2;
+const SAMPLES = 240;
+/** Dots on the full path at equal steps of t, so uneven speed shows as uneven spacing. */
+const TICKS = 24;
+
+export interface InterpolationSceneOptions {
+  readonly label: string;
+  readonly lostMessage: string;
+  readonly camera: Vec3 | null;
+  readonly saveCamera: (cam: string) => void;
+  readonly names: Readonly<Record<InterpolationMethod, string>>;
+}
+
+export interface InterpolationScene {
+  readonly host: RendererHost;
+  setKeys(frames: Keyframes): void;
+  show(t: number): void;
+  dispose(): void;
+}
+
+interface Lane {
+  readonly method: InterpolationMethod;
+  readonly centre: Vec3;
+  readonly plane: THREE.Group;
+  readonly traced: THREE.Mesh;
+  path: Vec3[];
+  statics: THREE.Group;
+}
+
+export function createInterpolationScene(
+  container: HTMLElement,
+  frames: Keyframes,
+  options: InterpolationSceneOptions,
+): InterpolationScene {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const ink = textColor(container);
+  const camera = makeCamera(options.camera ?? vec3(0, -13.5, 5.5), vec3(0, 0, -0.2), 38);
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera, vec3(0, 0, -0.2));
+  const sphereGeometry = new THREE.SphereGeometry(1, 32, 20);
+  const dot = new THREE.SphereGeometry(0.045, 10, 8);
+  const key = new THREE.SphereGeometry(0.09, 14, 10);
+
+  let current = frames;
+  const lanes: Lane[] = INTERPOLATION_METHODS.map((method, i) => {
+    const centre = vec3((i - 1.5) * SPACING, 0, 0);
+    const sphere = new THREE.Mesh(
+      sphereGeometry,
+      material(0x9aa8b8, { transparent: true, opacity: 0.12, depthWrite: false }),
+    );
+    sphere.scale.setScalar(NOSE.x);
+    toThreeVector3(centre, sphere.position);
+    const plane = makeAirplane(NOSE.x * 0.92, 0xe8e4dc, METHOD_COLORS[method]);
+    toThreeVector3(centre, plane.position);
+    const label = makeLabel(options.names[method], ink, 0.36);
+    toThreeVector3(addVec3(centre, vec3(0, 0, -1.95)), label.position);
+    const traced = makeTube([centre, centre], METHOD_COLORS[method], 0.035);
+    scene.add(sphere, plane, label, traced);
+    return { method, centre, plane, traced, path: [], statics: new THREE.Group() };
+  });
+
+  const buildPaths = () => {
+    for (const lane of lanes) {
+      scene.remove(lane.statics);
+      disposeTree(lane.statics);
+      lane.statics = new THREE.Group();
+      lane.path = tipPath(current, lane.method, NOSE, SAMPLES).map((p) => addVec3(p, lane.centre));
+      lane.statics.add(makeTube(lane.path, METHOD_COLORS[lane.method], 0.014, 0.45));
+      const dotMaterial = material(METHOD_COLORS[lane.method]);
+      for (let k = 0; k <= TICKS; k++) {
+        const m = new THREE.Mesh(dot, dotMaterial);
+        toThreeVector3(lane.path[Math.round((k / TICKS) * SAMPLES)]!, m.position);
+        lane.statics.add(m);
+      }
+      const keyMaterial = material(0x111827);
+      for (const q of current.quats) {
+        const m = new THREE.Mesh(key, keyMaterial);
+        toThreeVector3(addVec3(rotateVector(q, NOSE), lane.centre), m.position);
+        lane.statics.add(m);
+      }
+      scene.add(lane.statics);
+    }
+  };
+
+  let shownT = 0;
+  const show = (t: number) => {
+    shownT = t;
+    const upTo = Math.round(t * SAMPLES);
+    for (const lane of lanes) {
+      toThreeQuaternion(orientationAt(current, lane.method, t), lane.plane.quaternion);
+      lane.traced.visible = upTo >= 1;
+      if (upTo >= 1) setTubePoints(lane.traced, lane.path.slice(0, upTo + 1), 0.035);
+    }
+    host.requestRender();
+  };
+
+  buildPaths();
+  show(0);
+  return {
+    host,
+    setKeys(next) {
+      current = next;
+      buildPaths();
+      show(shownT);
+    },
+    show,
+    dispose() {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
+      sphereGeometry.dispose();
+      dot.dispose();
+      key.dispose();
+    },
+  };
+}

@@ -1,0 +1,261 @@
+/**
+ * Building blocks shared by the scene views: colours, lights, solid arrows, tubes, text labels,
+ * labelled axes, a z-up orbit camera whose position lives in the URL, and freeing GPU memory.
+ * Geometry (directions, positions) always comes from src/math; this file only turns it into meshes.
+ */
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import {
+  cross,
+  degToRad,
+  dotVec3,
+  fromAxisAngle,
+  fromUnitVectors,
+  lengthVec3,
+  normalizeVec3,
+  rotateVector,
+  vec3,
+} from '../math';
+import type { Vec3 } from '../math';
+import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
+import type { RendererHost } from './renderer-host';
+import { formatVec3 } from './view-params';
+
+/** Red, green, blue for x, y, z, as in every 3D tool; calm accents for the rest. */
+export const COLORS = {
+  x: 0xd62828,
+  y: 0x2a9d40,
+  z: 0x1d4ed8,
+  axis: 0xe07a00,
+  point: 0x4b5563,
+  image: 0x7c3aed,
+  arc: 0xe07a00,
+  highlight: 0xf5b700,
+} as const;
+
+const UP = vec3(0, 1, 0);
+
+/** Hemisphere light plus a sun: soft, readable shading in light and dark themes. */
+export function addLights(scene: THREE.Scene): void {
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x556677, 2.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+  sun.position.set(4, -3, 8);
+  scene.add(sun);
+}
+
+export function material(
+  color: number,
+  options: THREE.MeshStandardMaterialParameters = {},
+): THREE.MeshStandardMaterial {
+  return new THREE.MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05, ...options });
+}
+
+/** A solid arrow from `from` to `to` (cylinder shaft and cone head), with radius `radius`. */
+export function makeArrow(from: Vec3, to: Vec3, color: number, radius = 0.04): THREE.Group {
+  const group = new THREE.Group();
+  const d = vec3(to.x - from.x, to.y - from.y, to.z - from.z);
+  const length = lengthVec3(d);
+  if (length === 0) return group;
+  const head = Math.min(length * 0.35, radius * 7);
+  const mat = material(color);
+  const shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, length - head, 12), mat);
+  shaft.position.y = (length - head) / 2;
+  const cone = new THREE.Mesh(new THREE.ConeGeometry(radius * 2.6, head, 16), mat);
+  cone.position.y = length - head / 2;
+  group.add(shaft, cone);
+  // Cylinders and cones stand along +y; turn +y onto the arrow's direction.
+  toThreeQuaternion(fromUnitVectors(UP, normalizeVec3(d)), group.quaternion);
+  toThreeVector3(from, group.position);
+  return group;
+}
+
+/** A tube through `points` (for arcs and paths: WebGL lines are one pixel thin on most systems). */
+export function makeTube(points: readonly Vec3[], color: number, radius = 0.03, opacity = 1): THREE.Mesh {
+  const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
+  const geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length * 2), radius, 8, false);
+  const mat = material(color, opacity < 1 ? { transparent: true, opacity, depthWrite: false } : {});
+  return new THREE.Mesh(geometry, mat);
+}
+
+/** Replaces a tube's geometry in place (cheaper than a new mesh, keeps its material). */
+export function setTubePoints(tube: THREE.Mesh, points: readonly Vec3[], radius = 0.03): void {
+  tube.geometry.dispose();
+  if (points.length < 2) {
+    tube.geometry = new THREE.BufferGeometry();
+    return;
+  }
+  const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
+  tube.geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length * 2), radius, 8, false);
+}
+
+/**
+ * A text label as a sprite (always faces the camera, drawn over the scene): `height` is its height
+ * in world units. Drawn on a 2D canvas at 4× resolution so it stays sharp.
+ */
+export function makeLabel(text: string, color: string, height = 0.5): THREE.Sprite {
+  const font = 64;
+  const canvas = document.createElement('canvas');
+  const ctx = canvas.getContext('2d');
+  const sprite = new THREE.Sprite();
+  if (!ctx) return sprite;
+  ctx.font = `600 ${font}px system-ui, sans-serif`;
+  const width = Math.ceil(ctx.measureText(text).width) + 24;
+  canvas.width = width;
+  canvas.height = font + 24;
+  ctx.font = `600 ${font}px system-ui, sans-serif`;
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'center';
+  ctx.fillStyle = color;
+  ctx.fillText(text, width / 2, canvas.height / 2 + 2);
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  sprite.material = new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true });
+  sprite.scale.set((height * width) / canvas.height, height, 1);
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+/** Text colour of the page (light or dark theme), for labels drawn into the scene. */
+export function textColor(element: HTMLElement): string {
+  return getComputedStyle(element).color || '#1d232b';
+}
+
+/**
+ * Right-handed coordinate axes x, y, z (red, green, blue) of length `length`, labelled at their
+ * tips, with thin lines for the negative half axes (the paper's figure 3).
+ */
+export function makeAxes(length: number, labelColor: string, radius = 0.035): THREE.Group {
+  const group = new THREE.Group();
+  const axes: [string, Vec3, number][] = [
+    ['x', vec3(1, 0, 0), COLORS.x],
+    ['y', vec3(0, 1, 0), COLORS.y],
+    ['z', vec3(0, 0, 1), COLORS.z],
+  ];
+  for (const [name, dir, color] of axes) {
+    const tip = vec3(dir.x * length, dir.y * length, dir.z * length);
+    group.add(makeArrow(vec3(0, 0, 0), tip, color, radius));
+    const negative = makeArrow(
+      vec3(0, 0, 0),
+      vec3(-tip.x * 0.6, -tip.y * 0.6, -tip.z * 0.6),
+      color,
+      radius * 0.4,
+    );
+    negative.children.pop(); // no head on the negative half
+    group.add(negative);
+    const label = makeLabel(name, labelColor, length * 0.08);
+    toThreeVector3(vec3(tip.x * 1.08, tip.y * 1.08, tip.z * 1.08), label.position);
+    group.add(label);
+  }
+  return group;
+}
+
+/** Frees the geometries, materials and textures of everything under `root`. */
+export function disposeTree(root: THREE.Object3D): void {
+  root.traverse((node) => {
+    const mesh = node as THREE.Mesh;
+    mesh.geometry?.dispose();
+    const materials = Array.isArray(mesh.material) ? mesh.material : mesh.material ? [mesh.material] : [];
+    for (const m of materials) {
+      (m as THREE.SpriteMaterial).map?.dispose();
+      m.dispose();
+    }
+  });
+}
+
+/** A z-up perspective camera (the paper's axes: z up, right-handed) at `position`, looking at `target`. */
+export function makeCamera(position: Vec3, target: Vec3 = vec3(0, 0, 0), fov = 40): THREE.PerspectiveCamera {
+  const camera = new THREE.PerspectiveCamera(fov, 1, 0.1, 500);
+  camera.up.set(0, 0, 1);
+  toThreeVector3(position, camera.position);
+  camera.lookAt(toThreeVector3(target));
+  return camera;
+}
+
+/** Degrees per arrow key press. */
+const KEY_STEP_DEG = 5;
+
+/**
+ * Orbit with mouse and touch (three's OrbitControls) and with the keyboard while the canvas has
+ * focus: ←/→ turn about the vertical z axis, ↑/↓ tilt, +/− zoom. (OrbitControls' own keys pan, so
+ * they are not used.) The camera position is written to the URL parameter `cam` when a move ends.
+ */
+export function attachOrbit(
+  host: RendererHost,
+  camera: THREE.PerspectiveCamera,
+  saveCamera: (cam: string) => void,
+  target: Vec3 = vec3(0, 0, 0),
+): { dispose(): void } {
+  const controls = new OrbitControls(camera, host.canvas);
+  toThreeVector3(target, controls.target);
+  controls.enablePan = false;
+  controls.update();
+  const save = () => saveCamera(formatVec3(vec3(camera.position.x, camera.position.y, camera.position.z), 2));
+  controls.addEventListener('change', host.requestRender);
+  controls.addEventListener('end', save);
+
+  const onKey = (event: KeyboardEvent) => {
+    const offset = vec3(
+      camera.position.x - target.x,
+      camera.position.y - target.y,
+      camera.position.z - target.z,
+    );
+    let next: Vec3 | null = null;
+    const step = degToRad(KEY_STEP_DEG);
+    if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
+      next = rotateVector(fromAxisAngle(vec3(0, 0, 1), event.key === 'ArrowLeft' ? -step : step), offset);
+    } else if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
+      // tilt about the horizontal axis at right angles to the view; stop short of the poles
+      const side = cross(vec3(0, 0, 1), offset);
+      if (lengthVec3(side) === 0) return;
+      const turned = rotateVector(fromAxisAngle(side, event.key === 'ArrowUp' ? -step : step), offset);
+      const elevation = Math.asin(dotVec3(normalizeVec3(turned), vec3(0, 0, 1)));
+      if (Math.abs(elevation) < degToRad(85)) next = turned;
+      else return;
+    } else if (event.key === '+' || event.key === '=' || event.key === '-') {
+      const k = event.key === '-' ? 1.1 : 1 / 1.1;
+      next = vec3(offset.x * k, offset.y * k, offset.z * k);
+    } else {
+      return;
+    }
+    event.preventDefault();
+    camera.position.set(target.x + next.x, target.y + next.y, target.z + next.z);
+    controls.update();
+    host.requestRender();
+    save();
+  };
+  host.canvas.addEventListener('keydown', onKey);
+  return {
+    dispose() {
+      host.canvas.removeEventListener('keydown', onKey);
+      controls.removeEventListener('change', host.requestRender);
+      controls.removeEventListener('end', save);
+      controls.dispose();
+    },
+  };
+}
+
+/**
+ * A small aeroplane, nose along +x (at distance `nose` from the centre), wings along y, fin up +z:
+ * its orientation is easy to read from any side.
+ */
+export function makeAirplane(nose = 1.2, bodyColor = 0xe8e4dc, accent: number = COLORS.axis): THREE.Group {
+  const plane = new THREE.Group();
+  const body = material(bodyColor);
+  const dark = material(0x3d4a5c);
+  const tip = material(accent);
+  const k = nose / 1.2;
+  const fuselage = new THREE.Mesh(new THREE.CylinderGeometry(0.16 * k, 0.12 * k, 1.7 * k, 16), body);
+  fuselage.rotation.z = -Math.PI / 2; // along x
+  fuselage.position.x = -0.15 * k;
+  const cone = new THREE.Mesh(new THREE.ConeGeometry(0.16 * k, 0.5 * k, 16), tip);
+  cone.rotation.z = -Math.PI / 2;
+  cone.position.x = 0.95 * k;
+  const wings = new THREE.Mesh(new THREE.BoxGeometry(0.45 * k, 2.2 * k, 0.05 * k), dark);
+  wings.position.x = 0.05 * k;
+  const tail = new THREE.Mesh(new THREE.BoxGeometry(0.3 * k, 0.8 * k, 0.04 * k), dark);
+  tail.position.x = -0.85 * k;
+  const fin = new THREE.Mesh(new THREE.BoxGeometry(0.32 * k, 0.04 * k, 0.45 * k), tip);
+  fin.position.set(-0.85 * k, 0, 0.24 * k);
+  plane.add(fuselage, cone, wings, tail, fin);
+  return plane;
+}
