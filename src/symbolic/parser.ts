@@ -187,11 +187,7 @@ class Parser {
     const params: Record<string, string | number> = { op: op.text };
     const before = this.tokens[this.pos - 2];
     const closes =
-      next.kind === 'end' ||
-      next.kind === 'close' ||
-      next.kind === 'separator' ||
-      next.kind === 'comma' ||
-      next.kind === 'bar';
+      next.kind === 'end' || next.kind === 'close' || next.kind === 'separator' || next.kind === 'comma';
     if (isOp(op, '*') && before !== undefined && before.end < op.start && closes)
       params.hint = 'conjugate-space';
     throw fail('missing-operand', op, params);
