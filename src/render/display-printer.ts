@@ -99,7 +99,8 @@ export class DisplayPrinter {
         return this.sum(d.terms);
       case 'neg': {
         const a = this.piece(d.arg);
-        const inner = a.sign || a.prec < Prec.product ? this.parenPiece(a) : a;
+        // −(v·w) = (−v)·w, so a dot or cross product needs no parentheses after a minus
+        const inner = a.sign || a.prec < Prec.vectorOp ? this.parenPiece(a) : a;
         return { ...inner, sign: true };
       }
       case 'product':

@@ -17,6 +17,11 @@ const ESCAPES: Readonly<Record<string, string>> = {
   _: '\\_',
   '~': '\\textasciitilde{}',
   '^': '\\textasciicircum{}',
+  // quotes KaTeX's text mode lacks, as the TeX ligatures for them
+  '„': ',,',
+  '‚': ',',
+  '«': '<<',
+  '»': '>>',
 };
 
 const MATH: Readonly<Record<string, string>> = {
@@ -57,7 +62,7 @@ function isPlainTextChar(c: string): boolean {
   if (code >= 0x20 && code < 0x7f) return true;
   // Latin-1 letters (ä, ö, ü, ß, é, …), but not × and ÷, which are math
   if (code >= 0xc0 && code <= 0xff && c !== '×' && c !== '÷') return true;
-  return '„“”‚‘’–—…«»'.includes(c);
+  return '“”‘’–—…'.includes(c);
 }
 
 /** One character as math, or null when we have no safe spelling for it. */
@@ -97,8 +102,7 @@ export function latexText(text: string): string {
       continue;
     }
     flush();
-    if (isPlainTextChar(c)) out += ESCAPES[c] ?? c;
-    else out += '?';
+    out += ESCAPES[c] ?? (isPlainTextChar(c) ? c : '?');
   }
   flush();
   return out;

@@ -79,7 +79,7 @@ export const LATEX_STYLE: Style = {
   juxtapose(left: Piece, right: Piece) {
     // 2 · 3 and 2 · \frac{1}{2} (not the mixed number 2½) need the dot
     if (/^[0-9]/.test(right.body) || right.body.startsWith('\\frac')) return ' \\cdot ';
-    if (/^[0-9]+$/.test(left.body) && /^[A-Za-z\\]/.test(right.body)) return '';
+    if (/^[0-9]+$/.test(left.body) && /^[A-Za-z\\(]/.test(right.body)) return '';
     if (left.body.endsWith(')') && /^(\(|\\left\()/.test(right.body)) return '';
     return ' ';
   },
