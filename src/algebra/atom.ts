@@ -41,7 +41,7 @@ export function sqrtAtom(radicand: Polynomial): SqrtAtom {
 
 const RANK: Record<Atom['kind'], number> = { pi: 0, symbol: 1, sqrt: 2, trig: 3 };
 
-const TRIG_RANK: Record<TrigFunction, number> = { cos: 0, sin: 1, tan: 2 };
+const TRIG_RANK: Record<TrigFunction, number> = { cos: 0, sin: 1, tan: 2, arccos: 3, exp: 4, ln: 5 };
 
 function compareStrings(a: string, b: string): number {
   return a < b ? -1 : a > b ? 1 : 0;

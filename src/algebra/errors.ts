@@ -12,7 +12,8 @@ export type AlgebraErrorCode =
   | 'exponent-too-large'
   | 'exponent-not-integer'
   | 'number-too-large'
-  | 'invalid-number';
+  | 'invalid-number'
+  | 'out-of-domain';
 
 export class AlgebraError extends Error {
   readonly code: AlgebraErrorCode;
@@ -68,6 +69,11 @@ export function describeAlgebraError(
       return {
         de: `Eine Zahl ist zu groß (mehr als ${p('limit')} Stellen).`,
         en: `A number is too large (more than ${p('limit')} digits).`,
+      };
+    case 'out-of-domain':
+      return {
+        de: `${p('fn')} ist bei ${p('value')} nicht (reell) definiert.`,
+        en: `${p('fn')} is not defined (over the reals) at ${p('value')}.`,
       };
     case 'invalid-number':
       return {

@@ -14,6 +14,7 @@ export type {
   Term,
   TrigAtom,
   TrigFunction,
+  AngleFunction,
 } from './types';
 export type { Rational } from './rational';
 export { rat, fromDecimalString } from './rational';
@@ -53,7 +54,8 @@ export {
   freeSymbols,
 } from './scalar';
 export { sqrt, sqrtOf, sqrtRational } from './sqrt';
-export { cos, sin, tan, fromDegrees, toDegreesIfNice, asPiMultiple } from './trig';
+export { cos, sin, tan, fromDegrees, toDegreesIfNice, asPiMultiple, isAngleFunction } from './trig';
+export { arccos, exp, ln } from './transcendental';
 export { simplifyTrig } from './simplify-trig';
 export { toNumber, toDecimal } from './numeric';
 export type { DecimalOptions, SymbolValues } from './numeric';

@@ -27,7 +27,20 @@ function atomValue(a: Atom, values: SymbolValues | undefined): number | null {
     case 'trig': {
       const v = toNumber(a.arg, values);
       if (v === null) return null;
-      return a.fn === 'cos' ? Math.cos(v) : a.fn === 'sin' ? Math.sin(v) : Math.tan(v);
+      switch (a.fn) {
+        case 'cos':
+          return Math.cos(v);
+        case 'sin':
+          return Math.sin(v);
+        case 'tan':
+          return Math.tan(v);
+        case 'arccos':
+          return Math.acos(v);
+        case 'exp':
+          return Math.exp(v);
+        case 'ln':
+          return Math.log(v);
+      }
     }
   }
 }

@@ -28,7 +28,8 @@ const INFIX: PrintStyle = {
         base = `sqrt(${printer.polynomial(a.radicand)})`;
         break;
       case 'trig':
-        base = `${a.fn}(${printer.scalar(a.arg)})`;
+        // the language spells the natural logarithm log
+        base = `${a.fn === 'ln' ? 'log' : a.fn}(${printer.scalar(a.arg)})`;
         break;
     }
     return exp === 1 ? base : `${base}^${exp}`;

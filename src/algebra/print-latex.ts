@@ -7,7 +7,7 @@ import type { Scalar } from './types';
 import type { PrintOptions, PrintStyle } from './print-core';
 import { isBareSymbol, juxtaposesAfterNumber, makePrinter } from './print-core';
 import { layoutScalar } from './layout';
-import { toDegreesIfNice } from './trig';
+import { isAngleFunction, toDegreesIfNice } from './trig';
 import { degreesText } from './print-degrees';
 
 const GREEK_NAMES = [
@@ -152,7 +152,8 @@ const LATEX_STYLE: PrintStyle = {
         return power(`\\sqrt{${printer.polynomial(a.radicand)}}`, false, exp);
       case 'trig': {
         const fn = `\\${a.fn}${exp === 1 ? '' : `^{${exp}}`}`;
-        const degrees = printer.options.angles === 'degrees' ? toDegreesIfNice(a.arg) : null;
+        const degrees =
+          printer.options.angles === 'degrees' && isAngleFunction(a.fn) ? toDegreesIfNice(a.arg) : null;
         if (degrees !== null) {
           const separator = (printer.options.decimalSeparator ?? '.') === ',' ? '{,}' : '.';
           return `${fn}\\left(${degreesText(degrees, separator, '^{\\circ}')}\\right)`;

@@ -6,7 +6,7 @@ import type { Scalar } from './types';
 import type { PrintOptions, PrintStyle } from './print-core';
 import { isBareSymbol, juxtaposesAfterNumber, makePrinter } from './print-core';
 import { layoutPolynomial, layoutScalar } from './layout';
-import { toDegreesIfNice } from './trig';
+import { isAngleFunction, toDegreesIfNice } from './trig';
 import { degreesText } from './print-degrees';
 
 const SUPERSCRIPT: Record<string, string> = {
@@ -47,7 +47,8 @@ const TEXT_STYLE: PrintStyle = {
         return `√${group(printer.layout(l), !isBareSymbol(l))}${power}`;
       }
       case 'trig': {
-        const degrees = printer.options.angles === 'degrees' ? toDegreesIfNice(a.arg) : null;
+        const degrees =
+          printer.options.angles === 'degrees' && isAngleFunction(a.fn) ? toDegreesIfNice(a.arg) : null;
         if (degrees !== null)
           return `${a.fn}${power}(${degreesText(degrees, printer.options.decimalSeparator ?? '.', '°')})`;
         const l = layoutScalar(a.arg);

@@ -17,7 +17,7 @@ function squaredTrigArgs(s: Scalar): Scalar[] {
   for (const p of [s.num, s.den])
     for (const t of p)
       for (const f of t.factors)
-        if (f.atom.kind === 'trig' && f.atom.fn !== 'tan' && f.exp >= 2)
+        if (f.atom.kind === 'trig' && (f.atom.fn === 'sin' || f.atom.fn === 'cos') && f.exp >= 2)
           args.set(scalarKey(f.atom.arg), f.atom.arg);
   return [...args.entries()].sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0)).map(([, arg]) => arg);
 }

@@ -11,15 +11,32 @@
  * (cos(7π/8) = −cos(π/8)); other angles stay atoms with the sign of the angle normalized so that its
  * leading coefficient is positive: cos(−θ) = cos θ, sin(−θ) = −sin θ, tan(−θ) = −tan θ.
  */
-import type { Scalar, TrigFunction } from './types';
+import type { AngleFunction, Scalar, TrigFunction } from './types';
 import type { Rational } from './rational';
 import * as Q from './rational';
 import { AlgebraError } from './errors';
 import { trigAtom } from './atom';
 import { makeTerm } from './polynomial';
 import { polynomialScalar } from './fraction';
-import { PI, ZERO, ONE, add, div, fromRational, isNegativeLeading, isZero, mul, neg, ratio } from './scalar';
-import { sqrtOf } from './sqrt';
+import {
+  PI,
+  ZERO,
+  ONE,
+  add,
+  div,
+  fromRational,
+  isNegativeLeading,
+  isZero,
+  mul,
+  neg,
+  ratio,
+  sub,
+} from './scalar';
+import { sqrt, sqrtOf } from './sqrt';
+
+export function isAngleFunction(fn: TrigFunction): fn is AngleFunction {
+  return fn === 'cos' || fn === 'sin' || fn === 'tan';
+}
 
 /** cos(k·15°) for k = 0 … 6. */
 const COS_FIRST_QUADRANT: readonly Scalar[] = [
@@ -83,7 +100,28 @@ function reducedAtom(fn: TrigFunction, q: Rational): Scalar {
   return atomScalar(fn, piTimes(q), negative);
 }
 
-function trig(fn: TrigFunction, angle: Scalar): Scalar {
+/**
+ * The argument x when `angle` is exactly arccos(x) (one term, coefficient 1), else null: then
+ * cos(arccos x) = x, sin(arccos x) = √(1 − x²) (arccos takes values in [0, π], where sin ≥ 0).
+ */
+function arccosArgument(angle: Scalar): Scalar | null {
+  if (angle.den.length !== 1 || angle.num.length !== 1) return null;
+  const t = angle.num[0]!;
+  const f = t.factors[0];
+  if (!Q.isOne(t.coef) || t.radical !== 1n || t.factors.length !== 1 || f === undefined || f.exp !== 1)
+    return null;
+  return f.atom.kind === 'trig' && f.atom.fn === 'arccos' ? f.atom.arg : null;
+}
+
+function trig(fn: AngleFunction, angle: Scalar): Scalar {
+  const x = arccosArgument(angle);
+  if (x !== null) {
+    const sine = sqrt(sub(ONE, mul(x, x)));
+    if (fn === 'cos') return x;
+    if (fn === 'sin') return sine;
+    if (isZero(x)) throw new AlgebraError('tan-undefined', { angle: '90°' });
+    return div(sine, x);
+  }
   const q = asPiMultiple(angle);
   if (q !== null) {
     const twelfths = Q.mul(q, Q.rat(12));

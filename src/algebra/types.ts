@@ -7,7 +7,14 @@
  */
 import type { Rational } from './rational';
 
-export type TrigFunction = 'cos' | 'sin' | 'tan';
+/**
+ * The functions whose values at non-exact arguments are kept as atoms: the trig functions, and
+ * (for the polar form, log, exp and slerp of quaternions) arccos, exp and ln.
+ */
+export type TrigFunction = 'cos' | 'sin' | 'tan' | 'arccos' | 'exp' | 'ln';
+
+/** The trig functions proper, whose argument is an angle (printed in degrees on request). */
+export type AngleFunction = 'cos' | 'sin' | 'tan';
 
 interface AtomBase {
   /** canonical text of the atom, independent of creation order; used for ordering and equality */
@@ -27,7 +34,7 @@ export interface PiAtom extends AtomBase {
   readonly kind: 'pi';
 }
 
-/** cos, sin or tan of an angle that has no exact value here (cos θ, cos(π/8)). */
+/** cos, sin, tan, arccos, exp or ln of an argument that has no exact value here (cos θ, cos(π/8), arccos(1/3)). */
 export interface TrigAtom extends AtomBase {
   readonly kind: 'trig';
   readonly fn: TrigFunction;

@@ -1,0 +1,160 @@
+// The rotation matrix (paper §3.4), derived from q·p·q* with q = [s, (x, y, z)] and a general point
+// p = ui + vj + wk (u, v, w so as not to clash with q's x, y, z): the coefficient of u, v, w in each
+// component of p' is an entry; the unit condition s² + x² + y² + z² = 1 turns the diagonal into
+// 1 − 2(y² + z²) etc. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy).
+// Then the user's q is put in (divided by ‖q‖² when q is not a unit quaternion: q⁻¹ = q*/‖q‖²).
+import type { Scalar } from '../algebra';
+import { ONE, ZERO, add, div, int, isZero, mul, sub, sum, symbol } from '../algebra';
+import type { Expr } from './ast';
+import type { Display } from './display';
+import { conjD, exact, groupD, mark, matD, nameD, negD, powD, productD, sumD, vecD } from './display-build';
+import type { DeriveContext } from './derive-context';
+import { givenDisplay, introduceOperand, operandOf } from './derive-context';
+import { GIVEN, RESULT } from './derive-generic';
+import type { Quat4 } from './quaternion-exact';
+import { qConj, qMul, qNormSq, quat4 } from './quaternion-exact';
+import { conjugationMatrix, rotationMatrix } from './rotation-matrix';
+import type { Value } from './value';
+import { matrixValue } from './value';
+import { requireQuat } from './value-ops';
+
+const [S, X, Y, Z, U, V, W] = ['s', 'x', 'y', 'z', 'u', 'v', 'w'].map(symbol) as [
+  Scalar,
+  Scalar,
+  Scalar,
+  Scalar,
+  Scalar,
+  Scalar,
+  Scalar,
+];
+const GENERIC_Q: Quat4 = quat4(S, X, Y, Z);
+const POINT = [U, V, W] as const;
+
+/** The columns: q·i·q*, q·j·q*, q·k·q* (the coefficients of u, v, w). */
+function symbolicColumns(): Scalar[][] {
+  const units = [quat4(ZERO, ONE, ZERO, ZERO), quat4(ZERO, ZERO, ONE, ZERO), quat4(ZERO, ZERO, ZERO, ONE)];
+  return units.map((e) => {
+    const r = qMul(qMul(GENERIC_Q, e), qConj(GENERIC_Q));
+    return [r.x, r.y, r.z];
+  });
+}
+
+function sq(name: string): Display {
+  return powD(exact(symbol(name)), 2);
+}
+
+/** 1 − 2(a² + b²) */
+function unitDiagonal(a: string, b: string): Display {
+  return sumD([exact(ONE), negD(productD([exact(int(2)), groupD(sumD([sq(a), sq(b)]))], false))]);
+}
+
+/** 2(…) for an entry 2xy − 2sz */
+function twice(entry: Scalar): Display {
+  return productD([exact(int(2)), groupD(exact(div(entry, int(2))))], false);
+}
+
+export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
+  const { rec } = ctx;
+  rec.push('given', givenDisplay(node, ctx), GIVEN);
+  const arg = operandOf(node);
+  const { name, value } = introduceOperand(arg, ctx, 'q');
+  const q = requireQuat(value, arg, 'matrix');
+  const p = nameD('p');
+  const general = { type: 'pair', scalar: exact(S), vector: vecD([X, Y, Z].map(exact)) } as const;
+  rec.push(
+    'formula',
+    productD([
+      general,
+      sumD([
+        productD([exact(U), { type: 'unit', name: 'i' }], false),
+        productD([exact(V), { type: 'unit', name: 'j' }], false),
+        productD([exact(W), { type: 'unit', name: 'k' }], false),
+      ]),
+      conjD(general),
+    ]),
+    FORMULA,
+    {
+      lhs: productD([name, p, conjD(name)]),
+    },
+  );
+
+  // p' = q·p·q* for the general p, and its coefficients of u, v, w
+  const columns = symbolicColumns();
+  const full = qMul(qMul(GENERIC_Q, quat4(ZERO, U, V, W)), qConj(GENERIC_Q));
+  const entries = [0, 1, 2].map((r) => [0, 1, 2].map((c) => columns[c]![r]!));
+  const rows = [full.x, full.y, full.z];
+  rows.forEach((component, r) => {
+    const rebuilt = sum(POINT.map((t, c) => mul(entries[r]![c]!, t)));
+    if (!isZero(sub(component, rebuilt))) throw new Error('matrix entries do not rebuild q·p·q*');
+  });
+  if (!isZero(full.s)) throw new Error('q·p·q* has a real part');
+  const closed = conjugationMatrix(GENERIC_Q);
+  if (!closed.every((row, r) => row.every((e, c) => isZero(sub(e, entries[r]![c]!)))))
+    throw new Error('entries differ from the closed form');
+  const collected = vecD(
+    entries.map((row, r) =>
+      sumD(row.map((e, c) => mark(`m${r}${c}`, productD([groupD(exact(e)), exact(POINT[c]!)], false)))),
+    ),
+  );
+  const ids = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => `m${r}${c}`));
+  rec.push('collect', collected, COLLECT, { lhs: nameD("p'"), touched: ids });
+  rec.push(
+    'matrix-entry',
+    matD(entries.map((row, r) => row.map((e, c) => mark(`m${r}${c}`, exact(e))))),
+    ENTRIES,
+    {
+      touched: ids,
+    },
+  );
+
+  // the unit condition on the diagonal: s² + x² − y² − z² − (1 − 2(y² + z²)) = ‖q‖² − 1
+  const unitCondition = sub(qNormSq(GENERIC_Q), ONE);
+  const others: [string, string][] = [
+    ['y', 'z'],
+    ['x', 'z'],
+    ['x', 'y'],
+  ];
+  const diagonalForm = (r: number): Scalar => {
+    const [a, b] = others[r]!;
+    return sub(ONE, mul(int(2), add(mul(symbol(a), symbol(a)), mul(symbol(b), symbol(b)))));
+  };
+  for (let r = 0; r < 3; r++)
+    if (!isZero(sub(sub(entries[r]![r]!, diagonalForm(r)), unitCondition)))
+      throw new Error('diagonal entry is not 1 − 2(…) under the unit condition');
+  const paperForm = matD(
+    entries.map((row, r) =>
+      row.map((e, c) => mark(`m${r}${c}`, r === c ? unitDiagonal(...others[r]!) : twice(e))),
+    ),
+  );
+  rec.push('pythagoras', paperForm, PYTHAGORAS, { touched: ['m00', 'm11', 'm22', 'm02'] });
+
+  const m = rotationMatrix(q);
+  const unit = isZero(sub(qNormSq(q), ONE));
+  rec.push('substitute', matD(m.map((row) => row.map(exact))), unit ? INSERT_UNIT : INSERT, {
+    lhs: nameD('R'),
+  });
+  rec.push('result', matD(m.map((row) => row.map(exact))), RESULT);
+  return matrixValue(m);
+}
+
+const FORMULA = {
+  de: 'Die Matrix der Drehung p ↦ q·p·q*: q = [s, (x, y, z)] und einen allgemeinen Punkt p = ui + vj + wk einsetzen',
+  en: 'The matrix of the rotation p ↦ q·p·q*: insert q = [s, (x, y, z)] and a general point p = ui + vj + wk',
+};
+const COLLECT = {
+  de: 'Ausmultiplizieren (wie bei q·p·q*) und jede Komponente nach u, v, w ordnen; der Realteil ist 0',
+  en: 'Expand (as for q·p·q*) and order each component by u, v, w; the real part is 0',
+};
+const ENTRIES = {
+  de: 'Die Koeffizienten von u, v, w in Zeile r sind die Einträge (r, 1), (r, 2), (r, 3): p′ = R·(u, v, w)',
+  en: 'The coefficients of u, v, w in row r are the entries (r, 1), (r, 2), (r, 3): p′ = R·(u, v, w)',
+};
+const PYTHAGORAS = {
+  de: 'Mit s² + x² + y² + z² = 1 (Einheitsquaternion) wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
+  en: 'With s² + x² + y² + z² = 1 (a unit quaternion) s² + x² − y² − z² becomes 1 − 2(y² + z²), and likewise the other diagonal entries. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)',
+};
+const INSERT_UNIT = { de: 'q einsetzen', en: 'Insert q' };
+const INSERT = {
+  de: 'q einsetzen; q ist kein Einheitsquaternion, daher durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
+  en: 'Insert q; q is not a unit quaternion, so divide by ‖q‖² (q⁻¹ = q*/‖q‖²)',
+};

@@ -1,0 +1,59 @@
+// The norm (paper §2.5): ‖q‖ = √(s² + x² + y² + z²), and the unit check ‖q‖ = 1.
+import type { Scalar } from '../algebra';
+import { ONE, freeSymbols, isNegativeLeading, isOne, isSum, mul, sqrt, sum } from '../algebra';
+import type { Expr } from './ast';
+import type { Display } from './display';
+import { exact, groupD, normD, powD, rel, sqrtD, sumD } from './display-build';
+import type { DeriveContext } from './derive-context';
+import { givenDisplay, introduceOperand, operandOf } from './derive-context';
+import { GIVEN, RESULT } from './derive-generic';
+import type { Value } from './value';
+import { scalarValue, valueComponents } from './value';
+
+/** c² with parentheses around a negative or compound c: (−2)², (a + b)². */
+export function squareD(c: Scalar): Display {
+  return powD(isNegativeLeading(c) || isSum(c) ? groupD(exact(c)) : exact(c), 2);
+}
+
+/** s² + x² + y² + z² as shown, and its value. */
+export function sumOfSquares(components: readonly Scalar[]): { shown: Display; value: Scalar } {
+  return { shown: sumD(components.map(squareD)), value: sum(components.map((c) => mul(c, c))) };
+}
+
+export function deriveNorm(node: Expr, ctx: DeriveContext): Value {
+  const { rec } = ctx;
+  rec.push('given', givenDisplay(node, ctx), GIVEN);
+  const { name, value: operand } = introduceOperand(operandOf(node), ctx, 'q');
+  const { shown, value: squares } = sumOfSquares(valueComponents(operand));
+  const lhs = normD(name);
+  rec.push('norm', sqrtD(shown), NORM, { lhs });
+  const norm = sqrt(squares);
+  rec.push('simplify', sqrtD(exact(squares)), SQUARES);
+  rec.pushIfChanged('simplify', exact(norm), ROOT);
+  rec.push('unit-check', ...unitCheck(lhs, squares));
+  rec.push('result', exact(norm), RESULT);
+  return scalarValue(norm);
+}
+
+/** ‖q‖ = 1 exactly when ‖q‖² = 1: decided for numbers, stated as a condition for symbols. */
+export function unitCheck(
+  lhs: Display,
+  squares: Scalar,
+): [rule: Display, explanation: { de: string; en: string }] {
+  if (isOne(squares)) return [rel(lhs, '=', exact(ONE)), IS_UNIT];
+  if (freeSymbols(squares).size > 0) return [rel(exact(squares), '=', exact(ONE)), CONDITION];
+  return [rel(lhs, '≠', exact(ONE)), NOT_UNIT];
+}
+
+const NORM = {
+  de: 'Betrag: ‖q‖ = √(s² + x² + y² + z²) (§2.5)',
+  en: 'Norm: ‖q‖ = √(s² + x² + y² + z²) (§2.5)',
+};
+const SQUARES = { de: 'Quadrate addieren', en: 'Add the squares' };
+const ROOT = { de: 'Wurzel vereinfachen', en: 'Simplify the root' };
+const IS_UNIT = { de: 'Einheitsquaternion: ‖q‖ = 1', en: 'A unit quaternion: ‖q‖ = 1' };
+const NOT_UNIT = { de: 'Kein Einheitsquaternion: ‖q‖ ≠ 1', en: 'Not a unit quaternion: ‖q‖ ≠ 1' };
+const CONDITION = {
+  de: 'Einheitsquaternion genau dann, wenn diese Summe der Quadrate 1 ist',
+  en: 'A unit quaternion exactly when this sum of squares is 1',
+};

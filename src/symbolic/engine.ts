@@ -1,0 +1,134 @@
+// The calculator's one entry point: text in, a Calculation out (value, derivation, bindings) or an
+// error with its source range. Never throws: parse errors come from the parser as values,
+// evaluation errors as EvalFailures caught here, and any bug as an 'internal-error'.
+import type { Bilingual } from '../i18n/lang';
+import { parse } from './parser';
+import type { Statement } from './ast';
+import type { Derivation } from './derivation';
+import { StepRecorder } from './derivation';
+import type { DeriveContext } from './derive-context';
+import { derive } from './derive';
+import { deriveGeneric } from './derive-generic';
+import { astToDisplay } from './display-ast';
+import { nameD } from './display-build';
+import type { EngineError } from './engine-error';
+import { EvalFailure, fromAlgebraError } from './engine-error';
+import type { Binding } from './evaluate';
+import { evaluate } from './evaluate';
+import type { Value } from './value';
+import { valueToDisplay } from './value';
+import { sameDisplay } from './derivation';
+
+export type { EngineError } from './engine-error';
+
+export type Calculation =
+  | {
+      readonly ok: true;
+      readonly input: string;
+      readonly value: Value;
+      readonly derivation: Derivation;
+      readonly bindings: ReadonlyMap<string, Value>;
+    }
+  | { readonly ok: false; readonly input: string; readonly error: EngineError };
+
+function failure(input: string, error: EngineError): Calculation {
+  return { ok: false, input, error };
+}
+
+/** The steps of an assignment q = …: the expression as given, then its value. */
+function recordAssignment(
+  name: string,
+  valueExpr: Statement['value'],
+  value: Value,
+  ctx: DeriveContext,
+): void {
+  const given = astToDisplay(valueExpr, ctx.env);
+  ctx.rec.push('given', given, { de: `Gegeben: ${name}`, en: `Given: ${name}` }, { lhs: nameD(name) });
+  const shown = valueToDisplay(value);
+  if (!sameDisplay(given, shown))
+    ctx.rec.push(
+      'evaluate',
+      shown,
+      { de: `${name} ausrechnen`, en: `Compute ${name}` },
+      { lhs: nameD(name) },
+    );
+}
+
+/** Derives the last statement; a derivation that fails after the value is known falls back to the generic one. */
+function deriveLast(
+  statement: Statement,
+  ctx: DeriveContext,
+  env: Map<string, Binding>,
+): { value: Value; title: Bilingual } {
+  const lhs = statement.type === 'assign' ? nameD(statement.name) : undefined;
+  const value = evaluate(statement.value, ctx.env); // errors of the expression itself, at their node
+  const fresh = (): DeriveContext => ({ ...ctx, rec: new StepRecorder() });
+  let attempt = fresh();
+  let title: Bilingual;
+  try {
+    title = derive(statement.value, attempt).title;
+  } catch {
+    // a limit hit while showing the working (not while computing the value): show less working
+    attempt = fresh();
+    title = { de: 'Auswertung', en: 'Evaluation' };
+    try {
+      deriveGeneric(statement.value, attempt, lhs ? { lhs } : {});
+    } catch {
+      attempt = fresh();
+      attempt.rec.push(
+        'given',
+        astToDisplay(statement.value, ctx.env),
+        { de: 'Gegeben', en: 'Given' },
+        lhs ? { lhs } : {},
+      );
+      attempt.rec.push('result', valueToDisplay(value), { de: 'Ergebnis', en: 'Result' });
+    }
+  }
+  ctx.rec.append(attempt.rec.steps);
+  if (statement.type === 'assign') env.set(statement.name, { value, expr: statement.value });
+  return { value, title };
+}
+
+/**
+ * Parses and evaluates `input` (one or more statements; assignments bind names for the ones after
+ * them) and derives the last statement step by step. Never throws.
+ * @example calculate('(1 + j + k)(1 + i)') // value 1 + i + 2j, a multiplication in three stages
+ */
+export function calculate(input: string): Calculation {
+  try {
+    const parsed = parse(input);
+    if (!parsed.ok) return failure(input, parsed.error);
+    const statements = parsed.program.statements;
+    const last = statements[statements.length - 1];
+    if (last === undefined)
+      return failure(input, { code: 'empty-input', start: 0, end: input.length, params: {} });
+    const env = new Map<string, Binding>();
+    const rec = new StepRecorder();
+    const ctx: DeriveContext = { input, env, rec };
+    for (const statement of statements.slice(0, -1)) {
+      const value = evaluate(statement.value, env);
+      if (statement.type === 'assign') {
+        recordAssignment(statement.name, statement.value, value, ctx);
+        env.set(statement.name, { value, expr: statement.value });
+      } else {
+        rec.push(
+          'evaluate',
+          valueToDisplay(value),
+          { de: 'Nebenrechnung', en: 'Side calculation' },
+          {
+            lhs: astToDisplay(statement.value, env),
+          },
+        );
+      }
+    }
+    const { value, title } = deriveLast(last, ctx, env);
+    const bindings = new Map<string, Value>([...env].map(([name, b]) => [name, b.value]));
+    return { ok: true, input, value, derivation: { title, steps: rec.steps }, bindings };
+  } catch (e) {
+    if (e instanceof EvalFailure) return failure(input, e.error);
+    const converted = fromAlgebraError(e, { start: 0, end: input.length });
+    if (converted !== null) return failure(input, converted.error);
+    const detail = e instanceof Error ? e.message : 'unknown';
+    return failure(input, { code: 'internal-error', start: 0, end: input.length, params: { detail } });
+  }
+}
