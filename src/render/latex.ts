@@ -159,7 +159,8 @@ export function derivationRows(der: Derivation, opts: Partial<DerivationLatexOpt
       rows.push(
         `${displayToLatex(left, o)} &${LATEX_STYLE.relation[op]} ${displayToLatex(right, o)}${note(st)}`,
       );
-      lineOpen = true;
+      // a = b = c continues a working; a ≠ b = c would say something else
+      lineOpen = op !== '≠';
     } else if (pending !== null) {
       rows.push(`${pending} &= ${expr}${note(st)}`);
       pending = null;

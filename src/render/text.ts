@@ -146,6 +146,8 @@ export function derivationToText(der: Derivation, opts: Partial<RenderOptions> =
       flush();
       const { left, op, right } = st.expr;
       startLine(show(st, left), `${op} ${show(st, right)}`, [st]);
+      // a = b = c continues a working; a ≠ b = c would say something else
+      lineOpen = op !== '≠';
     } else if (pending !== null) {
       const first: { text: string; step: Step } = pending;
       pending = null;
