@@ -118,7 +118,10 @@ export interface BinaryNode extends Span {
   readonly implicit: boolean;
 }
 
-/** `q^2`, `q^-1`, `q²`, `q⁻¹`, and `cos²(x)` (base: the call). */
+/**
+ * `q^2`, `q^-1`, `q²`, `q⁻¹`, and `cos²(x)`: there the base is the call, whose span covers the whole
+ * `cos²(x)`, so the exponent lies inside its base's span (the only overlap of sibling spans).
+ */
 export interface PowerNode extends Span {
   readonly type: 'power';
   readonly base: Expr;

@@ -339,7 +339,10 @@ export function tokenize(input: string): Token[] {
       // subscript and primes of a single-letter symbol
       let subscript: string | null = null;
       if (input[pos] === '_') {
-        if (!isDigit(input[pos + 1])) return fail(parseError('bad-subscript', pos, pos + 1));
+        if (!isDigit(input[pos + 1])) {
+          push(pieceToken(last, input, null, 0, pos));
+          return fail(parseError('bad-subscript', pos, pos + 1));
+        }
         const subStart = pos + 1;
         pos = subStart;
         while (isDigit(input[pos])) pos += 1;

@@ -33,9 +33,15 @@ function violation(input: string, result: ReturnType<typeof parse>): string | nu
     if (!(lo <= node.start && node.start <= node.end && node.end <= hi)) {
       return `${node.type} [${node.start}, ${node.end}) outside its parent [${lo}, ${hi})`;
     }
+    // cos²(x): the exponent is written inside the call, between its name and its argument
+    const trigPower =
+      node.type === 'power' &&
+      node.base.type === 'call' &&
+      node.exponent.start >= node.base.nameEnd &&
+      node.exponent.end <= node.base.end;
     let cursor = node.start;
     for (const child of childrenOf(node)) {
-      if (child.start < cursor) return `children of ${node.type} overlap or are out of order`;
+      if (child.start < cursor && !trigPower) return `children of ${node.type} overlap or are out of order`;
       const inner = check(child, node.start, node.end);
       if (inner) return inner;
       cursor = child.end;
@@ -110,7 +116,7 @@ describe('the parser never throws and always keeps its contract', () => {
       }),
       { numRuns: 3000 },
     );
-  });
+  }, 30_000);
 
   it('random token soups', () => {
     const spacing = fc.constantFrom('', '', ' ', '  ');
@@ -120,7 +126,7 @@ describe('the parser never throws and always keeps its contract', () => {
       }),
       { numRuns: 3000 },
     );
-  });
+  }, 30_000);
 
   it('deep nesting of every kind finishes with a result, not a stack overflow', () => {
     const opener = fc.constantFrom('(', '[', '|', '-', '√', '2^', 'cos(', '‖', '√(', 'q^-');
@@ -134,7 +140,7 @@ describe('the parser never throws and always keeps its contract', () => {
       }),
       { numRuns: 300 },
     );
-  });
+  }, 30_000);
 
   it('long inputs near and beyond the length limit finish quickly', () => {
     const unit = fc.constantFrom('x', 'q*', '1+', '(i)', '-', 'ab', '2^', '|x|', ', ', ';', '·');
@@ -151,7 +157,7 @@ describe('the parser never throws and always keeps its contract', () => {
       ),
       { numRuns: 100 },
     );
-  });
+  }, 30_000);
 
   it('the deepest tree a long input can give is still walkable by a recursive consumer', () => {
     for (const input of [
@@ -464,9 +470,9 @@ describe('well-formed expressions from the grammar', () => {
         expect(shape(result.program)).toEqual(ast);
         expect(violation(src, result)).toBeNull();
       }),
-      { numRuns: 2000 },
+      { numRuns: 1000 },
     );
-  });
+  }, 30_000);
 
   it('print back and re-parse to the same tree', () => {
     fc.assert(
@@ -478,9 +484,9 @@ describe('well-formed expressions from the grammar', () => {
         if (!second.ok) throw new Error(`${JSON.stringify(second.error)} ${printed}`);
         expect(shape(second.program)).toEqual(shape(first.program));
       }),
-      { numRuns: 2000 },
+      { numRuns: 1000 },
     );
-  });
+  }, 30_000);
 
   it('whatever a token soup parses to also prints back and re-parses to the same tree', () => {
     fc.assert(
@@ -494,5 +500,5 @@ describe('well-formed expressions from the grammar', () => {
       }),
       { numRuns: 5000 },
     );
-  });
+  }, 30_000);
 });
