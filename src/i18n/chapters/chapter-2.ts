@@ -158,8 +158,8 @@ export const chapter2: Chapter = {
         ),
         paperCheck('2.4'),
         paragraph(
-          r`Drei Eigenschaften braucht man später. Zweimal konjugieren gibt $q$ zurück, $(q^*)^* = q$. Das Produkt einer Quaternion mit ihrer Konjugierten ist reell, nämlich die Summe der Quadrate: $q\,q^* = q^*\,q = s^2 + x^2 + y^2 + z^2$ (die Vektorteile heben sich auf, weil $\mathbf v \times \mathbf v = 0$). Und die Konjugierte eines Produkts ist das Produkt der Konjugierten in umgekehrter Reihenfolge:`,
-          r`Three properties are needed later. Conjugating twice gives $q$ back, $(q^*)^* = q$. The product of a quaternion with its conjugate is real, namely the sum of squares: $q\,q^* = q^*\,q = s^2 + x^2 + y^2 + z^2$ (the vector parts cancel because $\mathbf v \times \mathbf v = 0$). And the conjugate of a product is the product of the conjugates in the reverse order:`,
+          r`Drei Eigenschaften braucht man später. Zweimal konjugieren gibt $q$ zurück, $(q^*)^* = q$. Das Produkt einer Quaternion mit ihrer Konjugierten ist reell, nämlich die Summe der Quadrate: $q\,q^* = q^*\,q = s^2 + x^2 + y^2 + z^2$ (im Vektorteil heben sich $s\,\mathbf v$ und $-s\,\mathbf v$ auf, und $\mathbf v \times \mathbf v = 0$). Und die Konjugierte eines Produkts ist das Produkt der Konjugierten in umgekehrter Reihenfolge:`,
+          r`Three properties are needed later. Conjugating twice gives $q$ back, $(q^*)^* = q$. The product of a quaternion with its conjugate is real, namely the sum of squares: $q\,q^* = q^*\,q = s^2 + x^2 + y^2 + z^2$ (in the vector part $s\,\mathbf v$ and $-s\,\mathbf v$ cancel, and $\mathbf v \times \mathbf v = 0$). And the conjugate of a product is the product of the conjugates in the reverse order:`,
         ),
         formula(r`(q\,q')^* = q'^*\, q^*`),
         example(r`[1, (2, 3, 4)] · conj([1, (2, 3, 4)])`, {

@@ -59,8 +59,8 @@ export const chapter3: Chapter = {
         ),
         formula(r`q = \Bigl[\cos\frac{\theta}{2},\; \sin\frac{\theta}{2}\,\hat{\mathbf n}\Bigr]`),
         paragraph(
-          r`Der halbe Winkel kommt daher, dass $q$ zweimal im Produkt steht, einmal links und einmal (konjugiert) rechts; jede Seite dreht um $\theta/2$. Der Winkel $\theta$ der Polarform aus 3.1 ist also der halbe Drehwinkel. Gedreht wird nach der Rechte-Hand-Regel: Zeigt der Daumen der rechten Hand in Richtung $\hat{\mathbf n}$, zeigen die gekrümmten Finger die Drehrichtung für positives $\theta$. Ausgeschrieben ist das die Formel von Rodrigues:`,
-          r`The half angle appears because $q$ stands twice in the product, once on the left and once (conjugated) on the right; each side turns by $\theta/2$. So the angle $\theta$ of the polar form in 3.1 is half the angle of rotation. The sense of rotation follows the right-hand rule: with the right thumb along $\hat{\mathbf n}$, the curled fingers show the direction for positive $\theta$. Written out, this is Rodrigues' formula:`,
+          r`Der halbe Winkel kommt daher, dass $q$ zweimal im Produkt steht, einmal links und einmal (konjugiert) rechts; anschaulich trägt jede Seite $\theta/2$ bei. Der Winkel $\theta$ der Polarform aus 3.1 ist also der halbe Drehwinkel. Gedreht wird nach der Rechte-Hand-Regel: Zeigt der Daumen der rechten Hand in Richtung $\hat{\mathbf n}$, zeigen die gekrümmten Finger die Drehrichtung für positives $\theta$. Ausgeschrieben ist das die Formel von Rodrigues:`,
+          r`The half angle appears because $q$ stands twice in the product, once on the left and once (conjugated) on the right; roughly speaking, each side contributes $\theta/2$. So the angle $\theta$ of the polar form in 3.1 is half the angle of rotation. The sense of rotation follows the right-hand rule: with the right thumb along $\hat{\mathbf n}$, the curled fingers show the direction for positive $\theta$. Written out, this is Rodrigues' formula:`,
         ),
         formula(
           r`q\,p\,q^* = \mathbf p \cos\theta + (\hat{\mathbf n} \times \mathbf p) \sin\theta + \hat{\mathbf n}\,(\hat{\mathbf n} \cdot \mathbf p)(1 - \cos\theta)`,
@@ -196,8 +196,8 @@ export const chapter3: Chapter = {
           r`The diagonal first comes out as $s^2 + x^2 - y^2 - z^2$ and so on; with $s^2 + x^2 + y^2 + z^2 = 1$ it becomes $1 - 2(y^2 + z^2)$. The matrix is built from quadratic expressions in $s, x, y, z$ and needs no trigonometric function itself; sine and cosine only appear in $q$, when it is built from an axis and an angle.`,
         ),
         example(r`matrix(s + xi + yj + zk)`, {
-          de: 'Die Matrix aus q·p·q* mit symbolischem q, Eintrag für Eintrag.',
-          en: 'The matrix from q·p·q* with a symbolic q, entry by entry.',
+          de: 'Für ein allgemeines q rechnet der Rechner q·p·q⁻¹, darum steht unter jedem Eintrag ‖q‖² = s² + x² + y² + z²; für eine Einheitsquaternion ist das 1.',
+          en: 'For a general q the calculator computes q·p·q⁻¹, so every entry is divided by ‖q‖² = s² + x² + y² + z²; for a unit quaternion that is 1.',
         }),
         paragraph(
           r`Zur Probe mit dem Beispiel aus 3.3: Für $q = \cos 30^\circ - \tfrac12 k$ ist $s = \tfrac{\sqrt 3}{2}$, $z = -\tfrac12$ und $x = y = 0$. Die Matrix hat die Spalten $(\tfrac12, -\tfrac{\sqrt 3}{2}, 0)$, $(\tfrac{\sqrt 3}{2}, \tfrac12, 0)$, $(0, 0, 1)$ und bildet $(0, 2, 6)$ auf $(\sqrt 3, 1, 6)$ ab.`,
