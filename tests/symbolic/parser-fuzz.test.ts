@@ -152,7 +152,8 @@ describe('the parser never throws and always keeps its contract', () => {
           const input = piece.repeat(Math.ceil(length / piece.length)).slice(0, length);
           const t0 = performance.now();
           expectContract(input);
-          expect(performance.now() - t0).toBeLessThan(500);
+          // a guard against hangs (the benchmark measures speed): generous, since test files run in parallel
+          expect(performance.now() - t0).toBeLessThan(2000);
         },
       ),
       { numRuns: 100 },
