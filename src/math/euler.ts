@@ -127,7 +127,9 @@ function mulByAxis(axis: number, c: number, s: number): void {
  */
 export function fromEuler(e: EulerAngles): Quat {
   const { i, j, third } = SPECS[e.sequence];
-  const [a1, a2, a3] = e.angles;
+  const a1 = e.angles[0],
+    a2 = e.angles[1],
+    a3 = e.angles[2];
   scratch[0] = 1;
   scratch[1] = 0;
   scratch[2] = 0;
@@ -149,7 +151,9 @@ export function fromEuler(e: EulerAngles): Quat {
  * (R₁(a₁)·R₂(a₂)·R₃(a₃) intrinsic, R₃(a₃)·R₂(a₂)·R₁(a₁) extrinsic), computed without quaternions.
  */
 export function eulerToMat3(e: EulerAngles): Mat3 {
-  const [a1, a2, a3] = e.angles;
+  const a1 = e.angles[0],
+    a2 = e.angles[1],
+    a3 = e.angles[2];
   const r1 = axisRotationMat3(e.sequence[0] as AxisName, a1);
   const r2 = axisRotationMat3(e.sequence[1] as AxisName, a2);
   const r3 = axisRotationMat3(e.sequence[2] as AxisName, a3);

@@ -4,15 +4,16 @@
  * Dam, Koch, Lillholm 1998 ("Quaternions, Interpolation and Animation", the paper's source [5]).
  * Inputs are unit quaternions; results are normalized.
  */
-import { exp, inverse, log, mul, quat, add, scale } from './quat';
+import { add, exp, inverse, log, mul, scale } from './quat';
 import type { Quat } from './quat';
 
 /**
- * Weights and result of slerp from a to ±b. With Ω the angle between a and b' (b' = b, or −b when
- * `shortest` and a·b < 0), slerp(a, b', t) = a·sin((1−t)Ω)/sin Ω + b'·sin(tΩ)/sin Ω.
- * Ω is taken as 2·atan2(|a − b'|, |a + b'|), accurate to the last bit also for nearly equal
- * inputs, where acos(a·b) loses half its digits; below Ω = 1e-9 (where sin(tΩ)/sin Ω = t to
- * double precision) the weights are (1 − t, t).
+ * slerp from a to b' (b' = b, or −b when `shortest` and a·b < 0) with Ω the angle between them:
+ * slerp(a, b', t) = [a·sin((1−t)Ω) + b'·sin(tΩ)]/sin Ω.
+ * Ω is taken as 2·atan2(|a − b'|, |a + b'|), accurate to the last bit also for nearly equal inputs,
+ * where acos(a·b) loses half its digits. The common factor 1/sin Ω is dropped because the result is
+ * normalized anyway, so nothing is divided by a tiny sin Ω; below Ω = 1e-9 (where
+ * sin(tΩ)/sin Ω = t to double precision) the weights are (1 − t, t).
  */
 function slerpWith(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
   const sign = shortest && a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1;
@@ -39,16 +40,16 @@ function slerpWith(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
     wa = 1 - t;
     wb = t;
   } else {
-    const sinOmega = Math.sin(omega);
-    wa = Math.sin((1 - t) * omega) / sinOmega;
-    wb = Math.sin(t * omega) / sinOmega;
+    wa = Math.sin((1 - t) * omega);
+    wb = Math.sin(t * omega);
   }
   const s = wa * a.s + wb * bs,
     x = wa * a.x + wb * bx,
     y = wa * a.y + wb * by,
     z = wa * a.z + wb * bz;
   const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
-  return quat(s * k, x * k, y * k, z * k);
+  // an object literal, the same plain value `quat` builds, without the call (hot path)
+  return { s: s * k, x: x * k, y: y * k, z: z * k };
 }
 
 /**
@@ -84,7 +85,7 @@ export function nlerp(a: Quat, b: Quat, t: number): Quat {
     z = wa * a.z + wb * b.z;
   const n = Math.sqrt(s * s + x * x + y * y + z * z);
   if (n === 0) throw new Error('nlerp of opposite quaternions at t = 1/2 has no direction');
-  return quat(s / n, x / n, y / n, z / n);
+  return { s: s / n, x: x / n, y: y / n, z: z / n };
 }
 
 /**

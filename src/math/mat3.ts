@@ -33,8 +33,11 @@ export function entry3(m: Mat3, r: number, c: number): number {
 
 /** Product a·b of 3×3 matrices: (ab)ᵣ꜀ = Σₖ aᵣₖ·bₖ꜀. */
 export function mulMat3(a: Mat3, b: Mat3): Mat3 {
-  const [a0, a1, a2, a3, a4, a5, a6, a7, a8] = a;
-  const [b0, b1, b2, b3, b4, b5, b6, b7, b8] = b;
+  // indexed reads, not array destructuring (which goes through the iterator protocol)
+  // prettier-ignore
+  const a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4], a5 = a[5], a6 = a[6], a7 = a[7], a8 = a[8];
+  // prettier-ignore
+  const b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3], b4 = b[4], b5 = b[5], b6 = b[6], b7 = b[7], b8 = b[8];
   return [
     a0 * b0 + a1 * b3 + a2 * b6,
     a0 * b1 + a1 * b4 + a2 * b7,
@@ -55,8 +58,11 @@ export function transposeMat3(m: Mat3): Mat3 {
 
 /** Determinant by the rule of Sarrus: +1 for a rotation, −1 for a reflection. */
 export function detMat3(m: Mat3): number {
-  const [a, b, c, d, e, f, g, h, i] = m;
-  return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+  return (
+    m[0] * (m[4] * m[8] - m[5] * m[7]) -
+    m[1] * (m[3] * m[8] - m[5] * m[6]) +
+    m[2] * (m[3] * m[7] - m[4] * m[6])
+  );
 }
 
 /** M·v for a column vector v. */
@@ -68,17 +74,22 @@ export function mulMat3Vec3(m: Mat3, v: Vec3): Vec3 {
   );
 }
 
-/** Largest deviation max |(MᵀM − I)ᵣ꜀| of M from orthonormality (0 for an exact rotation or reflection). */
+/**
+ * Largest deviation max |(MᵀM − I)ᵣ꜀| of M from orthonormality (0 for an exact rotation or
+ * reflection); NaN entries give NaN. Written out (6 dot products of columns) because `fromMat3` runs it
+ * on every call.
+ */
 export function orthonormalityError(m: Mat3): number {
-  let worst = 0;
-  for (let r = 0; r < 3; r++) {
-    for (let c = r; c < 3; c++) {
-      // (MᵀM)ᵣ꜀ = column r · column c
-      const d = m[r]! * m[c]! + m[3 + r]! * m[3 + c]! + m[6 + r]! * m[6 + c]! - (r === c ? 1 : 0);
-      worst = Math.max(worst, Math.abs(d));
-    }
-  }
-  return worst;
+  // prettier-ignore
+  const a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5], g = m[6], h = m[7], i = m[8];
+  // (MᵀM)ᵣ꜀ = column r · column c; columns are (a, d, g), (b, e, h), (c, f, i)
+  const e00 = Math.abs(a * a + d * d + g * g - 1);
+  const e11 = Math.abs(b * b + e * e + h * h - 1);
+  const e22 = Math.abs(c * c + f * f + i * i - 1);
+  const e01 = Math.abs(a * b + d * e + g * h);
+  const e02 = Math.abs(a * c + d * f + g * i);
+  const e12 = Math.abs(b * c + e * f + h * i);
+  return Math.max(e00, e11, e22, e01, e02, e12);
 }
 
 /** True when MᵀM = I within `tolerance` per entry (rotations and reflections both pass; see `detMat3`). */

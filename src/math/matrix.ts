@@ -2,7 +2,6 @@
  * Quaternion ↔ rotation matrix (paper §3.4). Matrices are row-major and act on column vectors
  * (see `mat3.ts`), so toMat3(q)·v = q·v·q⁻¹ and toMat3(q₂·q₁) = toMat3(q₂)·toMat3(q₁).
  */
-import { normSq, quat } from './quat';
 import type { Quat } from './quat';
 import { detMat3, mat3FromMat4, orthonormalityError } from './mat3';
 import type { Mat3, Mat4 } from './mat3';
@@ -20,7 +19,7 @@ import type { Mat3, Mat4 } from './mat3';
  * @throws Error for the zero quaternion.
  */
 export function toMat3(q: Quat): Mat3 {
-  const n2 = normSq(q);
+  const n2 = q.s * q.s + q.x * q.x + q.y * q.y + q.z * q.z;
   if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
   const k = 2 / n2;
   const { s, x, y, z } = q;
@@ -44,7 +43,7 @@ export function toMat3(q: Quat): Mat3 {
  * @throws Error for the zero quaternion.
  */
 export function toMat4(q: Quat): Mat4 {
-  const n2 = normSq(q);
+  const n2 = q.s * q.s + q.x * q.x + q.y * q.y + q.z * q.z;
   if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
   const k = 2 / n2;
   const { s, x, y, z } = q;
@@ -100,7 +99,9 @@ export function fromMat3(m: Mat3, tolerance: number = DEFAULT_MATRIX_TOLERANCE):
 
 /** Shepperd's branch selection and formulas (see {@link fromMat3}); m must be a rotation. */
 function shepperd(m: Mat3): Quat {
-  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
+  // indexed reads, not array destructuring (which goes through the iterator protocol)
+  // prettier-ignore
+  const m00 = m[0], m01 = m[1], m02 = m[2], m10 = m[3], m11 = m[4], m12 = m[5], m20 = m[6], m21 = m[7], m22 = m[8];
   const trace = m00 + m11 + m22;
   let s: number, x: number, y: number, z: number;
   if (trace >= m00 && trace >= m11 && trace >= m22) {
@@ -131,7 +132,8 @@ function shepperd(m: Mat3): Quat {
   // Normalize (the input is orthonormal only within the tolerance) and pick the sign with s ≥ 0.
   const n = Math.sqrt(s * s + x * x + y * y + z * z);
   const k = s < 0 ? -1 / n : 1 / n;
-  return quat(s * k, x * k, y * k, z * k);
+  // an object literal, the same plain value `quat` builds, without the call (hot path)
+  return { s: s * k, x: x * k, y: y * k, z: z * k };
 }
 
 /** {@link fromMat3} applied to the upper-left 3×3 block of a 4×4 matrix (the translation is ignored). */

@@ -1,10 +1,11 @@
 /**
  * Rotating vectors with quaternions (paper §3.2): p' = q·p·q⁻¹ with p = [0, v] a pure quaternion.
  */
-import { normSq, quat } from './quat';
 import type { Quat } from './quat';
-import { vec3 } from './vec3';
 import type { Vec3 } from './vec3';
+
+// Hot paths of the 60 fps scene: results are written as object literals ({ x, y, z }), the same
+// plain values `vec3`/`quat` build, with no call in between.
 
 /**
  * Rotates v by q as the paper defines it, p' = q·p·q⁻¹ with p = [0, v] (§3.2): two Hamilton
@@ -15,7 +16,7 @@ import type { Vec3 } from './vec3';
  * @example rotateVector(fromAxisAngle(vec3(0, 0, -1), degToRad(60)), vec3(0, 2, 6)) // (√3, 1, 6), §3.3
  */
 export function rotateVector(q: Quat, v: Vec3): Vec3 {
-  const n2 = normSq(q);
+  const n2 = q.s * q.s + q.x * q.x + q.y * q.y + q.z * q.z;
   if (n2 === 0) throw new Error('inverse of the zero quaternion is undefined');
   // t = q·p = [s, u]·[0, v] = [−u·v, s·v + u × v]
   const ts = -(q.x * v.x + q.y * v.y + q.z * v.z);
@@ -27,7 +28,7 @@ export function rotateVector(q: Quat, v: Vec3): Vec3 {
   const iy = -ts * q.y + q.s * ty - (tz * q.x - tx * q.z);
   const iz = -ts * q.z + q.s * tz - (tx * q.y - ty * q.x);
   const k = 1 / n2; // q⁻¹ = q* / |q|²
-  return vec3(ix * k, iy * k, iz * k);
+  return { x: ix * k, y: iy * k, z: iz * k };
 }
 
 /**
@@ -40,11 +41,11 @@ export function rotateVectorFast(q: Quat, v: Vec3): Vec3 {
   const tx = 2 * (q.y * v.z - q.z * v.y);
   const ty = 2 * (q.z * v.x - q.x * v.z);
   const tz = 2 * (q.x * v.y - q.y * v.x);
-  return vec3(
-    v.x + q.s * tx + (q.y * tz - q.z * ty),
-    v.y + q.s * ty + (q.z * tx - q.x * tz),
-    v.z + q.s * tz + (q.x * ty - q.y * tx),
-  );
+  return {
+    x: v.x + q.s * tx + (q.y * tz - q.z * ty),
+    y: v.y + q.s * ty + (q.z * tx - q.x * tz),
+    z: v.z + q.s * tz + (q.x * ty - q.y * tx),
+  };
 }
 
 /**
@@ -81,5 +82,5 @@ export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
     z = a.x * hy - a.y * hx;
   }
   const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
-  return quat(s * k, x * k, y * k, z * k);
+  return { s: s * k, x: x * k, y: y * k, z: z * k };
 }
