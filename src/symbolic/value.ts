@@ -70,3 +70,17 @@ export function valueComponents(value: Value): readonly Scalar[] {
       return value.rows.flat();
   }
 }
+
+/** Plain text of a value for reports (the renderers in src/render do the real typesetting). */
+export function valueToText(value: Value, print: (s: Scalar) => string): string {
+  switch (value.kind) {
+    case 'scalar':
+      return print(value.value);
+    case 'quaternion':
+      return `[${print(value.s)}, (${[value.x, value.y, value.z].map(print).join(', ')})]`;
+    case 'vector':
+      return `(${value.items.map(print).join(', ')})`;
+    case 'matrix':
+      return `(${value.rows.map((row) => `(${row.map(print).join(', ')})`).join(', ')})`;
+  }
+}

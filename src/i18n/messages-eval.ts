@@ -1,0 +1,135 @@
+// German and English texts of the evaluation errors (codes: src/symbolic/engine-error.ts), in the
+// style of the parse messages: what is wrong, lower case, no full stop; then a hint where one helps.
+import type { Lang } from './lang';
+
+type Params = Readonly<Record<string, string | number>>;
+type Text = (p: Params) => string;
+
+interface EvalMessage {
+  readonly de: Text;
+  readonly en: Text;
+  readonly hint?: { readonly de: Text; readonly en: Text };
+}
+
+const str = (p: Params, key: string): string => String(p[key] ?? '?');
+
+const KIND_DE: Readonly<Record<string, string>> = {
+  scalar: 'ein Skalar',
+  quaternion: 'ein Quaternion',
+  vector: 'ein Vektor',
+  matrix: 'eine Matrix',
+};
+const KIND_EN: Readonly<Record<string, string>> = {
+  scalar: 'a scalar',
+  quaternion: 'a quaternion',
+  vector: 'a vector',
+  matrix: 'a matrix',
+};
+const kindDe = (p: Params, key: string): string => KIND_DE[str(p, key)] ?? str(p, key);
+const kindEn = (p: Params, key: string): string => KIND_EN[str(p, key)] ?? str(p, key);
+
+export const evalMessages: Readonly<Record<string, EvalMessage>> = {
+  'type-mismatch': {
+    de: (p) => `${str(p, 'op')} erwartet hier ${kindDe(p, 'expected')}, bekommt aber ${kindDe(p, 'got')}`,
+    en: (p) => `${str(p, 'op')} expects ${kindEn(p, 'expected')} here but got ${kindEn(p, 'got')}`,
+  },
+  'divide-by-quaternion': {
+    de: () => 'durch ein Quaternion kann man nicht einfach teilen',
+    en: () => 'cannot divide by a quaternion',
+    hint: {
+      de: () => 'schreibe inv(p)·q oder q·inv(p): das ist nicht dasselbe, da Quaternionen nicht kommutieren',
+      en: () => 'write inv(p)·q or q·inv(p): they differ, since quaternions do not commute',
+    },
+  },
+  'inverse-of-zero': {
+    de: () => 'das Quaternion 0 hat kein Inverses',
+    en: () => 'the quaternion 0 has no inverse',
+    hint: { de: () => 'q⁻¹ = q*/‖q‖² braucht ‖q‖ ≠ 0', en: () => 'q⁻¹ = q*/‖q‖² needs ‖q‖ ≠ 0' },
+  },
+  'zero-quaternion': {
+    de: (p) => `${str(p, 'op')} ist für das Quaternion 0 nicht definiert`,
+    en: (p) => `${str(p, 'op')} is not defined for the quaternion 0`,
+  },
+  'zero-axis': {
+    de: () => 'der Nullvektor ist keine Drehachse',
+    en: () => 'the zero vector is not a rotation axis',
+    hint: { de: () => 'zum Beispiel rot((0, 0, 1), 60°)', en: () => 'for example rot((0, 0, 1), 60°)' },
+  },
+  'power-too-large': {
+    de: (p) => `der Exponent ${str(p, 'exponent')} ist zu groß (höchstens ${str(p, 'limit')})`,
+    en: (p) => `the exponent ${str(p, 'exponent')} is too large (at most ${str(p, 'limit')})`,
+  },
+  'power-not-integer': {
+    de: () => 'der Exponent muss eine ganze Zahl sein',
+    en: () => 'the exponent must be a whole number',
+    hint: { de: () => 'für Wurzeln: sqrt(x)', en: () => 'for roots: sqrt(x)' },
+  },
+  'log-undefined': {
+    de: () => 'der Logarithmus ist hier nicht definiert (0 oder eine negative reelle Zahl)',
+    en: () => 'the logarithm is not defined here (0 or a negative real number)',
+  },
+  'slerp-opposite': {
+    de: () => 'slerp zwischen entgegengesetzten Quaternionen ist nicht eindeutig',
+    en: () => 'slerp between opposite quaternions is not unique',
+  },
+  'matrix-size': {
+    de: (p) => `die Matrizen passen für ${str(p, 'op')} nicht zusammen`,
+    en: (p) => `the matrix sizes do not fit for ${str(p, 'op')}`,
+  },
+  'unknown-variable': {
+    de: (p) => `unbekannte Variable ${str(p, 'name')}`,
+    en: (p) => `unknown variable ${str(p, 'name')}`,
+  },
+  'division-by-zero': { de: () => 'Division durch 0', en: () => 'division by 0' },
+  'sqrt-of-negative': {
+    de: (p) => `die Wurzel aus der negativen Zahl ${str(p, 'value')} ist nicht reell`,
+    en: (p) => `the square root of the negative number ${str(p, 'value')} is not real`,
+  },
+  'tan-undefined': {
+    de: (p) => `der Tangens ist bei ${str(p, 'angle')} nicht definiert`,
+    en: (p) => `the tangent is not defined at ${str(p, 'angle')}`,
+  },
+  'too-many-terms': {
+    de: (p) => `die Rechnung ergäbe zu viele Terme (mehr als ${str(p, 'limit')})`,
+    en: (p) => `the working would produce too many terms (more than ${str(p, 'limit')})`,
+    hint: {
+      de: () => 'weniger Symbole oder kleinere Potenzen verwenden',
+      en: () => 'use fewer symbols or smaller powers',
+    },
+  },
+  'exponent-not-integer': {
+    de: () => 'der Exponent muss eine ganze Zahl sein',
+    en: () => 'the exponent must be a whole number',
+  },
+  'number-too-large': {
+    de: (p) => `eine Zahl ist zu groß (mehr als ${str(p, 'limit')} Stellen)`,
+    en: (p) => `a number is too large (more than ${str(p, 'limit')} digits)`,
+  },
+  'invalid-number': {
+    de: (p) => `„${str(p, 'text')}“ ist keine gültige Zahl`,
+    en: (p) => `"${str(p, 'text')}" is not a valid number`,
+  },
+  'out-of-domain': {
+    de: (p) => `${str(p, 'fn')} ist bei ${str(p, 'value')} nicht (reell) definiert`,
+    en: (p) => `${str(p, 'fn')} is not defined (over the reals) at ${str(p, 'value')}`,
+  },
+  'empty-input': {
+    de: () => 'die Eingabe ist leer',
+    en: () => 'the input is empty',
+    hint: { de: () => 'zum Beispiel (1 + j + k)(1 + i)', en: () => 'for example (1 + j + k)(1 + i)' },
+  },
+  'internal-error': {
+    de: (p) => `interner Fehler (${str(p, 'detail')}); bitte melden`,
+    en: (p) => `internal error (${str(p, 'detail')}); please report it`,
+  },
+};
+
+/** Message and hint of an evaluation error; null when the code is not an evaluation error. */
+export function describeEvalError(
+  error: { readonly code: string; readonly params: Params },
+  lang: Lang,
+): { message: string; hint: string | null } | null {
+  const m = evalMessages[error.code];
+  if (m === undefined) return null;
+  return { message: m[lang](error.params), hint: m.hint ? m.hint[lang](error.params) : null };
+}
