@@ -18,6 +18,8 @@ const ESCAPES: Readonly<Record<string, string>> = {
   '~': '\\textasciitilde{}',
   '^': '\\textasciicircum{}',
   // quotes KaTeX's text mode lacks, as the TeX ligatures for them
+  // \textmd: KaTeX has no bold §, and stage headings are bold
+  '§': '\\textmd{\\S}',
   '„': ',,',
   '‚': ',',
   '«': '<<',

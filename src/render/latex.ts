@@ -16,6 +16,7 @@ import type { Style } from './display-printer';
 import { DisplayPrinter, fullText } from './display-printer';
 import type { ExactShape } from './exact-shape';
 import { latexText } from './latex-text';
+import { derivationLayout } from './derivation-layout';
 
 /** Functions LaTeX has an operator for (upright, with the right spacing). */
 const LATEX_OPERATORS = new Set(['cos', 'sin', 'tan', 'exp', 'log', 'ln', 'det']);
@@ -126,53 +127,19 @@ function stepOptions(st: Step, opts: Partial<DerivationLatexOptions>): Partial<R
   };
 }
 
-/**
- * The rows of an aligned block: `lhs &= expr` starts a line of working, `&= expr` continues it, a
- * step without lhs at the start of a line is the left side of the next row (`q·p &= …`), a relation
- * aligns at its own sign, and a stage heading is a row of its own.
- */
+/** The rows of the aligned block (see derivation-layout.ts for how steps become rows). */
 export function derivationRows(der: Derivation, opts: Partial<DerivationLatexOptions> = {}): string[] {
   const lang = opts.lang ?? 'en';
-  const rows: string[] = [];
-  let pending: string | null = null;
-  let lineOpen = false;
-  const flush = (): void => {
-    if (pending !== null) rows.push(pending);
-    pending = null;
-  };
-  const note = (st: Step): string => (opts.explain ? ` && \\text{${latexText(st.explanation[lang])}}` : '');
-  for (const st of der.steps) {
-    const o = stepOptions(st, opts);
-    if (st.stage !== undefined) {
-      flush();
-      rows.push(`& \\text{\\textbf{${latexText(st.stage[lang])}}}`);
-      lineOpen = false;
-    }
-    const expr = displayToLatex(st.expr, o);
-    if (st.lhs !== undefined) {
-      flush();
-      rows.push(`${displayToLatex(st.lhs, o)} &= ${expr}${note(st)}`);
-      lineOpen = true;
-    } else if (st.expr.type === 'relation') {
-      flush();
-      const { left, op, right } = st.expr;
-      rows.push(
-        `${displayToLatex(left, o)} &${LATEX_STYLE.relation[op]} ${displayToLatex(right, o)}${note(st)}`,
-      );
-      // a = b = c continues a working; a ≠ b = c would say something else
-      lineOpen = op !== '≠';
-    } else if (pending !== null) {
-      rows.push(`${pending} &= ${expr}${note(st)}`);
-      pending = null;
-      lineOpen = true;
-    } else if (!lineOpen) {
-      pending = expr;
-    } else {
-      rows.push(`&= ${expr}${note(st)}`);
-    }
-  }
-  flush();
-  return rows;
+  const show = (d: Display, st: Step): string => displayToLatex(d, stepOptions(st, opts));
+  return derivationLayout(der).map((row) => {
+    if (row.kind === 'stage') return `& \\text{\\textbf{${latexText(row.step.stage?.[lang] ?? '')}}}`;
+    const last = row.steps[row.steps.length - 1]!;
+    const note = opts.explain ? ` && \\text{${latexText(last.explanation[lang])}}` : '';
+    const right = show(row.right.display, row.right.step);
+    if (row.op === null) return `${right}${note}`;
+    const left = row.left === null ? '' : `${show(row.left.display, row.left.step)} `;
+    return `${left}&${LATEX_STYLE.relation[row.op]} ${right}${note}`;
+  });
 }
 
 /**

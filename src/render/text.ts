@@ -14,6 +14,7 @@ import { Prec, piece } from './piece';
 import type { Style } from './display-printer';
 import { DisplayPrinter, fullText } from './display-printer';
 import type { ExactShape } from './exact-shape';
+import { derivationLayout } from './derivation-layout';
 
 const SHAPE_PREC: Readonly<Record<ExactShape, Prec>> = {
   integer: Prec.atom,
@@ -105,60 +106,34 @@ function width(s: string): number {
 const MAX_ANCHOR = 30;
 
 /**
- * Readable lines: the title, each stage heading after a blank line, each step's expression (`= …`
- * under the '=' of its line of working) and below it the explanation in the chosen language.
+ * Readable lines: the title, each stage heading after a blank line, each row of working (`= …`
+ * under the '=' of its line; see derivation-layout.ts) and below it the explanations of its steps
+ * in the chosen language.
  */
 export function derivationToText(der: Derivation, opts: Partial<RenderOptions> = {}): string {
   const lang = opts.lang ?? 'en';
   const lines: string[] = [der.title[lang]];
-  let anchor = 0;
-  let lineOpen = false;
-  let pending: { text: string; step: Step } | null = null;
-  const show = (st: Step, d: Display): string =>
+  const show = (d: Display, st: Step): string =>
     displayToText(d, { ...opts, showZeros: opts.showZeros === true || st.rule === 'write-as-sum' });
-  const explain = (steps: readonly Step[]): void => {
-    for (const st of steps) lines.push(`${' '.repeat(anchor + 2)}${st.explanation[lang]}`);
-  };
-  const startLine = (left: string, rest: string, steps: readonly Step[]): void => {
-    anchor = width(left) > MAX_ANCHOR ? 2 : width(left) + 1;
-    lines.push(width(left) > MAX_ANCHOR ? `${left}\n${' '.repeat(anchor)}${rest}` : `${left} ${rest}`);
-    explain(steps);
-    lineOpen = true;
-  };
-  const flush = (): void => {
-    if (pending === null) return;
-    anchor = 0;
-    lines.push(pending.text);
-    explain([pending.step]);
-    pending = null;
-  };
-  for (const st of der.steps) {
-    if (st.stage !== undefined) {
-      flush();
-      lines.push('', st.stage[lang]);
-      lineOpen = false;
+  let anchor = 0;
+  for (const row of derivationLayout(der)) {
+    if (row.kind === 'stage') {
+      lines.push('', row.step.stage?.[lang] ?? '');
+      continue;
     }
-    const expr = show(st, st.expr);
-    if (st.lhs !== undefined) {
-      flush();
-      startLine(show(st, st.lhs), `= ${expr}`, [st]);
-    } else if (st.expr.type === 'relation') {
-      flush();
-      const { left, op, right } = st.expr;
-      startLine(show(st, left), `${op} ${show(st, right)}`, [st]);
-      // a = b = c continues a working; a ≠ b = c would say something else
-      lineOpen = op !== '≠';
-    } else if (pending !== null) {
-      const first: { text: string; step: Step } = pending;
-      pending = null;
-      startLine(first.text, `= ${expr}`, [first.step, st]);
-    } else if (!lineOpen) {
-      pending = { text: expr, step: st };
+    const right = show(row.right.display, row.right.step);
+    if (row.op === null) {
+      anchor = 0;
+      lines.push(right);
+    } else if (row.left === null) {
+      lines.push(`${' '.repeat(anchor)}${row.op} ${right}`);
     } else {
-      lines.push(`${' '.repeat(anchor)}= ${expr}`);
-      explain([st]);
+      const left = show(row.left.display, row.left.step);
+      const long = width(left) > MAX_ANCHOR;
+      anchor = long ? 2 : width(left) + 1;
+      lines.push(long ? `${left}\n${' '.repeat(anchor)}${row.op} ${right}` : `${left} ${row.op} ${right}`);
     }
+    for (const st of row.steps) lines.push(`${' '.repeat(anchor + 2)}${st.explanation[lang]}`);
   }
-  flush();
   return lines.join('\n');
 }

@@ -9,7 +9,7 @@ import { derivationToText } from '../../src/render/text';
 import { derivationToBeamer } from '../../src/render/beamer';
 import { derivationToJson } from '../../src/render/json';
 import { katexAccepts } from './katex-check';
-import { dotProd, e, mark, n, norm, prod, quat, rel, sqrt, sum } from './fixtures';
+import { conj, dotProd, e, mark, n, norm, prod, quat, rel, sqrt, sum } from './fixtures';
 
 const bi = (en: string, de: string) => ({ en, de });
 const st = (s: Partial<Step> & Pick<Step, 'rule' | 'expr'>): Step => ({
@@ -66,6 +66,53 @@ describe('derivationToLatex', () => {
     );
     expect(latex).toContain('& \\text{\\textbf{Probe}}');
     katexAccepts(latex);
+  });
+});
+
+describe('lines of working', () => {
+  // after assignments, the expression of the last statement starts a new line; the result after a
+  // check is written as "given = result", not as a continuation of the check
+  const der: Derivation = {
+    title: bi('Rotation', 'Drehung'),
+    steps: [
+      st({ rule: 'given', lhs: n('p'), expr: quat(e(0), e(0), e(2), e(6)) }),
+      st({ rule: 'given', expr: dotProd(n('q'), n('p'), conj(n('q'))) }),
+      st({ rule: 'substitute', expr: quat(e(0), sqrt(e(3)), e(1), e(6)) }),
+      st({ rule: 'rotation-check', expr: rel(e(0), '=', e(0)), stage: bi('Checks', 'Proben') }),
+      st({ rule: 'result', expr: quat(e(0), sqrt(e(3)), e(1), e(6)) }),
+    ],
+  };
+
+  it('LaTeX', () => {
+    const latex = derivationToLatex(der);
+    expect(latex).toBe(
+      [
+        '\\begin{aligned}',
+        'p &= 2j + 6k \\\\',
+        'q \\cdot p \\cdot q^{*} &= \\sqrt{3} i + j + 6k \\\\',
+        '& \\text{\\textbf{Checks}} \\\\',
+        '0 &= 0 \\\\',
+        'q \\cdot p \\cdot q^{*} &= \\sqrt{3} i + j + 6k',
+        '\\end{aligned}',
+      ].join('\n'),
+    );
+    katexAccepts(latex);
+  });
+
+  it('text', () => {
+    expect(
+      derivationToText(der)
+        .split('\n')
+        .filter((l) => !l.startsWith('  ')),
+    ).toEqual([
+      'Rotation',
+      'p = 2j + 6k',
+      'q·p·q* = √3·i + j + 6k',
+      '',
+      'Checks',
+      '0 = 0',
+      'q·p·q* = √3·i + j + 6k',
+    ]);
   });
 });
 

@@ -11,11 +11,13 @@ const CASES: readonly (readonly [string, string])[] = [
   ['„Rechte-Hand-Regel“ – ÄÖÜß…', ',,Rechte-Hand-Regel“ – ÄÖÜß…'],
   ['i × j ≠ j × i', 'i $\\times$ j $\\neq$ j $\\times$ i'],
   ['emoji 😀', 'emoji ?'],
+  ['Probe (§3.3)', 'Probe (\\textmd{\\S}3.3)'],
 ];
 
 describe('latexText', () => {
   it.each(CASES)('%s', (input, expected) => {
     expect(latexText(input)).toBe(expected);
     katexAccepts(`\\text{${expected}}`);
+    katexAccepts(`\\text{\\textbf{${expected}}}`);
   });
 });
