@@ -14,7 +14,8 @@ import { derivationToJson, valueToJson } from '../render/json';
 import type { CliArgs, Source } from './args';
 import { parseArgs } from './args';
 import { helpText, usageMessage } from './messages';
-import { errorMessage } from './error-message';
+import { formatError } from '../i18n/errors';
+import { paperCheck } from '../symbolic/paper-check';
 
 export interface Output {
   write(text: string): unknown;
@@ -101,6 +102,16 @@ export async function main(
     stdout.write(`${helpText(args.lang)}\n`);
     return 0;
   }
+  if (args.paperCheck) {
+    const claims = paperCheck();
+    if (args.format === 'json') stdout.write(`${JSON.stringify(claims)}\n`);
+    else
+      for (const c of claims)
+        stdout.write(
+          `§${c.section} ${c.ok ? '✓' : '✗'} ${c.claim[lang]}\n    ${lang === 'de' ? 'gedruckt' : 'printed'}: ${c.printed}\n    ${lang === 'de' ? 'berechnet' : 'computed'}: ${c.computed}\n    ${c.note[lang]}\n`,
+        );
+    if (args.sources.length === 0) return 0;
+  }
   let status = 0;
   const inputs = await expressions(args.sources, stdin);
   inputs.forEach((input, index) => {
@@ -109,14 +120,14 @@ export async function main(
     if (args.format === 'json') {
       const line = c.ok
         ? { input, result: valueToJson(c.value, lang), steps: derivationToJson(c.derivation, lang).steps }
-        : { input, error: { message: errorMessage(c.error, lang), start: c.error.start, end: c.error.end } };
+        : { input, error: { message: formatError(c.error, lang), start: c.error.start, end: c.error.end } };
       stdout.write(`${JSON.stringify(line)}\n`);
       return;
     }
     if (!c.ok) {
       const label = lang === 'de' ? 'Fehler' : 'error';
       stderr.write(
-        `${label}: ${errorMessage(c.error, lang)}\n${pointAt(input, c.error.start, c.error.end)}\n`,
+        `${label}: ${formatError(c.error, lang)}\n${pointAt(input, c.error.start, c.error.end)}\n`,
       );
       return;
     }

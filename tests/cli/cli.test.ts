@@ -1,0 +1,210 @@
+// The command line of issue 3 §5 and issue 5 §3, run in-process through main(argv, stdin, stdout,
+// stderr); one test spawns the real `tsx src/cli.ts` and `npm run calc` to prove the wiring.
+import { spawnSync } from 'node:child_process';
+import { describe, expect, it } from 'vitest';
+import { main } from '../../src/cli/main';
+import { calculate } from '../../src/symbolic/engine';
+import { formatError } from '../../src/i18n/errors';
+import { katexAccepts } from '../render/katex-check';
+
+async function run(argv: string[], stdin = ''): Promise<{ status: number; out: string; err: string }> {
+  let out = '';
+  let err = '';
+  const status = await main(
+    argv,
+    stdin,
+    { write: (s: string) => (out += s) },
+    { write: (s: string) => (err += s) },
+  );
+  return { status, out, err };
+}
+
+const jsonLines = (out: string): unknown[] =>
+  out
+    .trim()
+    .split('\n')
+    .map((line) => JSON.parse(line) as unknown);
+
+const alignBlocks = (tex: string): string[] =>
+  (tex.match(/\\begin\{align\*\}[\s\S]*?\\end\{align\*\}/g) ?? []).map((b) => b.replace(/^\\pause\n/gm, ''));
+
+describe('--json', () => {
+  it('prints one object per expression with result and steps', async () => {
+    const { status, out } = await run(['--json', '1+i', '2j']);
+    expect(status).toBe(0);
+    const [first, second] = jsonLines(out) as Record<string, unknown>[];
+    expect(first).toMatchObject({
+      input: '1+i',
+      result: {
+        kind: 'quaternion',
+        text: '1 + i',
+        latex: '1 + i',
+        components: ['1', '1', '0', '0'],
+        numeric: [1, 1, 0, 0],
+      },
+    });
+    expect(Array.isArray(first!.steps)).toBe(true);
+    for (const step of first!.steps as Record<string, unknown>[]) {
+      expect(typeof step.rule).toBe('string');
+      expect(step.explanation).toMatchObject({ de: expect.any(String), en: expect.any(String) });
+      expect(typeof step.latex).toBe('string');
+      expect(typeof step.text).toBe('string');
+    }
+    expect(second).toMatchObject({ input: '2j', result: { components: ['0', '0', '2', '0'] } });
+  });
+
+  it('reports a bad expression with message and position, evaluates the rest, exits 1', async () => {
+    const { status, out } = await run(['--json', '1+i', '(1+', '2j']);
+    expect(status).toBe(1);
+    const lines = jsonLines(out) as Record<string, unknown>[];
+    expect(lines).toHaveLength(3);
+    const bad = calculate('(1+');
+    if (bad.ok) throw new Error('(1+ should not parse');
+    expect(lines[1]).toEqual({
+      input: '(1+',
+      error: { message: formatError(bad.error, 'en'), start: bad.error.start, end: bad.error.end },
+    });
+    expect(lines[1]!.error).toMatchObject({ message: expect.stringMatching(/\S/) });
+    expect(lines[2]).toMatchObject({ input: '2j', result: { kind: 'quaternion' } });
+  });
+
+  it('the error message follows --lang', async () => {
+    const { out } = await run(['--json', '--lang', 'de', '(1+']);
+    const bad = calculate('(1+');
+    if (bad.ok) throw new Error('(1+ should not parse');
+    expect((jsonLines(out)[0] as { error: { message: string } }).error.message).toBe(
+      formatError(bad.error, 'de'),
+    );
+  });
+
+  it("'-' reads one expression per line from stdin, in place among the others", async () => {
+    const { out } = await run(['--json', 'k', '-', '2'], '1+i\n\n  2j \r\n');
+    expect((jsonLines(out) as { input: string }[]).map((l) => l.input)).toEqual(['k', '1+i', '2j', '2']);
+  });
+
+  it('-i is an expression, not a flag', async () => {
+    const { status, out } = await run(['--json', '-i']);
+    expect(status).toBe(0);
+    expect(jsonLines(out)[0]).toMatchObject({ result: { components: ['0', '-1', '0', '0'] } });
+  });
+
+  it('--paper-check --json prints the array of claims', async () => {
+    const { status, out } = await run(['--paper-check', '--json']);
+    expect(status).toBe(0);
+    const claims = JSON.parse(out) as Record<string, unknown>[];
+    expect(claims.length).toBeGreaterThan(5);
+    for (const c of claims) {
+      expect(Object.keys(c).sort()).toEqual(['claim', 'computed', 'note', 'ok', 'printed', 'section']);
+      expect(c.note).toMatchObject({ de: expect.any(String), en: expect.any(String) });
+      expect(typeof c.ok).toBe('boolean');
+    }
+  });
+});
+
+describe('--text (default)', () => {
+  it('prints the working and the result in the chosen language', async () => {
+    const en = await run(['(1 + j + k)(1 + i)']);
+    expect(en.status).toBe(0);
+    expect(en.out).toContain('\nResult: 1 + i + 2j\n');
+    const de = await run(['--lang', 'de', '(1 + j + k)(1 + i)']);
+    expect(de.out).toContain('\nErgebnis: 1 + i + 2j\n');
+  });
+
+  it('adds the decimal value when it differs, in the notation asked for', async () => {
+    const { out } = await run([
+      '--notation',
+      'bracket',
+      '--lang=de',
+      'q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)',
+    ]);
+    expect(out).toContain('Ergebnis: [0, (√3, 1, 6)] ≈ [0; (1,7321; 1; 6)]');
+  });
+
+  it('shows an error with a caret under the input on stderr and exits 1', async () => {
+    const { status, out, err } = await run(['1 + i', '2 + )']);
+    expect(status).toBe(1);
+    expect(out).toContain('Result: 1 + i');
+    const bad = calculate('2 + )');
+    if (bad.ok) throw new Error('2 + ) should not parse');
+    const caret = `  ${' '.repeat(bad.error.start)}${'^'.repeat(Math.max(1, bad.error.end - bad.error.start))}`;
+    expect(err).toBe(`error: ${formatError(bad.error, 'en')}\n  2 + )\n${caret}\n`);
+  });
+});
+
+describe('--latex', () => {
+  it('prints an align* fragment per expression that KaTeX renders', async () => {
+    const { status, out } = await run(['--latex', '(1 + j + k)(1 + i)', '[1, (2, 3, 4)]*']);
+    expect(status).toBe(0);
+    expect(out.startsWith('% (1 + j + k)(1 + i)\n\\begin{align*}\n')).toBe(true);
+    expect(out).toContain('\n\n% [1, (2, 3, 4)]*\n\\begin{align*}\n');
+    expect(out).not.toContain('htmlClass');
+    const blocks = alignBlocks(out);
+    expect(blocks).toHaveLength(2);
+    for (const b of blocks) katexAccepts(b);
+  });
+
+  it('--beamer prints frames with \\pause', async () => {
+    const { status, out } = await run([
+      '--latex',
+      '--beamer',
+      '--lang',
+      'de',
+      'q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)',
+    ]);
+    expect(status).toBe(0);
+    expect(out).toMatch(/\\begin\{frame\}\{[^\n]+\}\n\\begin\{align\*\}/);
+    expect(out).toContain('\\pause');
+    expect(out.match(/\\begin\{frame\}/g)!.length).toBe(out.match(/\\end\{frame\}/g)!.length);
+    for (const b of alignBlocks(out)) katexAccepts(b);
+  });
+});
+
+describe('usage', () => {
+  it.each([
+    [['--foo', '1'], "unknown option '--foo'"],
+    [['--json', '--latex', '1'], '--json and --latex exclude each other'],
+    [['--beamer', '1'], '--beamer only works with --latex'],
+    [['--lang', 'fr', '1'], "'fr' is not a value for --lang; allowed: de, en"],
+    [['--lang'], "'--lang' needs a value"],
+    [[], 'no expression given'],
+  ])('%j exits 2 with a clear message', async (argv, message) => {
+    const { status, out, err } = await run(argv);
+    expect(status).toBe(2);
+    expect(out).toBe('');
+    expect(err).toBe(`${message} (help: --help)\n`);
+  });
+
+  it('usage errors in German with --lang de', async () => {
+    const { status, err } = await run(['--lang', 'de', '--foo']);
+    expect(status).toBe(2);
+    expect(err).toBe("unbekannte Option '--foo' (Hilfe: --help)\n");
+  });
+
+  it('--help is bilingual, or in the language asked for', async () => {
+    const both = await run(['--help']);
+    expect(both.status).toBe(0);
+    expect(both.out).toContain('Aufruf: npm run --silent calc');
+    expect(both.out).toContain('Usage: npm run --silent calc');
+    const de = await run(['-h', '--lang', 'de']);
+    expect(de.out).toContain('Aufruf:');
+    expect(de.out).not.toContain('Usage:');
+  });
+});
+
+describe('the real command', () => {
+  it('tsx src/cli.ts and npm run calc print parseable JSON and the exit status', () => {
+    const direct = spawnSync('npx', ['tsx', 'src/cli.ts', '--json', '1+i', '(1+'], { encoding: 'utf8' });
+    expect(direct.status).toBe(1);
+    const lines = direct.stdout.trim().split('\n');
+    expect(JSON.parse(lines[0]!)).toMatchObject({
+      input: '1+i',
+      result: { components: ['1', '1', '0', '0'] },
+    });
+    expect(JSON.parse(lines[1]!)).toMatchObject({ input: '(1+', error: { start: expect.any(Number) } });
+    const viaNpm = spawnSync('npm', ['run', '--silent', 'calc', '--', '--json', '1+i'], { encoding: 'utf8' });
+    expect(viaNpm.status).toBe(0);
+    expect(JSON.parse(viaNpm.stdout)).toMatchObject({
+      result: { kind: 'quaternion', numeric: [1, 1, 0, 0] },
+    });
+  }, 60_000);
+});
