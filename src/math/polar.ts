@@ -88,6 +88,6 @@ export function fromAxisAngle(axis: Vec3, angle: number): Quat {
  * angle 0 and axis {@link DEFAULT_AXIS}.
  */
 export function toAxisAngle(q: Quat): AxisAngle {
-  const polar = toPolar(q);
-  return { axis: polar.axis, angle: 2 * polar.angle };
+  const v = Math.hypot(q.x, q.y, q.z);
+  return { axis: v === 0 ? DEFAULT_AXIS : direction(q.x, q.y, q.z), angle: 2 * Math.atan2(v, q.s) };
 }

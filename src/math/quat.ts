@@ -161,18 +161,31 @@ export function log(q: Quat): Quat {
 }
 
 /**
- * Real power q^t = exp(t·log q) (Dam, Koch, Lillholm 1998, §6.2). For a unit quaternion
- * q = cos θ + n̂ sin θ this is cos(tθ) + n̂ sin(tθ): the rotation scaled to t times its angle.
+ * Real power q^t = exp(t·log q) (Dam, Koch, Lillholm 1998, §6.2), evaluated by de Moivre's formula:
+ * with q = |q|(cos θ + n̂ sin θ), q^t = |q|^t·(cos tθ + n̂ sin tθ). For a unit quaternion this is the
+ * rotation scaled to t times its angle. A negative real q uses n̂ = (1, 0, 0), as {@link log} does.
  * 0^t is 0 for t > 0.
  * @throws Error for 0^t with t ≤ 0.
  * @example pow(quat(0, 0, 0, 1), 0.5) // ≈ [√2/2, (0, 0, √2/2)], a square root of k
  */
 export function pow(q: Quat, t: number): Quat {
-  if (normSq(q) === 0) {
+  const n = Math.hypot(q.s, q.x, q.y, q.z);
+  if (n === 0) {
     if (t > 0) return ZERO;
     throw new Error('zero quaternion to a power ≤ 0 is undefined');
   }
-  return exp(scale(log(q), t));
+  const a = vectorLength(q);
+  const theta = Math.atan2(a, q.s);
+  const r = Math.pow(n, t);
+  const sin = r * Math.sin(t * theta);
+  if (a === 0) return q.s > 0 ? quat(r, 0, 0, 0) : quat(r * Math.cos(t * theta), sin, 0, 0);
+  // n̂ = v/|v|, scaled by the largest component first (subnormal-safe, as in log)
+  const m = Math.max(Math.abs(q.x), Math.abs(q.y), Math.abs(q.z));
+  const ux = q.x / m,
+    uy = q.y / m,
+    uz = q.z / m;
+  const k = sin / Math.sqrt(ux * ux + uy * uy + uz * uz);
+  return quat(r * Math.cos(t * theta), ux * k, uy * k, uz * k);
 }
 
 /**

@@ -142,6 +142,8 @@ describe('exp, log, pow (hand-computed values)', () => {
     ['log(1 + i) = ln√2 + iπ/4', log(quat(1, 1, 0, 0)), quat(Math.log(Math.SQRT2), Math.PI / 4, 0, 0)],
     ['k^(1/2) = (1 + k)/√2', pow(k, 0.5), quat(Math.SQRT1_2, 0, 0, Math.SQRT1_2)],
     ['(2)^3 = 8', pow(quat(2, 0, 0, 0), 3), quat(8, 0, 0, 0)],
+    ['(−1)^(1/2) = i (the axis log(−1) uses)', pow(minusOne, 0.5), i],
+    ['(−4)^(1/2) = 2i', pow(quat(-4, 0, 0, 0), 0.5), quat(0, 2, 0, 0)],
     ['exp of a tiny vector: exp(1e-10·i) = 1 + 1e-10·i', exp(quat(0, 1e-10, 0, 0)), quat(1, 1e-10, 0, 0)],
   ] as const)('%s', (_name, actual, expected) => {
     expectQuatClose(actual, expected, 1e-14);
