@@ -16,6 +16,7 @@ export const viewTitles = {
 export const shell = {
   navigation: { de: 'Ansichten', en: 'Views' },
   language: { de: 'Sprache', en: 'Language' },
+  chapters: { de: 'Kapitel', en: 'Chapters' },
   skipToContent: { de: 'Zum Inhalt springen', en: 'Skip to content' },
   loadFailed: {
     de: 'Diese Ansicht konnte nicht geladen werden. Bitte die Seite neu laden.',

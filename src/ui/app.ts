@@ -3,34 +3,19 @@
 import { isLang, langFromNavigator, type Lang } from '../i18n/lang';
 import { shell, viewTitles } from '../i18n/shell-strings';
 import { h } from './dom';
-import { readState, writeState, VIEWS, type AppState, type ViewName } from './url-state';
+import { safeStorageGet, safeStorageSet } from './storage';
+import { readState, writeState, type AppState, type ViewName } from './url-state';
 import type { MountView, ViewHandle } from './view-contract';
 import { loadView } from './view-registry';
 
 const LANG_KEY = 'qlab.lang';
+const TOOL_VIEWS: readonly ViewName[] = ['calc', 'rotation', 'gimbal', 'interpolation', 'hamilton'];
 
 /** URL language, else the one remembered from last time, else the browser's. */
 function resolveLang(state: AppState): Lang {
   if (state.lang) return state.lang;
   const stored = safeStorageGet(LANG_KEY);
   return isLang(stored) ? stored : langFromNavigator(navigator.languages);
-}
-
-/** localStorage can throw (disabled storage, sandboxed iframes); the app works without it. */
-export function safeStorageGet(key: string): string | null {
-  try {
-    return localStorage.getItem(key);
-  } catch {
-    return null;
-  }
-}
-
-export function safeStorageSet(key: string, value: string): void {
-  try {
-    localStorage.setItem(key, value);
-  } catch {
-    // Not remembering is fine; the URL still carries the state.
-  }
 }
 
 function urlFor(changes: Partial<AppState>): string {
@@ -91,11 +76,14 @@ export function startApp(root: HTMLElement): void {
   };
 
   function renderHeader(state: AppState, lang: Lang): HTMLElement {
-    const link = (view: ViewName) => {
-      const a = h('a', { href: urlFor({ view }), class: 'nav-link' }, viewTitles[view][lang]);
-      if (view === state.view) a.setAttribute('aria-current', 'page');
+    const link = (view: ViewName, title: string, current: boolean) => {
+      const a = h('a', { href: urlFor({ view }), class: 'nav-link' }, title);
+      if (current) a.setAttribute('aria-current', 'page');
       return a;
     };
+    const links = TOOL_VIEWS.map((view) => link(view, viewTitles[view][lang], view === state.view));
+    // The four chapters share one entry; the chapter view has its own table of contents.
+    links.push(link('chapter-2', shell.chapters[lang], state.view.startsWith('chapter-')));
     const langButton = (code: Lang) => {
       const button = h(
         'button',
@@ -105,7 +93,7 @@ export function startApp(root: HTMLElement): void {
       button.addEventListener('click', () => navigate(urlFor({ lang: code })));
       return button;
     };
-    const nav = h('nav', { class: 'nav', 'aria-label': shell.navigation[lang] }, ...VIEWS.map(link));
+    const nav = h('nav', { class: 'nav', 'aria-label': shell.navigation[lang] }, ...links);
     nav.addEventListener('click', (event) => {
       const anchor = (event.target as Element).closest('a');
       if (!anchor || event.ctrlKey || event.metaKey || event.shiftKey) return;

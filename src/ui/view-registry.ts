@@ -3,16 +3,18 @@
 import type { ViewName } from './url-state';
 import type { MountView } from './view-contract';
 
+const chapter = () => import('./chapters/chapter-view').then((m) => m.mountChapterView);
+
 const loaders: Record<ViewName, () => Promise<MountView>> = {
-  calc: () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  rotation: () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  gimbal: () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  interpolation: () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  hamilton: () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  'chapter-2': () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  'chapter-3': () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  'chapter-4': () => import('./welcome-view').then((m) => m.mountWelcomeView),
-  'chapter-5': () => import('./welcome-view').then((m) => m.mountWelcomeView),
+  calc: () => import('./calculator/calculator-view').then((m) => m.mountCalculatorView),
+  rotation: () => import('./views/rotation-view').then((m) => m.mountRotationView),
+  gimbal: () => import('./views/gimbal-view').then((m) => m.mountGimbalView),
+  interpolation: () => import('./views/interpolation-view').then((m) => m.mountInterpolationView),
+  hamilton: () => import('./views/hamilton-view').then((m) => m.mountHamiltonView),
+  'chapter-2': chapter,
+  'chapter-3': chapter,
+  'chapter-4': chapter,
+  'chapter-5': chapter,
 };
 
 export function loadView(view: ViewName): Promise<MountView> {

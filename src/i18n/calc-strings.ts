@@ -1,0 +1,56 @@
+import type { Bilingual } from './lang';
+
+/** Strings of the calculator view. */
+export const calc = {
+  inputLabel: { de: 'Ausdruck', en: 'Expression' },
+  inputHint: {
+    de: 'z. B. (1 + j + k)(1 + i) · mehrere Anweisungen mit „;“ trennen: q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)',
+    en: 'e.g. (1 + j + k)(1 + i) · separate statements with “;”: q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)',
+  },
+  keypad: { de: 'Sonderzeichen einfügen', en: 'Insert special characters' },
+  examples: { de: 'Beispiele aus der Ausarbeitung', en: 'Examples from the paper' },
+  examplesPick: { de: 'Beispiel wählen …', en: 'Choose an example …' },
+  notation: { de: 'Schreibweise', en: 'Notation' },
+  notationSum: { de: 's + ix + jy + kz', en: 's + ix + jy + kz' },
+  notationBracket: { de: '[s, (x, y, z)]', en: '[s, (x, y, z)]' },
+  numbers: { de: 'Zahlen', en: 'Numbers' },
+  exact: { de: 'exakt', en: 'exact' },
+  decimal: { de: 'dezimal', en: 'decimal' },
+  reading: { de: 'Lesen', en: 'Reading' },
+  allSteps: { de: 'alle Schritte', en: 'all steps' },
+  oneStep: { de: 'Schritt für Schritt', en: 'step by step' },
+  result: { de: 'Ergebnis', en: 'Result' },
+  derivation: { de: 'Rechenweg', en: 'Working' },
+  copyLatex: { de: 'LaTeX kopieren', en: 'Copy LaTeX' },
+  copied: { de: 'LaTeX kopiert.', en: 'LaTeX copied.' },
+  copyFailed: {
+    de: 'Kopieren nicht möglich – der Browser erlaubt keinen Zugriff auf die Zwischenablage.',
+    en: 'Could not copy – the browser does not allow clipboard access.',
+  },
+  first: { de: 'Erster Schritt', en: 'First step' },
+  previous: { de: 'Zurück', en: 'Back' },
+  next: { de: 'Weiter', en: 'Next' },
+  last: { de: 'Letzter Schritt', en: 'Last step' },
+  stepOf: { de: 'Schritt {n} von {total}', en: 'Step {n} of {total}' },
+  stepKeys: {
+    de: 'Tasten: → oder Leertaste weiter, ← zurück, Pos1/Ende',
+    en: 'Keys: → or Space next, ← back, Home/End',
+  },
+  errorAt: { de: 'Fehler bei Zeichen {from}–{to}', en: 'Error at characters {from}–{to}' },
+  staleNote: {
+    de: 'Unten steht noch das letzte gültige Ergebnis.',
+    en: 'The last valid result is still shown below.',
+  },
+  showInScene: { de: 'Als Drehung in 3D ansehen', en: 'See this rotation in 3D' },
+  openInCalculator: { de: 'Im Rechner öffnen', en: 'Open in the calculator' },
+  paperNote: { de: 'Hinweis zur Ausarbeitung', en: 'Note on the paper' },
+  paperPrints: { de: 'Die Ausarbeitung schreibt', en: 'The paper prints' },
+  computed: { de: 'Richtig ist', en: 'Correct' },
+} satisfies Record<string, Bilingual>;
+
+/** Fills `{name}` placeholders. */
+export function fill(template: string, values: Record<string, string | number>): string {
+  return template.replace(/\{(\w+)\}/g, (whole, name: string) =>
+    name in values ? String(values[name]) : whole,
+  );
+}
