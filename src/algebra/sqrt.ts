@@ -35,6 +35,8 @@ export function sqrtOf(n: number | bigint | Rational): Scalar {
 export function sqrt(s: Scalar): Scalar {
   const r = asRational(s);
   if (r !== null) return sqrtRational(r);
+  const piPower = sqrtOfPiMonomial(s);
+  if (piPower !== null) return piPower;
   const value = toNumber(s);
   if (value !== null && value < -1e-12 * Math.max(1, Math.abs(value)))
     throw new AlgebraError('sqrt-of-negative', { value: String(value) });
@@ -44,4 +46,20 @@ export function sqrt(s: Scalar): Scalar {
   const root = polynomialScalar([makeTerm(Q.R_ONE, 1n, [{ atom: sqrtAtom(primitive), exp: 1 }])]);
   const scaled = mul(sqrtRational(content), root);
   return s.den.length === 1 ? scaled : div(scaled, polynomialScalar(s.den));
+}
+
+/**
+ * √(c·π²ᵏ) = √c·πᵏ for a rational c ≥ 0: π is positive, so the root of its even power is exact
+ * (√(π²/4) = π/2, as |v| of v = (π/2)·k in exp(v)). Symbols are not treated so (√(a²) = |a|).
+ */
+function sqrtOfPiMonomial(s: Scalar): Scalar | null {
+  if (s.den.length !== 1 || s.num.length !== 1) return null;
+  const t = s.num[0]!;
+  if (t.radical !== 1n || Q.isNegative(t.coef) || t.factors.length !== 1) return null;
+  const f = t.factors[0]!;
+  if (f.atom.kind !== 'pi' || f.exp % 2 !== 0 || f.exp <= 0) return null;
+  return mul(
+    sqrtRational(t.coef),
+    polynomialScalar([makeTerm(Q.R_ONE, 1n, [{ atom: f.atom, exp: f.exp / 2 }])]),
+  );
 }

@@ -26,6 +26,7 @@ import {
   div,
   fromRational,
   isNegativeLeading,
+  isRational as isRationalScalar,
   isZero,
   mul,
   neg,
@@ -102,7 +103,9 @@ function reducedAtom(fn: TrigFunction, q: Rational): Scalar {
 
 /**
  * The argument x when `angle` is exactly arccos(x) (one term, coefficient 1), else null: then
- * cos(arccos x) = x, sin(arccos x) = √(1 − x²) (arccos takes values in [0, π], where sin ≥ 0).
+ * cos(arccos x) = x, and sin(arccos x) = √(1 − x²) (arccos takes values in [0, π], where sin ≥ 0)
+ * when 1 − x² is a rational number (√(8/9) = 2√2/3); otherwise sin(arccos x) stays an atom, since a
+ * root of a polynomial in a denominator is costly to rationalize (slerp divides by sin Ω).
  */
 function arccosArgument(angle: Scalar): Scalar | null {
   if (angle.den.length !== 1 || angle.num.length !== 1) return null;
@@ -115,7 +118,7 @@ function arccosArgument(angle: Scalar): Scalar | null {
 
 function trig(fn: AngleFunction, angle: Scalar): Scalar {
   const x = arccosArgument(angle);
-  if (x !== null) {
+  if (x !== null && (fn === 'cos' || isRationalScalar(sub(ONE, mul(x, x))))) {
     const sine = sqrt(sub(ONE, mul(x, x)));
     if (fn === 'cos') return x;
     if (fn === 'sin') return sine;

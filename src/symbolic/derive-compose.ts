@@ -7,7 +7,7 @@ import type { BinaryNode, Expr } from './ast';
 import type { Display } from './display';
 import { callD, conjD, exact, groupD, nameD, productD, rel, vecD } from './display-build';
 import type { DeriveContext } from './derive-context';
-import { boundName, givenDisplay, resolve } from './derive-context';
+import { freshName, givenDisplay, operandName, resolve } from './derive-context';
 import { expandProduct, quatDisplay } from './derive-multiply';
 import { angleDisplay, showRotQuaternion } from './derive-rotation';
 import { GIVEN, RESULT } from './derive-generic';
@@ -22,10 +22,10 @@ export function deriveCompose(node: Expr, ctx: DeriveContext): Value {
   const n = node as BinaryNode;
   const q2 = requireQuat(evaluate(n.left, env), n.left, '*');
   const q1 = requireQuat(evaluate(n.right, env), n.right, '*');
-  const name2 = nameD(boundName(n.left, env) ?? 'q_2');
-  const name1 = nameD(boundName(n.right, env) ?? 'q_1');
+  const name2 = operandName(n.left, env, 'q_2');
+  const name1 = operandName(n.right, env, 'q_1');
   rec.push('given', givenDisplay(node, ctx), GIVEN);
-  const p = nameD('p');
+  const p = nameD(freshName(env, 'p'));
   const both = groupD(productD([name2, name1]));
   const statement: Display = rel(
     productD([name2, groupD(productD([name1, p, conjD(name1)])), conjD(name2)]),

@@ -54,7 +54,7 @@ export function givenDisplay(node: Expr, ctx: DeriveContext): Display {
 
 /** The operand's name as shown in formulas: the variable's name, else `fallback`. */
 export function operandName(node: Expr, env: Environment, fallback: string): Display {
-  return nameD(boundName(node, env) ?? fallback);
+  return nameD(boundName(node, env) ?? freshName(env, fallback));
 }
 
 function containsBound(node: Expr, env: Environment): boolean {
@@ -120,6 +120,7 @@ export function introduceOperand(
 ): { name: Display; value: Value } {
   const value = evaluate(node, ctx.env);
   const bound = boundName(node, ctx.env);
+  if (bound === null) fallback = freshName(ctx.env, fallback);
   const name = nameD(bound ?? fallback);
   const text = bound ?? sourceText(node, ctx);
   ctx.rec.push(
@@ -139,4 +140,11 @@ export function operandOf(node: Expr): Expr {
   if (node.type === 'conjugate' || node.type === 'abs' || node.type === 'group') return node.arg;
   if (node.type === 'power') return node.base;
   return node;
+}
+
+/** A name for a working variable that no assignment uses: q, else q', q'', … */
+export function freshName(env: Environment, preferred: string): string {
+  let name = preferred;
+  for (let primes = 0; primes < 8 && env.has(name); primes++) name += "'";
+  return env.has(name) ? `${preferred}_0` : name;
 }

@@ -9,7 +9,7 @@ import type { Expr } from './ast';
 import type { Display } from './display';
 import { conjD, exact, groupD, mark, matD, nameD, negD, powD, productD, sumD, vecD } from './display-build';
 import type { DeriveContext } from './derive-context';
-import { givenDisplay, introduceOperand, operandOf } from './derive-context';
+import { freshName, givenDisplay, introduceOperand, operandOf } from './derive-context';
 import { GIVEN, RESULT } from './derive-generic';
 import type { Quat4 } from './quaternion-exact';
 import { qConj, qMul, qNormSq, quat4 } from './quaternion-exact';
@@ -59,7 +59,7 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
   const arg = operandOf(node);
   const { name, value } = introduceOperand(arg, ctx, 'q');
   const q = requireQuat(value, arg, 'matrix');
-  const p = nameD('p');
+  const p = nameD(freshName(ctx.env, 'p'));
   const general = { type: 'pair', scalar: exact(S), vector: vecD([X, Y, Z].map(exact)) } as const;
   rec.push(
     'formula',
@@ -97,7 +97,7 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
     ),
   );
   const ids = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => `m${r}${c}`));
-  rec.push('collect', collected, COLLECT, { lhs: nameD("p'"), touched: ids });
+  rec.push('collect', collected, COLLECT, { lhs: nameD(freshName(ctx.env, "p'")), touched: ids });
   rec.push(
     'matrix-entry',
     matD(entries.map((row, r) => row.map((e, c) => mark(`m${r}${c}`, exact(e))))),
@@ -131,7 +131,7 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
   const m = rotationMatrix(q);
   const unit = isZero(sub(qNormSq(q), ONE));
   rec.push('substitute', matD(m.map((row) => row.map(exact))), unit ? INSERT_UNIT : INSERT, {
-    lhs: nameD('R'),
+    lhs: nameD(freshName(ctx.env, 'R')),
   });
   rec.push('result', matD(m.map((row) => row.map(exact))), RESULT);
   return matrixValue(m);

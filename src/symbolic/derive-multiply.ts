@@ -314,7 +314,7 @@ export function deriveMultiply(node: BinaryNode, ctx: DeriveContext): Value {
   if (!isLiteral(node.left, env) || !isLiteral(node.right, env))
     rec.push('substitute', productD([quatDisplay(a), quatDisplay(b)]), substituteOperands(node, ctx));
   const left = operandName(node.left, env, 'q');
-  const rightFallback = boundName(node.left, env) === "q'" ? 'p' : "q'";
+  const rightFallback = boundName(node.left, env) === "q'" || left.type !== 'name' ? 'p' : `${left.name}'`;
   const right = operandName(node.right, env, rightFallback);
   const result = deriveProductStages(a, b, { left, right }, rec);
   rec.push('result', quatDisplay(result), RESULT);

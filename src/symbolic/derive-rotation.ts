@@ -36,7 +36,7 @@ import {
 } from './display-build';
 import type { StepRecorder } from './derivation';
 import type { DeriveContext } from './derive-context';
-import { boundName, givenDisplay, isLiteral, resolve, stripGroups } from './derive-context';
+import { givenDisplay, isLiteral, operandName, resolve, stripGroups } from './derive-context';
 import { expandProduct, quatDisplay } from './derive-multiply';
 import { sumOfSquares } from './derive-norm';
 import { GIVEN, RESULT } from './derive-generic';
@@ -119,8 +119,8 @@ export function deriveRotation(node: Expr, ctx: DeriveContext): Value {
   const q = requireQuat(evaluate(pattern.q, env), pattern.q, '*');
   const p = requireQuat(evaluate(pattern.p, env), pattern.p, '*');
   const c = pattern.closingIs === 'conjugate' ? qConj(q) : qInverse(q);
-  const qName = nameD(boundName(pattern.q, env) ?? 'q');
-  const pName = nameD(boundName(pattern.p, env) ?? 'p');
+  const qName = operandName(pattern.q, env, 'q');
+  const pName = operandName(pattern.p, env, 'p');
   const cName = pattern.closingIs === 'conjugate' ? conjD(qName) : powD(qName, -1);
   rec.push('given', givenDisplay(node, ctx), GIVEN);
 
