@@ -243,9 +243,12 @@ const CASES: readonly Case[] = [
 ];
 
 describe('displayToLatex and displayToText', () => {
-  it.each(CASES)('%s', (_name, display, latex, text, opts) => {
-    expect(displayToLatex(display, opts)).toBe(latex);
-    expect(displayToText(display, opts)).toBe(text);
-    expect(() => katexAccepts(latex)).not.toThrow();
-  });
+  it.each(CASES.map((c) => ({ name: c[0], display: c[1], latex: c[2], text: c[3], opts: c[4] })))(
+    '$name',
+    ({ display, latex, text, opts }) => {
+      expect(displayToLatex(display, opts)).toBe(latex);
+      expect(displayToText(display, opts)).toBe(text);
+      expect(() => katexAccepts(latex)).not.toThrow();
+    },
+  );
 });
