@@ -97,7 +97,7 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
     ),
   );
   const ids = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => `m${r}${c}`));
-  rec.push('collect', collected, COLLECT, { lhs: nameD(freshName(ctx.env, "p'")), touched: ids });
+  rec.push('collect', collected, COLLECT, { touched: ids });
   rec.push(
     'matrix-entry',
     matD(entries.map((row, r) => row.map((e, c) => mark(`m${r}${c}`, exact(e))))),

@@ -7,7 +7,7 @@
 // The paper's own example (1 + 0i + j + k)(1 + i + 0j + 0k) drops j·1 and k·1 in its second line and
 // ends at 1 + i + j; the expansion here keeps all 16 products and ends at 1 + i + 2j.
 import type { Scalar } from '../algebra';
-import { ZERO, add, int, isZero, mul, neg, toText } from '../algebra';
+import { ZERO, add, int, isZero, mul, neg, termCount, toText } from '../algebra';
 import type { Bilingual } from '../i18n/lang';
 import type { Display } from './display';
 import type { Basis } from './display-build';
@@ -124,8 +124,13 @@ export function expandProduct(a: Quat4, b: Quat4, rec: StepRecorder, options: Ex
   const simplified = sumD(
     coefficients.flatMap((c, n) => (isZero(c) ? [] : [mark(`${p}c${n}`, basisTerm(c, BASIS[n]!))])),
   );
-  const simplifiedIds = byUnit.flatMap((g, n) => (g.length > 1 ? [`${p}c${n}`] : []));
-  rec.pushIfChanged('simplify', simplified, SIMPLIFY, { touched: simplifiedIds });
+  // simplifying is a step only where collecting left something to combine: (1 + 1)j, (−1 + 1)k
+  const combined = byUnit.map(
+    (g, n) =>
+      g.length > 1 && termCount(coefficients[n]!) !== g.reduce((acc, x) => acc + termCount(x.coef), 0),
+  );
+  const simplifiedIds = combined.flatMap((c, n) => (c && !isZero(coefficients[n]!) ? [`${p}c${n}`] : []));
+  if (combined.some((c) => c)) rec.push('simplify', simplified, SIMPLIFY, { touched: simplifiedIds });
 
   const byFormula = qMul(a, b);
   const check = options.simplify ? mapQ(qSub(byFormula, result), options.simplify) : qSub(byFormula, result);

@@ -1,6 +1,6 @@
 // The norm (paper §2.5): ‖q‖ = √(s² + x² + y² + z²), and the unit check ‖q‖ = 1.
 import type { Scalar } from '../algebra';
-import { ONE, freeSymbols, isNegativeLeading, isOne, isSum, mul, sqrt, sum } from '../algebra';
+import { ONE, freeSymbols, isNegativeLeading, isOne, isSum, mul, sqrt, sum, toText } from '../algebra';
 import type { Expr } from './ast';
 import type { Display } from './display';
 import { exact, groupD, normD, powD, rel, sqrtD, sumD } from './display-build';
@@ -29,8 +29,12 @@ export function deriveNorm(node: Expr, ctx: DeriveContext): Value {
   rec.push('norm', sqrtD(shown), NORM, { lhs });
   const norm = sqrt(squares);
   rec.push('simplify', sqrtD(exact(squares)), SQUARES);
-  rec.pushIfChanged('simplify', exact(norm), ROOT);
-  rec.push('unit-check', ...unitCheck(lhs, squares));
+  const squaresText = toText(squares);
+  const rootText = toText(norm);
+  if (rootText !== `√${squaresText}` && rootText !== `√(${squaresText})`)
+    rec.push('simplify', exact(norm), ROOT);
+  const [check, why] = unitCheck(lhs, squares);
+  rec.push('unit-check', check, why, freeSymbols(squares).size > 0 ? { lhs: powD(lhs, 2) } : {});
   rec.push('result', exact(norm), RESULT);
   return scalarValue(norm);
 }
@@ -41,7 +45,8 @@ export function unitCheck(
   squares: Scalar,
 ): [rule: Display, explanation: { de: string; en: string }] {
   if (isOne(squares)) return [rel(lhs, '=', exact(ONE)), IS_UNIT];
-  if (freeSymbols(squares).size > 0) return [rel(exact(squares), '=', exact(ONE)), CONDITION];
+  // with free symbols the check is a condition: show ‖q‖² and say when it is 1
+  if (freeSymbols(squares).size > 0) return [exact(squares), CONDITION];
   return [rel(lhs, '≠', exact(ONE)), NOT_UNIT];
 }
 
@@ -54,6 +59,6 @@ const ROOT = { de: 'Wurzel vereinfachen', en: 'Simplify the root' };
 const IS_UNIT = { de: 'Einheitsquaternion: ‖q‖ = 1', en: 'A unit quaternion: ‖q‖ = 1' };
 const NOT_UNIT = { de: 'Kein Einheitsquaternion: ‖q‖ ≠ 1', en: 'Not a unit quaternion: ‖q‖ ≠ 1' };
 const CONDITION = {
-  de: 'Einheitsquaternion genau dann, wenn diese Summe der Quadrate 1 ist',
-  en: 'A unit quaternion exactly when this sum of squares is 1',
+  de: 'Einheitsquaternion genau dann, wenn ‖q‖² = 1 ist',
+  en: 'A unit quaternion exactly when ‖q‖² = 1',
 };

@@ -131,6 +131,7 @@ export function deriveRotation(node: Expr, ctx: DeriveContext): Value {
     'substitute',
     productD([quatDisplay(q), quatDisplay(p), quatDisplay(c)]),
     substituteText(pattern, ctx),
+    { lhs: productD([qName, pName, cName]) },
   );
 
   const symbolic = isSymbolic(q);

@@ -92,6 +92,34 @@ function ev(d: Display, names: ReadonlyMap<string, Value>): Value {
           return conjValue(args[0]!, span);
         case 'inv':
           return invValue(args[0]!, span);
+        case 'R_x':
+        case 'R_y':
+        case 'R_z': {
+          // the elementary rotations, written out here by hand (right-handed, column vectors)
+          const c = A.cos(x());
+          const s = A.sin(x());
+          const n = A.neg(s);
+          const [o, l] = [A.ZERO, A.ONE];
+          const rows =
+            d.name === 'R_x'
+              ? [
+                  [l, o, o],
+                  [o, c, n],
+                  [o, s, c],
+                ]
+              : d.name === 'R_y'
+                ? [
+                    [c, o, s],
+                    [o, l, o],
+                    [n, o, c],
+                  ]
+                : [
+                    [c, n, o],
+                    [s, c, o],
+                    [o, o, l],
+                  ];
+          return matrixValue(rows);
+        }
         default:
           throw new Unknown(d.name);
       }
