@@ -73,7 +73,7 @@ export function createGimbalScene(
   const scene = new THREE.Scene();
   addLights(scene);
   const ink = textColor(container);
-  const camera = makeCamera(options.camera ?? vec3(7.5, -6.5, 4.5));
+  const camera = makeCamera(options.camera ?? vec3(10, -8.5, 5.5));
   const host = createRendererHost(container, scene, camera, {
     label: options.label,
     lostMessage: options.lostMessage,
@@ -94,8 +94,8 @@ export function createGimbalScene(
   // The fixed frame: two posts holding the outer ring's x pivots.
   const frameMat = material(0x6b7280);
   for (const sign of [1, -1]) {
-    const post = new THREE.Mesh(new THREE.BoxGeometry(0.18, 0.18, 3.4), frameMat);
-    post.position.set(sign * (RADII.outer + 0.5), 0, -1.6);
+    const post = new THREE.Mesh(new THREE.BoxGeometry(0.18, 0.18, 2.8), frameMat);
+    post.position.set(sign * (RADII.outer + 0.5), 0, -1.3);
     scene.add(post);
   }
   scene.add(outer, middle, inner);
@@ -157,7 +157,7 @@ export function createQuaternionScene(
 ): QuaternionScene {
   const scene = new THREE.Scene();
   addLights(scene);
-  const camera = makeCamera(options.camera ?? vec3(5.2, -4.5, 3.2));
+  const camera = makeCamera(options.camera ?? vec3(7, -6, 4.2));
   const host = createRendererHost(container, scene, camera, {
     label: options.label,
     lostMessage: options.lostMessage,

@@ -23,7 +23,7 @@ import {
   makeLabel,
   makeTube,
   material,
-  setTubePoints,
+  showTubePrefix,
   textColor,
 } from './scene-kit';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
@@ -38,7 +38,7 @@ export const METHOD_COLORS: Readonly<Record<InterpolationMethod, number>> = {
 
 /** The nose tip in the aeroplane's frame: its path is drawn on a sphere of this radius. */
 export const NOSE = vec3(1.3, 0, 0);
-const SPACING = 3.2;
+const SPACING = 3.6;
 const SAMPLES = 240;
 /** Dots on the full path at equal steps of t, so uneven speed shows as uneven spacing. */
 const TICKS = 24;
@@ -62,7 +62,7 @@ interface Lane {
   readonly method: InterpolationMethod;
   readonly centre: Vec3;
   readonly plane: THREE.Group;
-  readonly traced: THREE.Mesh;
+  traced: THREE.Mesh;
   path: Vec3[];
   statics: THREE.Group;
 }
@@ -75,7 +75,7 @@ export function createInterpolationScene(
   const scene = new THREE.Scene();
   addLights(scene);
   const ink = textColor(container);
-  const camera = makeCamera(options.camera ?? vec3(0, -13.5, 5.5), vec3(0, 0, -0.2), 38);
+  const camera = makeCamera(options.camera ?? vec3(0, -15, 4), vec3(0, 0, -0.2), 38);
   const host = createRendererHost(container, scene, camera, {
     label: options.label,
     lostMessage: options.lostMessage,
@@ -87,7 +87,8 @@ export function createInterpolationScene(
 
   let current = frames;
   const lanes: Lane[] = INTERPOLATION_METHODS.map((method, i) => {
-    const centre = vec3((i - 1.5) * SPACING, 0, 0);
+    // a 2 × 2 grid, so the four fit a screen-shaped box
+    const centre = vec3(((i % 2) - 0.5) * SPACING, 0, (0.5 - Math.floor(i / 2)) * SPACING);
     const sphere = new THREE.Mesh(
       sphereGeometry,
       material(0x9aa8b8, { transparent: true, opacity: 0.12, depthWrite: false }),
@@ -97,10 +98,9 @@ export function createInterpolationScene(
     const plane = makeAirplane(NOSE.x * 0.92, 0xe8e4dc, METHOD_COLORS[method]);
     toThreeVector3(centre, plane.position);
     const label = makeLabel(options.names[method], ink, 0.36);
-    toThreeVector3(addVec3(centre, vec3(0, 0, -1.95)), label.position);
-    const traced = makeTube([centre, centre], METHOD_COLORS[method], 0.035);
-    scene.add(sphere, plane, label, traced);
-    return { method, centre, plane, traced, path: [], statics: new THREE.Group() };
+    toThreeVector3(addVec3(centre, vec3(0, 0, -1.6)), label.position);
+    scene.add(sphere, plane, label);
+    return { method, centre, plane, traced: new THREE.Mesh(), path: [], statics: new THREE.Group() };
   });
 
   const buildPaths = () => {
@@ -110,18 +110,22 @@ export function createInterpolationScene(
       lane.statics = new THREE.Group();
       lane.path = tipPath(current, lane.method, NOSE, SAMPLES).map((p) => addVec3(p, lane.centre));
       lane.statics.add(makeTube(lane.path, METHOD_COLORS[lane.method], 0.014, 0.45));
-      const dotMaterial = material(METHOD_COLORS[lane.method]);
+      // The part travelled so far: the same path, thicker, shown up to t by its draw range.
+      lane.traced = makeTube(lane.path, METHOD_COLORS[lane.method], 0.035);
+      lane.statics.add(lane.traced);
+      // Tick dots and key markers as two instanced meshes (two draw calls instead of dozens).
+      const ticks = new THREE.InstancedMesh(dot, material(METHOD_COLORS[lane.method]), TICKS + 1);
+      const place = new THREE.Matrix4();
       for (let k = 0; k <= TICKS; k++) {
-        const m = new THREE.Mesh(dot, dotMaterial);
-        toThreeVector3(lane.path[Math.round((k / TICKS) * SAMPLES)]!, m.position);
-        lane.statics.add(m);
+        const p = lane.path[Math.round((k / TICKS) * SAMPLES)]!;
+        ticks.setMatrixAt(k, place.makeTranslation(p.x, p.y, p.z));
       }
-      const keyMaterial = material(0x111827);
-      for (const q of current.quats) {
-        const m = new THREE.Mesh(key, keyMaterial);
-        toThreeVector3(addVec3(rotateVector(q, NOSE), lane.centre), m.position);
-        lane.statics.add(m);
-      }
+      const keys = new THREE.InstancedMesh(key, material(0x111827), current.quats.length);
+      current.quats.forEach((q, k) => {
+        const p = addVec3(rotateVector(q, NOSE), lane.centre);
+        keys.setMatrixAt(k, place.makeTranslation(p.x, p.y, p.z));
+      });
+      lane.statics.add(ticks, keys);
       scene.add(lane.statics);
     }
   };
@@ -129,11 +133,9 @@ export function createInterpolationScene(
   let shownT = 0;
   const show = (t: number) => {
     shownT = t;
-    const upTo = Math.round(t * SAMPLES);
     for (const lane of lanes) {
       toThreeQuaternion(orientationAt(current, lane.method, t), lane.plane.quaternion);
-      lane.traced.visible = upTo >= 1;
-      if (upTo >= 1) setTubePoints(lane.traced, lane.path.slice(0, upTo + 1), 0.035);
+      showTubePrefix(lane.traced, t);
     }
     host.requestRender();
   };

@@ -19,7 +19,7 @@ import {
   makeLabel,
   makeTube,
   material,
-  setTubePoints,
+  showTubePrefix,
   textColor,
 } from './scene-kit';
 import { toThreeVector3 } from './three-adapter';
@@ -69,9 +69,8 @@ export function createRotationScene(
   moving.scale.setScalar(0.17);
   moving.visible = false;
   scene.add(moving);
-  const traced = makeTube([vec3(0, 0, 0), vec3(0, 0, 0)], COLORS.highlight, 0.06);
-  traced.visible = false;
-  scene.add(traced);
+  // The arc travelled so far while playing: the whole arc, shown up to t by its draw range.
+  let traced = new THREE.Mesh();
   let current = model;
 
   const point = (p: Vec3, color: number, name: string) => {
@@ -102,6 +101,9 @@ export function createRotationScene(
       const circle = arcPoints({ ...m, angle: 2 * Math.PI }, 96);
       dynamic.add(makeTube(circle, COLORS.arc, 0.012, 0.35));
       dynamic.add(makeTube(arcPoints(m, 64), COLORS.arc, 0.04));
+      traced = makeTube(arcPoints(m, 64), COLORS.highlight, 0.06);
+      traced.visible = false;
+      dynamic.add(traced);
       // Radii from the circle's centre on the axis to p and p′, and the angle at the arc's middle.
       dynamic.add(makeTube([m.centre, m.point], COLORS.arc, 0.015, 0.6));
       dynamic.add(makeTube([m.centre, m.image], COLORS.arc, 0.015, 0.6));
@@ -129,7 +131,7 @@ export function createRotationScene(
       moving.visible = !done;
       traced.visible = !done && t > 0 && current.radius > 1e-9;
       toThreeVector3(rotateVector(turnAt(current, t), current.point), moving.position);
-      if (traced.visible) setTubePoints(traced, arcPoints(current, 48, t), 0.06);
+      if (traced.visible) showTubePrefix(traced, t);
       host.requestRender();
     },
     dispose() {

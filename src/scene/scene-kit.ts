@@ -72,20 +72,21 @@ export function makeArrow(from: Vec3, to: Vec3, color: number, radius = 0.04): T
 /** A tube through `points` (for arcs and paths: WebGL lines are one pixel thin on most systems). */
 export function makeTube(points: readonly Vec3[], color: number, radius = 0.03, opacity = 1): THREE.Mesh {
   const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
-  const geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length * 2), radius, 8, false);
+  const geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length - 1), radius, 8, false);
   const mat = material(color, opacity < 1 ? { transparent: true, opacity, depthWrite: false } : {});
   return new THREE.Mesh(geometry, mat);
 }
 
-/** Replaces a tube's geometry in place (cheaper than a new mesh, keeps its material). */
-export function setTubePoints(tube: THREE.Mesh, points: readonly Vec3[], radius = 0.03): void {
-  tube.geometry.dispose();
-  if (points.length < 2) {
-    tube.geometry = new THREE.BufferGeometry();
-    return;
-  }
-  const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
-  tube.geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length * 2), radius, 8, false);
+/**
+ * Shows only the first `fraction` ∈ [0, 1] of a tube built by {@link makeTube}, by its draw range:
+ * TubeGeometry stores its segments in order along the curve, 6 indices per radial face each, so no
+ * geometry is rebuilt while an animation runs.
+ */
+export function showTubePrefix(tube: THREE.Mesh, fraction: number): void {
+  const geometry = tube.geometry as THREE.TubeGeometry;
+  const { tubularSegments, radialSegments } = geometry.parameters;
+  const segments = Math.round(Math.min(1, Math.max(0, fraction)) * tubularSegments);
+  geometry.setDrawRange(0, segments * radialSegments * 6);
 }
 
 /**
@@ -199,7 +200,7 @@ export function attachOrbit(
       camera.position.y - target.y,
       camera.position.z - target.z,
     );
-    let next: Vec3 | null = null;
+    let next: Vec3;
     const step = degToRad(KEY_STEP_DEG);
     if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
       next = rotateVector(fromAxisAngle(vec3(0, 0, 1), event.key === 'ArrowLeft' ? -step : step), offset);

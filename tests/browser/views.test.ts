@@ -1,6 +1,6 @@
 // The scene views and the Hamilton triangle in real Chromium: each draws, reacts to its controls,
 // survives a lost WebGL context, and explains itself without WebGL, with no console error.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, openPage, saveScreenshot } from './page';
@@ -14,20 +14,32 @@ beforeAll(async () => {
   // Warm-up: the first load of each view makes vite's dev server pre-bundle three.js' OrbitControls,
   // after which vite reloads the page once. Do that here, so the tests' pages stay put.
   for (const view of ['rotation', 'gimbal', 'interpolation', 'hamilton']) {
-    const { page } = await openPage(chromium.browser, `${FIXTURE}?view=${view}`);
-    await page.waitForSelector('body[data-mounted="true"]');
-    await page.waitForTimeout(1500);
-    await page.waitForSelector('body[data-mounted="true"]');
+    const { page } = await openPage(chromium.browser, `${FIXTURE}?view=${view}&play=0`);
+    await page.waitForTimeout(2500);
+    await page.waitForSelector('body[data-mounted="true"]', { state: 'attached', timeout: 60_000 });
     await page.context().close();
   }
 });
 afterAll(async () => {
   await chromium?.close();
 });
+// Close each test's pages: a view still animating in the background slows software WebGL down.
+afterEach(async () => {
+  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
+});
+
+/** Waits (up to 15 s: software WebGL draws slowly) until the canvas no longer shows `before`. */
+async function waitForNewPicture(page: Page, before: number, selector = CANVAS): Promise<void> {
+  for (let i = 0; i < 75; i++) {
+    if ((await pixelHash(page, selector)) !== before) return;
+    await page.waitForTimeout(200);
+  }
+  throw new Error('the picture did not change');
+}
 
 async function open(query: string) {
   const opened = await openPage(chromium.browser, `${FIXTURE}?${query}`);
-  await opened.page.waitForSelector('body[data-mounted="true"]');
+  await opened.page.waitForSelector('body[data-mounted="true"]', { state: 'attached' });
   return opened;
 }
 
@@ -96,19 +108,19 @@ describe('rotation view', () => {
     await expect(page.getByTestId('rotation-q').textContent()).resolves.toBe('q = [0,5; (0; 0; 0,866)]');
     const still = await pixelHash(page);
     await page.getByTestId('play').click();
-    await page.waitForTimeout(700);
-    const moving = await pixelHash(page);
-    expect(moving).not.toBe(still);
+    await waitForNewPicture(page, still);
     await saveScreenshot(page, 'view-rotation-de-playing');
-    await page.waitForTimeout(1800);
-    await expect(page.getByTestId('play').textContent()).resolves.toBe('Abspielen');
+    await page.waitForFunction(
+      () => document.querySelector('[data-testid="play"]')?.textContent === 'Abspielen',
+      null,
+      { timeout: 20_000 },
+    );
 
     await page.locator(CANVAS).focus();
     const beforeOrbit = await pixelHash(page);
     await page.keyboard.press('ArrowLeft');
     await page.keyboard.press('ArrowLeft');
-    await frames(page);
-    expect(await pixelHash(page)).not.toBe(beforeOrbit);
+    await waitForNewPicture(page, beforeOrbit);
     expect(new URL(page.url()).searchParams.get('cam')).toMatch(/^-?[\d.]+,-?[\d.]+,-?[\d.]+$/);
     expect(errors).toEqual([]);
   });
@@ -177,14 +189,14 @@ describe('interpolation view', () => {
     await saveScreenshot(page, 'view-interpolation-en');
     const before = await pixelHash(page);
     await page.getByTestId('t-number').fill('0.8');
-    await frames(page);
-    expect(await pixelHash(page)).not.toBe(before);
-    await page.getByTestId('play').click();
+    await waitForNewPicture(page, before);
     const a = await pixelHash(page);
-    await page.waitForTimeout(500);
-    expect(await pixelHash(page)).not.toBe(a);
     await page.getByTestId('play').click();
-    await page.waitForTimeout(300);
+    await waitForNewPicture(page, a);
+    // While it animates, software WebGL leaves few idle frames for Playwright's stability check.
+    await page.getByTestId('play').dispatchEvent('click');
+    await expect(page.getByTestId('play').textContent()).resolves.toBe('Play');
+    await page.waitForTimeout(500);
     expect(new URL(page.url()).searchParams.get('play')).toBe('0');
     expect(errors).toEqual([]);
   });
@@ -228,14 +240,14 @@ describe('without WebGL', () => {
         ['interpolation', 'en', 'needs WebGL'],
       ] as const) {
         const { page, errors } = await openPage(noGl.browser, `${FIXTURE}?view=${view}&lang=${lang}`);
-        await page.waitForSelector('body[data-mounted="true"]');
+        await page.waitForSelector('body[data-mounted="true"]', { state: 'attached' });
         await expect(page.getByRole('alert').first().textContent()).resolves.toContain(text);
         await expect(page.locator('canvas').count()).resolves.toBe(0);
         expect(errors).toEqual([]);
         if (view === 'gimbal') await saveScreenshot(page, 'view-gimbal-no-webgl');
       }
       const { page, errors } = await openPage(noGl.browser, `${FIXTURE}?view=hamilton&lang=en&a=k&b=j`);
-      await page.waitForSelector('body[data-mounted="true"]');
+      await page.waitForSelector('body[data-mounted="true"]', { state: 'attached' });
       await expect(page.getByTestId('hamilton-product').textContent()).resolves.toBe('k · j = −i');
       expect(errors).toEqual([]);
     } finally {
