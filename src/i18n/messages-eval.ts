@@ -13,10 +13,11 @@ interface EvalMessage {
 
 const str = (p: Params, key: string): string => String(p[key] ?? '?');
 
+// accusative: "erwartet einen Vektor, bekommt ein Quaternion"
 const KIND_DE: Readonly<Record<string, string>> = {
-  scalar: 'ein Skalar',
+  scalar: 'einen Skalar',
   quaternion: 'ein Quaternion',
-  vector: 'ein Vektor',
+  vector: 'einen Vektor',
   matrix: 'eine Matrix',
 };
 const KIND_EN: Readonly<Record<string, string>> = {

@@ -1,0 +1,94 @@
+// Evaluation errors: the code and the exact source range of the node being evaluated, never an
+// exception out of calculate(); the German and English messages; the limits.
+import { describe, expect, it } from 'vitest';
+import { calculate } from '../../src/symbolic/engine';
+import { formatError, describeError } from '../../src/i18n/errors';
+import { MAX_POWER } from '../../src/symbolic/limits';
+
+function error(input: string) {
+  const c = calculate(input);
+  if (c.ok) throw new Error(`${input} should fail`);
+  return c.error;
+}
+
+/** The marked text of an error. */
+const marked = (input: string): string => {
+  const e = error(input);
+  return input.slice(e.start, e.end);
+};
+
+describe('evaluation errors point at their node', () => {
+  it.each([
+    ['(1 + i)/(1 + j)', 'divide-by-quaternion', '(1 + j)'],
+    ['inv(0)', 'inverse-of-zero', 'inv(0)'],
+    ['2 + (i - i)^-1', 'inverse-of-zero', '(i - i)^-1'],
+    ['rot(1 + i, 30°)', 'type-mismatch', '1 + i'],
+    ['matrix(1 + i) + (1 + i)', 'type-mismatch', 'matrix(1 + i) + (1 + i)'],
+    ['(1 + i)^100', 'power-too-large', '100'],
+    ['i^(1/2)', 'power-not-integer', '(1/2)'],
+    ['1 + 1/0', 'division-by-zero', '0'],
+    ['sqrt(-4)', 'sqrt-of-negative', 'sqrt(-4)'],
+    ['2 tan(90°)', 'tan-undefined', 'tan(90°)'],
+    ['rot((0, 0, 0), 30°)', 'zero-axis', '(0, 0, 0)'],
+    ['normalize(0i)', 'zero-quaternion', 'normalize(0i)'],
+    ['cos(i)', 'type-mismatch', 'i'],
+    ['q = 1 + i; p = q/(2j); q', 'divide-by-quaternion', '(2j)'],
+    ['log(0)', 'out-of-domain', 'log(0)'],
+    ['log(0i)', 'log-undefined', 'log(0i)'],
+    ['slerp(1, -1, 1/2)', 'slerp-opposite', 'slerp(1, -1, 1/2)'],
+  ])('%s → %s at "%s"', (input, code, text) => {
+    expect(error(input).code).toBe(code);
+    expect(marked(input)).toBe(text);
+  });
+
+  it('an empty input and parse errors are errors too, with positions', () => {
+    expect(error('  ').code).toBe('empty-input');
+    const e = error('(1 + i');
+    expect(e.code).toBe('unclosed-paren');
+    expect(e.start).toBeGreaterThanOrEqual(0);
+  });
+
+  it('messages in both languages, with the hint about left and right division', () => {
+    const e = error('(1 + i)/(1 + j)');
+    expect(formatError(e, 'en')).toBe(
+      'cannot divide by a quaternion. write inv(p)·q or q·inv(p): they differ, since quaternions do not commute',
+    );
+    expect(formatError(e, 'de')).toContain('inv(p)·q oder q·inv(p)');
+    expect(describeError(error('rot(1 + i, 30°)'), 'en').message).toBe(
+      'rot expects a vector here but got a quaternion',
+    );
+    expect(describeError(error('rot(1 + i, 30°)'), 'de').message).toBe(
+      'rot erwartet hier einen Vektor, bekommt aber ein Quaternion',
+    );
+    // parse errors go through the parser's messages
+    expect(formatError(error('(1 + i'), 'en')).toMatch(/\)/);
+  });
+});
+
+describe('limits', () => {
+  it(`powers above MAX_POWER = ${MAX_POWER} are refused before any work`, () => {
+    expect(error(`i^${MAX_POWER + 1}`).code).toBe('power-too-large');
+    expect(calculate(`i^${MAX_POWER}`).ok).toBe(true);
+  });
+
+  it('a product of many symbolic quaternions reports too-many-terms, quickly', () => {
+    const letters = 'abcdefghlmnoprstuvwxyz'.split('');
+    const factor = (n: number): string => {
+      const [a, b, c, d] = [0, 1, 2, 3].map((k) => `${letters[(4 * n + k) % letters.length]}${n}`);
+      return `(${a} + ${b} i + ${c} j + ${d} k)`;
+    };
+    const input = Array.from({ length: 8 }, (_, n) => factor(n)).join('');
+    const t = performance.now();
+    const e = error(input);
+    expect(e.code).toBe('too-many-terms');
+    expect(performance.now() - t).toBeLessThan(3000);
+  });
+
+  it('a symbolic power that grows too large is refused, not computed', () => {
+    const t = performance.now();
+    const c = calculate('(a + bi + cj + dk)^64 * (e + fi + gj + hk)^64');
+    expect(c.ok).toBe(false);
+    if (!c.ok) expect(c.error.code).toBe('too-many-terms');
+    expect(performance.now() - t).toBeLessThan(5000);
+  });
+});
