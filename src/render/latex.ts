@@ -143,6 +143,30 @@ export function derivationRows(der: Derivation, opts: Partial<DerivationLatexOpt
 }
 
 /**
+ * One line of LaTeX per step, for views that show steps one at a time (the step player). The lines
+ * follow the same layout as the aligned block: a step that the block writes as `= …` is `= …` here,
+ * and a given expression that the block puts on the left of the next row is a line of its own.
+ */
+export function derivationStepLines(der: Derivation, opts: Partial<RenderOptions> = {}): string[] {
+  const lines = new Map<Step, string>();
+  const show = (d: Display, st: Step): string => displayToLatex(d, stepOptions(st, opts));
+  for (const row of derivationLayout(der)) {
+    if (row.kind === 'stage') continue;
+    const right = show(row.right.display, row.right.step);
+    const op = row.op === null ? '' : `${LATEX_STYLE.relation[row.op]} `;
+    if (row.left !== null && row.left.step !== row.right.step && row.steps.includes(row.left.step)) {
+      // A pending given and the step that continues it: the given stands on its own line above.
+      lines.set(row.left.step, show(row.left.display, row.left.step));
+      lines.set(row.right.step, `${op}${right}`);
+    } else {
+      const left = row.left === null ? '' : `${show(row.left.display, row.left.step)} `;
+      lines.set(row.right.step, `${left}${op}${right}`);
+    }
+  }
+  return der.steps.map((st) => lines.get(st) ?? show(st.expr, st));
+}
+
+/**
  * The derivation as a lecturer typesets it: one `\begin{aligned} … \end{aligned}` block (put it in
  * display math; KaTeX renders it as it is).
  */

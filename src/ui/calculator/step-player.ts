@@ -60,10 +60,10 @@ export function createStepPlayer(lang: Lang, go: (step: StepMove) => void): Step
     el.addEventListener('click', () => go(move));
     return el;
   };
-  const first = button(calc.first[lang], '⏮', 'first');
-  const previous = button(calc.previous[lang], '◀', -1);
-  const next = button(calc.next[lang], '▶', 1);
-  const last = button(calc.last[lang], '⏭', 'last');
+  const first = button(calc.first[lang], '«', 'first');
+  const previous = button(calc.previous[lang], '‹', -1);
+  const next = button(calc.next[lang], '›', 1);
+  const last = button(calc.last[lang], '»', 'last');
   const count = h('span', { class: 'step-count', 'data-testid': 'step-count', 'aria-live': 'polite' });
   const element = h(
     'div',
