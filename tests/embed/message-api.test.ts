@@ -1,0 +1,187 @@
+import { describe, expect, it } from 'vitest';
+import { attachMessageApi, originsFromUrl } from '../../src/embed/message-api';
+import { parseCommand, parseStateMessage, targetOriginFor } from '../../src/embed/protocol';
+import { MAX_INPUT_LENGTH } from '../../src/symbolic/limits';
+import { FakePostTarget, FakeTarget, fakeEmbedWindow } from './fakes';
+
+const HOST = 'https://slides.example.org';
+
+describe('parseCommand', () => {
+  it.each([
+    [{ type: 'qlab:next' }],
+    [{ type: 'qlab:prev' }],
+    [{ type: 'qlab:reset' }],
+    [{ type: 'qlab:get-state' }],
+    [{ type: 'qlab:goto', step: 3 }],
+    [{ type: 'qlab:set-expression', expr: 'i · j' }],
+    [{ type: 'qlab:set-expression', expr: '' }],
+    [{ type: 'qlab:set-expression', expr: 'x'.repeat(MAX_INPUT_LENGTH) }],
+  ])('accepts %j', (data) => {
+    expect(parseCommand(data)).toEqual(data);
+  });
+
+  it.each([
+    ['not an object', 'qlab:next'],
+    ['null', null],
+    ['an array', ['qlab:next']],
+    ['no type', { step: 1 }],
+    ['a type that is not a string', { type: 1 }],
+    ['an unknown type', { type: 'qlab:eval', code: 'alert(1)' }],
+    ['a type of another prefix', { type: 'next' }],
+    ['a bare command with extra keys', { type: 'qlab:next', step: 2 }],
+    ['goto without step', { type: 'qlab:goto' }],
+    ['goto with a string step', { type: 'qlab:goto', step: '2' }],
+    ['goto with a fraction', { type: 'qlab:goto', step: 1.5 }],
+    ['goto with zero', { type: 'qlab:goto', step: 0 }],
+    ['goto with a negative step', { type: 'qlab:goto', step: -1 }],
+    ['goto with NaN', { type: 'qlab:goto', step: Number.NaN }],
+    ['goto with Infinity', { type: 'qlab:goto', step: Infinity }],
+    ['goto beyond safe integers', { type: 'qlab:goto', step: 2 ** 53 }],
+    ['goto with extra keys', { type: 'qlab:goto', step: 2, expr: 'i' }],
+    ['set-expression without expr', { type: 'qlab:set-expression' }],
+    ['set-expression with a number', { type: 'qlab:set-expression', expr: 42 }],
+    ['set-expression with an object', { type: 'qlab:set-expression', expr: { toString: 'i' } }],
+    ['set-expression too long', { type: 'qlab:set-expression', expr: 'x'.repeat(MAX_INPUT_LENGTH + 1) }],
+  ])('rejects %s', (_name, data) => {
+    expect(parseCommand(data)).toBeNull();
+  });
+
+  it('reads only own keys, not inherited ones', () => {
+    const inherited = Object.create({ step: 2 }) as Record<string, unknown>;
+    inherited.type = 'qlab:goto';
+    expect(parseCommand(inherited)).toBeNull();
+  });
+});
+
+describe('parseStateMessage', () => {
+  it('accepts a state and rejects malformed ones', () => {
+    const good = { type: 'qlab:state', step: 2, total: 5, expr: 'i' };
+    expect(parseStateMessage(good)).toEqual(good);
+    expect(parseStateMessage({ type: 'qlab:state', step: 0, total: 0, expr: '' })).not.toBeNull();
+    expect(parseStateMessage({ ...good, type: 'qlab:next' })).toBeNull();
+    expect(parseStateMessage({ ...good, step: -1 })).toBeNull();
+    expect(parseStateMessage({ ...good, total: 1.5 })).toBeNull();
+    expect(parseStateMessage({ ...good, expr: 7 })).toBeNull();
+    expect(parseStateMessage({ ...good, extra: true })).toBeNull();
+  });
+});
+
+describe('originsFromUrl and targetOriginFor', () => {
+  it('reads ?origin= as a comma-separated list', () => {
+    expect(originsFromUrl('?embed=1')).toBeNull();
+    expect(originsFromUrl('?origin=')).toBeNull();
+    expect(originsFromUrl(`?origin=${encodeURIComponent(HOST)}`)).toEqual([HOST]);
+    expect(originsFromUrl('?origin=https://a.example,%20https://b.example')).toEqual([
+      'https://a.example',
+      'https://b.example',
+    ]);
+  });
+
+  it('posts to opaque origins (file://) with "*", to all others by name', () => {
+    expect(targetOriginFor('null')).toBe('*');
+    expect(targetOriginFor(HOST)).toBe(HOST);
+  });
+});
+
+describe('attachMessageApi', () => {
+  function setup(search = '', total = 4, allowedOrigins?: string[]) {
+    const win = fakeEmbedWindow(search);
+    const target = new FakeTarget(total);
+    const api = attachMessageApi(target, { window: win, ...(allowedOrigins ? { allowedOrigins } : {}) });
+    const send = (data: unknown, origin = HOST, source: unknown = win.parent) =>
+      win.dispatch(data, origin, source);
+    return { win, target, api, send };
+  }
+
+  it('runs each command on the target and answers with the state, to the sender’s origin', () => {
+    const { win, target, send } = setup();
+    send({ type: 'qlab:next' });
+    send({ type: 'qlab:next' });
+    send({ type: 'qlab:prev' });
+    send({ type: 'qlab:goto', step: 4 });
+    send({ type: 'qlab:reset' });
+    send({ type: 'qlab:set-expression', expr: 'i · j' });
+    send({ type: 'qlab:get-state' });
+    expect(target.calls).toEqual(['next', 'next', 'prev', 'goto 4', 'reset', 'set i · j']);
+    const steps = win.parent.posted.map((p) => (p.message as { step: number }).step);
+    expect(steps).toEqual([2, 3, 2, 4, 1, 1, 1]);
+    expect(win.parent.posted.at(-1)).toEqual({
+      message: { type: 'qlab:state', step: 1, total: 4, expr: 'i · j' },
+      targetOrigin: HOST,
+    });
+    expect(win.parent.posted.every((p) => p.targetOrigin === HOST)).toBe(true);
+  });
+
+  it('ignores invalid messages: no call, no answer', () => {
+    const { win, target, send } = setup();
+    send({ type: 'qlab:goto', step: '3' });
+    send({ type: 'qlab:set-expression', expr: 'x'.repeat(MAX_INPUT_LENGTH + 1) });
+    send({ type: 'qlab:eval', expr: 'alert(1)' });
+    send('qlab:next');
+    send(null);
+    expect(target.calls).toEqual([]);
+    expect(win.parent.posted).toEqual([]);
+  });
+
+  it('listens to its parent only, not to other frames or windows', () => {
+    const { win, target, send } = setup();
+    const other = new FakePostTarget();
+    send({ type: 'qlab:next' }, HOST, other);
+    send({ type: 'qlab:next' }, HOST, null);
+    expect(target.calls).toEqual([]);
+    expect(other.posted).toEqual([]);
+    expect(win.parent.posted).toEqual([]);
+  });
+
+  it('takes commands from the origins of ?origin= only', () => {
+    const { target, win, send } = setup(`?embed=1&origin=${encodeURIComponent(HOST)}`);
+    send({ type: 'qlab:next' }, 'https://evil.example');
+    expect(target.calls).toEqual([]);
+    send({ type: 'qlab:next' }, HOST);
+    expect(target.calls).toEqual(['next']);
+    expect(win.parent.posted).toHaveLength(1);
+  });
+
+  it('prefers allowedOrigins over ?origin=', () => {
+    const { target, send } = setup(`?origin=${encodeURIComponent(HOST)}`, 4, ['https://b.example']);
+    send({ type: 'qlab:next' }, HOST);
+    send({ type: 'qlab:next' }, 'https://b.example');
+    expect(target.calls).toEqual(['next']);
+  });
+
+  it('takes any origin by default, answering a file:// host (origin "null") with "*"', () => {
+    const { win, target, send } = setup();
+    send({ type: 'qlab:next' }, 'null');
+    expect(target.calls).toEqual(['next']);
+    expect(win.parent.posted[0]?.targetOrigin).toBe('*');
+  });
+
+  it('notify() tells only origins that have spoken or were named', () => {
+    const anon = setup();
+    anon.api.notify();
+    expect(anon.win.parent.posted).toEqual([]); // nobody known yet: the state is not sent to "*"
+    anon.send({ type: 'qlab:get-state' });
+    anon.target.step = 3;
+    anon.api.notify();
+    expect(anon.win.parent.posted.at(-1)).toEqual({
+      message: { type: 'qlab:state', step: 3, total: 4, expr: anon.target.expr },
+      targetOrigin: HOST,
+    });
+
+    const named = setup('', 4, [HOST]);
+    named.api.notify();
+    expect(named.win.parent.posted).toEqual([
+      { message: { type: 'qlab:state', step: 1, total: 4, expr: named.target.expr }, targetOrigin: HOST },
+    ]);
+  });
+
+  it('detach() stops listening and notifying', () => {
+    const { win, target, api, send } = setup('', 4, [HOST]);
+    api.detach();
+    expect(win.listenerCount).toBe(0);
+    send({ type: 'qlab:next' });
+    api.notify();
+    expect(target.calls).toEqual([]);
+    expect(win.parent.posted).toEqual([]);
+  });
+});
