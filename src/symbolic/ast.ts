@@ -26,6 +26,8 @@ export const FUNCTION_ARITY = {
   cos: 1,
   sin: 1,
   tan: 1,
+  /** arccos(x) in [0, π]: the angle of the polar form θ = arccos(s/‖q‖), printed by the engine */
+  arccos: 1,
   /** rot(axis, angle): the unit quaternion [cos(θ/2), sin(θ/2)·n̂] */
   rot: 2,
   /** slerp(a, b, t) */

@@ -98,7 +98,11 @@ function literal(node: Expr): boolean {
       return node.items.every(literal);
     case 'call':
       return (
-        (node.name === 'cos' || node.name === 'sin' || node.name === 'tan' || node.name === 'sqrt') &&
+        (node.name === 'cos' ||
+          node.name === 'sin' ||
+          node.name === 'tan' ||
+          node.name === 'arccos' ||
+          node.name === 'sqrt') &&
         node.args.every((a) => literal(a) && !hasUnit(a))
       );
     case 'power':

@@ -134,6 +134,8 @@ export function applyFunction(node: CallNode, args: readonly Value[]): Value {
       return scalarValue(sin(scalarArg(0)));
     case 'tan':
       return scalarValue(tan(scalarArg(0)));
+    case 'arccos':
+      return scalarValue(arccos(scalarArg(0)));
     case 'rot':
       return fromQuat(rotationQuaternion(requireVector(arg(0), span(0), 'rot'), scalarArg(1), span(0)));
     case 'slerp':

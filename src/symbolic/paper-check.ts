@@ -467,7 +467,12 @@ function compositionClaim(): PaperClaim {
 
 let cache: readonly PaperClaim[] | null = null;
 
-/** All claims, computed once (each verdict comes from calculate()). */
+/** All claims, computed afresh (each verdict comes from calculate()). */
+export function computePaperCheck(): readonly PaperClaim[] {
+  return buildClaims();
+}
+
+/** All claims, computed once per process. */
 export function paperCheck(): readonly PaperClaim[] {
   cache ??= buildClaims();
   return cache;

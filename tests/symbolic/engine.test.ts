@@ -14,6 +14,7 @@ import {
   sqrtOf,
   sub,
   symbol,
+  toInfix,
   toNumber,
 } from '../../src/algebra';
 import { calculate } from '../../src/symbolic/engine';
@@ -170,5 +171,13 @@ describe('language features', () => {
     const c = ok('q = 1 + i; p = q^2; p');
     expect([...c.bindings.keys()]).toEqual(['q', 'p']);
     expect(valueComponents(c.bindings.get('p')!).map((s) => toNumber(s))).toEqual([0, 2, 0, 0]);
+  });
+});
+
+describe('arccos in the language (what the infix printer emits for non-exact angles)', () => {
+  it('arccos(1/2) = π/3, and an atom re-parses to the same value', () => {
+    expectExact('arccos(1/2)', [mul(ratio(1, 3), PI)]);
+    const atom = components('arccos(1/3)')[0]!;
+    expectExact(toInfix(atom), [atom]);
   });
 });
