@@ -36,7 +36,8 @@ export function startApp(root: HTMLElement): void {
     safeStorageSet(LANG_KEY, lang);
     document.documentElement.lang = lang;
     document.documentElement.dataset.theme = state.theme;
-    document.body.classList.toggle('embedded', state.embed);
+    document.documentElement.classList.toggle('embedded', state.embed);
+    document.documentElement.classList.toggle('presenting', state.present);
     document.title = `${viewTitles[state.view][lang]} · Quaternion Lab`;
 
     current?.dispose();
@@ -116,5 +117,21 @@ export function startApp(root: HTMLElement): void {
   }
 
   window.addEventListener('popstate', render);
+  hideIdleCursor();
   render();
+}
+
+/** In presentation mode the pointer disappears after two seconds without movement. */
+function hideIdleCursor(): void {
+  let timer = 0;
+  const wake = () => {
+    document.documentElement.classList.remove('cursor-idle');
+    clearTimeout(timer);
+    timer = window.setTimeout(() => {
+      if (document.documentElement.classList.contains('presenting'))
+        document.documentElement.classList.add('cursor-idle');
+    }, 2000);
+  };
+  window.addEventListener('pointermove', wake, { passive: true });
+  wake();
 }

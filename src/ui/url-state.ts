@@ -19,6 +19,8 @@ export type Notation = 'sum' | 'bracket';
 export type NumberMode = 'exact' | 'decimal';
 export type ReadingMode = 'all' | 'step';
 export type Theme = 'light' | 'dark' | 'system';
+/** What the calculator shows: everything, or (for slides) only the derivation. */
+export type CalcPanels = 'all' | 'derivation';
 
 export interface AppState {
   readonly view: ViewName;
@@ -34,6 +36,7 @@ export interface AppState {
   readonly embed: boolean;
   readonly present: boolean;
   readonly theme: Theme;
+  readonly show: CalcPanels;
 }
 
 export const DEFAULT_STATE: AppState = {
@@ -47,6 +50,7 @@ export const DEFAULT_STATE: AppState = {
   embed: false,
   present: false,
   theme: 'system',
+  show: 'all',
 };
 
 function oneOf<T extends string>(value: string | null, allowed: readonly T[], fallback: T): T {
@@ -73,6 +77,7 @@ export function readState(search: string | URLSearchParams): AppState {
     embed: flag(params.get('embed')),
     present: flag(params.get('present')),
     theme: oneOf(params.get('theme'), ['light', 'dark', 'system'] as const, DEFAULT_STATE.theme),
+    show: oneOf(params.get('show'), ['all', 'derivation'] as const, DEFAULT_STATE.show),
   };
 }
 
@@ -98,5 +103,6 @@ export function writeState(
   set('embed', state.embed ? '1' : null, null);
   set('present', state.present ? '1' : null, null);
   set('theme', state.theme, DEFAULT_STATE.theme);
+  set('show', state.show, DEFAULT_STATE.show);
   return params;
 }

@@ -8,7 +8,7 @@ describe('readState', () => {
 
   it('reads every parameter', () => {
     const state = readState(
-      '?view=rotation&lang=de&expr=(1%2Bj%2Bk)(1%2Bi)&notation=bracket&numbers=decimal&mode=step&step=3&embed=1&present=true&theme=dark',
+      '?view=rotation&lang=de&expr=(1%2Bj%2Bk)(1%2Bi)&notation=bracket&numbers=decimal&mode=step&step=3&embed=1&present=true&theme=dark&show=derivation',
     );
     expect(state).toEqual<AppState>({
       view: 'rotation',
@@ -21,6 +21,7 @@ describe('readState', () => {
       embed: true,
       present: true,
       theme: 'dark',
+      show: 'derivation',
     });
   });
 
@@ -33,6 +34,7 @@ describe('readState', () => {
     ['step=abc', { step: null }],
     ['embed=yes', { embed: false }],
     ['theme=blue', { theme: 'system' }],
+    ['show=input', { show: 'all' }],
   ])('falls back to the default for a malformed %s', (query, expected) => {
     expect(readState(query)).toMatchObject(expected);
   });

@@ -8,6 +8,8 @@ import { valueToJson } from '../../render/json';
 import { renderMath } from '../../render/katex';
 import { calculate, type Calculation } from '../../symbolic/engine';
 import { valueToDisplay } from '../../symbolic/value';
+import { share } from '../../i18n/share-strings';
+import { currentUrl, openShareDialog } from '../share-dialog';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import { segmented } from '../controls';
 import { h } from '../dom';
@@ -28,7 +30,8 @@ export const mountCalculatorView: MountView = (container, context) => {
   const state = readState(context.params);
   let notation: Notation = state.notation;
   let numbers: NumberMode = state.numbers;
-  let mode: ReadingMode = state.mode;
+  // A projector shows one step at a time.
+  let mode: ReadingMode = state.present ? 'step' : state.mode;
   let step: number | null = state.step;
   let good: Good | null = null;
 
@@ -70,6 +73,20 @@ export const mountCalculatorView: MountView = (container, context) => {
   const player = createStepPlayer(lang, (move) => moveStep(move));
   const copyStatus = h('span', { class: 'copy-status', role: 'status' });
   const copyButton = h('button', { type: 'button', class: 'copy' }, calc.copyLatex[lang]);
+  const shareButton = h(
+    'button',
+    { type: 'button', class: 'copy', 'data-testid': 'share' },
+    share.button[lang],
+  );
+  shareButton.addEventListener('click', () => openShareDialog(lang, `Quaternion Lab: ${input.value}`));
+  const presentLink = h(
+    'a',
+    {
+      class: 'copy present-link',
+      href: state.present ? currentUrl({ present: null }) : currentUrl({ present: '1', mode: 'step' }),
+    },
+    state.present ? share.endPresent[lang] : share.present[lang],
+  );
   const output = h(
     'section',
     { class: 'output', 'aria-label': calc.derivation[lang] },
@@ -78,7 +95,9 @@ export const mountCalculatorView: MountView = (container, context) => {
     steps,
     h('h3', { class: 'result-heading' }, calc.result[lang]),
     result,
-    h('div', { class: 'output-actions' }, copyButton, copyStatus),
+    context.embedded
+      ? ''
+      : h('div', { class: 'output-actions' }, copyButton, shareButton, presentLink, copyStatus),
   );
 
   const toggles = h(
@@ -129,7 +148,8 @@ export const mountCalculatorView: MountView = (container, context) => {
   container.append(
     h(
       'section',
-      { class: 'calc-input' },
+      // A slide may show the derivation alone (?show=derivation); the input then stays out of sight.
+      { class: 'calc-input', hidden: state.show === 'derivation' },
       h('label', { for: 'expr', class: 'input-label' }, calc.inputLabel[lang]),
       input,
       h('p', { id: 'expr-hint', class: 'hint' }, calc.inputHint[lang]),
@@ -173,7 +193,10 @@ export const mountCalculatorView: MountView = (container, context) => {
     const { derivation, value } = good;
     const total = derivation.steps.length;
     const shown = mode === 'step' ? Math.min(step ?? 1, total) : undefined;
-    renderDerivationList(steps, derivation, { notation, numbers, lang, shown });
+    // On a projector the previous step stays for context; a slide frame shows the current one alone.
+    const before = mode !== 'step' ? undefined : state.present ? 1 : context.embedded ? 0 : undefined;
+    renderDerivationList(steps, derivation, { notation, numbers, lang, shown, context: before });
+    if (!context.embedded) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
     player.element.hidden = mode !== 'step';
     if (shown !== undefined) player.show(shown, total);
     const json = valueToJson(value);

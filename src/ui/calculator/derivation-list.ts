@@ -12,6 +12,11 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
   readonly lang: Lang;
   /** How many steps to show (1-based count); all when undefined. */
   readonly shown?: number;
+  /**
+   * Show only the current step and this many before it (projectors and small slide frames have no
+   * room for the whole working); all shown steps when undefined.
+   */
+  readonly context?: number;
 }
 
 /** Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current. */
@@ -22,9 +27,14 @@ export function renderDerivationList(list: HTMLElement, derivation: Derivation, 
   // The same lines as the exported aligned block; typeset inline with \displaystyle, because KaTeX
   // breaks inline math after top-level + and =, so the 16 products of a distribution wrap.
   const lines = derivationStepLines(derivation, renderOptions);
+  const first = options.context === undefined ? 0 : Math.max(0, shown - 1 - options.context);
   let stage: string | undefined;
   derivation.steps.slice(0, shown).forEach((step, index) => {
     const stageTitle = step.stage?.[options.lang];
+    if (index < first) {
+      stage = stageTitle ?? stage;
+      return;
+    }
     if (stageTitle && stageTitle !== stage) {
       items.push(h('li', { class: 'stage' }, stageTitle));
     }
