@@ -6,7 +6,10 @@ import { describe, expect, it } from 'vitest';
 import { inline } from '../../src/i18n/chapters/build';
 import { CHAPTERS, chapterOfView, sectionAnchor } from '../../src/i18n/chapters';
 import type { Block, Inline } from '../../src/i18n/chapters';
+import { calculate } from '../../src/symbolic/engine';
+import { paperCheck } from '../../src/symbolic/paper-check';
 import { parse } from '../../src/symbolic/parser';
+import { katexOptions } from '../../src/render/katex-settings';
 
 const blocks: Block[] = CHAPTERS.flatMap((c) => c.sections.flatMap((s) => s.blocks));
 
@@ -16,10 +19,8 @@ function inlinesOf(block: Block): Inline[] {
   return [];
 }
 
-const allMath: string[] = [
-  ...blocks.flatMap((b) => (b.type === 'formula' ? [b.latex] : [])),
-  ...blocks.flatMap(inlinesOf).flatMap((part) => ('math' in part ? [part.math] : [])),
-];
+const displayMath = blocks.flatMap((b) => (b.type === 'formula' ? [b.latex] : []));
+const inlineMath = blocks.flatMap(inlinesOf).flatMap((part) => ('math' in part ? [part.math] : []));
 const examples = blocks.flatMap((b) => (b.type === 'example' ? [b.expr] : []));
 
 describe('chapter structure', () => {
@@ -109,12 +110,17 @@ describe('inline text with $…$ math', () => {
   });
 });
 
+// With the app's own KaTeX settings (throwOnError, strict), as display or inline math as shown.
 describe('every formula renders in KaTeX', () => {
   it('has a good number of formulas', () => {
-    expect(allMath.length).toBeGreaterThan(80);
+    expect(displayMath.length).toBeGreaterThan(20);
+    expect(inlineMath.length).toBeGreaterThan(100);
   });
-  it.each(allMath.map((m) => [m]))('%s', (latex) => {
-    expect(() => katex.renderToString(latex, { throwOnError: true, strict: 'error' })).not.toThrow();
+  it.each(displayMath.map((m) => [m]))('display: %s', (latex) => {
+    expect(() => katex.renderToString(latex, katexOptions(true))).not.toThrow();
+  });
+  it.each(inlineMath.map((m) => [m]))('inline: %s', (latex) => {
+    expect(() => katex.renderToString(latex, katexOptions(false))).not.toThrow();
   });
 });
 
@@ -122,5 +128,48 @@ describe('every example is an expression of the calculator language', () => {
   it.each(examples.map((e) => [e]))('%s', (expr) => {
     const result = parse(expr);
     expect(result.ok ? 'ok' : JSON.stringify(result.error)).toBe('ok');
+  });
+});
+
+// The engine must accept every example (the chapter shows its live derivation), and quickly: a
+// chapter computes all its examples when it opens.
+describe('every example is calculated by the engine', () => {
+  it.each(examples.map((e) => [e]))('%s', (expr) => {
+    const start = performance.now();
+    const result = calculate(expr);
+    const ms = performance.now() - start;
+    expect(result.ok ? 'ok' : JSON.stringify(result.error)).toBe('ok');
+    if (result.ok) expect(result.derivation.steps.length).toBeGreaterThan(0);
+    expect(ms).toBeLessThan(500);
+  });
+});
+
+// Each section of the paper check is shown exactly once, so every wrong claim of the paper appears
+// beside its corrected working (and no chapter refers to a section the check does not have).
+describe('paper-check notes', () => {
+  const referenced = blocks.flatMap((b) => (b.type === 'paper-check' ? [b.paperCheck] : []));
+  const checked = [...new Set(paperCheck().map((c) => c.section))];
+  it('refers to every checked section once and to nothing else', () => {
+    expect([...referenced].sort()).toEqual([...checked].sort());
+  });
+  it('covers the paper slips of 2.3, 3.1, 3.3 and 3.4', () => {
+    const wrong = new Set(
+      paperCheck()
+        .filter((c) => !c.ok)
+        .map((c) => c.section),
+    );
+    for (const section of ['2.3', '3.1', '3.3', '3.4']) {
+      expect(wrong.has(section)).toBe(true);
+      expect(referenced).toContain(section);
+    }
+  });
+  it('puts each note in the chapter section of the same number', () => {
+    for (const chapter of CHAPTERS) {
+      for (const section of chapter.sections) {
+        for (const block of section.blocks) {
+          if (block.type === 'paper-check') expect(block.paperCheck).toBe(section.number);
+        }
+      }
+    }
   });
 });

@@ -177,6 +177,7 @@ export const chapter2: Chapter = {
           r`The norm (absolute value) of a quaternion is its Euclidean length as a vector in $\mathbb R^4$. By section 2.4 it is also the square root of $q\,q^*$:`,
         ),
         formula(r`\|q\| = \sqrt{s^2 + x^2 + y^2 + z^2} = \sqrt{q\,q^*}`),
+        paperCheck('2.5'),
         example(r`norm([1, (2, 3, 4)])`, {
           de: '‖[1, (2, 3, 4)]‖ = √30.',
           en: '‖[1, (2, 3, 4)]‖ = √30.',

@@ -183,7 +183,6 @@ export const chapter3: Chapter = {
           de: 'Erst q1, dann q2: das Produkt q2·q1 = (1 + i + j + k)/2.',
           en: 'First q1, then q2: the product q2·q1 = (1 + i + j + k)/2.',
         }),
-        paperCheck('3.4'),
         paragraph(
           r`Nun die Matrix. Schreibt man $q = [s, (x, y, z)]$ mit $\|q\| = 1$ und rechnet $q\,p\,q^*$ für einen symbolischen Punkt aus, so ist jede Komponente des Ergebnisses linear in den Koordinaten des Punktes. Die Koeffizienten bilden die Rotationsmatrix:`,
           r`Now the matrix. Writing $q = [s, (x, y, z)]$ with $\|q\| = 1$ and working out $q\,p\,q^*$ for a symbolic point, every component of the result is linear in the point's coordinates. The coefficients form the rotation matrix:`,
@@ -195,6 +194,7 @@ export const chapter3: Chapter = {
           r`Die Diagonale entsteht zunächst als $s^2 + x^2 - y^2 - z^2$ usw.; mit $s^2 + x^2 + y^2 + z^2 = 1$ wird daraus $1 - 2(y^2 + z^2)$. Die Matrix ist aus quadratischen Ausdrücken in $s, x, y, z$ gebaut und braucht selbst keine Winkelfunktion; Sinus und Kosinus stecken nur in $q$, wenn man es aus Achse und Winkel aufstellt.`,
           r`The diagonal first comes out as $s^2 + x^2 - y^2 - z^2$ and so on; with $s^2 + x^2 + y^2 + z^2 = 1$ it becomes $1 - 2(y^2 + z^2)$. The matrix is built from quadratic expressions in $s, x, y, z$ and needs no trigonometric function itself; sine and cosine only appear in $q$, when it is built from an axis and an angle.`,
         ),
+        paperCheck('3.4'),
         example(r`matrix(s + xi + yj + zk)`, {
           de: 'Für ein allgemeines q rechnet der Rechner q·p·q⁻¹, darum steht unter jedem Eintrag ‖q‖² = s² + x² + y² + z²; für eine Einheitsquaternion ist das 1.',
           en: 'For a general q the calculator computes q·p·q⁻¹, so every entry is divided by ‖q‖² = s² + x² + y² + z²; for a unit quaternion that is 1.',

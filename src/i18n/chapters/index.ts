@@ -29,7 +29,7 @@ export const chapterStrings = {
   previous: { de: 'Voriges Kapitel', en: 'Previous chapter' },
   next: { de: 'Nächstes Kapitel', en: 'Next chapter' },
   example: { de: 'Beispiel', en: 'Example' },
-  openInCalculator: { de: 'Im Rechner öffnen', en: 'Open in the calculator' },
+  wideFormula: { de: 'Breite Formel, seitlich scrollbar', en: 'Wide formula, scrolls sideways' },
   openView: { de: 'Ansicht öffnen', en: 'Open the view' },
   paperNote: { de: 'Hinweis zur Ausarbeitung', en: 'Note on the paper' },
   paperPrints: { de: 'Die Ausarbeitung schreibt', en: 'The paper prints' },
@@ -38,8 +38,5 @@ export const chapterStrings = {
     de: 'Nachgerechnet: Die Ausarbeitung stimmt hier.',
     en: 'Recomputed: the paper is right here.',
   },
-  exampleFailed: {
-    de: 'Dieses Beispiel konnte nicht berechnet werden.',
-    en: 'This example could not be computed.',
-  },
+  paperCheckedClaims: { de: 'Nachgerechnet und richtig:', en: 'Recomputed and right:' },
 } satisfies Record<string, Bilingual>;
