@@ -206,7 +206,7 @@ export function productByFormula(a: Quat4, b: Quat4, rec: StepRecorder, lhs: Dis
       ]),
     },
     INSERT_PARTS,
-    { touched: ['f-dot', 'f-cross'] },
+    { lhs, touched: ['f-dot', 'f-cross'] },
   );
   const result = qMul(a, b);
   rec.push('simplify', quatDisplay(result), SIMPLIFY);
