@@ -18,6 +18,7 @@ import type { MountView } from '../view-contract';
 import { renderDerivationList } from './derivation-list';
 import { PAPER_EXAMPLES } from './examples';
 import { renderKeypad } from './keypad';
+import { attachMessageApi } from '../../embed/message-api';
 import { attachStepKeys, createStepPlayer, type StepMove } from './step-player';
 
 const EXPR_KEY = 'qlab.expr';
@@ -34,6 +35,8 @@ export const mountCalculatorView: MountView = (container, context) => {
   let mode: ReadingMode = state.present ? 'step' : state.mode;
   let step: number | null = state.step;
   let good: Good | null = null;
+  /** Tells a hosting slide deck the new step (set once the message API is attached). */
+  let notify = () => {};
 
   const input = h('textarea', {
     id: 'expr',
@@ -216,6 +219,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     step = Math.max(1, Math.min(target, total));
     context.setParams({ step: String(step) });
     redraw();
+    notify();
     return true;
   }
 
@@ -227,11 +231,11 @@ export const mountCalculatorView: MountView = (container, context) => {
     if (calculation.ok) {
       good = calculation;
       clearError();
-      redraw();
     } else {
       showError(calculation);
-      redraw();
     }
+    redraw();
+    notify();
   }
 
   // Re-typeset at most once per frame while the user types.
@@ -258,11 +262,37 @@ export const mountCalculatorView: MountView = (container, context) => {
   // On the document, not the view: after a click on the math, the focus is on <body>.
   const detachKeys = attachStepKeys(document, moveStep);
 
+  // Inside a slide's iframe, the hosting page can step the derivation (see src/embed/README.md).
+  const messages =
+    context.embedded && window.parent !== window
+      ? attachMessageApi({
+          next: () => moveStep(1),
+          prev: () => moveStep(-1),
+          goto: (n) => {
+            step = n;
+            moveStep(0);
+          },
+          reset: () => moveStep('first'),
+          setExpression(expr) {
+            input.value = expr;
+            step = null;
+            update();
+          },
+          state: () => ({
+            step: mode === 'step' ? Math.min(step ?? 1, good?.derivation.steps.length ?? 0) : 0,
+            total: good?.derivation.steps.length ?? 0,
+            expr: input.value,
+          }),
+        })
+      : null;
+  notify = () => messages?.notify();
+
   update();
   return {
     dispose() {
       cancelAnimationFrame(pending);
       detachKeys();
+      messages?.detach();
     },
   };
 };

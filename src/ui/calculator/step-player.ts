@@ -3,7 +3,8 @@ import { calc, fill } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
 import { h } from '../dom';
 
-export type StepMove = -1 | 1 | 'first' | 'last';
+/** A move of the one-step reading; 0 re-shows the current step (after it was set directly). */
+export type StepMove = -1 | 0 | 1 | 'first' | 'last';
 
 const KEY_MOVES: Record<string, StepMove> = {
   ArrowRight: 1,
