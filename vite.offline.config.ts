@@ -1,0 +1,39 @@
+// The second build pass of `npm run build`: one self-contained dist/quaternion-lab.html that opens
+// from a USB stick by double-click (file://, no server, no network). Scripts, styles and the KaTeX
+// fonts are inlined (vite-plugin-singlefile), lazy chunks (three.js views) are bundled into the one
+// script, since a file:// page may not load module scripts from other files.
+import { defineConfig, mergeConfig, type Plugin } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+import base from './vite.config.ts';
+
+/**
+ * KaTeX's stylesheet offers every font as woff2, woff and ttf. Every browser that runs the app reads
+ * woff2, so the other two are dropped before the fonts are inlined (they would triple the file).
+ */
+export function katexWoff2Only(): Plugin {
+  return {
+    name: 'qlab:katex-woff2-only',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/katex(\.min)?\.css($|\?)/.test(id)) return null;
+      return code.replace(/,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\(["'](?:woff|truetype)["']\)/g, '');
+    },
+  };
+}
+
+/** Where the single file goes; the offline browser test builds into a temporary folder instead. */
+export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
+
+export default mergeConfig(
+  base,
+  defineConfig({
+    publicDir: false,
+    plugins: [katexWoff2Only(), viteSingleFile({ outputFileName: OFFLINE_FILE_NAME })],
+    build: {
+      // The normal build's dist/ is already there: add the one file beside it.
+      emptyOutDir: false,
+      sourcemap: false,
+      rolldownOptions: { input: 'index.html' },
+    },
+  }),
+);
