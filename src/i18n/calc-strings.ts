@@ -41,6 +41,15 @@ export const calc = {
     de: 'Unten steht noch das letzte gültige Ergebnis.',
     en: 'The last valid result is still shown below.',
   },
+  asRotation: { de: 'Als Drehung gelesen (q/‖q‖):', en: 'Read as a rotation (q/‖q‖):' },
+  asRotationLabel: {
+    de: 'Flugzeug, gedreht um das Ergebnis als Einheitsquaternion',
+    en: 'An aeroplane turned by the result as a unit quaternion',
+  },
+  webglLost: {
+    de: 'Die 3D-Ansicht ist kurz nicht verfügbar (WebGL-Kontext verloren) …',
+    en: '3D view briefly unavailable (WebGL context lost) …',
+  },
   showInScene: { de: 'Als Drehung in 3D ansehen', en: 'See this rotation in 3D' },
   openInCalculator: { de: 'Im Rechner öffnen', en: 'Open in the calculator' },
   paperNote: { de: 'Hinweis zur Ausarbeitung', en: 'Note on the paper' },

@@ -15,6 +15,7 @@ import type { EngineError } from './engine-error';
 import { EvalFailure, fromAlgebraError } from './engine-error';
 import type { Binding } from './evaluate';
 import { evaluate } from './evaluate';
+import { rotationPattern } from './derive-rotation';
 import type { Value } from './value';
 import { valueToDisplay } from './value';
 import { sameDisplay } from './derivation';
@@ -28,6 +29,8 @@ export type Calculation =
       readonly value: Value;
       readonly derivation: Derivation;
       readonly bindings: ReadonlyMap<string, Value>;
+      /** When the last statement is a rotation q·p·q* (or q·p·q⁻¹): its q and p, for the 3D view. */
+      readonly rotation: { readonly q: Value; readonly p: Value } | null;
     }
   | { readonly ok: false; readonly input: string; readonly error: EngineError };
 
@@ -123,7 +126,9 @@ export function calculate(input: string): Calculation {
     }
     const { value, title } = deriveLast(last, ctx, env);
     const bindings = new Map<string, Value>([...env].map(([name, b]) => [name, b.value]));
-    return { ok: true, input, value, derivation: { title, steps: rec.steps }, bindings };
+    const pattern = rotationPattern(last.value, ctx);
+    const rotation = pattern && { q: evaluate(pattern.q, env), p: evaluate(pattern.p, env) };
+    return { ok: true, input, value, derivation: { title, steps: rec.steps }, bindings, rotation };
   } catch (e) {
     if (e instanceof EvalFailure) return failure(input, e.error);
     const converted = fromAlgebraError(e, { start: 0, end: input.length });

@@ -10,10 +10,12 @@ afterAll(async () => {
   await chromium?.close();
 });
 
-describe('home page', () => {
+describe('first page', () => {
   it('loads with no console error and draws a live, non-blank scene', async () => {
+    // The first page is the calculator; the default product's result turns an aeroplane in 3D.
     const { page, errors } = await openPage(chromium.browser, '/?lang=en');
     await expect(page.locator('h1').textContent()).resolves.toBe('Quaternion Lab');
+    await expect(page.locator('.intro').textContent()).resolves.toContain('course paper');
     await page.locator('[data-testid="scene"] canvas').waitFor();
     await page.waitForFunction(() => document.querySelector('[data-testid="orientation"]')?.textContent);
 
@@ -37,7 +39,7 @@ describe('home page', () => {
     const { page, errors } = await openPage(chromium.browser, '/?lang=de');
     await expect(page.locator('.tagline').textContent()).resolves.toContain('Schritt für Schritt');
     await expect(page.locator('html').getAttribute('lang')).resolves.toBe('de');
-    await page.getByRole('button', { name: 'EN' }).click();
+    await page.getByRole('button', { name: 'EN', exact: true }).click();
     await expect(page.locator('.tagline').textContent()).resolves.toContain('step by step');
     await saveScreenshot(page, 'home-de-switched');
     expect(errors).toEqual([]);
@@ -47,7 +49,11 @@ describe('home page', () => {
     const noGl = await launchChromium(['--disable-webgl', '--disable-3d-apis']);
     try {
       const { page, errors } = await openPage(noGl.browser, '/?lang=en');
-      await expect(page.getByRole('alert').textContent()).resolves.toContain('needs WebGL');
+      await expect(page.locator('[data-testid="scene"] [role="alert"]').textContent()).resolves.toMatch(
+        /WebGL/,
+      );
+      // The calculator still works.
+      await page.locator('[data-testid="result"][data-components]').waitFor();
       expect(errors).toEqual([]);
     } finally {
       await noGl.close();

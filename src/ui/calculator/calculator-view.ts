@@ -9,6 +9,7 @@ import { renderMath } from '../../render/katex';
 import { calculate, type Calculation } from '../../symbolic/engine';
 import { valueToDisplay } from '../../symbolic/value';
 import { share } from '../../i18n/share-strings';
+import { ui } from '../../i18n/ui-strings';
 import { currentUrl, openShareDialog } from '../share-dialog';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import { segmented } from '../controls';
@@ -19,6 +20,8 @@ import { renderDerivationList } from './derivation-list';
 import { PAPER_EXAMPLES } from './examples';
 import { renderKeypad } from './keypad';
 import { attachMessageApi } from '../../embed/message-api';
+import { createOrientationPreview } from './orientation-preview';
+import { rotationViewQuery } from './rotation-link';
 import { attachStepKeys, createStepPlayer, type StepMove } from './step-player';
 
 const EXPR_KEY = 'qlab.expr';
@@ -75,6 +78,13 @@ export const mountCalculatorView: MountView = (container, context) => {
   const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
   const player = createStepPlayer(lang, (move) => moveStep(move));
   const copyStatus = h('span', { class: 'copy-status', role: 'status' });
+  const sceneLink = h(
+    'a',
+    { class: 'scene-link', 'data-testid': 'scene-link', hidden: true },
+    calc.showInScene[lang],
+  );
+  // Slides and projectors show the working; the 3D preview is for the student's own page.
+  const preview = context.embedded || state.present ? null : createOrientationPreview(lang);
   const copyButton = h('button', { type: 'button', class: 'copy' }, calc.copyLatex[lang]);
   const shareButton = h(
     'button',
@@ -97,7 +107,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     player.element,
     steps,
     h('h3', { class: 'result-heading' }, calc.result[lang]),
-    result,
+    h('div', { class: 'result-row' }, h('div', { class: 'result-col' }, result, sceneLink), preview?.element),
     context.embedded
       ? ''
       : h('div', { class: 'output-actions' }, copyButton, shareButton, presentLink, copyStatus),
@@ -149,6 +159,14 @@ export const mountCalculatorView: MountView = (container, context) => {
   );
 
   container.append(
+    context.embedded || state.present
+      ? ''
+      : h(
+          'section',
+          { class: 'welcome' },
+          h('p', { class: 'tagline' }, ui.tagline[lang]),
+          h('p', { class: 'intro' }, ui.intro[lang]),
+        ),
     h(
       'section',
       // A slide may show the derivation alone (?show=derivation); the input then stays out of sight.
@@ -208,6 +226,10 @@ export const mountCalculatorView: MountView = (container, context) => {
     renderMath(result, displayToLatex(valueToDisplay(value), { notation, numbers, lang, marks: 'none' }), {
       displayMode: true,
     });
+    preview?.show(value);
+    const rotation = rotationViewQuery(good, lang);
+    sceneLink.hidden = rotation === null;
+    if (rotation) sceneLink.href = `?${rotation}`;
   }
 
   /** Moves the one-step reading; false when there is nothing to move (the key is left alone). */
@@ -293,6 +315,7 @@ export const mountCalculatorView: MountView = (container, context) => {
       cancelAnimationFrame(pending);
       detachKeys();
       messages?.detach();
+      preview?.dispose();
     },
   };
 };

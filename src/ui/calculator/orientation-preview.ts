@@ -1,0 +1,79 @@
+// Beside the result: the result read as a rotation (q/‖q‖) on a small aeroplane, with a live
+// readout. three.js is loaded only after the first derivation is on screen.
+import type { Quat } from '../../math';
+import { quat } from '../../math';
+import { calc } from '../../i18n/calc-strings';
+import type { Lang } from '../../i18n/lang';
+import { toNumber } from '../../algebra';
+import type { Value } from '../../symbolic/value';
+import type { OrientationView } from '../../scene/orientation-view';
+import { h } from '../dom';
+import { prefersReducedMotion, withWebgl } from '../views/controls';
+
+/** The value as a float quaternion when it is a quaternion with numbers only and not zero. */
+export function asRotation(value: Value): Quat | null {
+  if (value.kind !== 'quaternion') return null;
+  const [s, x, y, z] = [value.s, value.x, value.y, value.z].map((c) => toNumber(c));
+  if ([s, x, y, z].some((c) => c === null || c === undefined || !Number.isFinite(c))) return null;
+  const q = quat(s!, x!, y!, z!);
+  return q.s === 0 && q.x === 0 && q.y === 0 && q.z === 0 ? null : q;
+}
+
+function formatQuat(q: Quat, lang: Lang): string {
+  const n = (v: number) => v.toLocaleString(lang, { minimumFractionDigits: 3, maximumFractionDigits: 3 });
+  const sep = lang === 'de' ? ';' : ',';
+  return `[${n(q.s)}${sep} (${n(q.x)}${sep} ${n(q.y)}${sep} ${n(q.z)})]`;
+}
+
+export interface OrientationPreview {
+  readonly element: HTMLElement;
+  show(value: Value | null): void;
+  dispose(): void;
+}
+
+export function createOrientationPreview(lang: Lang): OrientationPreview {
+  const box = h('div', { class: 'scene preview-scene', 'data-testid': 'scene' });
+  const readout = h('output', { class: 'readout', 'data-testid': 'orientation' });
+  const element = h(
+    'figure',
+    { class: 'preview', hidden: true },
+    box,
+    h('figcaption', {}, calc.asRotation[lang], ' ', readout),
+  );
+  let view: OrientationView | null = null;
+  let loading: Promise<void> | null = null;
+  let latest: Quat | null = null;
+  let disposed = false;
+
+  const load = () =>
+    (loading ??= import('../../scene/orientation-view').then(({ mountOrientationView }) => {
+      if (disposed) return;
+      view = withWebgl(box, lang, () =>
+        mountOrientationView(box, {
+          label: calc.asRotationLabel[lang],
+          lostMessage: calc.webglLost[lang],
+          still: prefersReducedMotion(),
+          onFrame: (q) => (readout.textContent = `q/‖q‖ → ${formatQuat(q, lang)}`),
+        }),
+      );
+      view?.setTarget(latest);
+    })).catch(() => {
+      // The 3D chunk did not load (offline without it, say): the calculator does without.
+      element.remove();
+    });
+
+  return {
+    element,
+    show(value) {
+      latest = value ? asRotation(value) : null;
+      element.hidden = latest === null;
+      if (latest === null) return;
+      if (view) view.setTarget(latest);
+      else void load();
+    },
+    dispose() {
+      disposed = true;
+      view?.dispose();
+    },
+  };
+}
