@@ -78,8 +78,10 @@ export const mountHamiltonView: MountView = (container, context) => {
       viewBox: '0 0 10 10',
       refX: 8,
       refY: 5,
-      markerWidth: 7,
-      markerHeight: 7,
+      // in user units, so the head keeps its size on the thicker highlighted arc
+      markerUnits: 'userSpaceOnUse',
+      markerWidth: 16,
+      markerHeight: 16,
       orient: 'auto-start-reverse',
     });
     const head = svg('path', { d: 'M0,0 L10,5 L0,10 z', class: cls });
