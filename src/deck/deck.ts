@@ -33,7 +33,11 @@ function embedSrc(section: HTMLElement, lang: Lang): string {
   const params = new URLSearchParams({ embed: '1', view: section.dataset.qlabView ?? 'calc', lang });
   params.set('theme', 'light');
   if (section.dataset.qlabExpr !== undefined) params.set('expr', section.dataset.qlabExpr);
-  if (section.hasAttribute('data-qlab-steps')) params.set('mode', 'step');
+  if (section.hasAttribute('data-qlab-steps')) {
+    // The derivation alone, one step at a time: the deck's fragments are its controls.
+    params.set('mode', 'step');
+    params.set('show', 'derivation');
+  }
   for (const [name, value] of new URLSearchParams(section.dataset.qlabParams ?? '')) params.set(name, value);
   return `../../index.html?${params.toString()}`;
 }
