@@ -89,6 +89,16 @@ async function checkPaperNotes(page: Page, chapter: ChapterNumber, lang: Lang): 
     expect(inSection).toBe(`section-${section.replace('.', '-')}`);
   }
   if (chapter === 2) {
+    // The worked product of 2.3 shows its steps at once; the short examples fold them away.
+    await expect(
+      page
+        .locator('[data-expr="(1 + 0i + j + k)(1 + i + 0j + 0k)"] [data-testid="step"]')
+        .first()
+        .isVisible(),
+    ).resolves.toBe(true);
+    await expect(
+      page.locator('[data-expr="norm([1, (2, 3, 4)])"] [data-testid="step"]').first().isVisible(),
+    ).resolves.toBe(false);
     // 2.3: the paper ends at 1 + i + j; the note gives [1, (1, 2, 0)].
     const note = page.locator('[data-testid="paper-note"][data-section="2.3"]');
     await expect(note.locator('.paper-computed').first().textContent()).resolves.toBe('[1, (1, 2, 0)]');

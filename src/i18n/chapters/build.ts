@@ -57,8 +57,12 @@ export function formula(latex: string): FormulaBlock {
   return { type: 'formula', latex };
 }
 
-export function example(expr: string, caption: Bilingual, notation?: 'sum' | 'bracket'): ExampleBlock {
-  return notation ? { type: 'example', expr, caption, notation } : { type: 'example', expr, caption };
+export function example(
+  expr: string,
+  caption: Bilingual,
+  options: { readonly notation?: 'sum' | 'bracket'; readonly expanded?: boolean } = {},
+): ExampleBlock {
+  return { type: 'example', expr, caption, ...options };
 }
 
 export function paperCheck(section: string): PaperCheckBlock {

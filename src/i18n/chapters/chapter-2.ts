@@ -84,12 +84,12 @@ export const chapter2: Chapter = {
             de: 'Das Beispiel der Ausarbeitung: 3 + 2 = 5 und (3, 4, 5) + (4, 6, 8) = (7, 10, 13).',
             en: "The paper's example: 3 + 2 = 5 and (3, 4, 5) + (4, 6, 8) = (7, 10, 13).",
           },
-          'bracket',
+          { notation: 'bracket', expanded: true },
         ),
         example(
           r`[3, (3, 4, 5)] - [2, (4, 6, 8)]`,
           { de: 'Dieselben Quaternionen subtrahiert.', en: 'The same quaternions subtracted.' },
-          'bracket',
+          { notation: 'bracket' },
         ),
         paperCheck('2.2'),
       ],
@@ -116,10 +116,14 @@ export const chapter2: Chapter = {
           r`Im Beispiel der Ausarbeitung ist $q = 1 + j + k = [1, (0, 1, 1)]$ und $q' = 1 + i = [1, (1, 0, 0)]$. Ausmultipliziert: $(1 + j + k)(1 + i) = 1 + i + j + ji + k + ki = 1 + i + j - k + k + j = 1 + i + 2j$. Mit der Formel: Realteil $1 \cdot 1 - 0 = 1$, Vektorteil $(0, 1, -1) + (1, 0, 0) + (0, 1, 1) = (1, 2, 0)$.`,
           r`In the paper's example $q = 1 + j + k = [1, (0, 1, 1)]$ and $q' = 1 + i = [1, (1, 0, 0)]$. Multiplied out: $(1 + j + k)(1 + i) = 1 + i + j + ji + k + ki = 1 + i + j - k + k + j = 1 + i + 2j$. With the formula: real part $1 \cdot 1 - 0 = 1$, vector part $(0, 1, -1) + (1, 0, 0) + (0, 1, 1) = (1, 2, 0)$.`,
         ),
-        example(r`(1 + 0i + j + k)(1 + i + 0j + 0k)`, {
-          de: 'Alle 16 Produkte, die Hamilton-Regeln, das Zusammenfassen: Ergebnis 1 + i + 2j.',
-          en: 'All 16 products, the Hamilton rules, collecting terms: the result is 1 + i + 2j.',
-        }),
+        example(
+          r`(1 + 0i + j + k)(1 + i + 0j + 0k)`,
+          {
+            de: 'Alle 16 Produkte, die Hamilton-Regeln, das Zusammenfassen: Ergebnis 1 + i + 2j.',
+            en: 'All 16 products, the Hamilton rules, collecting terms: the result is 1 + i + 2j.',
+          },
+          { expanded: true },
+        ),
         paperCheck('2.3'),
         paragraph(
           r`Vertauscht man die Faktoren, ändert sich nur das Kreuzprodukt, und zwar im Vorzeichen, denn $\mathbf v' \times \mathbf v = -\,\mathbf v \times \mathbf v'$. Deshalb ist $q\,q' - q'\,q = 2\,(\mathbf v \times \mathbf v')$: Zwei Quaternionen vertauschen genau dann, wenn ihre Vektorteile parallel sind. Hier ist $(1 + i)(1 + j + k) = 1 + i + 2k$.`,
@@ -154,7 +158,7 @@ export const chapter2: Chapter = {
             de: 'Das Beispiel der Ausarbeitung: [1, (2, 3, 4)]* = [1, (−2, −3, −4)].',
             en: "The paper's example: [1, (2, 3, 4)]* = [1, (−2, −3, −4)].",
           },
-          'bracket',
+          { notation: 'bracket' },
         ),
         paperCheck('2.4'),
         paragraph(
@@ -213,10 +217,14 @@ export const chapter2: Chapter = {
           de: '(1 + j + k)⁻¹ = (1 − j − k)/3, denn ‖1 + j + k‖² = 3.',
           en: '(1 + j + k)⁻¹ = (1 − j − k)/3, because ‖1 + j + k‖² = 3.',
         }),
-        example(r`(1 + j + k) · inv(1 + j + k)`, {
-          de: 'Die Probe: q·q⁻¹ = 1.',
-          en: 'The check: q·q⁻¹ = 1.',
-        }),
+        example(
+          r`(1 + j + k) · inv(1 + j + k)`,
+          {
+            de: 'Die Probe: q·q⁻¹ = 1.',
+            en: 'The check: q·q⁻¹ = 1.',
+          },
+          { expanded: true },
+        ),
         paragraph(
           r`Im Schiefkörper gibt es keinen Bruchstrich zwischen Quaternionen: $q'\,q^{-1}$ und $q^{-1}\,q'$ sind im Allgemeinen verschieden. Beim Invertieren eines Produkts kehrt sich, wie beim Konjugieren, die Reihenfolge um: $(q\,q')^{-1} = q'^{-1}\,q^{-1}$.`,
           r`In a skew field there is no fraction bar between quaternions: $q'\,q^{-1}$ and $q^{-1}\,q'$ differ in general. Inverting a product reverses the order, as conjugating does: $(q\,q')^{-1} = q'^{-1}\,q^{-1}$.`,

@@ -69,10 +69,14 @@ export const chapter3: Chapter = {
           r`Ein kurzes Beispiel: $90^\circ$ um die z-Achse ist $q = \cos 45^\circ + k \sin 45^\circ = (1 + k)/\sqrt 2$, und $q\,i\,q^* = \tfrac12 (1 + k)\,i\,(1 - k) = \tfrac12 (i + j)(1 - k) = j$. Die x-Achse geht auf die y-Achse, wie es sein soll.`,
           r`A short example: $90^\circ$ about the z axis is $q = \cos 45^\circ + k \sin 45^\circ = (1 + k)/\sqrt 2$, and $q\,i\,q^* = \tfrac12 (1 + k)\,i\,(1 - k) = \tfrac12 (i + j)(1 - k) = j$. The x axis goes to the y axis, as it should.`,
         ),
-        example(r`q = rot((0, 0, 1), 90°); q · i · q*`, {
-          de: 'rot(Achse, Winkel) baut q mit dem halben Winkel; q·i·q* = j.',
-          en: 'rot(axis, angle) builds q with the half angle; q·i·q* = j.',
-        }),
+        example(
+          r`q = rot((0, 0, 1), 90°); q · i · q*`,
+          {
+            de: 'rot(Achse, Winkel) baut q mit dem halben Winkel; q·i·q* = j.',
+            en: 'rot(axis, angle) builds q with the half angle; q·i·q* = j.',
+          },
+          { expanded: true },
+        ),
         scene(
           'rotation',
           { axis: '0,0,1', angle: '90', point: '1,0,0' },
@@ -115,10 +119,14 @@ export const chapter3: Chapter = {
           r`Dezimal ist $\sqrt 3$ ≈ 1,732; die Angabe 1,73 ist also ein gerundeter Wert. Der Rechner behält $\sqrt 3$ exakt, bis man auf Dezimalzahlen umschaltet.`,
           r`As a decimal $\sqrt 3$ ≈ 1.732, so the value 1.73 is rounded. The calculator keeps $\sqrt 3$ exact until you switch to decimals.`,
         ),
-        example(r`q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)`, {
-          de: 'Das Beispiel der Ausarbeitung, so geschrieben wie dort, exakt gerechnet.',
-          en: "The paper's example, written as there, computed exactly.",
-        }),
+        example(
+          r`q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)`,
+          {
+            de: 'Das Beispiel der Ausarbeitung, so geschrieben wie dort, exakt gerechnet.',
+            en: "The paper's example, written as there, computed exactly.",
+          },
+          { expanded: true },
+        ),
         paperCheck('3.3'),
         paragraph(
           r`Drei Proben bestätigen das Ergebnis, alle mit exakten Zahlen:`,
@@ -179,10 +187,14 @@ export const chapter3: Chapter = {
           r`Ein Beispiel: erst $90^\circ$ um x, dann $90^\circ$ um z. Das Produkt $\tfrac{1}{\sqrt 2}(1 + k) \cdot \tfrac{1}{\sqrt 2}(1 + i) = \tfrac12 (1 + i + j + k)$ ist nach 3.1 eine Drehung um $120^\circ$ um die Raumdiagonale $(1, 1, 1)$.`,
           r`An example: first $90^\circ$ about x, then $90^\circ$ about z. The product $\tfrac{1}{\sqrt 2}(1 + k) \cdot \tfrac{1}{\sqrt 2}(1 + i) = \tfrac12 (1 + i + j + k)$ is, by 3.1, a rotation by $120^\circ$ about the space diagonal $(1, 1, 1)$.`,
         ),
-        example(r`q1 = rot((1, 0, 0), 90°); q2 = rot((0, 0, 1), 90°); q2 · q1`, {
-          de: 'Erst q1, dann q2: das Produkt q2·q1 = (1 + i + j + k)/2.',
-          en: 'First q1, then q2: the product q2·q1 = (1 + i + j + k)/2.',
-        }),
+        example(
+          r`q1 = rot((1, 0, 0), 90°); q2 = rot((0, 0, 1), 90°); q2 · q1`,
+          {
+            de: 'Erst q1, dann q2: das Produkt q2·q1 = (1 + i + j + k)/2.',
+            en: 'First q1, then q2: the product q2·q1 = (1 + i + j + k)/2.',
+          },
+          { expanded: true },
+        ),
         paragraph(
           r`Nun die Matrix. Schreibt man $q = [s, (x, y, z)]$ mit $\|q\| = 1$ und rechnet $q\,p\,q^*$ für einen symbolischen Punkt aus, so ist jede Komponente des Ergebnisses linear in den Koordinaten des Punktes. Die Koeffizienten bilden die Rotationsmatrix:`,
           r`Now the matrix. Writing $q = [s, (x, y, z)]$ with $\|q\| = 1$ and working out $q\,p\,q^*$ for a symbolic point, every component of the result is linear in the point's coordinates. The coefficients form the rotation matrix:`,

@@ -32,16 +32,20 @@ export const chapter4: Chapter = {
           r`In formulas: $R_y(90^\circ)$ turns the z axis onto the x axis. A rotation about $z$ followed by $R_y(90^\circ)$ is therefore the same as $R_y(90^\circ)$ followed by a rotation about $x$: $R_y(90^\circ)\,R_z(\alpha) = R_x(\alpha)\,R_y(90^\circ)$. Substituting:`,
         ),
         formula(
-          r`M(\alpha, 90^\circ, \gamma) = R_x(\gamma)\,R_x(\alpha)\,R_y(90^\circ) = R_x(\alpha + \gamma)\,R_y(90^\circ) = \begin{pmatrix} 0 & 0 & 1 \\ \sin(\alpha + \gamma) & \cos(\alpha + \gamma) & 0 \\ -\cos(\alpha + \gamma) & \sin(\alpha + \gamma) & 0 \end{pmatrix}`,
+          r`\begin{aligned} M(\alpha, 90^\circ, \gamma) &= R_x(\gamma)\,R_x(\alpha)\,R_y(90^\circ) = R_x(\alpha + \gamma)\,R_y(90^\circ) \\ &= \begin{pmatrix} 0 & 0 & 1 \\ \sin(\alpha + \gamma) & \cos(\alpha + \gamma) & 0 \\ -\cos(\alpha + \gamma) & \sin(\alpha + \gamma) & 0 \end{pmatrix} \end{aligned}`,
         ),
         paragraph(
           r`Die Matrix hängt nur noch von der Summe $\alpha + \gamma$ ab, zwei Winkel wirken wie einer. Bei $\beta = -90^\circ$ geht die z-Achse auf $-x$, und es zählt nur noch die Differenz: $M(\alpha, -90^\circ, \gamma) = R_x(\gamma - \alpha)\,R_y(-90^\circ)$. Das gilt für alle $\alpha$ und $\gamma$; die Stellung der Ausarbeitung, $45^\circ$ um x und $90^\circ$ um y, ist einer dieser Fälle ($\alpha = 0^\circ$, $\beta = 90^\circ$, $\gamma = 45^\circ$). Sie ergibt dieselbe Matrix wie $\alpha = 45^\circ$, $\gamma = 0^\circ$:`,
           r`The matrix depends only on the sum $\alpha + \gamma$; two angles act as one. At $\beta = -90^\circ$ the z axis goes to $-x$, and only the difference counts: $M(\alpha, -90^\circ, \gamma) = R_x(\gamma - \alpha)\,R_y(-90^\circ)$. This holds for all $\alpha$ and $\gamma$; the paper's position, $45^\circ$ about x and $90^\circ$ about y, is one of these cases ($\alpha = 0^\circ$, $\beta = 90^\circ$, $\gamma = 45^\circ$). It gives the same matrix as $\alpha = 45^\circ$, $\gamma = 0^\circ$:`,
         ),
-        example(r`euler(0°, 90°, 45°)`, {
-          de: 'Die Stellung der Ausarbeitung: 45° um x, 90° um y.',
-          en: "The paper's position: 45° about x, 90° about y.",
-        }),
+        example(
+          r`euler(0°, 90°, 45°)`,
+          {
+            de: 'Die Stellung der Ausarbeitung: 45° um x, 90° um y.',
+            en: "The paper's position: 45° about x, 90° about y.",
+          },
+          { expanded: true },
+        ),
         example(r`euler(45°, 90°, 0°)`, {
           de: 'Andere Winkel, dieselbe Matrix: Nur α + γ = 45° zählt.',
           en: 'Other angles, the same matrix: only α + γ = 45° counts.',

@@ -34,6 +34,8 @@ export interface ExampleBlock {
   /** What the example shows, one short sentence. */
   readonly caption: Bilingual;
   readonly notation?: 'sum' | 'bracket';
+  /** Show every step at once; otherwise the result is shown and the steps fold out on demand. */
+  readonly expanded?: boolean;
 }
 
 /** The paper-check notes (src/symbolic/paper-check.ts) of one section of the paper. */

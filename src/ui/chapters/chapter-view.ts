@@ -55,6 +55,7 @@ function renderExample(block: ExampleBlock, lang: Lang, number: string, mounted:
       lang,
       notation: block.notation ?? 'sum',
       numbers: 'exact',
+      compact: block.expanded !== true,
     }),
   );
   return figure;
@@ -192,6 +193,8 @@ function watchOverflow(article: HTMLElement, lang: Lang): () => void {
   }
   const observer = new ResizeObserver(update);
   observer.observe(article);
+  // KaTeX's fonts arrive after the first layout and widen the formulas without resizing the column.
+  void document.fonts?.ready.then(update);
   return () => observer.disconnect();
 }
 
