@@ -1,8 +1,10 @@
 // The single-file build (vite.offline.config.ts) as a lecturer uses it from a USB stick: opened by
 // file://, no server, the network blocked. Every view must work, with the KaTeX fonts from the file.
-import { mkdtempSync, rmSync, statSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { extname, join, normalize, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { BrowserContext, Page } from 'playwright-core';
 import { build } from 'vite';
@@ -133,6 +135,99 @@ describe('single-file offline build', () => {
     }
     await saveScreenshot(page, 'offline-chapter-5');
     expect(network).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+// The normal build (vite.config.ts) from a plain static server, below a sub-path as on a course page.
+describe('dist/ from a static host at a sub-path', () => {
+  const SUB = '/courses/cg/quaternion-lab/';
+  const TYPES: Record<string, string> = {
+    '.html': 'text/html; charset=utf-8',
+    '.js': 'text/javascript',
+    '.css': 'text/css',
+    '.woff2': 'font/woff2',
+    '.woff': 'font/woff',
+    '.ttf': 'font/ttf',
+    '.map': 'application/json',
+  };
+  let distDir: string;
+  let server: Server;
+  let origin: string;
+
+  beforeAll(async () => {
+    distDir = mkdtempSync(join(tmpdir(), 'qlab-dist-'));
+    await build({
+      configFile: resolve('vite.config.ts'),
+      logLevel: 'error',
+      build: { outDir: distDir, emptyOutDir: true, sourcemap: false },
+    });
+    // Files under SUB only; anything else is 404, so an absolute /assets/… path would fail.
+    server = createServer((request, response) => {
+      const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
+      const rest = path.slice(SUB.length);
+      const relative = normalize(rest === '' || rest.endsWith('/') ? `${rest}index.html` : rest);
+      if (!path.startsWith(SUB) || relative.startsWith('..')) {
+        response.writeHead(404).end();
+        return;
+      }
+      try {
+        const body = readFileSync(join(distDir, relative));
+        response.writeHead(200, { 'content-type': TYPES[extname(relative)] ?? 'application/octet-stream' });
+        response.end(body);
+      } catch {
+        response.writeHead(404).end();
+      }
+    });
+    await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
+    origin = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
+  }, 120_000);
+  afterAll(async () => {
+    await new Promise((done) => server?.close(done));
+    if (distDir) rmSync(distDir, { recursive: true, force: true });
+  });
+
+  it('serves the app and the deck, whose embed steps with the deck', async () => {
+    const context = await chromium.browser.newContext({ viewport: { width: 1280, height: 860 } });
+    const failed: string[] = [];
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('console', (message) => {
+      if (message.type() === 'error') errors.push(message.text());
+    });
+    page.on('pageerror', (error) => errors.push(String(error)));
+    page.on('response', (response) => {
+      if (response.status() >= 400) failed.push(response.url());
+    });
+
+    await page.goto(`${origin}${SUB}?view=calc&expr=${encodeURIComponent('(1 + j + k)(1 + i)')}`);
+    await page.waitForFunction(
+      () =>
+        document.querySelector('[data-testid="result"]')?.getAttribute('data-components') ===
+        '["1","1","2","0"]',
+      undefined,
+      { timeout: 20_000 },
+    );
+
+    await page.goto(`${origin}${SUB}src/deck/index.html#/1`);
+    const frame = await (await page.waitForSelector('section[data-qlab-steps] iframe')).contentFrame();
+    await frame!.waitForFunction(
+      () =>
+        /^Schritt 1 von \d+$/.test(document.querySelector('[data-testid="step-count"]')?.textContent ?? ''),
+      undefined,
+      { timeout: 20_000 },
+    );
+    await page.locator('section.present h2').click();
+    await page.keyboard.press('ArrowRight');
+    await frame!.waitForFunction(
+      () =>
+        /^Schritt 2 von \d+$/.test(document.querySelector('[data-testid="step-count"]')?.textContent ?? ''),
+      undefined,
+      { timeout: 10_000 },
+    );
+    await saveScreenshot(page, 'dist-subpath-deck');
+    expect(failed).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();
   });
