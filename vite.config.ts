@@ -7,6 +7,9 @@ const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 // Two pages: the app, and the demo lecture deck (src/deck/) that embeds it.
 export default defineConfig({
   base: './',
+  // Pre-bundled at start: discovered later (when a 3D view first loads OrbitControls), the dev
+  // server would re-optimize and reload the page under a running test.
+  optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex'] },
   build: {
     target: 'es2022',
     sourcemap: true,

@@ -41,6 +41,10 @@ export const calc = {
     de: 'Unten steht noch das letzte gültige Ergebnis.',
     en: 'The last valid result is still shown below.',
   },
+  wideLine: {
+    de: 'Breite Zeile der Rechnung – mit den Pfeiltasten seitlich verschieben',
+    en: 'Wide line of working – scroll sideways with the arrow keys',
+  },
   asRotation: { de: 'Als Drehung gelesen (q/‖q‖):', en: 'Read as a rotation (q/‖q‖):' },
   asRotationLabel: {
     de: 'Flugzeug, gedreht um das Ergebnis als Einheitsquaternion',

@@ -10,7 +10,7 @@ export const viewTitles = {
   'chapter-2': { de: '2 Grundlagen', en: '2 Foundations' },
   'chapter-3': { de: '3 Rotation', en: '3 Rotation' },
   'chapter-4': { de: '4 Gimbal Lock', en: '4 Gimbal lock' },
-  'chapter-5': { de: '5 Vor- und Nachteile', en: '5 Pros and cons' },
+  'chapter-5': { de: '5 Vor- und Nachteile', en: '5 Advantages and disadvantages' },
 } satisfies Record<string, Bilingual>;
 
 export const shell = {

@@ -1,9 +1,7 @@
-// The chapters in real Chromium, through a fixture page that mounts the chapter view alone
-// (tests/browser/fixtures/chapter.html): each chapter renders in both languages without a console
+// The chapters in real Chromium, in the app (`?view=chapter-N`): each chapter renders in both languages without a console
 // error, every worked example shows a live derivation, the paper's wrong claims get their note, the
-// links carry the right URLs, the contents work by keyboard, and axe finds no serious problem.
+// links carry the right URLs, the contents work by keyboard (axe checks them in a11y.test.ts).
 // Each chapter page is opened once per language and checked for all of these at once.
-import AxeBuilder from '@axe-core/playwright';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
@@ -20,8 +18,7 @@ afterAll(async () => {
 type Lang = 'de' | 'en';
 type ChapterNumber = 2 | 3 | 4 | 5;
 
-const fixture = (chapter: ChapterNumber, lang: Lang) =>
-  `/tests/browser/fixtures/chapter.html?view=chapter-${chapter}&lang=${lang}`;
+const fixture = (chapter: ChapterNumber, lang: Lang) => `/?view=chapter-${chapter}&lang=${lang}`;
 
 const titles = {
   2: { de: '2 Mathematische Grundlagen', en: '2 Mathematical foundations' },
@@ -145,22 +142,13 @@ describe('chapters', () => {
           expect(gimbal?.searchParams.get('beta')).toBe('90');
         }
 
-        if (lang === 'en') {
-          // The derivation panel is the calculator's component, checked by its own tests; here it is
-          // left out so that this test speaks about the chapter (see the report for its scroll areas).
-          const result = await new AxeBuilder({ page }).exclude('.derivation-panel').analyze();
-          const serious = result.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-          expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual(
-            [],
-          );
-        }
         await saveScreenshot(page, `chapter-${chapter}-${lang}`);
         if (chapter === 3) {
           await page.locator('[data-testid="paper-note"][data-section="3.3"]').scrollIntoViewIfNeeded();
           await saveScreenshot(page, `chapter-3-paper-note-${lang}`);
         }
         expect(errors).toEqual([]);
-      }, 180_000); // axe over a chapter full of KaTeX takes a while on a busy machine
+      }, 180_000); // a chapter full of KaTeX takes a while on a busy machine (axe: a11y.test.ts)
     }
   }
 

@@ -5,20 +5,12 @@ import type { Page } from 'playwright-core';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, openPage, saveScreenshot } from './page';
 
-const FIXTURE = '/tests/browser/fixtures/view.html';
+const APP = '/';
 const CANVAS = '[data-testid="scene"] canvas';
 
 let chromium: LaunchedBrowser;
 beforeAll(async () => {
   chromium = await launchChromium();
-  // Warm-up: the first load of each view makes vite's dev server pre-bundle three.js' OrbitControls,
-  // after which vite reloads the page once. Do that here, so the tests' pages stay put.
-  for (const view of ['rotation', 'gimbal', 'interpolation', 'hamilton']) {
-    const { page } = await openPage(chromium.browser, `${FIXTURE}?view=${view}&play=0`);
-    await page.waitForTimeout(2500);
-    await page.waitForSelector('body[data-mounted="true"]', { state: 'attached', timeout: 60_000 });
-    await page.context().close();
-  }
 });
 afterAll(async () => {
   await chromium?.close();
@@ -38,8 +30,8 @@ async function waitForNewPicture(page: Page, before: number, selector = CANVAS):
 }
 
 async function open(query: string) {
-  const opened = await openPage(chromium.browser, `${FIXTURE}?${query}`);
-  await opened.page.waitForSelector('body[data-mounted="true"]', { state: 'attached' });
+  const opened = await openPage(chromium.browser, `${APP}?${query}`);
+  await opened.page.waitForSelector('main .view > *', { state: 'attached' });
   return opened;
 }
 
@@ -239,15 +231,15 @@ describe('without WebGL', () => {
         ['gimbal', 'de', 'braucht WebGL'],
         ['interpolation', 'en', 'needs WebGL'],
       ] as const) {
-        const { page, errors } = await openPage(noGl.browser, `${FIXTURE}?view=${view}&lang=${lang}`);
-        await page.waitForSelector('body[data-mounted="true"]', { state: 'attached' });
+        const { page, errors } = await openPage(noGl.browser, `${APP}?view=${view}&lang=${lang}`);
+        await page.waitForSelector('main .view > *', { state: 'attached' });
         await expect(page.getByRole('alert').first().textContent()).resolves.toContain(text);
         await expect(page.locator('canvas').count()).resolves.toBe(0);
         expect(errors).toEqual([]);
         if (view === 'gimbal') await saveScreenshot(page, 'view-gimbal-no-webgl');
       }
-      const { page, errors } = await openPage(noGl.browser, `${FIXTURE}?view=hamilton&lang=en&a=k&b=j`);
-      await page.waitForSelector('body[data-mounted="true"]', { state: 'attached' });
+      const { page, errors } = await openPage(noGl.browser, `${APP}?view=hamilton&lang=en&a=k&b=j`);
+      await page.waitForSelector('main .view > *', { state: 'attached' });
       await expect(page.getByTestId('hamilton-product').textContent()).resolves.toBe('k · j = −i');
       expect(errors).toEqual([]);
     } finally {

@@ -14,6 +14,7 @@ import { currentUrl, openShareDialog } from '../share-dialog';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import { segmented } from '../controls';
 import { h } from '../dom';
+import { watchOverflow } from '../overflow';
 import { readState, type Notation, type NumberMode, type ReadingMode } from '../url-state';
 import type { MountView } from '../view-contract';
 import { renderDerivationList } from './derivation-list';
@@ -76,6 +77,7 @@ export const mountCalculatorView: MountView = (container, context) => {
   });
   const result = h('div', { class: 'result', 'data-testid': 'result', 'aria-live': 'polite' });
   const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
+  const overflow = watchOverflow(steps, '.step-math', calc.wideLine[lang]);
   const player = createStepPlayer(lang, (move) => moveStep(move));
   const copyStatus = h('span', { class: 'copy-status', role: 'status' });
   const sceneLink = h(
@@ -217,6 +219,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     // On a projector the previous step stays for context; a slide frame shows the current one alone.
     const before = mode !== 'step' ? undefined : state.present ? 1 : context.embedded ? 0 : undefined;
     renderDerivationList(steps, derivation, { notation, numbers, lang, shown, context: before });
+    overflow.update();
     if (!context.embedded) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
     player.element.hidden = mode !== 'step';
     if (shown !== undefined) player.show(shown, total);
@@ -316,6 +319,7 @@ export const mountCalculatorView: MountView = (container, context) => {
       detachKeys();
       messages?.detach();
       preview?.dispose();
+      overflow.dispose();
     },
   };
 };

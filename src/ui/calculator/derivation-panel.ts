@@ -9,6 +9,7 @@ import { renderMath } from '../../render/katex';
 import { calculate } from '../../symbolic/engine';
 import { valueToDisplay } from '../../symbolic/value';
 import { h } from '../dom';
+import { watchOverflow } from '../overflow';
 import type { Notation, NumberMode } from '../url-state';
 import { renderDerivationList } from './derivation-list';
 
@@ -57,5 +58,11 @@ export function mountDerivationPanel(container: HTMLElement, options: PanelOptio
       link,
     ),
   );
-  return { dispose: () => container.replaceChildren() };
+  const overflow = watchOverflow(container, '.step-math', calc.wideLine[lang]);
+  return {
+    dispose() {
+      overflow.dispose();
+      container.replaceChildren();
+    },
+  };
 }

@@ -11,6 +11,7 @@ import { viewTitles } from '../../i18n/shell-strings';
 import { renderMath } from '../../render/katex';
 import { mountDerivationPanel } from '../calculator/derivation-panel';
 import { h } from '../dom';
+import { watchOverflow } from '../overflow';
 import type { MountView, ViewContext } from '../view-contract';
 import { renderPaperNotes } from './paper-notes';
 
@@ -167,37 +168,6 @@ function goToSection(root: HTMLElement, id: string, smooth: boolean): boolean {
   return true;
 }
 
-/**
- * A formula wider than the column scrolls sideways; a scroll area must then be reachable by keyboard
- * (WCAG 2.1.1, axe's scrollable-region-focusable). Only the ones that do overflow become tab stops,
- * rechecked when the column's width changes.
- */
-function watchOverflow(article: HTMLElement, lang: Lang): () => void {
-  const update = () => {
-    for (const box of article.querySelectorAll<HTMLElement>('.chapter-formula')) {
-      const overflows = box.scrollWidth > box.clientWidth + 1;
-      if (overflows && !box.hasAttribute('tabindex')) {
-        box.setAttribute('tabindex', '0');
-        box.setAttribute('role', 'group');
-        box.setAttribute('aria-label', str.wideFormula[lang]);
-      } else if (!overflows && box.hasAttribute('tabindex')) {
-        box.removeAttribute('tabindex');
-        box.removeAttribute('role');
-        box.removeAttribute('aria-label');
-      }
-    }
-  };
-  if (typeof ResizeObserver === 'undefined') {
-    update();
-    return () => {};
-  }
-  const observer = new ResizeObserver(update);
-  observer.observe(article);
-  // KaTeX's fonts arrive after the first layout and widen the formulas without resizing the column.
-  void document.fonts?.ready.then(update);
-  return () => observer.disconnect();
-}
-
 export const mountChapterView: MountView = (container: HTMLElement, context: ViewContext) => {
   const { lang } = context;
   const chapter = chapterOfView(context.params.get('view')) ?? CHAPTERS[0];
@@ -232,13 +202,13 @@ export const mountChapterView: MountView = (container: HTMLElement, context: Vie
   };
   article.addEventListener('click', onClick);
   container.replaceChildren(article);
-  const stopWatching = watchOverflow(article, lang);
+  const overflow = watchOverflow(article, '.chapter-formula', str.wideFormula[lang]);
   if (location.hash) goToSection(article, decodeURIComponent(location.hash.slice(1)), false);
 
   return {
     dispose() {
       article.removeEventListener('click', onClick);
-      stopWatching();
+      overflow.dispose();
       for (const m of mounted) m.dispose();
       container.replaceChildren();
     },
