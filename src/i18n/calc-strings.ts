@@ -22,6 +22,9 @@ export const calc = {
   result: { de: 'Ergebnis', en: 'Result' },
   derivation: { de: 'Rechenweg', en: 'Working' },
   copyLatex: { de: 'LaTeX kopieren', en: 'Copy LaTeX' },
+  exportSvg: { de: 'Rechenweg als SVG-Bild speichern', en: 'Save the working as an SVG image' },
+  exportPng: { de: 'Rechenweg als PNG-Bild speichern', en: 'Save the working as a PNG image' },
+  exportFailed: { de: 'Das Bild konnte nicht erzeugt werden.', en: 'Could not make the image.' },
   copied: { de: 'LaTeX kopiert.', en: 'LaTeX copied.' },
   copyFailed: {
     de: 'Kopieren nicht möglich – der Browser erlaubt keinen Zugriff auf die Zwischenablage.',

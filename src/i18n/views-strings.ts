@@ -2,6 +2,8 @@ import type { Bilingual } from './lang';
 
 /** Strings of the scene views and the Hamilton triangle (German and English, our own words). */
 export const common = {
+  exportPng: { de: 'Bild als PNG speichern', en: 'Save the picture as PNG' },
+  exportFailed: { de: 'Das Bild konnte nicht erzeugt werden.', en: 'Could not make the picture.' },
   noWebgl: {
     de: 'Diese Ansicht braucht WebGL, das in diesem Browser nicht verfügbar ist. Der Rechner funktioniert trotzdem.',
     en: 'This view needs WebGL, which is not available in this browser. The calculator still works.',

@@ -28,6 +28,9 @@ export type AnimationStep = (deltaMs: number) => boolean;
 export interface RendererHost {
   readonly renderer: THREE.WebGLRenderer;
   readonly canvas: HTMLCanvasElement;
+  /** What it draws (exports render them once more at another size). */
+  readonly scene: THREE.Scene;
+  readonly camera: THREE.PerspectiveCamera;
   /** Draws once on the next animation frame (several requests in one frame draw once). */
   requestRender(): void;
   /** Runs `step` before every frame until it returns false or another animation replaces it; null stops. */
@@ -143,9 +146,11 @@ export function createRendererHost(
   resize();
   requestRender();
 
-  return {
+  const host: RendererHost = {
     renderer,
     canvas,
+    scene,
+    camera,
     requestRender,
     setAnimation(step) {
       animation = step;
@@ -167,6 +172,16 @@ export function createRendererHost(
       renderer.forceContextLoss();
       canvas.remove();
       lostNote.remove();
+      hosts.delete(container);
     },
   };
+  hosts.set(container, host);
+  return host;
+}
+
+const hosts = new WeakMap<HTMLElement, RendererHost>();
+
+/** The host drawing into `container`, if any (the PNG export finds a view's picture this way). */
+export function hostOf(container: HTMLElement): RendererHost | undefined {
+  return hosts.get(container);
 }

@@ -21,6 +21,7 @@ import { renderDerivationList } from './derivation-list';
 import { PAPER_EXAMPLES } from './examples';
 import { renderKeypad } from './keypad';
 import { attachMessageApi } from '../../embed/message-api';
+import { derivationToPng, derivationToSvg, downloadBlob, fileNameFor } from '../../export';
 import { createOrientationPreview } from './orientation-preview';
 import { rotationViewQuery } from './rotation-link';
 import { attachStepKeys, createStepPlayer, type StepMove } from './step-player';
@@ -88,6 +89,21 @@ export const mountCalculatorView: MountView = (container, context) => {
   // Slides and projectors show the working; the 3D preview is for the student's own page.
   const preview = context.embedded || state.present ? null : createOrientationPreview(lang);
   const copyButton = h('button', { type: 'button', class: 'copy' }, calc.copyLatex[lang]);
+  // The derivation as a picture for slides (PowerPoint, Keynote): SVG scales, PNG at 2× for projectors.
+  const exportImage = (kind: 'svg' | 'png') => {
+    if (!good) return;
+    const render = { notation, numbers, lang };
+    const image =
+      kind === 'svg' ? derivationToSvg(good.derivation, render) : derivationToPng(good.derivation, render);
+    image.then(
+      (blob) => downloadBlob(blob, fileNameFor(input.value, kind)),
+      () => (copyStatus.textContent = calc.exportFailed[lang]),
+    );
+  };
+  const svgButton = h('button', { type: 'button', class: 'copy', title: calc.exportSvg[lang] }, 'SVG');
+  svgButton.addEventListener('click', () => exportImage('svg'));
+  const pngButton = h('button', { type: 'button', class: 'copy', title: calc.exportPng[lang] }, 'PNG');
+  pngButton.addEventListener('click', () => exportImage('png'));
   const shareButton = h(
     'button',
     { type: 'button', class: 'copy', 'data-testid': 'share' },

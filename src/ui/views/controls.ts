@@ -5,6 +5,7 @@ import { common } from '../../i18n/views-strings';
 import { webgl2Available } from '../../scene/renderer-host';
 import { vec3, type Vec3 } from '../../math';
 import { h } from '../dom';
+import { addScenePngExport } from './scene-export';
 
 let uid = 0;
 /** A unique id for label/input pairs. */
@@ -145,7 +146,9 @@ export function withWebgl<T>(box: HTMLElement, lang: Lang, mount: () => T): T | 
     return null;
   }
   try {
-    return mount();
+    const mounted = mount();
+    addScenePngExport(box, lang);
+    return mounted;
   } catch {
     message();
     return null;
