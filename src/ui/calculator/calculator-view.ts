@@ -128,7 +128,16 @@ export const mountCalculatorView: MountView = (container, context) => {
     h('div', { class: 'result-row' }, h('div', { class: 'result-col' }, result, sceneLink), preview?.element),
     context.embedded
       ? ''
-      : h('div', { class: 'output-actions' }, copyButton, shareButton, presentLink, copyStatus),
+      : h(
+          'div',
+          { class: 'output-actions' },
+          copyButton,
+          svgButton,
+          pngButton,
+          shareButton,
+          presentLink,
+          copyStatus,
+        ),
   );
 
   const toggles = h(

@@ -28,7 +28,7 @@ export function addScenePngExport(box: HTMLElement, lang: Lang): void {
         (blob) =>
           downloadBlob(
             blob,
-            fileNameFor(`${box.getAttribute('aria-label') ?? 'scene'}-${width}x${height}`, 'png'),
+            fileNameFor(box.getAttribute('aria-label') ?? 'scene', `${width}x${height}.png`),
           ),
         () => (status.textContent = common.exportFailed[lang]),
       );
