@@ -53,13 +53,13 @@ const lang = deckLang();
 document.documentElement.lang = lang;
 const stepped = new Map<HTMLElement, SteppedSlide>();
 
-for (const section of document.querySelectorAll<HTMLElement>('section[data-qlab-view]')) {
-  const frame = document.createElement('iframe');
-  frame.className = 'qlab-frame';
-  frame.title = FRAME_TITLE[lang];
+/**
+ * Starts the embed of `section`: its iframe gets its address, and on a stepped slide the counter,
+ * the fragment markers and the connection to the embed's message API.
+ */
+function loadEmbed(section: HTMLElement, frame: HTMLIFrameElement): void {
   frame.src = embedSrc(section, lang);
-  section.append(frame);
-  if (!section.hasAttribute('data-qlab-steps')) continue;
+  if (!section.hasAttribute('data-qlab-steps')) return;
   const count = document.createElement('p');
   count.className = 'qlab-count';
   count.dataset.testid = 'deck-step';
@@ -74,6 +74,27 @@ for (const section of document.querySelectorAll<HTMLElement>('section[data-qlab-
     count.textContent = total > 0 ? STEP_LABEL[lang](step, total) : '';
     matchFragments(slide, total);
   });
+}
+
+// Embeds load when their slide is near (the current one or a neighbour), not all at once: a deck
+// with many live 3D scenes would otherwise start with as many WebGL contexts, which browsers limit.
+// Once loaded an embed stays, so going back finds it as it was.
+const unloaded = new Map<HTMLElement, HTMLIFrameElement>();
+for (const section of document.querySelectorAll<HTMLElement>('section[data-qlab-view]')) {
+  const frame = document.createElement('iframe');
+  frame.className = 'qlab-frame';
+  frame.title = FRAME_TITLE[lang];
+  section.append(frame);
+  unloaded.set(section, frame);
+}
+
+function loadNear(current: HTMLElement): void {
+  const here = deck.getIndices(current).h;
+  for (const [section, frame] of unloaded) {
+    if (Math.abs(deck.getIndices(section).h - here) > 1) continue;
+    unloaded.delete(section);
+    loadEmbed(section, frame);
+  }
 }
 
 const deck = new Reveal({
@@ -118,9 +139,13 @@ interface SlideEvent extends Event {
 const onFragment = (event: Event) => syncStep((event as FragmentEvent).fragment.closest('section'));
 deck.on('fragmentshown', onFragment);
 deck.on('fragmenthidden', onFragment);
-deck.on('slidechanged', (event) => syncStep((event as SlideEvent).currentSlide));
+deck.on('slidechanged', (event) => {
+  const current = (event as SlideEvent).currentSlide;
+  loadNear(current);
+  syncStep(current);
+});
 
 void deck.initialize().then(() => {
-  for (const slide of stepped.values()) deck.syncFragments(slide.section);
+  loadNear(deck.getCurrentSlide());
   syncStep(deck.getCurrentSlide());
 });

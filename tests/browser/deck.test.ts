@@ -3,7 +3,7 @@
 // get-state and set-expression with a qlab:state, ignores what it does not know, and nothing reaches
 // the console.
 import type { Frame, Page } from 'playwright-core';
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { calculate } from '../../src/symbolic/engine';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, openPage, saveScreenshot } from './page';
@@ -21,19 +21,27 @@ function stepsOf(expr: string): number {
 }
 
 let chromium: LaunchedBrowser;
+/** One deck for all tests, as a lecture goes: each test goes on from where the last one left it. */
+let page: Page;
+let errors: string[];
 beforeAll(async () => {
   chromium = await launchChromium();
-  // Warm-up: the dev server pre-bundles reveal.js (and three.js for the scene slides) on first use
-  // and then reloads the page once; do that here so the tests' pages stay put.
-  const { page } = await openPage(chromium.browser, DECK);
-  await page.waitForTimeout(4000);
-  await page.context().close();
-});
+  // Warm-up: on a fresh checkout the dev server pre-bundles reveal.js, KaTeX and three.js on first
+  // use and may reload the page once; do that here so the tests' page stays put.
+  const warm = await openPage(chromium.browser, `${DECK}#/1`);
+  await warm.page.waitForSelector('[data-testid="deck-step"]:not(:empty)', {
+    state: 'attached',
+    timeout: 90_000,
+  });
+  await warm.page.waitForTimeout(1000);
+  await warm.page.context().close();
+  ({ page, errors } = await openPage(chromium.browser, `${DECK}#/1`, {
+    viewport: { width: 1280, height: 860 },
+  }));
+  await page.waitForSelector('.reveal.ready', { state: 'attached', timeout: 60_000 });
+}, 150_000);
 afterAll(async () => {
   await chromium?.close();
-});
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
 });
 
 /** The embed's frame on the deck slide with this expression. */
@@ -52,21 +60,13 @@ async function expectStep(page: Page, frame: Frame, expr: string, n: number, tot
   await frame.waitForFunction(
     (text) => document.querySelector('[data-testid="step-count"]')?.textContent === text,
     want,
-    { timeout: 15_000 },
+    { timeout: 30_000 },
   );
   await page.waitForFunction(
     ([selector, text]) => document.querySelector(selector!)?.textContent === text,
     [`section[data-qlab-expr="${expr}"] [data-testid="deck-step"]`, want],
-    { timeout: 15_000 },
+    { timeout: 30_000 },
   );
-}
-
-async function openDeck(hash: string) {
-  const opened = await openPage(chromium.browser, `${DECK}${hash}`, {
-    viewport: { width: 1280, height: 860 },
-  });
-  await opened.page.waitForSelector('.reveal.ready', { state: 'attached' });
-  return opened;
 }
 
 /** Keys go to the deck, not into a frame. */
@@ -74,163 +74,180 @@ async function focusDeck(page: Page): Promise<void> {
   await page.locator('section.present h2').click();
 }
 
+// Several live embeds on software WebGL: give each test more than the project's 60 s.
+const DECK_TEST_TIMEOUT = 240_000;
+const SCENE_TIMEOUT = 90_000;
+
 describe('demo deck', () => {
-  it('steps the embedded derivation with the deck’s fragments and keys', async () => {
-    const { page, errors } = await openDeck('#/1');
-    const total = stepsOf(PRODUCT);
-    expect(total).toBeGreaterThan(2);
-    const frame = await embedFrame(page, PRODUCT);
-    // The embed shows the derivation: typeset steps and the result (§2.3 corrected: 1 + i + 2j).
-    await frame.waitForSelector('[data-testid="step"] .katex');
-    expect(
-      JSON.parse((await frame.locator('[data-testid="result"]').getAttribute('data-components')) ?? ''),
-    ).toEqual(['1', '1', '2', '0']);
-    await expectStep(page, frame, PRODUCT, 1, total);
-    // One fragment per step after the first.
-    expect(await page.locator(`section[data-qlab-expr="${PRODUCT}"] .fragment.qlab-step`).count()).toBe(
-      total - 1,
-    );
-    await saveScreenshot(page, 'deck-product-step-1');
-
-    await focusDeck(page);
-    await page.keyboard.press('ArrowRight');
-    await expectStep(page, frame, PRODUCT, 2, total);
-    await page.keyboard.press('ArrowLeft');
-    await expectStep(page, frame, PRODUCT, 1, total);
-    // What presenter remotes send.
-    await page.keyboard.press('PageDown');
-    await expectStep(page, frame, PRODUCT, 2, total);
-    await page.keyboard.press('Space');
-    await expectStep(page, frame, PRODUCT, 3, total);
-    await page.keyboard.press('PageUp');
-    await expectStep(page, frame, PRODUCT, 2, total);
-    for (let n = 3; n <= total; n++) {
-      await page.keyboard.press('ArrowRight');
-      await expectStep(page, frame, PRODUCT, n, total);
-    }
-    await saveScreenshot(page, 'deck-product-last-step');
-
-    // Past the last step the deck goes on to the §3.3 slide, whose embed starts at step 1 ...
-    await page.keyboard.press('ArrowRight');
-    const rotationTotal = stepsOf(ROTATION);
-    const rotationFrame = await embedFrame(page, ROTATION);
-    await expectStep(page, rotationFrame, ROTATION, 1, rotationTotal);
-    await page.keyboard.press('ArrowRight');
-    await expectStep(page, rotationFrame, ROTATION, 2, rotationTotal);
-    await saveScreenshot(page, 'deck-rotation-step-2');
-    // ... and back on the product slide, where reveal shows all its fragments, the last step again.
-    await page.keyboard.press('ArrowLeft');
-    await expectStep(page, rotationFrame, ROTATION, 1, rotationTotal);
-    await page.keyboard.press('ArrowLeft');
-    await expectStep(page, frame, PRODUCT, total, total);
-    await page.keyboard.press('ArrowLeft');
-    await expectStep(page, frame, PRODUCT, total - 1, total);
-    expect(errors).toEqual([]);
-  });
-
-  it('the message API round-trips: get-state and set-expression answer with qlab:state', async () => {
-    const { page, errors } = await openDeck('#/1');
-    const total = stepsOf(PRODUCT);
-    const frame = await embedFrame(page, PRODUCT);
-    await expectStep(page, frame, PRODUCT, 1, total);
-
-    /**
-     * Posts `command` to the embed from the deck page and gives every state message the embed sent
-     * within `waitMs` (the deck's own connection hears them too, so the last one is the answer).
-     */
-    const ask = (command: unknown, waitMs = 1500) =>
-      page.evaluate(
-        ([expr, message, ms]) =>
-          new Promise<unknown[]>((resolve) => {
-            const frameEl = document.querySelector<HTMLIFrameElement>(
-              `section[data-qlab-expr="${expr}"] iframe`,
-            )!;
-            const heard: unknown[] = [];
-            const onMessage = (event: MessageEvent) => {
-              if (event.source === frameEl.contentWindow) heard.push(event.data);
-            };
-            window.addEventListener('message', onMessage);
-            frameEl.contentWindow!.postMessage(message, location.origin);
-            setTimeout(() => {
-              window.removeEventListener('message', onMessage);
-              resolve(heard);
-            }, ms as number);
-          }),
-        [PRODUCT, command, waitMs] as const,
+  it(
+    'steps the embedded derivation with the deck’s fragments and keys',
+    async () => {
+      const total = stepsOf(PRODUCT);
+      expect(total).toBeGreaterThan(2);
+      const frame = await embedFrame(page, PRODUCT);
+      // The embed shows the derivation: typeset steps and the result (§2.3 corrected: 1 + i + 2j).
+      await frame.waitForSelector('[data-testid="step"] .katex', { timeout: 60_000 });
+      expect(
+        JSON.parse((await frame.locator('[data-testid="result"]').getAttribute('data-components')) ?? ''),
+      ).toEqual(['1', '1', '2', '0']);
+      await expectStep(page, frame, PRODUCT, 1, total);
+      // One fragment per step after the first.
+      expect(await page.locator(`section[data-qlab-expr="${PRODUCT}"] .fragment.qlab-step`).count()).toBe(
+        total - 1,
       );
-    const answer = async (command: unknown) => (await ask(command)).at(-1);
+      await saveScreenshot(page, 'deck-product-step-1');
 
-    expect(await answer({ type: 'qlab:get-state' })).toEqual({
-      type: 'qlab:state',
-      step: 1,
-      total,
-      expr: PRODUCT,
-    });
-    expect(await answer({ type: 'qlab:goto', step: 3 })).toEqual({
-      type: 'qlab:state',
-      step: 3,
-      total,
-      expr: PRODUCT,
-    });
-    // Not commands: no answer, nothing changes.
-    expect(await ask({ type: 'qlab:goto', step: '1' }, 700)).toEqual([]);
-    expect(await ask('slide:start', 700)).toEqual([]);
-    expect(await ask({ type: 'qlab:eval', expr: 'alert(1)' }, 700)).toEqual([]);
-    await expectStep(page, frame, PRODUCT, 3, total);
-
-    // A new expression: the embed answers with its derivation, the deck makes its fragments anew.
-    const next = '(1 + j + k)(1 + i)';
-    const nextTotal = stepsOf(next);
-    expect(await answer({ type: 'qlab:set-expression', expr: next })).toEqual({
-      type: 'qlab:state',
-      step: 1,
-      total: nextTotal,
-      expr: next,
-    });
-    // (1 + j + k)(1 + i) = 1 + i + j + ji + k + ki = 1 + i + j − k + k + j = 1 + i + 2j
-    expect(
-      JSON.parse((await frame.locator('[data-testid="result"]').getAttribute('data-components')) ?? ''),
-    ).toEqual(['1', '1', '2', '0']);
-    await page.waitForFunction(
-      ([expr, n]) =>
-        document.querySelectorAll(`section[data-qlab-expr="${expr}"] .fragment.qlab-step`).length === n,
-      [PRODUCT, nextTotal - 1] as const,
-    );
-    expect(errors).toEqual([]);
-  });
-
-  it('shows the scene slides: rotation and gimbal lock draw, the Hamilton triangle is there', async () => {
-    const { page, errors } = await openDeck('#/3');
-    for (const [index, view] of [
-      [3, 'rotation'],
-      [4, 'gimbal'],
-    ] as const) {
-      await page.evaluate((i) => (location.hash = `#/${i}`), index);
-      const handle = await page.waitForSelector(`section[data-qlab-view="${view}"] iframe`, {
-        state: 'attached',
-      });
-      const frame = (await handle.contentFrame())!;
-      await frame.waitForSelector(CANVAS, { timeout: 20_000 });
-      // canvasPixelStats only calls $eval, which a Frame has just like a Page.
-      const inFrame = frame as unknown as Page;
-      let stats = await canvasPixelStats(inFrame, CANVAS);
-      for (let i = 0; i < 75; i++) {
-        if (stats.distinctColors >= 10) break;
-        await page.waitForTimeout(200); // software WebGL draws slowly
-        stats = await canvasPixelStats(inFrame, CANVAS);
+      await focusDeck(page);
+      await page.keyboard.press('ArrowRight');
+      await expectStep(page, frame, PRODUCT, 2, total);
+      await page.keyboard.press('ArrowLeft');
+      await expectStep(page, frame, PRODUCT, 1, total);
+      // What presenter remotes send.
+      await page.keyboard.press('PageDown');
+      await expectStep(page, frame, PRODUCT, 2, total);
+      await page.keyboard.press('Space');
+      await expectStep(page, frame, PRODUCT, 3, total);
+      await page.keyboard.press('PageUp');
+      await expectStep(page, frame, PRODUCT, 2, total);
+      for (let n = 3; n <= total; n++) {
+        await page.keyboard.press('ArrowRight');
+        await expectStep(page, frame, PRODUCT, n, total);
       }
-      expect(stats.opaque).toBeGreaterThan(1000);
-      expect(stats.distinctColors).toBeGreaterThanOrEqual(10);
-      await page.waitForTimeout(500);
-      await saveScreenshot(page, `deck-${view}`);
-    }
-    await page.evaluate(() => (location.hash = '#/5'));
-    const hamilton = (await (
-      await page.waitForSelector('section[data-qlab-view="hamilton"] iframe')
-    ).contentFrame())!;
-    await hamilton.waitForSelector('svg', { timeout: 20_000 });
-    await page.waitForTimeout(300);
-    await saveScreenshot(page, 'deck-hamilton');
-    expect(errors).toEqual([]);
-  });
+      await saveScreenshot(page, 'deck-product-last-step');
+
+      // Past the last step the deck goes on to the §3.3 slide, whose embed starts at step 1 ...
+      await page.keyboard.press('ArrowRight');
+      const rotationTotal = stepsOf(ROTATION);
+      const rotationFrame = await embedFrame(page, ROTATION);
+      await expectStep(page, rotationFrame, ROTATION, 1, rotationTotal);
+      await page.keyboard.press('ArrowRight');
+      await expectStep(page, rotationFrame, ROTATION, 2, rotationTotal);
+      await saveScreenshot(page, 'deck-rotation-step-2');
+      // ... and back on the product slide, where reveal shows all its fragments, the last step again.
+      await page.keyboard.press('ArrowLeft');
+      await expectStep(page, rotationFrame, ROTATION, 1, rotationTotal);
+      await page.keyboard.press('ArrowLeft');
+      await expectStep(page, frame, PRODUCT, total, total);
+      await page.keyboard.press('ArrowLeft');
+      await expectStep(page, frame, PRODUCT, total - 1, total);
+      expect(errors).toEqual([]);
+    },
+    DECK_TEST_TIMEOUT,
+  );
+
+  it(
+    'the message API round-trips: get-state and set-expression answer with qlab:state',
+    async () => {
+      // The first test left the deck on the product slide, one fragment before its last step.
+      const total = stepsOf(PRODUCT);
+      const frame = await embedFrame(page, PRODUCT);
+      await expectStep(page, frame, PRODUCT, total - 1, total);
+
+      /**
+       * Posts `command` to the embed from the deck page and gives every state message the embed sent
+       * within `waitMs` (the deck's own connection hears them too, so the last one is the answer).
+       */
+      const ask = (command: unknown, waitMs = 1500) =>
+        page.evaluate(
+          ([expr, message, ms]) =>
+            new Promise<unknown[]>((resolve) => {
+              const frameEl = document.querySelector<HTMLIFrameElement>(
+                `section[data-qlab-expr="${expr}"] iframe`,
+              )!;
+              const heard: unknown[] = [];
+              const onMessage = (event: MessageEvent) => {
+                if (event.source === frameEl.contentWindow) heard.push(event.data);
+              };
+              window.addEventListener('message', onMessage);
+              frameEl.contentWindow!.postMessage(message, location.origin);
+              setTimeout(() => {
+                window.removeEventListener('message', onMessage);
+                resolve(heard);
+              }, ms as number);
+            }),
+          [PRODUCT, command, waitMs] as const,
+        );
+      const answer = async (command: unknown) => (await ask(command)).at(-1);
+
+      expect(await answer({ type: 'qlab:get-state' })).toEqual({
+        type: 'qlab:state',
+        step: total - 1,
+        total,
+        expr: PRODUCT,
+      });
+      expect(await answer({ type: 'qlab:goto', step: 3 })).toEqual({
+        type: 'qlab:state',
+        step: 3,
+        total,
+        expr: PRODUCT,
+      });
+      // Not commands: no answer, nothing changes.
+      expect(await ask({ type: 'qlab:goto', step: '1' }, 700)).toEqual([]);
+      expect(await ask('slide:start', 700)).toEqual([]);
+      expect(await ask({ type: 'qlab:eval', expr: 'alert(1)' }, 700)).toEqual([]);
+      await expectStep(page, frame, PRODUCT, 3, total);
+
+      // A new expression: the embed answers with its derivation, the deck makes its fragments anew.
+      const next = '(1 + j + k)(1 + i)';
+      const nextTotal = stepsOf(next);
+      expect(await answer({ type: 'qlab:set-expression', expr: next })).toEqual({
+        type: 'qlab:state',
+        step: 1,
+        total: nextTotal,
+        expr: next,
+      });
+      // (1 + j + k)(1 + i) = 1 + i + j + ji + k + ki = 1 + i + j − k + k + j = 1 + i + 2j
+      expect(
+        JSON.parse((await frame.locator('[data-testid="result"]').getAttribute('data-components')) ?? ''),
+      ).toEqual(['1', '1', '2', '0']);
+      await page.waitForFunction(
+        ([expr, n]) =>
+          document.querySelectorAll(`section[data-qlab-expr="${expr}"] .fragment.qlab-step`).length === n,
+        [PRODUCT, nextTotal - 1] as const,
+      );
+      expect(errors).toEqual([]);
+    },
+    DECK_TEST_TIMEOUT,
+  );
+
+  it(
+    'shows the scene slides: rotation and gimbal lock draw, the Hamilton triangle is there',
+    async () => {
+      for (const [index, view] of [
+        [3, 'rotation'],
+        [4, 'gimbal'],
+      ] as const) {
+        await page.evaluate((i) => (location.hash = `#/${i}`), index);
+        // Software WebGL: starting a scene beside others can hold the page's thread for half a minute.
+        const handle = await page.waitForSelector(`section[data-qlab-view="${view}"] iframe`, {
+          state: 'attached',
+          timeout: SCENE_TIMEOUT,
+        });
+        const frame = (await handle.contentFrame())!;
+        await frame.waitForSelector(CANVAS, { timeout: SCENE_TIMEOUT });
+        // canvasPixelStats only calls $eval, which a Frame has just like a Page.
+        const inFrame = frame as unknown as Page;
+        let stats = await canvasPixelStats(inFrame, CANVAS);
+        for (let i = 0; i < 75; i++) {
+          if (stats.distinctColors >= 10) break;
+          await page.waitForTimeout(200); // software WebGL draws slowly
+          stats = await canvasPixelStats(inFrame, CANVAS);
+        }
+        expect(stats.opaque).toBeGreaterThan(1000);
+        expect(stats.distinctColors).toBeGreaterThanOrEqual(10);
+        await page.waitForTimeout(500);
+        await saveScreenshot(page, `deck-${view}`);
+      }
+      await page.evaluate(() => (location.hash = '#/5'));
+
+      const hamilton = (await (
+        await page.waitForSelector('section[data-qlab-view="hamilton"] iframe', { timeout: SCENE_TIMEOUT })
+      ).contentFrame())!;
+      await hamilton.waitForSelector('svg', { timeout: SCENE_TIMEOUT });
+      await page.waitForTimeout(300);
+      await saveScreenshot(page, 'deck-hamilton');
+      expect(errors).toEqual([]);
+    },
+    DECK_TEST_TIMEOUT,
+  );
 });
