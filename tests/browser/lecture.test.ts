@@ -77,6 +77,18 @@ describe('lecture', () => {
     },
   );
 
+  it('keeps what the student typed out of embeds (a framing page could read it)', async () => {
+    const { page } = await openPage(chromium.browser, '/?lang=en');
+    await page.locator('[data-testid="expr-input"]').fill('a + bi');
+    await page.waitForFunction(() => localStorage.getItem('qlab.expr') === 'a + bi');
+    await page.goto(new URL('/?embed=1&lang=en', page.url()).href);
+    await page.locator('[data-testid="result"][data-components]').waitFor();
+    await expect(page.locator('[data-testid="expr-input"]').inputValue()).resolves.not.toBe('a + bi');
+    await page.goto(new URL('/?embed=1&lang=en&expr=k', page.url()).href);
+    await page.locator('[data-testid="result"][data-components]').waitFor();
+    await expect(page.evaluate(() => localStorage.getItem('qlab.expr'))).resolves.toBe('a + bi');
+  });
+
   it('presents one step at a time in large type, with the previous step for context', async () => {
     const { page, errors } = await openPage(chromium.browser, `/?present=1&lang=en&step=5&expr=${PRODUCT}`, {
       viewport: { width: 1024, height: 768 },

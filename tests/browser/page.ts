@@ -2,7 +2,7 @@
 // can assert that none reached the console.
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Browser, BrowserContextOptions, Page } from 'playwright-core';
+import type { Browser, BrowserContextOptions, Frame, Page } from 'playwright-core';
 import { inject } from 'vitest';
 
 export interface OpenedPage {
@@ -41,7 +41,7 @@ export async function saveScreenshot(page: Page, name: string): Promise<string> 
  * need `preserveDrawingBuffer` for this, which our views set.
  */
 export async function canvasPixelStats(
-  page: Page,
+  page: Page | Frame,
   selector: string,
 ): Promise<{ width: number; height: number; opaque: number; distinctColors: number }> {
   return page.$eval(selector, (source) => {

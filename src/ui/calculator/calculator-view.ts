@@ -3,7 +3,8 @@
 import './calculator.css';
 import { calc } from '../../i18n/calc-strings';
 import { formatError } from '../../i18n/errors';
-import { derivationToLatex, displayToLatex } from '../../render/latex';
+import { derivationToBeamer } from '../../render/beamer';
+import { displayToLatex } from '../../render/latex';
 import { valueToJson } from '../../render/json';
 import { renderMath } from '../../render/katex';
 import { calculate, type Calculation } from '../../symbolic/engine';
@@ -53,7 +54,10 @@ export const mountCalculatorView: MountView = (container, context) => {
     'data-testid': 'expr-input',
     'aria-describedby': 'expr-hint expr-error',
   });
-  input.value = state.expr ?? safeStorageGet(EXPR_KEY) ?? DEFAULT_EXPR;
+  // An embed is someone else's page: it neither shows nor overwrites what the student typed last
+  // (a framing site could otherwise read it through the message API).
+  const remember = !context.embedded;
+  input.value = state.expr ?? (remember ? safeStorageGet(EXPR_KEY) : null) ?? DEFAULT_EXPR;
 
   const examples = h(
     'select',
@@ -256,7 +260,8 @@ export const mountCalculatorView: MountView = (container, context) => {
     });
     preview?.show(value);
     const rotation = rotationViewQuery(good, lang);
-    sceneLink.hidden = rotation === null;
+    // Inside a slide's frame a link would navigate the frame itself, away from the working.
+    sceneLink.hidden = rotation === null || context.embedded;
     if (rotation) sceneLink.href = `?${rotation}`;
   }
 
@@ -276,7 +281,7 @@ export const mountCalculatorView: MountView = (container, context) => {
   function update(): void {
     const text = input.value;
     context.setParams({ expr: text });
-    safeStorageSet(EXPR_KEY, text);
+    if (remember) safeStorageSet(EXPR_KEY, text);
     const calculation = calculate(text);
     if (calculation.ok) {
       good = calculation;
@@ -302,7 +307,8 @@ export const mountCalculatorView: MountView = (container, context) => {
 
   copyButton.addEventListener('click', () => {
     if (!good) return;
-    const latex = derivationToLatex(good.derivation, { notation, numbers, lang, marks: 'none' });
+    // An align* block: pastes into a Beamer frame (or any LaTeX document) as it is.
+    const latex = derivationToBeamer(good.derivation, { notation, numbers, lang, layout: 'align' });
     navigator.clipboard.writeText(latex).then(
       () => (copyStatus.textContent = calc.copied[lang]),
       () => (copyStatus.textContent = calc.copyFailed[lang]),
