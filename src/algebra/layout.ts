@@ -70,8 +70,3 @@ export function layoutScalar(s: Scalar): ScalarLayout {
 export function layoutPolynomial(p: Polynomial): ScalarLayout {
   return layoutScalar({ num: p, den: POLY_ONE });
 }
-
-/** True when a sum layout is a single term without a denominator part. */
-export function isSingleTerm(l: ScalarLayout): boolean {
-  return l.kind === 'sum' && l.terms.length === 1 && l.over === 1n;
-}

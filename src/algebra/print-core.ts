@@ -103,10 +103,6 @@ export function isBareSymbol(l: ScalarLayout): boolean {
   );
 }
 
-export function isNumberLike(p: Part): boolean {
-  return p.kind === 'number';
-}
-
 /** Parts written right after a coefficient without a multiplication sign: 2√3, 2a, 2π, 2√(a+b). */
 export function juxtaposesAfterNumber(p: Part): boolean {
   return p.kind === 'radical' || (p.kind === 'atom' && p.atom.kind !== 'trig');

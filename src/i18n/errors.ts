@@ -28,10 +28,11 @@ export function describeError(error: EngineErrorLike, lang: Lang): { message: st
 }
 
 /**
- * One line for a person: the message, then the hint.
- * @example formatError(calc.error, 'de') // "durch ein Quaternion kann man nicht einfach teilen. schreibe inv(p)·q …"
+ * One line for a person: the message, then the hint, joined by "; " (the hints start in lower case,
+ * so ". " would read as a new sentence without a capital).
+ * @example formatError(calc.error, 'de') // "durch ein Quaternion kann man nicht einfach teilen; schreibe inv(p)·q …"
  */
 export function formatError(error: EngineErrorLike, lang: Lang): string {
   const { message, hint } = describeError(error, lang);
-  return hint === null ? message : `${message}. ${hint}`;
+  return hint === null ? message : `${message}; ${hint}`;
 }

@@ -290,7 +290,10 @@ export function fromPaperEuler(alpha: number, beta: number, gamma: number): Quat
   return fromEuler(paperEuler(alpha, beta, gamma));
 }
 
-/** The paper's angles α, β ∈ [−π/2, π/2], γ of the rotation of q (γ = 0 in gimbal lock). See {@link paperEuler}. */
+/**
+ * The paper's angles α, β, γ of the rotation of q: β ∈ [−π/2, π/2], α and γ ∈ (−π, π] (γ = 0 in gimbal
+ * lock). See {@link paperEuler}.
+ */
 export function toPaperEuler(q: Quat, tolerance: number = DEFAULT_SINGULARITY_TOLERANCE): PaperEulerResult {
   const { angles, singular } = toEuler(q, 'ZYX', 'extrinsic', tolerance);
   return { alpha: angles[0], beta: angles[1], gamma: angles[2], singular };

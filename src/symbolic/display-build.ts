@@ -77,17 +77,3 @@ export function basisTerm(c: Scalar, u: Basis): Display {
   }
   return productD([exact(c), unit(u)], false);
 }
-
-/** The basis element as a factor (1 shows as the number 1). */
-export function basisFactor(u: Basis): Display {
-  return u === '1' ? exact(ONE) : unit(u);
-}
-
-/** Σ c_u·u over the basis; zero coefficients dropped unless `keepZeros`. */
-export function quaternionAsSum(components: readonly Scalar[], keepZeros = false): Display {
-  const terms: Display[] = [];
-  components.forEach((c, n) => {
-    if (keepZeros || !isZero(c)) terms.push(basisTerm(c, BASIS[n]!));
-  });
-  return sumD(terms);
-}

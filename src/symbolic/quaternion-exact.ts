@@ -1,7 +1,7 @@
 // Quaternion arithmetic on exact scalar components, the one place the Hamilton product is written
 // out for the engine. q = [s, (x, y, z)] = s + ix + jy + kz (paper §2.1).
 import type { Scalar } from '../algebra';
-import { ONE, ZERO, add, div, equals, isZero, mul, neg, sqrt, sub, sum } from '../algebra';
+import { ONE, ZERO, add, div, equals, isZero, mul, neg, sub, sum } from '../algebra';
 
 /** Components in the order s, x, y, z. */
 export interface Quat4 {
@@ -88,11 +88,6 @@ export function qMul(a: Quat4, b: Quat4): Quat4 {
 /** ‖q‖² = s² + x² + y² + z² (paper §2.5). */
 export function qNormSq(q: Quat4): Scalar {
   return sum([mul(q.s, q.s), mul(q.x, q.x), mul(q.y, q.y), mul(q.z, q.z)]);
-}
-
-/** ‖q‖ = √(s² + x² + y² + z²). */
-export function qNorm(q: Quat4): Scalar {
-  return sqrt(qNormSq(q));
 }
 
 /** q⁻¹ = conj(q) / ‖q‖² (paper §2.6); throws 'division-by-zero' for q = 0. */

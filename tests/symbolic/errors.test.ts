@@ -51,7 +51,7 @@ describe('evaluation errors point at their node', () => {
   it('messages in both languages, with the hint about left and right division', () => {
     const e = error('(1 + i)/(1 + j)');
     expect(formatError(e, 'en')).toBe(
-      'cannot divide by a quaternion. write inv(p)·q or q·inv(p): they differ, since quaternions do not commute',
+      'cannot divide by a quaternion; write inv(p)·q or q·inv(p): they differ, since quaternions do not commute',
     );
     expect(formatError(e, 'de')).toContain('inv(p)·q oder q·inv(p)');
     expect(describeError(error('rot(1 + i, 30°)'), 'en').message).toBe(
