@@ -62,12 +62,13 @@ async function main(): Promise<void> {
           0,
         );
       }
-      // One keystroke: append a space (same value, full re-parse, re-derive and re-typeset).
+      // Keystrokes that change the value: the point's k coefficient typed as 6 → 7 → 8 …, so every
+      // key re-parses, re-derives and re-typesets the lines that changed.
       const perKey = await page.evaluate(async () => {
         const input = document.querySelector('[data-testid="expr-input"]') as HTMLTextAreaElement;
         const times: number[] = [];
         for (let i = 0; i < 20; i++) {
-          input.value += ' ';
+          input.value = `q = cos(30°) - 0,5k; p = 2j + ${7 + i}k; q · p · q*`;
           input.dispatchEvent(new Event('input', { bubbles: true }));
           // The view re-derives and re-typesets in the next animation frame, in a callback queued
           // before ours: the time from that frame's start to our callback is the view's work.

@@ -19,6 +19,26 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
   readonly context?: number;
 }
 
+/**
+ * Typeset lines by their LaTeX. While a student types, most lines of working stay the same (the
+ * given values, the stages before the changed factor); KaTeX then runs only for the new ones.
+ */
+const typeset = new Map<string, Node>();
+const TYPESET_CACHE_LIMIT = 400;
+
+function renderLine(math: HTMLElement, latex: string): void {
+  const cached = typeset.get(latex);
+  if (cached) {
+    math.append(cached.cloneNode(true));
+    return;
+  }
+  const result = renderMath(math, latex);
+  if (!result.ok) return; // the source is shown as text; not worth keeping
+  if (typeset.size >= TYPESET_CACHE_LIMIT) typeset.clear();
+  const first = math.firstChild;
+  if (first) typeset.set(latex, first.cloneNode(true));
+}
+
 /** Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current. */
 export function renderDerivationList(list: HTMLElement, derivation: Derivation, options: ListOptions): void {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
@@ -40,7 +60,7 @@ export function renderDerivationList(list: HTMLElement, derivation: Derivation, 
     }
     stage = stageTitle ?? stage;
     const math = h('div', { class: 'step-math' });
-    renderMath(math, `\\displaystyle ${lines[index] ?? ''}`);
+    renderLine(math, `\\displaystyle ${lines[index] ?? ''}`);
     // Only the one-step reading has a current step; the all-steps reading shows every step alike.
     const current = options.shown !== undefined && index === shown - 1;
     items.push(

@@ -8,7 +8,6 @@ import { toNumber } from '../../algebra';
 import type { Value } from '../../symbolic/value';
 import type { OrientationView } from '../../scene/orientation-view';
 import { h } from '../dom';
-import { prefersReducedMotion, withWebgl } from '../views/controls';
 
 /** The value as a float quaternion when it is a quaternion with numbers only and not zero. */
 export function asRotation(value: Value): Quat | null {
@@ -23,6 +22,12 @@ function formatQuat(q: Quat, lang: Lang): string {
   const n = (v: number) => v.toLocaleString(lang, { minimumFractionDigits: 3, maximumFractionDigits: 3 });
   const sep = lang === 'de' ? ';' : ',';
   return `[${n(q.s)}${sep} (${n(q.x)}${sep} ${n(q.y)}${sep} ${n(q.z)})]`;
+}
+
+/** Runs `task` once the page has painted and is idle (in browsers without requestIdleCallback: soon). */
+function afterPaint(task: () => void): void {
+  if ('requestIdleCallback' in window) requestIdleCallback(task, { timeout: 1500 });
+  else setTimeout(task, 200);
 }
 
 export interface OrientationPreview {
@@ -45,19 +50,22 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
   let latest: Quat | null = null;
   let disposed = false;
 
+  // Both imports pull in three.js, so both wait until a result is there to show.
   const load = () =>
-    (loading ??= import('../../scene/orientation-view').then(({ mountOrientationView }) => {
-      if (disposed) return;
-      view = withWebgl(box, lang, () =>
-        mountOrientationView(box, {
-          label: calc.asRotationLabel[lang],
-          lostMessage: calc.webglLost[lang],
-          still: prefersReducedMotion(),
-          onFrame: (q) => (readout.textContent = `q/‖q‖ → ${formatQuat(q, lang)}`),
-        }),
-      );
-      view?.setTarget(latest);
-    })).catch(() => {
+    (loading ??= Promise.all([import('../../scene/orientation-view'), import('../views/controls')]).then(
+      ([{ mountOrientationView }, { prefersReducedMotion, withWebgl }]) => {
+        if (disposed) return;
+        view = withWebgl(box, lang, () =>
+          mountOrientationView(box, {
+            label: calc.asRotationLabel[lang],
+            lostMessage: calc.webglLost[lang],
+            still: prefersReducedMotion(),
+            onFrame: (q) => (readout.textContent = `q/‖q‖ → ${formatQuat(q, lang)}`),
+          }),
+        );
+        view?.setTarget(latest);
+      },
+    )).catch(() => {
       // The 3D chunk did not load (offline without it, say): the calculator does without.
       element.remove();
     });
@@ -69,7 +77,8 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
       element.hidden = latest === null;
       if (latest === null) return;
       if (view) view.setTarget(latest);
-      else void load();
+      // three.js waits until the derivation is on screen and the browser is idle.
+      else if (!loading) afterPaint(() => void load());
     },
     dispose() {
       disposed = true;
