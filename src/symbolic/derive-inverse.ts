@@ -1,14 +1,14 @@
 // The inverse (paper §2.6): q⁻¹ = q*/‖q‖² (for a unit quaternion q⁻¹ = q*), with the check
 // q·q⁻¹ = 1 computed.
-import { isOne } from '../algebra';
+import { equals, isOne, simplifyTrig } from '../algebra';
 import type { Expr } from './ast';
 import { conjD, exact, fracD, normD, powD, productD, rel } from './display-build';
 import type { DeriveContext } from './derive-context';
 import { givenDisplay, introduceOperand, operandOf } from './derive-context';
-import { sumOfSquares } from './derive-norm';
+import { PYTHAGOREAN, sumOfSquares } from './derive-norm';
 import { GIVEN, RESULT } from './derive-generic';
 import { evaluate } from './evaluate';
-import { qConj, qMul } from './quaternion-exact';
+import { qConj, qMap, qMul } from './quaternion-exact';
 import type { Value } from './value';
 import { valueComponents, valueToDisplay } from './value';
 import { fromQuat, requireQuat } from './value-ops';
@@ -21,15 +21,19 @@ export function deriveInverse(node: Expr, ctx: DeriveContext): Value {
   const q = requireQuat(operand, operandOf(node), 'inv');
   const conj = fromQuat(qConj(q));
   rec.push('conjugate', valueToDisplay(conj), CONJ, { lhs: conjD(name) });
-  const { shown, value: squares } = sumOfSquares(valueComponents(fromQuat(q)));
-  rec.push('norm', rel(shown, '=', exact(squares)), NORM_SQ, { lhs: powD(normD(name), 2) });
+  const { shown, expanded, value: squares } = sumOfSquares(valueComponents(fromQuat(q)));
+  rec.push('norm', rel(shown, '=', exact(expanded)), NORM_SQ, { lhs: powD(normD(name), 2) });
+  if (!equals(expanded, squares))
+    rec.push('simplify', rel(exact(expanded), '=', exact(squares)), PYTHAGOREAN, {
+      lhs: powD(normD(name), 2),
+    });
   const inverseName = powD(name, -1);
   rec.push('inverse', fracD(valueToDisplay(conj), exact(squares)), isOne(squares) ? UNIT : INVERSE, {
     lhs: inverseName,
   });
   const inv = requireQuat(value, node, 'inv');
   rec.pushIfChanged('simplify', valueToDisplay(fromQuat(inv)), DIVIDE);
-  const check = qMul(q, inv);
+  const check = qMap(qMul(q, inv), simplifyTrig);
   rec.push(
     'check',
     rel(

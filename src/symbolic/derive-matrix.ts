@@ -2,9 +2,23 @@
 // p = ui + vj + wk (u, v, w so as not to clash with q's x, y, z): the coefficient of u, v, w in each
 // component of p' is an entry; the unit condition s² + x² + y² + z² = 1 turns the diagonal into
 // 1 − 2(y² + z²) etc. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy).
-// Then the user's q is put in (divided by ‖q‖² when q is not a unit quaternion: q⁻¹ = q*/‖q‖²).
+// Then the user's q is put in: the matrix of q·p·q* divided by ‖q‖² (q⁻¹ = q*/‖q‖²), which is the
+// unit form when ‖q‖² = 1 (decided with sin²u + cos²u = 1; with free symbols it cannot be decided).
 import type { Scalar } from '../algebra';
-import { ONE, ZERO, add, div, int, isZero, mul, sub, sum, symbol } from '../algebra';
+import {
+  ONE,
+  ZERO,
+  add,
+  div,
+  freeSymbols,
+  int,
+  isZero,
+  mul,
+  simplifyTrig,
+  sub,
+  sum,
+  symbol,
+} from '../algebra';
 import type { Expr } from './ast';
 import type { Display } from './display';
 import { conjD, exact, groupD, mark, matD, nameD, negD, powD, productD, sumD, vecD } from './display-build';
@@ -129,12 +143,18 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
   rec.push('pythagoras', paperForm, PYTHAGORAS, { touched: ['m00', 'm11', 'm22', 'm02'] });
 
   const m = rotationMatrix(q);
-  const unit = isZero(sub(qNormSq(q), ONE));
-  rec.push('substitute', matD(m.map((row) => row.map(exact))), unit ? INSERT_UNIT : INSERT, {
+  rec.push('substitute', matD(m.map((row) => row.map(exact))), INSERT[unitness(q)], {
     lhs: nameD(freshName(ctx.env, 'R')),
   });
   rec.push('result', matD(m.map((row) => row.map(exact))), RESULT);
   return matrixValue(m);
+}
+
+/** Whether ‖q‖² = 1: 'unknown' when ‖q‖² − 1 is not 0 but has free symbols (s + ix + jy + kz). */
+export function unitness(q: Quat4): 'unit' | 'not-unit' | 'unknown' {
+  const excess = simplifyTrig(sub(qNormSq(q), ONE));
+  if (isZero(excess)) return 'unit';
+  return freeSymbols(excess).size > 0 ? 'unknown' : 'not-unit';
 }
 
 const FORMULA = {
@@ -150,11 +170,20 @@ const ENTRIES = {
   en: 'The coefficients of u, v, w in row r are the entries (r, 1), (r, 2), (r, 3): p′ = R·(u, v, w)',
 };
 const PYTHAGORAS = {
-  de: 'Mit s² + x² + y² + z² = 1 (Einheitsquaternion) wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
-  en: 'With s² + x² + y² + z² = 1 (a unit quaternion) s² + x² − y² − z² becomes 1 − 2(y² + z²), and likewise the other diagonal entries. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)',
+  de: 'Die Form des Papiers für ein Einheitsquaternion: ist s² + x² + y² + z² = 1, so wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
+  en: "The paper's form for a unit quaternion: if s² + x² + y² + z² = 1, then s² + x² − y² − z² becomes 1 − 2(y² + z²), and likewise the other diagonal entries. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)",
 };
-const INSERT_UNIT = { de: 'q einsetzen', en: 'Insert q' };
 const INSERT = {
-  de: 'q einsetzen; q ist kein Einheitsquaternion, daher durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
-  en: 'Insert q; q is not a unit quaternion, so divide by ‖q‖² (q⁻¹ = q*/‖q‖²)',
-};
+  unit: {
+    de: 'q einsetzen; ‖q‖ = 1, also gilt die Form für Einheitsquaternionen',
+    en: 'Insert q; ‖q‖ = 1, so the unit form holds',
+  },
+  'not-unit': {
+    de: 'q einsetzen; q ist kein Einheitsquaternion, daher die Matrix von q·p·q* durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
+    en: 'Insert q; q is not a unit quaternion, so divide the matrix of q·p·q* by ‖q‖² (q⁻¹ = q*/‖q‖²)',
+  },
+  unknown: {
+    de: 'q einsetzen; q muss kein Einheitsquaternion sein, daher die Matrix von q·p·q* durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
+    en: 'Insert q; q need not be a unit quaternion, so divide the matrix of q·p·q* by ‖q‖² (q⁻¹ = q*/‖q‖²)',
+  },
+} as const;

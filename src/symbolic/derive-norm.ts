@@ -1,6 +1,18 @@
 // The norm (paper §2.5): ‖q‖ = √(s² + x² + y² + z²), and the unit check ‖q‖ = 1.
 import type { Scalar } from '../algebra';
-import { ONE, freeSymbols, isNegativeLeading, isOne, isSum, mul, sqrt, sum, toText } from '../algebra';
+import {
+  ONE,
+  equals,
+  freeSymbols,
+  isNegativeLeading,
+  isOne,
+  isSum,
+  mul,
+  simplifyTrig,
+  sqrt,
+  sum,
+  toText,
+} from '../algebra';
 import type { Expr } from './ast';
 import type { Display } from './display';
 import { exact, groupD, normD, powD, rel, sqrtD, sumD } from './display-build';
@@ -15,20 +27,29 @@ export function squareD(c: Scalar): Display {
   return powD(isNegativeLeading(c) || isSum(c) ? groupD(exact(c)) : exact(c), 2);
 }
 
-/** s² + x² + y² + z² as shown, and its value. */
-export function sumOfSquares(components: readonly Scalar[]): { shown: Display; value: Scalar } {
-  return { shown: sumD(components.map(squareD)), value: sum(components.map((c) => mul(c, c))) };
+/**
+ * s² + x² + y² + z² as shown, its value as added up (`expanded`), and the value with
+ * sin²u + cos²u = 1 applied where that shortens it (`value`).
+ */
+export function sumOfSquares(components: readonly Scalar[]): {
+  shown: Display;
+  expanded: Scalar;
+  value: Scalar;
+} {
+  const expanded = sum(components.map((c) => mul(c, c)));
+  return { shown: sumD(components.map(squareD)), expanded, value: simplifyTrig(expanded) };
 }
 
 export function deriveNorm(node: Expr, ctx: DeriveContext): Value {
   const { rec } = ctx;
   rec.push('given', givenDisplay(node, ctx), GIVEN);
   const { name, value: operand } = introduceOperand(operandOf(node), ctx, 'q');
-  const { shown, value: squares } = sumOfSquares(valueComponents(operand));
+  const { shown, expanded, value: squares } = sumOfSquares(valueComponents(operand));
   const lhs = normD(name);
   rec.push('norm', sqrtD(shown), NORM, { lhs });
   const norm = sqrt(squares);
-  rec.push('simplify', sqrtD(exact(squares)), SQUARES);
+  rec.push('simplify', sqrtD(exact(expanded)), SQUARES);
+  if (!equals(expanded, squares)) rec.push('simplify', sqrtD(exact(squares)), PYTHAGOREAN);
   const squaresText = toText(squares);
   const rootText = toText(norm);
   if (rootText !== `√${squaresText}` && rootText !== `√(${squaresText})`)
@@ -55,6 +76,7 @@ const NORM = {
   en: 'Norm: ‖q‖ = √(s² + x² + y² + z²) (§2.5)',
 };
 const SQUARES = { de: 'Quadrate addieren', en: 'Add the squares' };
+export const PYTHAGOREAN = { de: 'sin²u + cos²u = 1', en: 'sin²u + cos²u = 1' };
 const ROOT = { de: 'Wurzel vereinfachen', en: 'Simplify the root' };
 const IS_UNIT = { de: 'Einheitsquaternion: ‖q‖ = 1', en: 'A unit quaternion: ‖q‖ = 1' };
 const NOT_UNIT = { de: 'Kein Einheitsquaternion: ‖q‖ ≠ 1', en: 'Not a unit quaternion: ‖q‖ ≠ 1' };

@@ -1,7 +1,7 @@
 // Quaternion arithmetic on exact scalar components, the one place the Hamilton product is written
 // out for the engine. q = [s, (x, y, z)] = s + ix + jy + kz (paper §2.1).
 import type { Scalar } from '../algebra';
-import { ONE, ZERO, add, div, equals, isZero, mul, neg, sub, sum } from '../algebra';
+import { ONE, ZERO, add, div, equals, isZero, mul, neg, simplifyTrig, sub, sum } from '../algebra';
 
 /** Components in the order s, x, y, z. */
 export interface Quat4 {
@@ -85,9 +85,12 @@ export function qMul(a: Quat4, b: Quat4): Quat4 {
   return fromParts(s, vAdd(vAdd(vCross(v, w), vScale(w, a.s)), vScale(v, b.s)));
 }
 
-/** ‖q‖² = s² + x² + y² + z² (paper §2.5). */
+/**
+ * ‖q‖² = s² + x² + y² + z² (paper §2.5), with sin²u + cos²u = 1 applied where it shortens the sum, so
+ * that ‖cos θ + k·sin θ‖² is 1 and the inverse (conjugate over ‖q‖²) of a rotation quaternion has no cos² + sin² denominator.
+ */
 export function qNormSq(q: Quat4): Scalar {
-  return sum([mul(q.s, q.s), mul(q.x, q.x), mul(q.y, q.y), mul(q.z, q.z)]);
+  return simplifyTrig(sum([mul(q.s, q.s), mul(q.x, q.x), mul(q.y, q.y), mul(q.z, q.z)]));
 }
 
 /** q⁻¹ = conj(q) / ‖q‖² (paper §2.6); throws 'division-by-zero' for q = 0. */

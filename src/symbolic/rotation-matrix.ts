@@ -8,7 +8,7 @@
 // diagonal into 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²), the paper's form (whose entry in
 // row 1, column 3 is misprinted as s(xz − sy)).
 import type { Scalar } from '../algebra';
-import { add, div, int, mul, sub, sum } from '../algebra';
+import { add, div, int, mul, simplifyTrig, sub, sum } from '../algebra';
 import type { Quat4 } from './quaternion-exact';
 import { qNormSq } from './quaternion-exact';
 
@@ -38,8 +38,11 @@ export function conjugationMatrix({ s, x, y, z }: Quat4): Scalar[][] {
   ];
 }
 
-/** The matrix of p ↦ q·p·q⁻¹ for q ≠ 0 (throws 'division-by-zero' for q = 0). */
+/**
+ * The matrix of p ↦ q·p·q⁻¹ for q ≠ 0 (throws 'division-by-zero' for q = 0), with sin²u + cos²u = 1
+ * applied to each entry where it shortens it (cos²(θ/2) + sin²(θ/2) on the axis of rot(n, θ) is 1).
+ */
 export function rotationMatrix(q: Quat4): Scalar[][] {
   const n = qNormSq(q);
-  return conjugationMatrix(q).map((row) => row.map((e) => div(e, n)));
+  return conjugationMatrix(q).map((row) => row.map((e) => simplifyTrig(div(e, n))));
 }
