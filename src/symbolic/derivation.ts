@@ -3,6 +3,7 @@
 // slides and the step player are all views of the same list (docs: architecture.md).
 import type { Bilingual } from '../i18n/lang';
 import type { Display } from './display';
+import { looksSame } from './display-text';
 
 export type RuleId =
   | 'given'
@@ -86,10 +87,14 @@ export class StepRecorder {
     this.list.push(step(rule, expr, explanation, { ...options, stage }));
   }
 
-  /** Pushes only when `expr` differs from the previous step's expression (no step that changes nothing). */
+  /**
+   * Pushes only when `expr` looks different from the previous step's expression (no step whose line
+   * does not visibly change): compared as text, since (0, 0, 1) typed and (0, 0, 1) as a value differ
+   * as trees but not on the page.
+   */
   pushIfChanged(rule: RuleId, expr: Display, explanation: Bilingual, options: StepOptions = {}): void {
     const last = this.list[this.list.length - 1];
-    if (last !== undefined && options.lhs === undefined && sameDisplay(last.expr, expr)) return;
+    if (last !== undefined && options.lhs === undefined && looksSame(last.expr, expr)) return;
     this.push(rule, expr, explanation, options);
   }
 

@@ -18,7 +18,7 @@ import { evaluate } from './evaluate';
 import { rotationPattern } from './derive-rotation';
 import type { Value } from './value';
 import { valueToDisplay } from './value';
-import { sameDisplay } from './derivation';
+import { looksSame } from './display-text';
 
 export type { EngineError } from './engine-error';
 
@@ -48,7 +48,7 @@ function recordAssignment(
   const given = astToDisplay(valueExpr, ctx.env);
   ctx.rec.push('given', given, { de: `Gegeben: ${name}`, en: `Given: ${name}` }, { lhs: nameD(name) });
   const shown = valueToDisplay(value);
-  if (!sameDisplay(given, shown))
+  if (!looksSame(given, shown))
     ctx.rec.push(
       'evaluate',
       shown,

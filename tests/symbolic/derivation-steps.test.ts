@@ -68,9 +68,8 @@ describe('rule ids of the paper examples', () => {
   it('§3.3 rotation: assignments, two expanded stages, three checks', () => {
     expect(rules(X.rotation)).toEqual([
       'given',
-      'evaluate',
-      'given',
-      'evaluate',
+      'evaluate', // q = cos(30°) − 0,5k: its value √3/2 − 1/2·k looks different
+      'given', // p = 2j + 6k: no 'evaluate', the value looks the same as typed
       'given',
       'substitute',
       ...EXPAND_FULL.slice(0, 5), // q·p: its collected form needs no simplifying
