@@ -28,11 +28,12 @@ export function describeError(error: EngineErrorLike, lang: Lang): { message: st
 }
 
 /**
- * One line for a person: the message, then the hint, joined by "; " (the hints start in lower case,
- * so ". " would read as a new sentence without a capital).
+ * One line for a person: the message, then the hint: after ". " when the hint is a sentence of its
+ * own (capitalised, as the parse hints are), else after "; " (the evaluation hints start in lower case).
  * @example formatError(calc.error, 'de') // "durch ein Quaternion kann man nicht einfach teilen; schreibe inv(p)·q …"
  */
 export function formatError(error: EngineErrorLike, lang: Lang): string {
   const { message, hint } = describeError(error, lang);
-  return hint === null ? message : `${message}; ${hint}`;
+  if (hint === null) return message;
+  return /^\p{Lu}/u.test(hint) ? `${message}. ${hint}` : `${message}; ${hint}`;
 }

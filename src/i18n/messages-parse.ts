@@ -79,6 +79,10 @@ export const parseMessages: Readonly<Record<ParseErrorCode, ParseMessage>> = {
     de: () => 'fehlerhafte Zahl',
     en: () => 'malformed number',
   },
+  'exponent-notation': {
+    de: (p) => `'${str(p, 'text')}' sieht aus wie wissenschaftliche Schreibweise, die es hier nicht gibt`,
+    en: (p) => `'${str(p, 'text')}' looks like scientific notation, which is not supported`,
+  },
   'bad-subscript': {
     de: () => "nach '_' müssen die Ziffern eines Index folgen",
     en: () => "'_' must be followed by the digits of an index",
@@ -253,6 +257,12 @@ export const parseHints: Readonly<Record<string, ParseMessage>> = {
     de: (p) => `Das Argument einer Funktion steht in Klammern: ${str(p, 'suggestion')}(…).`,
     en: (p) => `A function's argument goes in parentheses: ${str(p, 'suggestion')}(…).`,
   },
+  'exponent-notation': {
+    de: (p) =>
+      `Schreibe ${str(p, 'mantissa')}·10^${str(p, 'exponent')} oder die Zahl aus; für ein Vielfaches des Symbols e${str(p, 'exponent')} schreibe ${str(p, 'mantissa')}·e${str(p, 'exponent')}.`,
+    en: (p) =>
+      `Write ${str(p, 'mantissa')}·10^${str(p, 'exponent')} or the number in full; for a multiple of the symbol e${str(p, 'exponent')} write ${str(p, 'mantissa')}·e${str(p, 'exponent')}.`,
+  },
   'missing-operator': {
     de: () => 'Zwischen zwei Zahlen steht ein Rechenzeichen: 2·3.',
     en: () => 'Put an operator between two numbers: 2·3.',
@@ -288,6 +298,7 @@ export const parseHints: Readonly<Record<string, ParseMessage>> = {
 /** Hints that always belong to a code, whatever its params say. */
 const CODE_HINTS: Partial<Record<ParseErrorCode, string>> = {
   'missing-operator': 'missing-operator',
+  'exponent-notation': 'exponent-notation',
   'empty-group': 'empty-group',
   'ambiguous-function-argument': 'ambiguous-function-argument',
   'function-power': 'function-power',

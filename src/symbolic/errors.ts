@@ -17,6 +17,8 @@ export type ParseErrorCode =
   | 'unexpected-char'
   /** a malformed number ('5.', '1.2.3'); params: hint */
   | 'bad-number'
+  /** `1e3`, `2.5e10`: digits directly followed by e and a digit (2e and 2e−3 stay 2·e, 2·e − 3 with the symbol e); params: text, mantissa, exponent */
+  | 'exponent-notation'
   /** `q_` without digits; params: {} */
   | 'bad-subscript'
   /** a token that cannot stand here; params: found, hint? */

@@ -309,6 +309,18 @@ export function tokenize(input: string): Token[] {
           return fail(parseError('bad-number', start, end, { hint: 'two-points' }));
         }
       }
+      // 1e3 would silently be 1·e₃ or 1·e·3: reject scientific notation instead of guessing
+      if (input[pos] === 'e' && isDigit(input[pos + 1])) {
+        let end = pos + 1;
+        while (isDigit(input[end])) end += 1;
+        return fail(
+          parseError('exponent-notation', start, end, {
+            text: input.slice(start, end),
+            mantissa: input.slice(start, pos),
+            exponent: input.slice(pos + 1, end),
+          }),
+        );
+      }
       const digits = intDigits.length + fracDigits.length;
       if (digits > MAX_NUMBER_DIGITS) {
         return fail(parseError('number-too-long', start, pos, { digits, max: MAX_NUMBER_DIGITS }));

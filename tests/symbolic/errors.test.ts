@@ -92,3 +92,17 @@ describe('limits', () => {
     expect(performance.now() - t).toBeLessThan(5000);
   });
 });
+
+describe('formatError joins message and hint', () => {
+  it('1e3: a capitalised hint after ". ", in both languages', () => {
+    const c = calculate('1e3');
+    if (c.ok) throw new Error('1e3 was accepted');
+    expect(c.error.code).toBe('exponent-notation');
+    expect(formatError(c.error, 'en')).toBe(
+      "'1e3' looks like scientific notation, which is not supported. Write 1·10^3 or the number in full; for a multiple of the symbol e3 write 1·e3.",
+    );
+    expect(formatError(c.error, 'de')).toMatch(
+      /^'1e3' sieht aus wie wissenschaftliche Schreibweise.*\. Schreibe 1·10\^3/,
+    );
+  });
+});

@@ -214,3 +214,30 @@ describe('characters we cannot read', () => {
     expect(kinds('1 $ 2 3')).toEqual(['num:1', 'error:unexpected-char']);
   });
 });
+
+describe('scientific notation', () => {
+  it.each([
+    ['1e3', 0, 3, '1', '3'],
+    ['2 + 2.5e10', 4, 10, '2.5', '10'],
+    ['0,5e2', 0, 5, '0,5', '2'],
+  ])(
+    '%s is an exponent-notation error over the number, not 1·e₃',
+    (input, start, end, mantissa, exponent) => {
+      const last = tokenize(input).at(-1);
+      expect(last?.kind === 'error' && last.error).toMatchObject({
+        code: 'exponent-notation',
+        start,
+        end,
+        params: { mantissa, exponent },
+      });
+    },
+  );
+
+  it.each([
+    ['2e', ['num:2', 'sym:e', 'end']],
+    ['2e-3', ['num:2', 'sym:e', 'op:-', 'num:3', 'end']],
+    ['2 e3', ['num:2', 'sym:e_3', 'end']],
+  ])("%s keeps e as a symbol (no digit right after the number's e)", (input, expected) => {
+    expect(kinds(input)).toEqual(expected);
+  });
+});

@@ -590,6 +590,7 @@ describe('messages in German and English', () => {
     'number-too-long': '9'.repeat(MAX_NUMBER_DIGITS + 1),
     'unexpected-char': '1 ÷ 2',
     'bad-number': '5.',
+    'exponent-notation': '1e3',
     'bad-subscript': 'q_',
     'unexpected-token': 'q = p = 1',
     'unmatched-bracket': ')',
