@@ -1,15 +1,33 @@
 // The functions of the language (ast.ts FUNCTION_ARITY), on evaluated arguments. Each formula cites
 // where it comes from; every type rule that fails is an EvalFailure at the argument's span.
 import type { Scalar } from '../algebra';
-import { ONE, ZERO, arccos, cos, div, exp, int, isZero, ln, mul, sin, sqrt, sub, sum, tan } from '../algebra';
+import {
+  ONE,
+  ZERO,
+  arccos,
+  cos,
+  div,
+  exp,
+  int,
+  isZero,
+  ln,
+  mul,
+  simplifyTrig,
+  sin,
+  sqrt,
+  sum,
+  tan,
+} from '../algebra';
 import type { CallNode, Span } from './ast';
 import { evalFail } from './engine-error';
 import { eulerMatrix } from './euler-matrix';
 import type { Quat4, Vec3 } from './quaternion-exact';
 import {
   fromParts,
-  qAdd,
+  qConj,
   qIsZero,
+  qMap,
+  qMul,
   qNormSq,
   qScale,
   quat4,
@@ -89,7 +107,10 @@ export function quaternionLog(q: Quat4, span: Span): Quat4 {
 
 /**
  * slerp(a, b, t) = sin((1 − t)Ω)/sin Ω · â + sin(tΩ)/sin Ω · b̂ with cos Ω = â·b̂ (Shoemake 1985),
- * on the normalized inputs, along the great arc between them as given (no sign flip).
+ * on the normalized inputs, along the great arc between them as given (no sign flip). Computed in
+ * the equal form â·(â*·b̂)^t = â·(cos tΩ + n̂ sin tΩ), where â*·b̂ = cos Ω + n̂ sin Ω (its real part is
+ * â·b̂): the weights sin((1 − t)Ω)/sin Ω are then never formed, so slerp(1, rot(k, 90°), 1/2) comes
+ * out as cos 22.5° + sin 22.5°·k rather than (1 + √2)·sin 22.5° + sin 22.5°·k.
  */
 export function quaternionSlerp(a: Quat4, b: Quat4, t: Scalar, span: Span): Quat4 {
   if (qIsZero(a) || qIsZero(b)) throw evalFail('zero-quaternion', span, { op: 'slerp' });
@@ -102,9 +123,9 @@ export function quaternionSlerp(a: Quat4, b: Quat4, t: Scalar, span: Span): Quat
     if (isZero(omega)) return an;
     throw evalFail('slerp-opposite', span);
   }
-  const wa = div(sin(mul(sub(ONE, t), omega)), sinOmega);
-  const wb = div(sin(mul(t, omega)), sinOmega);
-  return qAdd(qScale(an, wa), qScale(bn, wb));
+  const axis = vScale(vectorPart(qMul(qConj(an), bn)), div(ONE, sinOmega));
+  const tOmega = mul(t, omega);
+  return qMap(qMul(an, fromParts(cos(tOmega), vScale(axis, sin(tOmega)))), simplifyTrig);
 }
 
 /** The 4D dot product a·b = s s' + x x' + y y' + z z'. */

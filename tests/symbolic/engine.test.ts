@@ -154,6 +154,18 @@ describe('language features', () => {
     expectExact('exp(pi/2 k)', [ZERO, ZERO, ZERO, ONE]);
   });
 
+  it('slerp halfway from 1 to rot(k, 90°) is rot(k, 45°) = cos 22.5° + sin 22.5°·k, reduced', () => {
+    // â = 1, b̂ = cos 45° + k sin 45°, Ω = 45°: the point at t = 1/2 is cos 22.5° + k sin 22.5°
+    expectExact('slerp(rot((0,0,1),0°), rot((0,0,1),90°), 1/2)', components('cos(22.5°) + sin(22.5°)k'));
+    const text = toInfix(components('slerp(rot((0,0,1),0°), rot((0,0,1),90°), 1/2)')[0]!);
+    expect(text).not.toContain('√');
+  });
+
+  it('slerp(1 + i, 2j, 1/3) = √6/4·(1 + i) + j/2 (Ω = 90°: sin 60°·â + sin 30°·b̂)', () => {
+    const s6 = mul(ratio(1, 4), sqrtOf(6));
+    expectExact('slerp(1 + i, 2j, 1/3)', [s6, s6, ratio(1, 2), ZERO]);
+  });
+
   it('slerp(a, b, t) matches src/math slerp at t = 1/3', () => {
     const got = numbers('slerp(rot(i, 40°), rot(j, 100°), 1/3)');
     const f = M.slerp(
