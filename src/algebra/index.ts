@@ -62,4 +62,4 @@ export type { DecimalOptions, SymbolValues } from './numeric';
 export type { PrintOptions } from './print-core';
 export { toInfix } from './print-infix';
 export { toText } from './print-text';
-export { toLatex, latexSymbol } from './print-latex';
+export { toLatex, latexSymbol, TEXT_ESCAPES } from './print-latex';

@@ -90,7 +90,8 @@ const GREEK_LETTERS: Record<string, string> = {
   Ω: 'Omega',
 };
 
-const TEXT_ESCAPES: Record<string, string> = {
+/** LaTeX's special characters, written so that they print as themselves in text mode. */
+export const TEXT_ESCAPES: Readonly<Record<string, string>> = {
   '\\': '\\textbackslash{}',
   '{': '\\{',
   '}': '\\}',

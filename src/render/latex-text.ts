@@ -4,19 +4,10 @@
  * explanations use (·, ‖, ⁻¹, θ, …) become small `$…$` pieces, because neither KaTeX's text mode
  * nor pdflatex knows them; letters with accents and typographic quotes stay as they are.
  */
-import { latexSymbol } from '../algebra';
+import { latexSymbol, TEXT_ESCAPES } from '../algebra';
 
 const ESCAPES: Readonly<Record<string, string>> = {
-  '\\': '\\textbackslash{}',
-  '{': '\\{',
-  '}': '\\}',
-  '#': '\\#',
-  $: '\\$',
-  '%': '\\%',
-  '&': '\\&',
-  _: '\\_',
-  '~': '\\textasciitilde{}',
-  '^': '\\textasciicircum{}',
+  ...TEXT_ESCAPES,
   // quotes KaTeX's text mode lacks, as the TeX ligatures for them
   // \textmd: KaTeX has no bold §, and stage headings are bold
   '§': '\\textmd{\\S}',

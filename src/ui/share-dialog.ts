@@ -23,8 +23,8 @@ export function iframeSnippet(src: string, title: string): string {
 function copyField(label: string, value: string, multiline: boolean, lang: Lang): HTMLElement {
   const id = `share-${label.replace(/\W+/g, '-').toLowerCase()}`;
   const field = multiline
-    ? h('textarea', { id, class: 'share-field', rows: '3', readonly: true })
-    : h('input', { id, class: 'share-field', type: 'text', readonly: true });
+    ? h('textarea', { id, class: 'share-field mono-field', rows: '3', readonly: true })
+    : h('input', { id, class: 'share-field mono-field', type: 'text', readonly: true });
   field.value = value;
   const status = h('span', { class: 'copy-status', role: 'status' });
   const copy = h('button', { type: 'button', class: 'copy' }, share.copy[lang]);

@@ -89,7 +89,7 @@ export const mountInterpolationView: MountView = (container, context) => {
     value: formatKeys(settings.keys),
     spellcheck: 'false',
     'data-testid': 'keys',
-    class: 'keys-input',
+    class: 'keys-input mono-field',
   });
   const keysError = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
   keysInput.addEventListener('change', () => {
