@@ -125,7 +125,7 @@ describe('ring laws on random exact values (rationals, roots, symbols, π, trig 
         if (inv === undefined) return;
         const product = mul(inv, pow(x, n));
         // Without a multivariate gcd (src/algebra/README.md) a quotient of sums with square-root
-        // atoms is not always cancelled to the literal 1; its value must still be exactly 1.
+        // atoms is not always cancelled to the literal 1; its value is still 1 (checked numerically).
         if (!isOne(product)) expect(toNumber(product, SYMBOL_VALUES)).toBeCloseTo(1, 9);
       }),
       { numRuns: 60 },
