@@ -7,6 +7,7 @@ import {
   quat,
   rotateVector,
   slerp,
+  DEFAULT_SINGULARITY_TOLERANCE,
   toEuler,
   toMat4,
   vec3,
@@ -131,8 +132,12 @@ describe.each(TAIT_BRYAN_SEQUENCES)('three.js Euler order %s (intrinsic)', (orde
       fc.property(arbUnitQuat(), (q) => {
         const ours = toThreeEuler(q, order);
         expect(ours.order).toBe(order);
-        expectSameRotation(fromThreeQuaternion(new Quaternion().setFromEuler(ours)), q, 1e-9);
-        const middle = toEuler(q, order).angles[1];
+        const euler = toEuler(q, order);
+        // Within DEFAULT_SINGULARITY_TOLERANCE of gimbal lock the middle angle is snapped to ±90°
+        // (deterministic result, flagged singular), which moves the rotation by less than that tolerance.
+        const eps = euler.singular ? DEFAULT_SINGULARITY_TOLERANCE : 1e-9;
+        expectSameRotation(fromThreeQuaternion(new Quaternion().setFromEuler(ours)), q, eps);
+        const middle = euler.angles[1];
         if (Math.abs(Math.cos(middle)) > 1e-3) {
           const theirs = new Euler().setFromQuaternion(three(q), order);
           for (const axis of ['x', 'y', 'z'] as const)
@@ -140,6 +145,13 @@ describe.each(TAIT_BRYAN_SEQUENCES)('three.js Euler order %s (intrinsic)', (orde
         }
       }),
     );
+  });
+
+  it('snaps a rotation 1e-9 from gimbal lock to the lock, moving it by less than the tolerance', () => {
+    // Found by fast-check: 180° about (1, 0, 1)/√2, perturbed by 1e-9, locks ZYX and XYZ.
+    const q = quat(0, 0.7071067816865475, 0, 0.7071067806865474);
+    const back = fromThreeQuaternion(new Quaternion().setFromEuler(toThreeEuler(q, order)));
+    expectSameRotation(back, q, toEuler(q, order).singular ? DEFAULT_SINGULARITY_TOLERANCE : 1e-12);
   });
 
   it('round trip Euler → Quat → Euler through the adapters away from gimbal lock', () => {
