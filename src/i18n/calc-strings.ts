@@ -59,9 +59,6 @@ export const calc = {
   },
   showInScene: { de: 'Als Drehung in 3D ansehen', en: 'See this rotation in 3D' },
   openInCalculator: { de: 'Im Rechner öffnen', en: 'Open in the calculator' },
-  paperNote: { de: 'Hinweis zur Ausarbeitung', en: 'Note on the paper' },
-  paperPrints: { de: 'Die Ausarbeitung schreibt', en: 'The paper prints' },
-  computed: { de: 'Richtig ist', en: 'Correct' },
 } satisfies Record<string, Bilingual>;
 
 /** Fills `{name}` placeholders. */
