@@ -75,8 +75,8 @@ async function focusDeck(page: Page): Promise<void> {
 }
 
 // Several live embeds on software WebGL: give each test more than the project's 60 s.
-const DECK_TEST_TIMEOUT = 240_000;
-const SCENE_TIMEOUT = 90_000;
+const DECK_TEST_TIMEOUT = 480_000;
+const SCENE_TIMEOUT = 180_000;
 
 describe('demo deck', () => {
   it(
