@@ -6,7 +6,7 @@
 import type { Lang } from '../i18n/lang';
 import { calculate } from '../symbolic/engine';
 import type { Calculation } from '../symbolic/engine';
-import { valueToDisplay } from '../symbolic/value';
+import { valueToDisplay } from '../symbolic/evaluate/value';
 import type { RenderOptions } from '../render/options';
 import { derivationToText, displayToText } from '../render/text';
 import { derivationToBeamer } from '../render/beamer';
@@ -15,7 +15,7 @@ import type { CliArgs, Source } from './args';
 import { parseArgs } from './args';
 import { helpText, usageMessage } from './messages';
 import { formatError } from '../i18n/errors';
-import { paperCheck } from '../symbolic/paper-check';
+import { paperCheck } from '../paper/paper-check';
 
 export interface Output {
   write(text: string): unknown;

@@ -4,7 +4,7 @@
  * of accepted messages is written down once. A message is plain data; nothing in it is ever run.
  * See README.md beside this file.
  */
-import { MAX_INPUT_LENGTH } from '../symbolic/limits';
+import { MAX_INPUT_LENGTH } from '../symbolic/parse/limits';
 
 /** What the hosting page may ask the embed to do. */
 export type EmbedCommand =

@@ -4,7 +4,7 @@
  * a PNG drawn from that SVG at any scale. The SVG is self-contained (it loads nothing), so a PNG
  * drawn from it leaves the canvas untainted.
  */
-import type { Derivation } from '../symbolic/derivation';
+import type { Derivation } from '../symbolic/derive/derivation';
 import { derivationToLatex, type DerivationLatexOptions } from '../render/latex';
 import { renderMath } from '../render/katex';
 import { katexCss, usedFontFamilies } from './katex-css';

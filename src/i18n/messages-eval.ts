@@ -1,4 +1,4 @@
-// German and English texts of the evaluation errors (codes: src/symbolic/engine-error.ts), in the
+// German and English texts of the evaluation errors (codes: src/symbolic/evaluate/eval-error.ts), in the
 // style of the parse messages: what is wrong, lower case, no full stop; then a hint where one helps.
 import type { Lang } from './lang';
 

@@ -3,7 +3,7 @@
  * one per stage of the derivation, whose rows appear one after another with `\pause`. Marks are never
  * exported as \htmlClass (that is KaTeX-only). Needs amsmath, which Beamer loads.
  */
-import type { Derivation } from '../symbolic/derivation';
+import type { Derivation } from '../symbolic/derive/derivation';
 import type { DerivationLatexOptions } from './latex';
 import { derivationRows } from './latex';
 import { latexText } from './latex-text';

@@ -10,8 +10,8 @@
  *   check's right side equals the result;
  * - a stage heading is a row of its own.
  */
-import type { Display } from '../symbolic/display';
-import type { Derivation, Step } from '../symbolic/derivation';
+import type { Display } from '../symbolic/display/display';
+import type { Derivation, Step } from '../symbolic/derive/derivation';
 
 export type Row =
   | { readonly kind: 'stage'; readonly step: Step }

@@ -5,7 +5,7 @@
  */
 import type { Scalar } from '../algebra';
 import { ONE, equals, isOne, isZero, neg as negScalar, toDecimal, asRational } from '../algebra';
-import type { Display, Unit } from '../symbolic/display';
+import type { Display, Unit } from '../symbolic/display/display';
 import type { ResolvedOptions } from './options';
 import type { Piece } from './piece';
 import { Prec, piece } from './piece';

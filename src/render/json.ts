@@ -6,9 +6,9 @@
  */
 import { toInfix, toNumber } from '../algebra';
 import type { Bilingual, Lang } from '../i18n/lang';
-import type { Value } from '../symbolic/value';
-import { valueComponents, valueToDisplay } from '../symbolic/value';
-import type { Derivation, RuleId } from '../symbolic/derivation';
+import type { Value } from '../symbolic/evaluate/value';
+import { valueComponents, valueToDisplay } from '../symbolic/evaluate/value';
+import type { Derivation, RuleId } from '../symbolic/derive/derivation';
 import type { RenderOptions } from './options';
 import { displayToLatex } from './latex';
 import { displayToText } from './text';

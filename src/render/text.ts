@@ -5,8 +5,8 @@
 import type { Scalar } from '../algebra';
 import { asRational, toText } from '../algebra';
 import { superscript } from '../algebra/print-text';
-import type { Display, Unit } from '../symbolic/display';
-import type { Derivation, Step } from '../symbolic/derivation';
+import type { Display, Unit } from '../symbolic/display/display';
+import type { Derivation, Step } from '../symbolic/derive/derivation';
 import type { RenderOptions, ResolvedOptions } from './options';
 import { resolveOptions } from './options';
 import type { Piece } from './piece';

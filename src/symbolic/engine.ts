@@ -2,25 +2,25 @@
 // error with its source range. Never throws: parse errors come from the parser as values,
 // evaluation errors as EvalFailures caught here, and any bug as an 'internal-error'.
 import type { Bilingual } from '../i18n/lang';
-import { parse } from './parser';
-import type { Statement } from './ast';
-import type { Derivation } from './derivation';
-import { StepRecorder } from './derivation';
-import type { DeriveContext } from './derive-context';
-import { derive } from './derive';
-import { deriveGeneric } from './derive-generic';
-import { astToDisplay } from './display-ast';
-import { nameD } from './display-build';
-import type { EngineError } from './engine-error';
-import { EvalFailure, fromAlgebraError } from './engine-error';
-import type { Binding } from './evaluate';
-import { evaluate } from './evaluate';
-import { rotationPattern } from './derive-rotation';
-import type { Value } from './value';
-import { valueToDisplay } from './value';
-import { looksSame } from './display-text';
+import { parse } from './parse/parser';
+import type { Statement } from './parse/ast';
+import type { Derivation } from './derive/derivation';
+import { StepRecorder } from './derive/derivation';
+import type { DeriveContext } from './derive/context';
+import { derive } from './derive/choose';
+import { deriveGeneric } from './derive/generic';
+import { astToDisplay } from './display/display-ast';
+import { nameD } from './display/display-build';
+import type { EngineError } from './evaluate/eval-error';
+import { EvalFailure, fromAlgebraError } from './evaluate/eval-error';
+import type { Binding } from './evaluate/evaluate';
+import { evaluate } from './evaluate/evaluate';
+import { rotationPattern } from './derive/rotation';
+import type { Value } from './evaluate/value';
+import { valueToDisplay } from './evaluate/value';
+import { looksSame } from './display/step-key';
 
-export type { EngineError } from './engine-error';
+export type { EngineError } from './evaluate/eval-error';
 
 export type Calculation =
   | {

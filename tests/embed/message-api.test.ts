@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { attachMessageApi, originsFromUrl } from '../../src/embed/message-api';
 import { parseCommand, parseStateMessage, targetOriginFor } from '../../src/embed/protocol';
-import { MAX_INPUT_LENGTH } from '../../src/symbolic/limits';
+import { MAX_INPUT_LENGTH } from '../../src/symbolic/parse/limits';
 import { FakePostTarget, FakeTarget, fakeEmbedWindow } from './fakes';
 
 const HOST = 'https://slides.example.org';

@@ -3,7 +3,7 @@
 // prints 1 + i + j, having dropped the products j·1 and k·1), and ‖q‖ = √(1 + 0 + 1 + 1) = √3.
 import { describe, expect, it } from 'vitest';
 import { sqrtOf } from '../../src/algebra';
-import type { Derivation, Step } from '../../src/symbolic/derivation';
+import type { Derivation, Step } from '../../src/symbolic/derive/derivation';
 import { derivationToLatex } from '../../src/render/latex';
 import { derivationToText } from '../../src/render/text';
 import { derivationToBeamer } from '../../src/render/beamer';

@@ -2,7 +2,7 @@
 // typesetting (§2.1–§3.4) and the usual precedence rules; every LaTeX string must render in KaTeX.
 import { describe, expect, it } from 'vitest';
 import { add, cos, div, int, neg as negS, ratio, sqrtOf, sub, symbol } from '../../src/algebra';
-import type { Display } from '../../src/symbolic/display';
+import type { Display } from '../../src/symbolic/display/display';
 import type { RenderOptions } from '../../src/render/options';
 import { displayToLatex } from '../../src/render/latex';
 import { displayToText } from '../../src/render/text';

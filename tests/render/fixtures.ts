@@ -1,7 +1,7 @@
 // Small constructors for Display trees in the renderer tests.
 import type { Scalar } from '../../src/algebra';
 import { int, ratio } from '../../src/algebra';
-import type { Display, Unit } from '../../src/symbolic/display';
+import type { Display, Unit } from '../../src/symbolic/display/display';
 
 export const e = (v: Scalar | number): Display => ({
   type: 'exact',

@@ -2,7 +2,7 @@
 // written by hand in the algebra's infix syntax; numeric values from Math directly.
 import { describe, expect, it } from 'vitest';
 import { PI, cos, div, int, ratio, sqrtOf, symbol } from '../../src/algebra';
-import { matrixValue, quaternionValue, scalarValue, vectorValue } from '../../src/symbolic/value';
+import { matrixValue, quaternionValue, scalarValue, vectorValue } from '../../src/symbolic/evaluate/value';
 import { valueToJson } from '../../src/render/json';
 import { katexAccepts } from './katex-check';
 

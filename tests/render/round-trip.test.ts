@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Scalar } from '../../src/algebra';
 import { ONE, ZERO, add, equals, int, mul, neg as negS, ratio, symbol } from '../../src/algebra';
-import type { Display } from '../../src/symbolic/display';
+import type { Display } from '../../src/symbolic/display/display';
 import { calculate } from '../../src/symbolic/engine';
 import { displayToLatex } from '../../src/render/latex';
 import { displayToText } from '../../src/render/text';

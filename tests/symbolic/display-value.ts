@@ -4,9 +4,9 @@
 // such as v' or p) or is not a value (a relation).
 import type { Scalar } from '../../src/algebra';
 import * as A from '../../src/algebra';
-import type { Display } from '../../src/symbolic/display';
-import type { Value } from '../../src/symbolic/value';
-import { matrixValue, quaternionValue, scalarValue, vectorValue } from '../../src/symbolic/value';
+import type { Display } from '../../src/symbolic/display/display';
+import type { Value } from '../../src/symbolic/evaluate/value';
+import { matrixValue, quaternionValue, scalarValue, vectorValue } from '../../src/symbolic/evaluate/value';
 import {
   addValues,
   asScalar,
@@ -18,7 +18,7 @@ import {
   normValue,
   powValue,
   requireQuat,
-} from '../../src/symbolic/value-ops';
+} from '../../src/symbolic/evaluate/value-ops';
 
 const span = { start: 0, end: 0 };
 

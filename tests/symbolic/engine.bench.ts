@@ -4,7 +4,7 @@
 // frame (16 ms) for the paper's examples.
 import { bench, describe } from 'vitest';
 import { calculate } from '../../src/symbolic/engine';
-import { computePaperCheck } from '../../src/symbolic/paper-check';
+import { computePaperCheck } from '../../src/paper/paper-check';
 import { PAPER_EXAMPLES } from './examples';
 
 describe('paper examples, parse to derivation', () => {

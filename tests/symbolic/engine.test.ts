@@ -19,7 +19,7 @@ import {
 } from '../../src/algebra';
 import { calculate } from '../../src/symbolic/engine';
 import type { Calculation } from '../../src/symbolic/engine';
-import { valueComponents } from '../../src/symbolic/value';
+import { valueComponents } from '../../src/symbolic/evaluate/value';
 import * as M from '../../src/math';
 import { PAPER_EXAMPLES as X } from './examples';
 

@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { calculate } from '../../src/symbolic/engine';
 import { formatError, describeError } from '../../src/i18n/errors';
-import { MAX_POWER } from '../../src/symbolic/limits';
+import { MAX_POWER } from '../../src/symbolic/parse/limits';
 
 function error(input: string) {
   const c = calculate(input);

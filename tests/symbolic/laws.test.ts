@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { Scalar } from '../../src/algebra';
 import { int, isZero, mul, ratio, sqrtOf, sub, toNumber } from '../../src/algebra';
-import type { Quat4 } from '../../src/symbolic/quaternion-exact';
+import type { Quat4 } from '../../src/symbolic/evaluate/quaternion-exact';
 import {
   Q_ONE,
   qAdd,
@@ -18,9 +18,9 @@ import {
   qSub,
   quat4,
   vCross,
-} from '../../src/symbolic/quaternion-exact';
+} from '../../src/symbolic/evaluate/quaternion-exact';
 import { calculate } from '../../src/symbolic/engine';
-import { valueComponents } from '../../src/symbolic/value';
+import { valueComponents } from '../../src/symbolic/evaluate/value';
 import * as M from '../../src/math';
 
 const small = fc.integer({ min: -6, max: 6 });

@@ -29,7 +29,7 @@ export interface FormulaBlock {
 /** A worked example, computed live by the engine and shown as a derivation. */
 export interface ExampleBlock {
   readonly type: 'example';
-  /** An expression of the calculator's language (src/symbolic/parser.ts). */
+  /** An expression of the calculator's language (src/symbolic/parse/parser.ts). */
   readonly expr: string;
   /** What the example shows, one short sentence. */
   readonly caption: Bilingual;
@@ -38,7 +38,7 @@ export interface ExampleBlock {
   readonly expanded?: boolean;
 }
 
-/** The paper-check notes (src/symbolic/paper-check.ts) of one section of the paper. */
+/** The paper-check notes (src/paper/paper-check.ts) of one section of the paper. */
 export interface PaperCheckBlock {
   readonly type: 'paper-check';
   /** The paper's section whose claims are shown, e.g. '2.3'. */

@@ -5,7 +5,7 @@ import type { Lang } from '../../i18n/lang';
 import { derivationStepLines } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
 import { renderMath } from '../../render/katex';
-import type { Derivation } from '../../symbolic/derivation';
+import type { Derivation } from '../../symbolic/derive/derivation';
 import { h } from '../dom';
 
 export interface ListOptions extends Omit<RenderOptions, 'marks'> {

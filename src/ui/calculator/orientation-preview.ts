@@ -5,7 +5,7 @@ import { quat } from '../../math';
 import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
 import { toNumber } from '../../algebra';
-import type { Value } from '../../symbolic/value';
+import type { Value } from '../../symbolic/evaluate/value';
 import type { OrientationView } from '../../scene/orientation-view';
 import { h } from '../dom';
 

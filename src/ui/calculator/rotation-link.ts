@@ -3,7 +3,7 @@ import { toNumber } from '../../algebra';
 import { toAxisAngle, vec3, type Vec3 } from '../../math';
 import { rotationViewParams } from '../../scene/view-params';
 import type { Calculation } from '../../symbolic/engine';
-import type { Value } from '../../symbolic/value';
+import type { Value } from '../../symbolic/evaluate/value';
 import { asRotation } from './orientation-preview';
 
 /** The point p as numbers: a pure quaternion's vector part or a vector; null with free symbols. */

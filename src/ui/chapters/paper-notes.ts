@@ -1,10 +1,10 @@
 // The aside "Note on the paper" beside a corrected working. For one section of the paper it shows
-// each claim the paper gets wrong (src/symbolic/paper-check.ts: what the paper prints, what the
+// each claim the paper gets wrong (src/paper/paper-check.ts: what the paper prints, what the
 // engine computes, and the note), and names the claims of the section that were recomputed and hold.
 // A section whose claims all hold gets one quiet line instead of an aside.
 import { chapterStrings as str } from '../../i18n/chapters';
 import type { Lang } from '../../i18n/lang';
-import { paperCheck, type PaperClaim } from '../../symbolic/paper-check';
+import { paperCheck, type PaperClaim } from '../../paper/paper-check';
 import { h } from '../dom';
 
 function renderWrongClaim(claim: PaperClaim, lang: Lang): HTMLElement {

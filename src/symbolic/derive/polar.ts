@@ -1,0 +1,85 @@
+// The polar form (paper §3.1): q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ) with
+// θ = arccos(s/‖q‖) ∈ [0, π] and the unit axis n̂ = v/|v|. The paper prints
+// ‖q‖(cos θ + i sin θ + j sin θ + k sin θ), which drops n̂ (it would need n̂ = (1, 1, 1), not a unit
+// vector); its second, unit form [cos θ, n̂ sin θ] is right.
+import { ZERO, cos, sin, sqrt } from '../../algebra';
+import type { Expr } from '../parse/ast';
+import { callD, exact, fracD, nameD, normD, productD, rel, sqrtD, vecD } from '../display/display-build';
+import type { DeriveContext } from './context';
+import { givenDisplay, introduceOperand, operandOf } from './context';
+import { angleDisplay } from './rotation';
+import { sumOfSquares } from './norm';
+import { GIVEN, RESULT } from './generic';
+import { polarParts } from '../evaluate/functions';
+import { fromParts, qEquals, qScale, vDot, vScale, vectorPart } from '../evaluate/quaternion-exact';
+import type { Value } from '../evaluate/value';
+import { valueComponents } from '../evaluate/value';
+import { fromQuat, requireQuat } from '../evaluate/value-ops';
+import { quatDisplay } from './multiply';
+
+export function derivePolar(node: Expr, ctx: DeriveContext): Value {
+  const { rec } = ctx;
+  rec.push('given', givenDisplay(node, ctx), GIVEN);
+  const arg = operandOf(node);
+  const { name, value } = introduceOperand(arg, ctx, 'q');
+  const q = requireQuat(value, arg, 'polar');
+  const { norm, angle, axis } = polarParts(q, arg);
+  const squares = sumOfSquares(valueComponents(fromQuat(q)));
+  rec.push('norm', rel(sqrtD(squares.shown), '=', exact(norm)), NORM, { lhs: normD(name) });
+  const theta = angleDisplay(angle);
+  rec.push('polar', rel(callD('arccos', [fracD(exact(q.s), exact(norm))]), '=', theta), ANGLE, {
+    lhs: nameD('θ'),
+  });
+  const v = vectorPart(q);
+  if (axis !== null) {
+    rec.push(
+      'axis-normalize',
+      rel(fracD(vecD(v.map(exact)), exact(sqrt(vDot(v, v)))), '=', vecD(axis.map(exact))),
+      AXIS,
+      {
+        lhs: nameD('n̂'),
+      },
+    );
+  } else {
+    rec.push(
+      'axis-normalize',
+      rel(vecD(v.map(exact)), '=', vecD([exact(ZERO), exact(ZERO), exact(ZERO)])),
+      NO_AXIS,
+      {
+        lhs: nameD('v'),
+      },
+    );
+  }
+  const n = axis ?? [ZERO, ZERO, ZERO];
+  const form = productD([
+    exact(norm),
+    {
+      type: 'pair',
+      scalar: callD('cos', [theta]),
+      vector: productD([callD('sin', [theta]), vecD(n.map(exact))]),
+    },
+  ]);
+  rec.push('polar', form, POLAR, { lhs: name });
+  // the polar form evaluated back must give q
+  const back = qScale(fromParts(cos(angle), vScale(n, sin(angle))), norm);
+  if (!qEquals(back, q)) throw new Error('polar form does not give q back');
+  rec.push('check', rel(form, '=', quatDisplay(q)), CHECK);
+  rec.push('result', quatDisplay(q), RESULT);
+  return fromQuat(q);
+}
+
+const NORM = { de: 'Betrag ‖q‖ = √(s² + x² + y² + z²)', en: 'The norm ‖q‖ = √(s² + x² + y² + z²)' };
+const ANGLE = {
+  de: 'Winkel θ = arccos(s/‖q‖), zwischen 0° und 180°',
+  en: 'The angle θ = arccos(s/‖q‖), between 0° and 180°',
+};
+const AXIS = { de: 'Achse n̂ = v/|v|, ein Einheitsvektor', en: 'The axis n̂ = v/|v|, a unit vector' };
+const NO_AXIS = {
+  de: 'Der Vektorteil ist 0: jede Achse passt (θ = 0° oder 180°)',
+  en: 'The vector part is 0: any axis will do (θ = 0° or 180°)',
+};
+const POLAR = {
+  de: 'Polarform q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). Das Papier (§3.1) schreibt ‖q‖(cos θ + i sin θ + j sin θ + k sin θ): dort fehlt der Einheitsvektor n̂; seine zweite Form [cos θ, n̂ sin θ] für Einheitsquaternionen ist richtig',
+  en: 'Polar form q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). The paper (§3.1) writes ‖q‖(cos θ + i sin θ + j sin θ + k sin θ), which lacks the unit vector n̂; its second form [cos θ, n̂ sin θ] for unit quaternions is right',
+};
+const CHECK = { de: 'Probe: die Polarform ergibt wieder q', en: 'Check: the polar form gives q back' };

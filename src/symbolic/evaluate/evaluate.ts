@@ -1,0 +1,105 @@
+// AST → Value. Numbers become exact rationals (0,5 → 1/2), degrees are multiplied by π/180, i j k
+// are the units, a bound name is replaced by its value and an unbound one stays a symbol. Every
+// AlgebraError is caught at the innermost node being evaluated and becomes an EngineError there.
+import type { Scalar } from '../../algebra';
+import { PI, fromDecimalString, fromDegrees, fromRational, symbol, ONE, ZERO } from '../../algebra';
+import type { Expr } from '../parse/ast';
+import { EvalFailure, fromAlgebraError } from './eval-error';
+import { applyFunction } from './functions';
+import type { Value } from './value';
+import { quaternionValue, scalarValue, vectorValue } from './value';
+import {
+  addValues,
+  conjValue,
+  divValues,
+  exponentOf,
+  mulValues,
+  negValue,
+  normValue,
+  powValue,
+  requireScalar,
+  requireVector,
+} from './value-ops';
+
+/** What a name stands for: its value and the expression that defined it (for derivations). */
+export interface Binding {
+  readonly value: Value;
+  readonly expr: Expr;
+}
+
+export type Environment = ReadonlyMap<string, Binding>;
+
+const UNITS: Record<'i' | 'j' | 'k', Value> = {
+  i: quaternionValue(ZERO, ONE, ZERO, ZERO),
+  j: quaternionValue(ZERO, ZERO, ONE, ZERO),
+  k: quaternionValue(ZERO, ZERO, ZERO, ONE),
+};
+
+/** Evaluates an expression; throws EvalFailure (never anything else for bad input). */
+export function evaluate(node: Expr, env: Environment): Value {
+  try {
+    return evaluateNode(node, env);
+  } catch (e) {
+    if (e instanceof EvalFailure) throw e;
+    const converted = fromAlgebraError(e, node);
+    if (converted !== null) throw converted;
+    throw e;
+  }
+}
+
+function scalarOf(node: Expr, env: Environment, op: string): Scalar {
+  return requireScalar(evaluate(node, env), node, op);
+}
+
+function evaluateNode(node: Expr, env: Environment): Value {
+  switch (node.type) {
+    case 'number':
+      return scalarValue(fromRational(fromDecimalString(node.value)));
+    case 'unit':
+      return UNITS[node.name];
+    case 'symbol': {
+      const bound = env.get(node.name);
+      return bound !== undefined ? bound.value : scalarValue(symbol(node.name));
+    }
+    case 'constant':
+      return scalarValue(PI);
+    case 'degrees':
+      return scalarValue(fromDegrees(scalarOf(node.arg, env, '°')));
+    case 'unary': {
+      const v = evaluate(node.arg, env);
+      return node.op === '-' ? negValue(v) : v;
+    }
+    case 'binary': {
+      const a = evaluate(node.left, env);
+      const b = evaluate(node.right, env);
+      if (node.op === '+' || node.op === '-') return addValues(a, b, node.op, node);
+      if (node.op === '*') return mulValues(a, b, node);
+      return divValues(a, b, node.right);
+    }
+    case 'power': {
+      const base = evaluate(node.base, env);
+      const n = exponentOf(evaluate(node.exponent, env), node.exponent);
+      return powValue(base, n, node);
+    }
+    case 'conjugate':
+      return conjValue(evaluate(node.arg, env), node);
+    case 'call':
+      return applyFunction(
+        node,
+        node.args.map((a) => evaluate(a, env)),
+      );
+    case 'abs':
+      return scalarValue(normValue(evaluate(node.arg, env), node.arg));
+    case 'quaternion': {
+      const s = scalarOf(node.scalar, env, '[s, v]');
+      const [x, y, z] = requireVector(evaluate(node.vector, env), node.vector, '[s, v]');
+      return quaternionValue(s, x, y, z);
+    }
+    case 'vector': {
+      const [x, y, z] = node.items.map((item) => scalarOf(item, env, '(x, y, z)'));
+      return vectorValue(x!, y!, z!);
+    }
+    case 'group':
+      return evaluate(node.arg, env);
+  }
+}
