@@ -21,7 +21,19 @@ import {
 } from '../../algebra';
 import type { Expr } from '../parse/ast';
 import type { Display } from '../display/display';
-import { conjD, exact, groupD, mark, matD, nameD, negD, powD, productD, sumD, vecD } from '../display/display-build';
+import {
+  conjD,
+  exact,
+  groupD,
+  mark,
+  matD,
+  nameD,
+  negD,
+  powD,
+  productD,
+  sumD,
+  vecD,
+} from '../display/display-build';
 import type { DeriveContext } from './context';
 import { freshName, givenDisplay, introduceOperand, operandOf } from './context';
 import { GIVEN, RESULT } from './generic';

@@ -30,7 +30,16 @@ import {
 import { StepRecorder, sameDisplay } from './derivation';
 import { unitProduct } from '../evaluate/hamilton';
 import type { Quat4 } from '../evaluate/quaternion-exact';
-import { qComponents, qEquals, qMul, qSub, quat4, vCross, vDot, vectorPart } from '../evaluate/quaternion-exact';
+import {
+  qComponents,
+  qEquals,
+  qMul,
+  qSub,
+  quat4,
+  vCross,
+  vDot,
+  vectorPart,
+} from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
 import { quaternionValue, valueToDisplay } from '../evaluate/value';
 import type { BinaryNode } from '../parse/ast';

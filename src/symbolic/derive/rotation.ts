@@ -43,7 +43,16 @@ import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
 import { unitAxis } from '../evaluate/functions';
 import type { Quat4, Vec3 } from '../evaluate/quaternion-exact';
-import { qConj, qEquals, qInverse, qIsZero, qMap, qSub, vDot, vectorPart } from '../evaluate/quaternion-exact';
+import {
+  qConj,
+  qEquals,
+  qInverse,
+  qIsZero,
+  qMap,
+  qSub,
+  vDot,
+  vectorPart,
+} from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
 import { fromQuat, requireQuat, requireScalar, requireVector, toQuat } from '../evaluate/value-ops';
 

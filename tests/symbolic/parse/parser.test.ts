@@ -2,7 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { parse } from '../../../src/symbolic/parse/parser';
 import { childrenOf, type Expr, type Program } from '../../../src/symbolic/parse/ast';
 import type { ParseError, ParseErrorCode } from '../../../src/symbolic/parse/parse-error';
-import { MAX_INPUT_LENGTH, MAX_NESTING, MAX_NUMBER_DIGITS, MAX_STATEMENTS } from '../../../src/symbolic/parse/limits';
+import {
+  MAX_INPUT_LENGTH,
+  MAX_NESTING,
+  MAX_NUMBER_DIGITS,
+  MAX_STATEMENTS,
+} from '../../../src/symbolic/parse/limits';
 import { describeParseError, formatParseError, parseMessages } from '../../../src/i18n/messages-parse';
 
 // A compact s-expression printer, written for the tests (independent of the parser), so that the
