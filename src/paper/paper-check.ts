@@ -18,7 +18,7 @@ import {
 } from '../algebra';
 import type { Bilingual } from '../i18n/lang';
 import { calculate } from '../symbolic/engine';
-import { polarParts } from '../symbolic/evaluate/functions';
+import { polarParts } from '../symbolic/evaluate/rotation-formulas';
 import type { Value } from '../symbolic/evaluate/value';
 import { valueComponents, valueToText } from '../symbolic/evaluate/value';
 import { toQuat } from '../symbolic/evaluate/value-ops';

@@ -1,24 +1,24 @@
 // The calculator's one entry point: text in, a Calculation out (value, derivation, bindings) or an
 // error with its source range. Never throws: parse errors come from the parser as values,
 // evaluation errors as EvalFailures caught here, and any bug as an 'internal-error'.
-import type { Bilingual } from '../i18n/lang';
 import { parse } from './parse/parser';
+import { DERIVATIONS, FUNCTION_TABLE, GRAMMAR } from './functions';
 import type { Statement } from './parse/ast';
 import type { Derivation } from './derive/derivation';
 import { StepRecorder } from './derive/derivation';
 import type { DeriveContext } from './derive/context';
-import { derive } from './derive/choose';
+import { derive, GENERIC_TITLE, type Derived } from './derive/choose';
 import { deriveGeneric } from './derive/generic';
 import { astToDisplay } from './display/display-ast';
 import { nameD } from './display/display-build';
 import type { EngineError } from './evaluate/eval-error';
 import { EvalFailure, fromAlgebraError } from './evaluate/eval-error';
-import type { Binding } from './evaluate/evaluate';
+import { Bindings } from './evaluate/environment';
 import { evaluate } from './evaluate/evaluate';
-import { rotationPattern } from './derive/rotation';
 import type { Value } from './evaluate/value';
 import { valueToDisplay } from './evaluate/value';
 import { looksSame } from './display/step-key';
+import { rotationPattern } from './derive/rotation';
 
 export type { EngineError } from './evaluate/eval-error';
 
@@ -58,22 +58,18 @@ function recordAssignment(
 }
 
 /** Derives the last statement; a derivation that fails after the value is known falls back to the generic one. */
-function deriveLast(
-  statement: Statement,
-  ctx: DeriveContext,
-  env: Map<string, Binding>,
-): { value: Value; title: Bilingual } {
+function deriveLast(statement: Statement, ctx: DeriveContext, env: Bindings): Derived {
   const lhs = statement.type === 'assign' ? nameD(statement.name) : undefined;
   const value = evaluate(statement.value, ctx.env); // errors of the expression itself, at their node
   const fresh = (): DeriveContext => ({ ...ctx, rec: new StepRecorder() });
   let attempt = fresh();
-  let title: Bilingual;
+  let derived: Derived;
   try {
-    title = derive(statement.value, attempt).title;
+    derived = { ...derive(statement.value, attempt, DERIVATIONS), value };
   } catch {
     // a limit hit while showing the working (not while computing the value): show less working
     attempt = fresh();
-    title = { de: 'Auswertung', en: 'Evaluation' };
+    derived = { value, title: GENERIC_TITLE, rotation: rotationOf(statement.value, ctx) };
     try {
       deriveGeneric(statement.value, attempt, lhs ? { lhs } : {});
     } catch {
@@ -89,7 +85,13 @@ function deriveLast(
   }
   ctx.rec.append(attempt.rec.steps);
   if (statement.type === 'assign') env.set(statement.name, { value, expr: statement.value });
-  return { value, title };
+  return derived;
+}
+
+/** The q and p of a rotation q·p·q*, found without recording its working. */
+function rotationOf(node: Statement['value'], ctx: DeriveContext): Derived['rotation'] {
+  const pattern = rotationPattern(node, ctx);
+  return pattern && { q: evaluate(pattern.q, ctx.env), p: evaluate(pattern.p, ctx.env) };
 }
 
 /**
@@ -99,13 +101,13 @@ function deriveLast(
  */
 export function calculate(input: string): Calculation {
   try {
-    const parsed = parse(input);
+    const parsed = parse(input, GRAMMAR);
     if (!parsed.ok) return failure(input, parsed.error);
     const statements = parsed.program.statements;
     const last = statements[statements.length - 1];
     if (last === undefined)
       return failure(input, { code: 'empty-input', start: 0, end: input.length, params: {} });
-    const env = new Map<string, Binding>();
+    const env = new Bindings(FUNCTION_TABLE);
     const rec = new StepRecorder();
     const ctx: DeriveContext = { input, env, rec };
     for (const statement of statements.slice(0, -1)) {
@@ -124,10 +126,8 @@ export function calculate(input: string): Calculation {
         );
       }
     }
-    const { value, title } = deriveLast(last, ctx, env);
-    const bindings = new Map<string, Value>([...env].map(([name, b]) => [name, b.value]));
-    const pattern = rotationPattern(last.value, ctx);
-    const rotation = pattern && { q: evaluate(pattern.q, env), p: evaluate(pattern.p, env) };
+    const { value, title, rotation } = deriveLast(last, ctx, env);
+    const bindings = env.values();
     return { ok: true, input, value, derivation: { title, steps: rec.steps }, bindings, rotation };
   } catch (e) {
     if (e instanceof EvalFailure) return failure(input, e.error);

@@ -8,7 +8,7 @@ import { CHAPTERS, chapterOfView, sectionAnchor } from '../../src/i18n/chapters'
 import type { Block, Inline } from '../../src/i18n/chapters';
 import { calculate } from '../../src/symbolic/engine';
 import { paperCheck } from '../../src/paper/paper-check';
-import { parse } from '../../src/symbolic/parse/parser';
+import { parse } from '../../src/symbolic';
 import { katexOptions } from '../../src/render/katex-settings';
 
 const blocks: Block[] = CHAPTERS.flatMap((c) => c.sections.flatMap((s) => s.blocks));

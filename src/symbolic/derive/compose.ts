@@ -12,14 +12,14 @@ import { expandProduct, quatDisplay } from './multiply';
 import { angleDisplay, showRotQuaternion } from './rotation';
 import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
-import { unitAxis } from '../evaluate/functions';
+import { unitAxis } from '../evaluate/rotation-formulas';
 import { qNormSq, vDot, vectorPart } from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
 import { fromQuat, requireQuat } from '../evaluate/value-ops';
 
-export function deriveCompose(node: Expr, ctx: DeriveContext): Value {
+export function deriveCompose(node: BinaryNode, ctx: DeriveContext): Value {
   const { rec, env } = ctx;
-  const n = node as BinaryNode;
+  const n = node;
   const q2 = requireQuat(evaluate(n.left, env), n.left, '*');
   const q1 = requireQuat(evaluate(n.right, env), n.right, '*');
   const name2 = operandName(n.left, env, 'q_2');

@@ -10,7 +10,7 @@ import { givenDisplay, introduceOperand, operandOf } from './context';
 import { angleDisplay } from './rotation';
 import { sumOfSquares } from './norm';
 import { GIVEN, RESULT } from './generic';
-import { polarParts } from '../evaluate/functions';
+import { polarParts } from '../evaluate/rotation-formulas';
 import { fromParts, qEquals, qScale, vDot, vScale, vectorPart } from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
 import { valueComponents } from '../evaluate/value';

@@ -41,7 +41,7 @@ import { expandProduct, quatDisplay } from './multiply';
 import { sumOfSquares } from './norm';
 import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
-import { unitAxis } from '../evaluate/functions';
+import { unitAxis } from '../evaluate/rotation-formulas';
 import type { Quat4, Vec3 } from '../evaluate/quaternion-exact';
 import {
   qConj,
@@ -57,6 +57,8 @@ import type { Value } from '../evaluate/value';
 import { fromQuat, requireQuat, requireScalar, requireVector, toQuat } from '../evaluate/value-ops';
 
 export interface RotationPattern {
+  /** the whole product */
+  readonly node: Expr;
   readonly q: Expr;
   readonly p: Expr;
   readonly closing: Expr;
@@ -76,9 +78,9 @@ export function rotationPattern(node: Expr, ctx: DeriveContext): RotationPattern
   if (qv === null || cv === null || pv.kind === 'matrix' || pv.kind === 'scalar') return null;
   if (evaluate(inner.left, ctx.env).kind === 'scalar' || qIsZero(qv)) return null;
   if (qEquals(cv, qConj(qv)))
-    return { q: inner.left, p: inner.right, closing: n.right, closingIs: 'conjugate' };
+    return { node: n, q: inner.left, p: inner.right, closing: n.right, closingIs: 'conjugate' };
   if (qEquals(cv, qInverse(qv)))
-    return { q: inner.left, p: inner.right, closing: n.right, closingIs: 'inverse' };
+    return { node: n, q: inner.left, p: inner.right, closing: n.right, closingIs: 'inverse' };
   return null;
 }
 
@@ -121,9 +123,9 @@ export function showRotQuaternion(call: CallNode, qName: Display, ctx: DeriveCon
   return n;
 }
 
-export function deriveRotation(node: Expr, ctx: DeriveContext): Value {
+export function deriveRotation(pattern: RotationPattern, ctx: DeriveContext): Value {
   const { rec, env } = ctx;
-  const pattern = rotationPattern(node, ctx)!;
+  const { node } = pattern;
   const value = evaluate(node, env);
   const q = requireQuat(evaluate(pattern.q, env), pattern.q, '*');
   const p = requireQuat(evaluate(pattern.p, env), pattern.p, '*');

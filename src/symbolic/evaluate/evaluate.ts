@@ -4,8 +4,7 @@
 import type { Scalar } from '../../algebra';
 import { PI, fromDecimalString, fromDegrees, fromRational, symbol, ONE, ZERO } from '../../algebra';
 import type { Expr } from '../parse/ast';
-import { EvalFailure, fromAlgebraError } from './eval-error';
-import { applyFunction } from './functions';
+import { EvalFailure, evalFail, fromAlgebraError } from './eval-error';
 import type { Value } from './value';
 import { quaternionValue, scalarValue, vectorValue } from './value';
 import {
@@ -21,13 +20,9 @@ import {
   requireVector,
 } from './value-ops';
 
-/** What a name stands for: its value and the expression that defined it (for derivations). */
-export interface Binding {
-  readonly value: Value;
-  readonly expr: Expr;
-}
+import type { Environment } from './environment';
 
-export type Environment = ReadonlyMap<string, Binding>;
+export type { Binding, Environment } from './environment';
 
 const UNITS: Record<'i' | 'j' | 'k', Value> = {
   i: quaternionValue(ZERO, ONE, ZERO, ZERO),
@@ -83,11 +78,14 @@ function evaluateNode(node: Expr, env: Environment): Value {
     }
     case 'conjugate':
       return conjValue(evaluate(node.arg, env), node);
-    case 'call':
-      return applyFunction(
-        node,
+    case 'call': {
+      const fn = env.functions.get(node.name);
+      if (fn === undefined) throw evalFail('internal-error', node, { detail: `no function ${node.name}` });
+      return fn.apply(
         node.args.map((a) => evaluate(a, env)),
+        node,
       );
+    }
     case 'abs':
       return scalarValue(normValue(evaluate(node.arg, env), node.arg));
     case 'quaternion': {

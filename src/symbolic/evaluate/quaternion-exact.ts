@@ -113,3 +113,8 @@ export function qMap(q: Quat4, f: (s: Scalar) => Scalar): Quat4 {
 export function qComponents(q: Quat4): readonly [Scalar, Scalar, Scalar, Scalar] {
   return [q.s, q.x, q.y, q.z];
 }
+
+/** The 4D dot product a·b = s s' + x x' + y y' + z z'. */
+export function dot4(a: Quat4, b: Quat4): Scalar {
+  return sum([mul(a.s, b.s), mul(a.x, b.x), mul(a.y, b.y), mul(a.z, b.z)]);
+}

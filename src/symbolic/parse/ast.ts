@@ -16,47 +16,6 @@ export interface Span {
 /** The imaginary units; never symbols, never assignable. */
 export type UnitName = 'i' | 'j' | 'k';
 
-/** The functions the language knows, with their exact number of arguments. */
-export const FUNCTION_ARITY = {
-  conj: 1,
-  inv: 1,
-  norm: 1,
-  normalize: 1,
-  sqrt: 1,
-  cos: 1,
-  sin: 1,
-  tan: 1,
-  /** arccos(x) in [0, π]: the angle of the polar form θ = arccos(s/‖q‖), printed by the engine */
-  arccos: 1,
-  /** rot(axis, angle): the unit quaternion [cos(θ/2), sin(θ/2)·n̂] */
-  rot: 2,
-  /** slerp(a, b, t) */
-  slerp: 3,
-  exp: 1,
-  log: 1,
-  /** matrix(q): the 3×3 rotation matrix of q·p·q⁻¹ */
-  matrix: 1,
-  /** polar(q): |q|, θ, n̂ */
-  polar: 1,
-  /** euler(α, β, γ): the paper's M = Rx(γ)·Ry(β)·Rz(α) */
-  euler: 3,
-  dot: 2,
-  cross: 2,
-  axis: 1,
-  angle: 1,
-} as const satisfies Record<string, number>;
-
-export type FunctionName = keyof typeof FUNCTION_ARITY;
-
-export const FUNCTION_NAMES: readonly FunctionName[] = Object.keys(FUNCTION_ARITY) as FunctionName[];
-
-export function isFunctionName(word: string): word is FunctionName {
-  return Object.prototype.hasOwnProperty.call(FUNCTION_ARITY, word);
-}
-
-/** The functions that may be raised to a power before their argument: `cos²(30°)`, `sin^2 θ`. */
-export const TRIG_FUNCTIONS: readonly FunctionName[] = ['cos', 'sin', 'tan'];
-
 /**
  * A number literal. `value` is the exact decimal text, normalised: decimal comma turned into '.',
  * no leading zeros before the integer digit, no trailing zeros after the point, no point without
@@ -137,12 +96,13 @@ export interface ConjugateNode extends Span {
 }
 
 /**
- * A function call; the number of arguments has been checked against FUNCTION_ARITY. `√3`, `√(x)`
+ * A function call; the number of arguments has been checked against the function's syntax. `√3`, `√(x)`
  * are calls of `sqrt` (nameStart/nameEnd then cover the `√`).
  */
 export interface CallNode extends Span {
   readonly type: 'call';
-  readonly name: FunctionName;
+  /** a function of the language (../functions) */
+  readonly name: string;
   readonly args: readonly Expr[];
   readonly nameStart: number;
   readonly nameEnd: number;

@@ -19,7 +19,8 @@
 // `rot((0,0,1), 60°)`, `rot(1,5)`, `[1,(0,1,1)]`, `[0,5, (1, 2, 3)]` and `[1,2,3,4]` have separators.
 //
 // Newlines separate statements, except inside `(…)` or `[…]`, where they are white space.
-import { FUNCTION_ARITY, FUNCTION_NAMES, isFunctionName, type FunctionName, type UnitName } from './ast';
+import type { UnitName } from './ast';
+import { GREEK_NAMES, type Grammar } from './grammar';
 import { parseError, type ParseError } from './parse-error';
 import { MAX_NUMBER_DIGITS } from './limits';
 
@@ -42,7 +43,7 @@ export type Token = TokenBase &
         readonly primes: number;
       }
     | { readonly kind: 'constant'; readonly name: 'pi' }
-    | { readonly kind: 'function'; readonly name: FunctionName }
+    | { readonly kind: 'function'; readonly name: string }
     /** √ */
     | { readonly kind: 'radical' }
     /** ° or deg */
@@ -67,47 +68,15 @@ export type Token = TokenBase &
     | { readonly kind: 'error'; readonly error: ParseError }
   );
 
-/** Spelled Greek letters and the character each one stands for. */
-export const GREEK_NAMES: Readonly<Record<string, string>> = {
-  theta: 'θ',
-  alpha: 'α',
-  beta: 'β',
-  gamma: 'γ',
-  phi: 'φ',
-  psi: 'ψ',
-  omega: 'ω',
-};
-
 /** Variant Greek letters, normalised to the usual form. */
 const GREEK_VARIANTS: Readonly<Record<string, string>> = { ϑ: 'θ', ϕ: 'φ' };
 
 type Piece =
-  | { kind: 'function'; name: FunctionName; start: number; end: number }
+  | { kind: 'function'; name: string; start: number; end: number }
   | { kind: 'constant'; start: number; end: number }
   | { kind: 'degree'; start: number; end: number }
   | { kind: 'unit'; name: UnitName; start: number; end: number }
   | { kind: 'symbol'; base: string; start: number; end: number };
-
-/** Known words, longest first, so that `normalize` wins over `norm`. */
-const KNOWN_WORDS: readonly string[] = [...FUNCTION_NAMES, 'pi', 'deg', ...Object.keys(GREEK_NAMES)].sort(
-  (a, b) => b.length - a.length,
-);
-
-/** Words people type for a function we have under another name. */
-const FUNCTION_ALIASES: Readonly<Record<string, FunctionName>> = {
-  ln: 'log',
-  abs: 'norm',
-  length: 'norm',
-  conjugate: 'conj',
-  inverse: 'inv',
-  root: 'sqrt',
-  sqr: 'sqrt',
-  rotate: 'rot',
-  rotation: 'rot',
-  lerp: 'slerp',
-  normalise: 'normalize',
-  unit: 'normalize',
-};
 
 const WHITESPACE = /[ \t\f\v\u00a0\u1680\u2000-\u200b\u202f\u205f\u3000\ufeff]/;
 const NEWLINE = /[\n\r\u2028\u2029]/;
@@ -171,18 +140,17 @@ function editDistance(a: string, b: string): number {
 }
 
 /** The function a mistyped word most likely means, or null. */
-export function suggestFunction(word: string): FunctionName | null {
+export function suggestFunction(word: string, grammar: Grammar): string | null {
   const lower = word.toLowerCase();
-  if (isFunctionName(lower)) return lower;
-  const alias = FUNCTION_ALIASES[lower];
-  if (alias) return alias;
-  const prefix = [...FUNCTION_NAMES]
-    .sort((a, b) => b.length - a.length)
-    .find((name) => name.length >= 3 && lower.startsWith(name));
+  if (grammar.functions.has(lower)) return lower;
+  const alias = grammar.aliases.get(lower);
+  if (alias !== undefined) return alias;
+  const names = grammar.words.filter((w) => grammar.functions.has(w));
+  const prefix = names.find((name) => name.length >= 3 && lower.startsWith(name));
   if (prefix) return prefix;
-  let best: FunctionName | null = null;
+  let best: string | null = null;
   let bestDistance = lower.length <= 4 ? 1 : 2;
-  for (const name of FUNCTION_NAMES) {
+  for (const name of grammar.functions.keys()) {
     const d = editDistance(lower, name);
     if (d <= bestDistance && (best === null || d < bestDistance)) {
       best = name;
@@ -193,15 +161,15 @@ export function suggestFunction(word: string): FunctionName | null {
 }
 
 /** Splits a run of letters into known words and single letters (see the header). */
-function splitLetters(run: string, offset: number): Piece[] {
+function splitLetters(run: string, offset: number, grammar: Grammar): Piece[] {
   const pieces: Piece[] = [];
   let i = 0;
   while (i < run.length) {
     const start = offset + i;
-    const word = KNOWN_WORDS.find((w) => run.startsWith(w, i));
+    const word = grammar.words.find((w) => run.startsWith(w, i));
     if (word !== undefined) {
       const end = start + word.length;
-      if (isFunctionName(word)) pieces.push({ kind: 'function', name: word, start, end });
+      if (grammar.functions.has(word)) pieces.push({ kind: 'function', name: word, start, end });
       else if (word === 'pi') pieces.push({ kind: 'constant', start, end });
       else if (word === 'deg') pieces.push({ kind: 'degree', start, end });
       else pieces.push({ kind: 'symbol', base: GREEK_NAMES[word] ?? word, start, end });
@@ -253,172 +221,204 @@ function countBracketCommas(input: string): Map<number, number> {
  * Splits `input` into tokens. The last token is `end`, or an `error` token if a character could not
  * be read (nothing after it is lexed).
  */
-export function tokenize(input: string): Token[] {
-  const tokens: Token[] = [];
-  const bracketCommas = countBracketCommas(input);
-  const stack: OpenBracket[] = [];
-  let pos = 0;
+export function tokenize(input: string, grammar: Grammar): Token[] {
+  return new Lexer(input, grammar).run();
+}
 
-  const push = (token: Token): void => {
-    tokens.push(token);
-  };
-  const fail = (error: ParseError): Token[] => {
-    tokens.push({
-      kind: 'error',
-      error,
-      start: error.start,
-      end: error.end,
-      text: input.slice(error.start, error.end),
-    });
-    return tokens;
-  };
-  const decimalCommaAllowed = (): boolean => stack[stack.length - 1]?.decimalComma ?? true;
+/** Thrown inside the Lexer to stop at the first character it cannot read. */
+class LexFailure {
+  constructor(readonly error: ParseError) {}
+}
 
-  while (pos < input.length) {
-    const start = pos;
-    const ch = input[pos] ?? '';
+class Lexer {
+  private readonly tokens: Token[] = [];
+  private readonly bracketCommas: Map<number, number>;
+  private readonly stack: OpenBracket[] = [];
+  private pos = 0;
 
-    if (WHITESPACE.test(ch)) {
-      pos += 1;
-      continue;
+  constructor(
+    private readonly input: string,
+    private readonly grammar: Grammar,
+  ) {
+    this.bracketCommas = countBracketCommas(input);
+  }
+
+  run(): Token[] {
+    try {
+      while (this.pos < this.input.length) this.next();
+      this.push({ kind: 'end', start: this.input.length, end: this.input.length, text: '' });
+    } catch (e) {
+      if (!(e instanceof LexFailure)) throw e;
+      const { error } = e;
+      const text = this.input.slice(error.start, error.end);
+      this.tokens.push({ kind: 'error', error, start: error.start, end: error.end, text });
     }
-    if (NEWLINE.test(ch)) {
-      pos += ch === '\r' && input[pos + 1] === '\n' ? 2 : 1;
-      if (stack.length === 0) push({ kind: 'separator', start, end: pos, text: input.slice(start, pos) });
-      continue;
-    }
+    return this.tokens;
+  }
 
-    // numbers: 12, 0.5, .5, 0,5 (decimal comma, see header)
-    if (isDigit(ch) || (ch === '.' && isDigit(input[pos + 1]))) {
-      while (isDigit(input[pos])) pos += 1;
-      const intDigits = input.slice(start, pos);
-      let fracDigits = '';
-      const sep = input[pos];
-      if (sep === '.' && !isDigit(input[pos + 1])) {
-        return fail(parseError('bad-number', start, pos + 1, { hint: 'trailing-point' }));
-      }
-      if ((sep === '.' || (sep === ',' && decimalCommaAllowed())) && isDigit(input[pos + 1])) {
-        const fracStart = pos + 1;
-        pos = fracStart;
-        while (isDigit(input[pos])) pos += 1;
-        fracDigits = input.slice(fracStart, pos);
-        const again = input[pos];
-        if ((again === '.' || (again === ',' && decimalCommaAllowed())) && isDigit(input[pos + 1])) {
-          let end = pos + 1;
-          while (isDigit(input[end])) end += 1;
-          return fail(parseError('bad-number', start, end, { hint: 'two-points' }));
-        }
-      }
-      // 1e3 would silently be 1·e₃ or 1·e·3: reject scientific notation instead of guessing
-      if (input[pos] === 'e' && isDigit(input[pos + 1])) {
-        let end = pos + 1;
-        while (isDigit(input[end])) end += 1;
-        return fail(
-          parseError('exponent-notation', start, end, {
-            text: input.slice(start, end),
-            mantissa: input.slice(start, pos),
-            exponent: input.slice(pos + 1, end),
-          }),
-        );
-      }
-      const digits = intDigits.length + fracDigits.length;
-      if (digits > MAX_NUMBER_DIGITS) {
-        return fail(parseError('number-too-long', start, pos, { digits, max: MAX_NUMBER_DIGITS }));
-      }
-      push({
-        kind: 'number',
-        value: normalizeDecimal(intDigits, fracDigits),
-        start,
-        end: pos,
-        text: input.slice(start, pos),
-      });
-      continue;
-    }
+  private push(token: Token): void {
+    this.tokens.push(token);
+  }
 
-    if (isLetter(ch)) {
-      while (isLetter(input[pos])) pos += 1;
-      const run = input.slice(start, pos);
-      const pieces = splitLetters(run, start);
-      const error = checkWord(run, pieces, start, pos, input[pos] === '(');
-      if (error) return fail(error);
-      const last = pieces[pieces.length - 1];
-      for (const piece of pieces.slice(0, -1)) push(pieceToken(piece, input, null, 0, piece.end));
-      if (last === undefined) continue;
-      if (last.kind !== 'symbol') {
-        push(pieceToken(last, input, null, 0, last.end));
-        continue;
-      }
-      // subscript and primes of a single-letter symbol
-      let subscript: string | null = null;
-      if (input[pos] === '_') {
-        if (!isDigit(input[pos + 1])) {
-          push(pieceToken(last, input, null, 0, pos));
-          return fail(parseError('bad-subscript', pos, pos + 1));
-        }
-        const subStart = pos + 1;
-        pos = subStart;
-        while (isDigit(input[pos])) pos += 1;
-        subscript = input.slice(subStart, pos);
-      } else if (isDigit(input[pos])) {
-        const subStart = pos;
-        while (isDigit(input[pos])) pos += 1;
-        subscript = input.slice(subStart, pos);
-      } else if (SUBSCRIPT_DIGITS.includes(input[pos] ?? '?')) {
-        subscript = '';
-        while (SUBSCRIPT_DIGITS.includes(input[pos] ?? '?')) {
-          subscript += String(SUBSCRIPT_DIGITS.indexOf(input[pos] ?? ''));
-          pos += 1;
-        }
-      }
-      let primes = 0;
-      for (;;) {
-        const p = input[pos];
-        if (p === "'" || p === '′') primes += 1;
-        else if (p === '″') primes += 2;
-        else break;
-        pos += 1;
-      }
-      push(pieceToken(last, input, subscript, primes, pos));
-      continue;
-    }
+  private char(offset = 0): string | undefined {
+    return this.input[this.pos + offset];
+  }
 
-    const superDigit = SUPERSCRIPT_DIGITS.indexOf(ch);
-    if (superDigit >= 0 || ch === '⁻') {
-      const negative = ch === '⁻';
-      if (negative) pos += 1;
-      const digitsStart = pos;
-      let digits = '';
-      while (SUPERSCRIPT_DIGITS.includes(input[pos] ?? '?')) {
-        digits += String(SUPERSCRIPT_DIGITS.indexOf(input[pos] ?? ''));
-        pos += 1;
-      }
-      if (digits === '')
-        return fail(
-          parseError('unexpected-char', start, start + 1, {
-            char: ch,
-            codePoint: 'U+207B',
-            hint: 'superscript',
-          }),
-        );
-      if (digits.length > MAX_NUMBER_DIGITS) {
-        return fail(
-          parseError('number-too-long', digitsStart, pos, { digits: digits.length, max: MAX_NUMBER_DIGITS }),
-        );
-      }
-      push({
-        kind: 'superscript',
-        negative,
-        digits,
-        digitsStart,
-        start,
-        end: pos,
-        text: input.slice(start, pos),
-      });
-      continue;
-    }
+  private decimalCommaAllowed(): boolean {
+    return this.stack[this.stack.length - 1]?.decimalComma ?? true;
+  }
 
-    pos += 1;
-    const text = ch;
+  /** Reads one token (or skips white space) at `pos`. */
+  private next(): void {
+    const ch = this.char() ?? '';
+    if (WHITESPACE.test(ch)) this.pos += 1;
+    else if (NEWLINE.test(ch)) this.newline(ch);
+    else if (isDigit(ch) || (ch === '.' && isDigit(this.char(1)))) this.number();
+    else if (isLetter(ch)) this.word();
+    else if (SUPERSCRIPT_DIGITS.includes(ch) || ch === '⁻') this.superscript(ch);
+    else this.punctuation(ch);
+  }
+
+  private newline(ch: string): void {
+    const start = this.pos;
+    this.pos += ch === '\r' && this.char(1) === '\n' ? 2 : 1;
+    if (this.stack.length === 0)
+      this.push({ kind: 'separator', start, end: this.pos, text: this.input.slice(start, this.pos) });
+  }
+
+  private digits(): string {
+    const start = this.pos;
+    while (isDigit(this.char())) this.pos += 1;
+    return this.input.slice(start, this.pos);
+  }
+
+  /** 12, 0.5, .5, 0,5 (decimal comma, see the header). */
+  private number(): void {
+    const start = this.pos;
+    const intDigits = this.digits();
+    let fracDigits = '';
+    const isPoint = (c: string | undefined): boolean =>
+      (c === '.' || (c === ',' && this.decimalCommaAllowed())) && isDigit(this.char(1));
+    if (this.char() === '.' && !isDigit(this.char(1)))
+      throw new LexFailure(parseError('bad-number', start, this.pos + 1, { hint: 'trailing-point' }));
+    if (isPoint(this.char())) {
+      this.pos += 1;
+      fracDigits = this.digits();
+      if (isPoint(this.char())) {
+        this.pos += 1;
+        this.digits();
+        throw new LexFailure(parseError('bad-number', start, this.pos, { hint: 'two-points' }));
+      }
+    }
+    this.rejectExponentNotation(start);
+    const digits = intDigits.length + fracDigits.length;
+    if (digits > MAX_NUMBER_DIGITS)
+      throw new LexFailure(
+        parseError('number-too-long', start, this.pos, { digits, max: MAX_NUMBER_DIGITS }),
+      );
+    const value = normalizeDecimal(intDigits, fracDigits);
+    this.push({ kind: 'number', value, start, end: this.pos, text: this.input.slice(start, this.pos) });
+  }
+
+  /** 1e3 would silently be 1·e₃ or 1·e·3: reject scientific notation instead of guessing. */
+  private rejectExponentNotation(start: number): void {
+    if (this.char() !== 'e' || !isDigit(this.char(1))) return;
+    const mantissaEnd = this.pos;
+    this.pos += 1;
+    this.digits();
+    const params = {
+      text: this.input.slice(start, this.pos),
+      mantissa: this.input.slice(start, mantissaEnd),
+      exponent: this.input.slice(mantissaEnd + 1, this.pos),
+    };
+    throw new LexFailure(parseError('exponent-notation', start, this.pos, params));
+  }
+
+  /** A run of letters: known words and single letters, the last symbol with subscript and primes. */
+  private word(): void {
+    const start = this.pos;
+    while (isLetter(this.char())) this.pos += 1;
+    const run = this.input.slice(start, this.pos);
+    const pieces = splitLetters(run, start, this.grammar);
+    const error = checkWord(run, pieces, start, this.pos, this.char() === '(', this.grammar);
+    if (error) throw new LexFailure(error);
+    const last = pieces[pieces.length - 1];
+    for (const piece of pieces.slice(0, -1)) this.push(pieceToken(piece, this.input, null, 0, piece.end));
+    if (last === undefined) return;
+    if (last.kind !== 'symbol') {
+      this.push(pieceToken(last, this.input, null, 0, last.end));
+      return;
+    }
+    const subscript = this.subscript(last);
+    const primes = this.primes();
+    this.push(pieceToken(last, this.input, subscript, primes, this.pos));
+  }
+
+  /** `q1`, `q_1`, `q₁`: the digits of a single-letter symbol's subscript, or null. */
+  private subscript(symbol: Piece): string | null {
+    if (this.char() === '_') {
+      if (!isDigit(this.char(1))) {
+        this.push(pieceToken(symbol, this.input, null, 0, this.pos));
+        throw new LexFailure(parseError('bad-subscript', this.pos, this.pos + 1));
+      }
+      this.pos += 1;
+      return this.digits();
+    }
+    if (isDigit(this.char())) return this.digits();
+    if (!SUBSCRIPT_DIGITS.includes(this.char() ?? '?')) return null;
+    let subscript = '';
+    while (SUBSCRIPT_DIGITS.includes(this.char() ?? '?')) {
+      subscript += String(SUBSCRIPT_DIGITS.indexOf(this.char() ?? ''));
+      this.pos += 1;
+    }
+    return subscript;
+  }
+
+  private primes(): number {
+    let primes = 0;
+    for (;;) {
+      const p = this.char();
+      if (p === "'" || p === '′') primes += 1;
+      else if (p === '″') primes += 2;
+      else return primes;
+      this.pos += 1;
+    }
+  }
+
+  /** ² ³ ⁻¹ …: a power written in superscript digits. */
+  private superscript(ch: string): void {
+    const start = this.pos;
+    const negative = ch === '⁻';
+    if (negative) this.pos += 1;
+    const digitsStart = this.pos;
+    let digits = '';
+    while (SUPERSCRIPT_DIGITS.includes(this.char() ?? '?')) {
+      digits += String(SUPERSCRIPT_DIGITS.indexOf(this.char() ?? ''));
+      this.pos += 1;
+    }
+    if (digits === '') {
+      const params = { char: ch, codePoint: 'U+207B', hint: 'superscript' };
+      throw new LexFailure(parseError('unexpected-char', start, start + 1, params));
+    }
+    if (digits.length > MAX_NUMBER_DIGITS) {
+      const params = { digits: digits.length, max: MAX_NUMBER_DIGITS };
+      throw new LexFailure(parseError('number-too-long', digitsStart, this.pos, params));
+    }
+    const text = this.input.slice(start, this.pos);
+    this.push({ kind: 'superscript', negative, digits, digitsStart, start, end: this.pos, text });
+  }
+
+  /** Operators, brackets, bars, commas and `;`; anything else is an unexpected character. */
+  private punctuation(ch: string): void {
+    const start = this.pos;
+    const token = this.punctuationToken(ch, start);
+    if (token === null) throw new LexFailure(unexpectedChar(this.input, start));
+    this.pos += 1;
+    this.push(token);
+  }
+
+  private punctuationToken(ch: string, start: number): Token | null {
+    const span = { start, end: start + 1, text: ch };
     switch (ch) {
       case '+':
       case '-':
@@ -426,68 +426,62 @@ export function tokenize(input: string): Token[] {
       case '/':
       case '^':
       case '=':
-        push({ kind: 'op', op: ch, start, end: pos, text });
-        continue;
+        return { kind: 'op', op: ch, ...span };
       case '−':
-        push({ kind: 'op', op: '-', start, end: pos, text });
-        continue;
+        return { kind: 'op', op: '-', ...span };
       case '·':
       case '⋅':
-        push({ kind: 'op', op: '·', start, end: pos, text });
-        continue;
+        return { kind: 'op', op: '·', ...span };
       case '√':
-        push({ kind: 'radical', start, end: pos, text });
-        continue;
+        return { kind: 'radical', ...span };
       case '°':
-        push({ kind: 'degree', start, end: pos, text });
-        continue;
+        return { kind: 'degree', ...span };
       case '(':
-      case '[': {
-        // the comma can be a separator in a call of a function of several arguments, or when the
-        // bracket holds more than one comma: (x, y, z), [s, x, y, z], slerp(a, b, t)
-        const previous = tokens[tokens.length - 1];
-        const multiArgCall = previous?.kind === 'function' && FUNCTION_ARITY[previous.name] > 1;
-        const decimalComma = !multiArgCall && bracketCommas.get(start) === 1;
-        stack.push({ bracket: ch, decimalComma });
-        push({ kind: 'open', bracket: ch, start, end: pos, text });
-        continue;
-      }
+      case '[':
+        this.stack.push({ bracket: ch, decimalComma: this.openHasDecimalComma(start) });
+        return { kind: 'open', bracket: ch, ...span };
       case ')':
       case ']': {
-        const top = stack[stack.length - 1];
-        if (top && top.bracket === (ch === ')' ? '(' : '[')) stack.pop();
-        push({ kind: 'close', bracket: ch, start, end: pos, text });
-        continue;
+        const top = this.stack[this.stack.length - 1];
+        if (top && top.bracket === (ch === ')' ? '(' : '[')) this.stack.pop();
+        return { kind: 'close', bracket: ch, ...span };
       }
       case '|':
       case '‖':
-        push({ kind: 'bar', bar: ch, start, end: pos, text });
-        continue;
+        return { kind: 'bar', bar: ch, ...span };
       case ',':
-        push({
+        return {
           kind: 'comma',
-          betweenDigits: isDigit(input[start - 1]) && isDigit(input[pos]),
-          start,
-          end: pos,
-          text,
-        });
-        continue;
+          betweenDigits: isDigit(this.input[start - 1]) && isDigit(this.char(1)),
+          ...span,
+        };
       case ';':
-        push({ kind: 'separator', start, end: pos, text });
-        continue;
+        return { kind: 'separator', ...span };
     }
-    const codePoint = input.codePointAt(start) ?? 0;
-    const char = String.fromCodePoint(codePoint);
-    const params: Record<string, string | number> = {
-      char,
-      codePoint: `U+${codePoint.toString(16).toUpperCase().padStart(4, '0')}`,
-    };
-    const hint = CHAR_HINTS[char];
-    if (hint !== undefined) params.hint = hint;
-    return fail(parseError('unexpected-char', start, start + char.length, params));
+    return null;
   }
-  push({ kind: 'end', start: input.length, end: input.length, text: '' });
-  return tokens;
+
+  /**
+   * The comma can be a separator in a call of a function of several arguments, or when the bracket
+   * holds more than one comma: (x, y, z), [s, x, y, z], slerp(a, b, t).
+   */
+  private openHasDecimalComma(start: number): boolean {
+    const previous = this.tokens[this.tokens.length - 1];
+    const arity = previous?.kind === 'function' ? (this.grammar.functions.get(previous.name)?.arity ?? 1) : 1;
+    return arity <= 1 && this.bracketCommas.get(start) === 1;
+  }
+}
+
+function unexpectedChar(input: string, start: number): ParseError {
+  const codePoint = input.codePointAt(start) ?? 0;
+  const char = String.fromCodePoint(codePoint);
+  const params: Record<string, string | number> = {
+    char,
+    codePoint: `U+${codePoint.toString(16).toUpperCase().padStart(4, '0')}`,
+  };
+  const hint = CHAR_HINTS[char];
+  if (hint !== undefined) params.hint = hint;
+  return parseError('unexpected-char', start, start + char.length, params);
 }
 
 /** The rules for words (see the header): returns the error for a word we cannot read, or null. */
@@ -497,12 +491,13 @@ function checkWord(
   start: number,
   end: number,
   beforeParen: boolean,
+  grammar: Grammar,
 ): ParseError | null {
   if (beforeParen && pieces.length >= 2) {
     const last = pieces[pieces.length - 1];
     const factorsBefore = pieces.slice(0, -1).every(isValuePiece);
     if (last?.kind !== 'function' || !factorsBefore) {
-      const suggestion = suggestFunction(run);
+      const suggestion = suggestFunction(run, grammar);
       if (suggestion !== null) return parseError('unknown-function', start, end, { name: run, suggestion });
       const product = pieces.map((p) => run.slice(p.start - start, p.end - start)).join('·');
       return parseError('unknown-function', start, end, { name: run, hint: 'product', product });

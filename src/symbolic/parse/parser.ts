@@ -37,7 +37,7 @@
 // Every other `*` multiplies: `q*p`, `q * p`, `q*-p` = q·(−p), `q * -p`, `q*p*conj(q)`.
 // `q^*` is the conjugate too. `q**2` is 'double-star' (use `^` for powers).
 //
-// Functions. `f(a, b)` with the arity of FUNCTION_ARITY ('wrong-arity' otherwise). A one-argument
+// Functions. `f(a, b)` with the arity of the grammar ('wrong-arity' otherwise). A one-argument
 // function may take a single tight operand without parentheses: a number, unit, symbol or constant
 // with its degree sign and power (`cos 30°`, `cos θ`, `sinx`, `√3`, `√x`, `cos x^2` = cos(x²)); the
 // product goes on outside (`sin α cos β` = sin(α)·cos(β), `√3 i` = √3·i, `√3x` = √3·x). When something
@@ -50,17 +50,8 @@
 // norm. Where an operand must come (at the start, after an operator or an opening bracket) a bar
 // opens (`||q||`, `|a - |b||`); after an operand it closes when a bar of its kind is open in the
 // current bracket, and otherwise opens a juxtaposed norm (`2|q|`, `|p||q|`).
-import {
-  FUNCTION_ARITY,
-  TRIG_FUNCTIONS,
-  type Expr,
-  type FunctionName,
-  type NumberNode,
-  type Program,
-  type Span,
-  type Statement,
-  type SymbolNode,
-} from './ast';
+import type { FunctionSyntax, Grammar } from './grammar';
+import { type Expr, type NumberNode, type Program, type Span, type Statement, type SymbolNode } from './ast';
 import { lineColumn, parseError, ParseFailure, type ParseErrorCode, type ParseResult } from './parse-error';
 import { normalizeDecimal, tokenize, type Token } from './lexer';
 import { MAX_INPUT_LENGTH, MAX_NESTING, MAX_STATEMENTS } from './limits';
@@ -69,7 +60,7 @@ import { MAX_INPUT_LENGTH, MAX_NESTING, MAX_STATEMENTS } from './limits';
  * Parses a whole input (one or more statements). Never throws.
  * @example parse('q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)')
  */
-export function parse(input: string): ParseResult {
+export function parse(input: string, grammar: Grammar): ParseResult {
   try {
     if (typeof input !== 'string') {
       return { ok: false, error: parseError('internal-error', 0, 0, { detail: 'input is not a string' }) };
@@ -78,7 +69,7 @@ export function parse(input: string): ParseResult {
       const params = { length: input.length, max: MAX_INPUT_LENGTH };
       return { ok: false, error: parseError('too-long', MAX_INPUT_LENGTH, input.length, params) };
     }
-    return { ok: true, program: new Parser(input, tokenize(input)).parseProgram() };
+    return { ok: true, program: new Parser(input, tokenize(input, grammar), grammar).parseProgram() };
   } catch (e) {
     if (e instanceof ParseFailure) return { ok: false, error: e.error };
     const detail = e instanceof Error ? e.message : 'unknown';
@@ -110,7 +101,15 @@ class Parser {
   constructor(
     private readonly input: string,
     private readonly tokens: readonly Token[],
+    private readonly grammar: Grammar,
   ) {}
+
+  private syntaxOf(name: string): FunctionSyntax {
+    const syntax = this.grammar.functions.get(name);
+    if (syntax === undefined)
+      throw fail('internal-error', { start: 0, end: 0 }, { detail: `no function ${name}` });
+    return syntax;
+  }
 
   // ---- token access ----------------------------------------------------------------------------
 
@@ -541,10 +540,11 @@ class Parser {
   }
 
   /** A function call, or `√` (radical) as sqrt. */
-  private parseCall(name: FunctionName, radical: boolean): Expr {
+  private parseCall(name: string, radical: boolean): Expr {
     const nameToken = this.advance();
-    const power = radical ? null : this.parseFunctionPower(name);
-    const arity: number = FUNCTION_ARITY[name];
+    const syntax = this.syntaxOf(name);
+    const power = radical ? null : this.parseFunctionPower(syntax);
+    const { arity } = syntax;
     const displayName = radical ? '√' : name;
     const next = this.token();
     let args: Expr[];
@@ -571,7 +571,8 @@ class Parser {
           got: args.length,
         };
         if (list.digitComma) params.hint = 'decimal-comma';
-        else if (name === 'rot' && args.length === 4) params.hint = 'rot-axis';
+        else if (syntax.arityHints?.[args.length] !== undefined)
+          params.hint = syntax.arityHints[args.length]!;
         throw fail('wrong-arity', { start: nameToken.start, end }, params);
       }
     } else if (arity === 1 && this.startsTight(next)) {
@@ -600,10 +601,10 @@ class Parser {
   }
 
   /** `cos²`, `sin^2`: a positive whole power written between a trig function and its argument. */
-  private parseFunctionPower(name: FunctionName): Expr | null {
+  private parseFunctionPower({ name, powerBeforeArgument }: FunctionSyntax): Expr | null {
     const token = this.token();
     if (token.kind === 'superscript') {
-      if (!TRIG_FUNCTIONS.includes(name) || token.negative || /^0+$/.test(token.digits))
+      if (!powerBeforeArgument || token.negative || /^0+$/.test(token.digits))
         throw fail('function-power', token, { name });
       this.advance();
       return this.superscriptExponent(token);
@@ -612,7 +613,7 @@ class Parser {
     const exponent = this.token(1);
     const whole =
       exponent.kind === 'number' && /^[1-9][0-9]*$/.test(exponent.value) && exponent.start === token.end;
-    if (!TRIG_FUNCTIONS.includes(name) || !whole) {
+    if (!powerBeforeArgument || !whole) {
       throw fail(
         'function-power',
         { start: token.start, end: exponent.kind === 'end' ? token.end : exponent.end },

@@ -1,6 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { normalizeDecimal, suggestFunction, tokenize, type Token } from '../../../src/symbolic/parse/lexer';
+import {
+  normalizeDecimal,
+  suggestFunction as suggestWith,
+  type Token,
+} from '../../../src/symbolic/parse/lexer';
+import { GRAMMAR, tokenize } from '../../../src/symbolic';
+
+const suggestFunction = (word: string): string | null => suggestWith(word, GRAMMAR);
 
 /** A token as `kind:text`, with the value for numbers and the name for words. */
 function show(t: Token): string {

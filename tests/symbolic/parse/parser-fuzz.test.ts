@@ -1,13 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { parse } from '../../../src/symbolic/parse/parser';
-import {
-  childrenOf,
-  FUNCTION_ARITY,
-  type Expr,
-  type FunctionName,
-  type Program,
-} from '../../../src/symbolic/parse/ast';
+import { FUNCTIONS as DEFINITIONS, parse } from '../../../src/symbolic';
+import { childrenOf, type Expr, type Program } from '../../../src/symbolic/parse/ast';
 import { MAX_INPUT_LENGTH } from '../../../src/symbolic/parse/limits';
 
 // ---- invariants of any result ---------------------------------------------------------------------
@@ -234,7 +228,8 @@ function rarely<T, U>(arb: fc.Arbitrary<T>, otherwise: U): fc.Arbitrary<T | U> {
   return fc.oneof({ arbitrary: fc.constant(otherwise), weight: 4 }, { arbitrary: arb, weight: 1 });
 }
 
-const FUNCTIONS = Object.keys(FUNCTION_ARITY) as FunctionName[];
+const FUNCTIONS = DEFINITIONS.map((f) => f.name);
+const ARITY = new Map(DEFINITIONS.map((f) => [f.name, f.arity]));
 
 const grammar = fc.letrec<{
   sum: Gen;
@@ -359,12 +354,10 @@ const grammar = fc.letrec<{
       },
     })),
     fc.constantFrom(...FUNCTIONS).chain((name) =>
-      fc
-        .array(tie('sum'), { minLength: FUNCTION_ARITY[name], maxLength: FUNCTION_ARITY[name] })
-        .map((args) => ({
-          src: `${name}(${args.map((a) => a.src).join(', ')})`,
-          ast: { type: 'call', name, args: args.map((a) => a.ast) },
-        })),
+      fc.array(tie('sum'), { minLength: ARITY.get(name), maxLength: ARITY.get(name) }).map((args) => ({
+        src: `${name}(${args.map((a) => a.src).join(', ')})`,
+        ast: { type: 'call', name, args: args.map((a) => a.ast) },
+      })),
     ),
     tie('sum').map((e) => ({ src: `√(${e.src})`, ast: { type: 'call', name: 'sqrt', args: [e.ast] } })),
   ),

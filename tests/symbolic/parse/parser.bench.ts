@@ -1,7 +1,7 @@
 // How long parsing takes for the paper's examples (a keystroke re-parses the whole input, so this
 // must stay far below a frame), and for the largest input the limits allow.
 import { bench, describe } from 'vitest';
-import { parse } from '../../../src/symbolic/parse/parser';
+import { parse } from '../../../src/symbolic';
 import { MAX_INPUT_LENGTH } from '../../../src/symbolic/parse/limits';
 
 const PAPER_EXAMPLES = [

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { parse } from '../../../src/symbolic/parse/parser';
+import { parse } from '../../../src/symbolic';
 import { childrenOf, type Expr, type Program } from '../../../src/symbolic/parse/ast';
 import type { ParseError, ParseErrorCode } from '../../../src/symbolic/parse/parse-error';
 import {

@@ -1,0 +1,11 @@
+// angle(q): the rotation angle of q·p·q⁻¹, 2θ for q = ‖q‖[cos θ, n̂ sin θ].
+import { int, mul } from '../../algebra';
+import { polarParts } from '../evaluate/rotation-formulas';
+import { scalarValue } from '../evaluate/value';
+import { defineFunction } from './define';
+
+export const angle = defineFunction({
+  name: 'angle',
+  args: ['quaternion'],
+  evaluate: ([q], call) => scalarValue(mul(int(2), polarParts(q, call).angle)),
+});
