@@ -3,7 +3,7 @@
 // (v' = R v, the convention of this engine and of the matrices in §3.4) that is the matrix R₂·R₁;
 // the paper's "R = R₁·R₂" holds for row vectors (v' = v R).
 import { ONE, arccos, int, isZero, mul, simplifyTrig, sub } from '../../algebra';
-import type { BinaryNode, Expr } from '../parse/ast';
+import type { BinaryNode } from '../parse/ast';
 import type { Display } from '../display/display';
 import { callD, conjD, exact, groupD, nameD, productD, rel, vecD } from '../display/display-build';
 import type { DeriveContext } from './context';
