@@ -19,7 +19,7 @@ export type {
 export type { Rational } from './rational';
 export { rat, fromDecimalString } from './rational';
 export * as rational from './rational';
-export { AlgebraError, isAlgebraError, describeAlgebraError } from './errors';
+export { AlgebraError, isAlgebraError } from './errors';
 export type { AlgebraErrorCode } from './errors';
 export { MAX_TERMS, MAX_TERM_PRODUCTS, MAX_EXPONENT, MAX_DIGITS, SQRT_TRIAL_DIVISION_LIMIT } from './limits';
 export {

@@ -6,7 +6,7 @@
 import type { Lang } from '../i18n/lang';
 import { calculate } from '../symbolic/engine';
 import type { Calculation } from '../symbolic/engine';
-import { valueToDisplay } from '../symbolic/evaluate/value';
+import { valueToDisplay } from '../symbolic/display/display-value';
 import type { RenderOptions } from '../render/options';
 import { derivationToText, displayToText } from '../render/text';
 import { derivationToBeamer } from '../render/beamer';

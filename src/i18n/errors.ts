@@ -1,7 +1,7 @@
 // One formatter for every error the engine returns: parse errors (messages-parse.ts) and
 // evaluation errors (messages-eval.ts) share the shape { code, start, end, params }.
 import type { Lang } from './lang';
-import type { ParseError, ParseErrorCode } from '../symbolic/parse/parse-error';
+import type { ParseError, ParseErrorCode } from './error-codes';
 import { describeParseError, parseMessages } from './messages-parse';
 import { describeEvalError } from './messages-eval';
 

@@ -1,5 +1,6 @@
-// German and English texts of the evaluation errors (codes: src/symbolic/evaluate/eval-error.ts), in the
+// German and English texts of the evaluation errors (codes: ./error-codes.ts), in the
 // style of the parse messages: what is wrong, lower case, no full stop; then a hint where one helps.
+import type { EvalErrorCode } from './error-codes';
 import type { Lang } from './lang';
 
 type Params = Readonly<Record<string, string | number>>;
@@ -29,7 +30,7 @@ const KIND_EN: Readonly<Record<string, string>> = {
 const kindDe = (p: Params, key: string): string => KIND_DE[str(p, key)] ?? str(p, key);
 const kindEn = (p: Params, key: string): string => KIND_EN[str(p, key)] ?? str(p, key);
 
-export const evalMessages: Readonly<Record<string, EvalMessage>> = {
+export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
   'type-mismatch': {
     de: (p) => `${str(p, 'op')} erwartet hier ${kindDe(p, 'expected')}, bekommt aber ${kindDe(p, 'got')}`,
     en: (p) => `${str(p, 'op')} expects ${kindEn(p, 'expected')} here but got ${kindEn(p, 'got')}`,
@@ -125,12 +126,16 @@ export const evalMessages: Readonly<Record<string, EvalMessage>> = {
   },
 };
 
+function isEvalCode(code: string): code is EvalErrorCode {
+  return Object.prototype.hasOwnProperty.call(evalMessages, code);
+}
+
 /** Message and hint of an evaluation error; null when the code is not an evaluation error. */
 export function describeEvalError(
   error: { readonly code: string; readonly params: Params },
   lang: Lang,
 ): { message: string; hint: string | null } | null {
+  if (!isEvalCode(error.code)) return null;
   const m = evalMessages[error.code];
-  if (m === undefined) return null;
   return { message: m[lang](error.params), hint: m.hint ? m.hint[lang](error.params) : null };
 }

@@ -1,10 +1,10 @@
-// German and English texts of the parser's errors (codes: src/symbolic/parse/parse-error.ts). A message says
+// German and English texts of the parser's errors (codes: ./error-codes.ts). A message says
 // what is wrong in the style of a compiler message (lower case, no full stop); a hint, where one
 // helps, says what to type instead. Positions in texts are columns as a student counts them:
 // 1-based, in characters, with the line only when the input has several lines. (An error's
 // start/end stay 0-based UTF-16 offsets: they are for marking, not for reading.)
 import type { Lang } from './lang';
-import type { ParseError, ParseErrorCode } from '../symbolic/parse/parse-error';
+import type { ParseError, ParseErrorCode } from './error-codes';
 
 type Params = Readonly<Record<string, string | number>>;
 type Text = (p: Params) => string;

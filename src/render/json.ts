@@ -7,7 +7,8 @@
 import { toInfix, toNumber } from '../algebra';
 import type { Bilingual, Lang } from '../i18n/lang';
 import type { Value } from '../symbolic/evaluate/value';
-import { valueComponents, valueToDisplay } from '../symbolic/evaluate/value';
+import { valueComponents } from '../symbolic/evaluate/value';
+import { valueToDisplay } from '../symbolic/display/display-value';
 import type { Derivation, RuleId } from '../symbolic/derive/derivation';
 import type { RenderOptions } from './options';
 import { displayToLatex } from './latex';

@@ -16,7 +16,7 @@ import { EvalFailure, fromAlgebraError } from './evaluate/eval-error';
 import { Bindings } from './evaluate/environment';
 import { evaluate } from './evaluate/evaluate';
 import type { Value } from './evaluate/value';
-import { valueToDisplay } from './evaluate/value';
+import { valueToDisplay } from './display/display-value';
 import { looksSame } from './display/step-key';
 import { rotationPattern } from './derive/rotation';
 

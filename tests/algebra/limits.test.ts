@@ -7,7 +7,6 @@ import {
   MAX_TERMS,
   MAX_TERM_PRODUCTS,
   add,
-  describeAlgebraError,
   div,
   int,
   mul,
@@ -72,24 +71,11 @@ describe('limits raise AlgebraError and never hang', () => {
     expectCode(() => div(int(1), pow(int(10n ** 100n), 11)), 'number-too-large');
   });
 
-  it('every error code has a German and an English message', () => {
-    for (const code of [
-      'division-by-zero',
-      'sqrt-of-negative',
-      'tan-undefined',
-      'too-many-terms',
-      'exponent-too-large',
-      'exponent-not-integer',
-      'number-too-large',
-      'invalid-number',
-    ] as const) {
-      const m = describeAlgebraError(code, { limit: 5, value: '-4', angle: '90°', exponent: 99, text: 'x' });
-      expect(m.de.length).toBeGreaterThan(5);
-      expect(m.en.length).toBeGreaterThan(5);
-      expect(m.de).not.toBe(m.en);
-      expect(`${m.de}${m.en}`).not.toContain('?');
-    }
-    expect(new AlgebraError('too-many-terms', { limit: 2000 }).message).toContain('2000');
+  it('an AlgebraError carries its code and parameters', () => {
+    const e = new AlgebraError('too-many-terms', { limit: 2000 });
+    expect(e.code).toBe('too-many-terms');
+    expect(e.params).toEqual({ limit: 2000 });
+    expect(e.message).toContain('2000');
   });
 
   it('a long sum is fine below the limit', () => {

@@ -10,7 +10,8 @@ import { givenDisplay, isLiteral, sourceText, stripGroups } from './context';
 import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
 import type { Value } from '../evaluate/value';
-import { valueComponents, valueToDisplay } from '../evaluate/value';
+import { valueComponents } from '../evaluate/value';
+import { valueToDisplay } from '../display/display-value';
 
 interface Operand {
   readonly node: Expr;

@@ -10,7 +10,8 @@ import { minusTerm } from './add';
 import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
 import type { Value } from '../evaluate/value';
-import { valueComponents, valueToDisplay } from '../evaluate/value';
+import { valueComponents } from '../evaluate/value';
+import { valueToDisplay } from '../display/display-value';
 
 export function deriveConjugate(node: Expr, ctx: DeriveContext): Value {
   const { rec } = ctx;

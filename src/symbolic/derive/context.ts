@@ -9,7 +9,7 @@ import type { Environment } from '../evaluate/evaluate';
 import { evaluate } from '../evaluate/evaluate';
 import type { StepRecorder } from './derivation';
 import type { Value } from '../evaluate/value';
-import { valueToDisplay } from '../evaluate/value';
+import { valueToDisplay } from '../display/display-value';
 
 export interface DeriveContext {
   readonly input: string;

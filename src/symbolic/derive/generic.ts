@@ -10,7 +10,7 @@ import type { DeriveContext } from './context';
 import { isLiteral, sourceText, stripGroups } from './context';
 import { evaluate } from '../evaluate/evaluate';
 import type { Value } from '../evaluate/value';
-import { valueToDisplay } from '../evaluate/value';
+import { valueToDisplay } from '../display/display-value';
 
 /** Most 'evaluate' steps before the derivation jumps to the result. */
 export const MAX_GENERIC_STEPS = 40;

@@ -10,7 +10,8 @@ import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
 import { qConj, qMap, qMul } from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
-import { valueComponents, valueToDisplay } from '../evaluate/value';
+import { valueComponents } from '../evaluate/value';
+import { valueToDisplay } from '../display/display-value';
 import { fromQuat, requireQuat } from '../evaluate/value-ops';
 
 export function deriveInverse(node: Expr, ctx: DeriveContext): Value {

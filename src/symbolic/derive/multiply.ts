@@ -41,7 +41,8 @@ import {
   vectorPart,
 } from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
-import { quaternionValue, valueToDisplay } from '../evaluate/value';
+import { quaternionValue } from '../evaluate/value';
+import { valueToDisplay } from '../display/display-value';
 import type { BinaryNode } from '../parse/ast';
 import type { DeriveContext } from './context';
 import { boundName, givenDisplay, isLiteral, operandName, sourceText } from './context';

@@ -4,7 +4,8 @@ import { ONE, int, isNegativeLeading, isOne, isZero, neg as negScalar } from '..
 import type { Display, Unit } from './display';
 
 /** 1, i, j, k: the basis a quaternion is a sum over. */
-export type Basis = '1' | Unit;
+export type { Basis } from '../evaluate/hamilton';
+import type { Basis } from '../evaluate/hamilton';
 export const BASIS: readonly Basis[] = ['1', 'i', 'j', 'k'];
 
 export const exact = (value: Scalar): Display => ({ type: 'exact', value });

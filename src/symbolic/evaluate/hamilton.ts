@@ -1,7 +1,8 @@
 // The Hamilton rules (paper §2.1, figure 1): i² = j² = k² = −1; following the arrows of the
 // triangle i → j → k → i gives i·j = k, j·k = i, k·i = j; against them the sign flips:
 // j·i = −k, k·j = −i, i·k = −j. With 1 the product is the other factor.
-import type { Basis } from '../display/display-build';
+/** The basis 1, i, j, k of the quaternions. */
+export type Basis = '1' | 'i' | 'j' | 'k';
 
 export interface UnitProduct {
   /** +1 or −1 */

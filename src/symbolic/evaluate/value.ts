@@ -1,7 +1,6 @@
 // The values the engine computes: exact scalars (src/algebra) arranged as a scalar, a quaternion
 // [s, (x, y, z)] (the paper's order, §2.1), a 3-vector or a matrix. Plain readonly data.
 import type { Scalar } from '../../algebra';
-import type { Display } from '../display/display';
 
 export type Value =
   | { readonly kind: 'scalar'; readonly value: Scalar }
@@ -34,27 +33,6 @@ export function vectorValue(x: Scalar, y: Scalar, z: Scalar): VectorValue {
 
 export function matrixValue(rows: readonly (readonly Scalar[])[]): MatrixValue {
   return { kind: 'matrix', rows };
-}
-
-/** The value as a Display: an `exact` per component, a `quaternion`, `vector` or `matrix` node. */
-export function valueToDisplay(value: Value): Display {
-  const exact = (s: Scalar): Display => ({ type: 'exact', value: s });
-  switch (value.kind) {
-    case 'scalar':
-      return exact(value.value);
-    case 'quaternion':
-      return {
-        type: 'quaternion',
-        s: exact(value.s),
-        x: exact(value.x),
-        y: exact(value.y),
-        z: exact(value.z),
-      };
-    case 'vector':
-      return { type: 'vector', items: value.items.map(exact) };
-    case 'matrix':
-      return { type: 'matrix', rows: value.rows.map((row) => row.map(exact)) };
-  }
 }
 
 /** The components in the contract's order: s, x, y, z; a vector's items; a matrix row by row. */

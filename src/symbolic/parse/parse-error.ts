@@ -3,68 +3,8 @@
 // and the data its message needs.
 import type { Program } from './ast';
 
-/** Every way the parser can reject an input. */
-export type ParseErrorCode =
-  /** input longer than MAX_INPUT_LENGTH; params: length, max */
-  | 'too-long'
-  /** nesting deeper than MAX_NESTING; params: max */
-  | 'too-deep'
-  /** more than MAX_STATEMENTS statements; params: max */
-  | 'too-many-statements'
-  /** a number literal with more than MAX_NUMBER_DIGITS digits; params: digits, max */
-  | 'number-too-long'
-  /** a character the language does not use; params: char, codePoint ('U+00D7'), hint? */
-  | 'unexpected-char'
-  /** a malformed number ('5.', '1.2.3'); params: hint */
-  | 'bad-number'
-  /** `1e3`, `2.5e10`: digits directly followed by e and a digit (2e and 2e−3 stay 2·e, 2·e − 3 with the symbol e); params: text, mantissa, exponent */
-  | 'exponent-notation'
-  /** `q_` without digits; params: {} */
-  | 'bad-subscript'
-  /** a token that cannot stand here; params: found, hint? */
-  | 'unexpected-token'
-  /** a closing bracket with nothing to close; params: found */
-  | 'unmatched-bracket'
-  /** a bracket or bar left open; params: open (offset), openLine, openColumn, bracket, close, found? */
-  | 'unclosed-paren'
-  /** an operator without its right operand; params: op, hint? */
-  | 'missing-operand'
-  /** two operands with nothing between them that juxtaposition allows (`2 3`); params: found */
-  | 'missing-operator'
-  /** `()`, `[]`; params: bracket */
-  | 'empty-group'
-  /** a word that is not a function; params: name, suggestion?, hint */
-  | 'unknown-function'
-  /** a function called with the wrong number of arguments; params: name, expected, got, hint? */
-  | 'wrong-arity'
-  /** a function name with no argument after it; params: name, arity */
-  | 'function-needs-argument'
-  /** `cos 2θ`: unclear how far the argument reaches; params: name, operand */
-  | 'ambiguous-function-argument'
-  /** `cos^x`, `exp^2`: only cos/sin/tan take a positive whole power before the argument; params: name */
-  | 'function-power'
-  /** a tuple that is not a 3-vector; params: got, hint? */
-  | 'vector-size'
-  /** `[a, b, c]`: brackets hold one expression, [s, v] or [s, x, y, z]; params: got, hint? */
-  | 'bracket-entries'
-  /** `i = 3`; params: name */
-  | 'assign-to-unit'
-  /** `pi = 3`; params: name */
-  | 'assign-to-constant'
-  /** the left side of `=` is not a single symbol; params: {} */
-  | 'invalid-assignment'
-  /** `q**2`; params: {} */
-  | 'double-star'
-  /** a bug in the parser, caught instead of thrown; params: detail */
-  | 'internal-error';
-
-export interface ParseError {
-  readonly code: ParseErrorCode;
-  /** UTF-16 offsets into the input of the characters to mark, end exclusive (start = end: a caret) */
-  readonly start: number;
-  readonly end: number;
-  readonly params: Readonly<Record<string, string | number>>;
-}
+export type { ParseError, ParseErrorCode } from '../../i18n/error-codes';
+import type { ParseError, ParseErrorCode } from '../../i18n/error-codes';
 
 export type ParseResult =
   { readonly ok: true; readonly program: Program } | { readonly ok: false; readonly error: ParseError };

@@ -8,7 +8,7 @@ import { displayToLatex } from '../../render/latex';
 import { valueToJson } from '../../render/json';
 import { renderMath } from '../../render/katex';
 import { calculate, type Calculation } from '../../symbolic/engine';
-import { valueToDisplay } from '../../symbolic/evaluate/value';
+import { valueToDisplay } from '../../symbolic/display/display-value';
 import { share } from '../../i18n/share-strings';
 import { ui } from '../../i18n/ui-strings';
 import { currentUrl, openShareDialog } from '../share-dialog';

@@ -7,7 +7,7 @@ import type { Lang } from '../../i18n/lang';
 import { displayToLatex } from '../../render/latex';
 import { renderMath } from '../../render/katex';
 import { calculate } from '../../symbolic/engine';
-import { valueToDisplay } from '../../symbolic/evaluate/value';
+import { valueToDisplay } from '../../symbolic/display/display-value';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
 import type { Notation, NumberMode } from '../url-state';
