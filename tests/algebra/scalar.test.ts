@@ -123,7 +123,9 @@ describe('ring laws on random exact values (rationals, roots, symbols, π, trig 
         sameValue(pow(x, n), expected);
         const inv = isZero(x) ? undefined : unlessTooLarge(() => pow(x, -n));
         if (inv === undefined) return;
-        const product = mul(inv, pow(x, n));
+        // a quotient of large sums may reach the term limit when multiplied out: a limit, not a law
+        const product = unlessTooLarge(() => mul(inv, pow(x, n)));
+        if (product === undefined) return;
         // Without a multivariate gcd (src/algebra/README.md) a quotient of sums with square-root
         // atoms is not always cancelled to the literal 1; its value is still 1 (checked numerically).
         if (!isOne(product)) expect(toNumber(product, SYMBOL_VALUES)).toBeCloseTo(1, 9);
