@@ -17,11 +17,8 @@ import {
   rational,
 } from '../algebra';
 import type { Bilingual } from '../i18n/lang';
-import { calculate } from '../symbolic/engine';
-import { polarParts } from '../symbolic/evaluate/rotation-formulas';
-import type { Value } from '../symbolic/evaluate/value';
-import { valueComponents, valueToText } from '../symbolic/evaluate/value';
-import { toQuat } from '../symbolic/evaluate/value-ops';
+import type { Value } from '../symbolic';
+import { calculate, polarParts, toQuat, valueComponents, valueToText } from '../symbolic';
 
 export interface PaperClaim {
   readonly section: string;
