@@ -15,13 +15,19 @@ export type {
   TrigAtom,
   TrigFunction,
   AngleFunction,
-} from './types';
-export type { Rational } from './rational';
-export { rat, fromDecimalString } from './rational';
-export * as rational from './rational';
-export { AlgebraError, isAlgebraError } from './errors';
-export type { AlgebraErrorCode } from './errors';
-export { MAX_TERMS, MAX_TERM_PRODUCTS, MAX_EXPONENT, MAX_DIGITS, SQRT_TRIAL_DIVISION_LIMIT } from './limits';
+} from './scalar/types';
+export type { Rational } from './number/rational';
+export { rat, fromDecimalString } from './number/rational';
+export * as rational from './number/rational';
+export { AlgebraError, isAlgebraError } from './number/errors';
+export type { AlgebraErrorCode } from './number/errors';
+export {
+  MAX_TERMS,
+  MAX_TERM_PRODUCTS,
+  MAX_EXPONENT,
+  MAX_DIGITS,
+  SQRT_TRIAL_DIVISION_LIMIT,
+} from './number/limits';
 export {
   ZERO,
   ONE,
@@ -52,14 +58,14 @@ export {
   monomialCoefficient,
   coefficientOf,
   freeSymbols,
-} from './scalar';
-export { sqrt, sqrtOf, sqrtRational } from './sqrt';
-export { cos, sin, tan, fromDegrees, toDegreesIfNice, asPiMultiple, isAngleFunction } from './trig';
+} from './scalar/scalar';
+export { sqrt, sqrtOf, sqrtRational } from './scalar/sqrt';
+export { cos, sin, tan, fromDegrees, toDegreesIfNice, asPiMultiple, isAngleFunction } from './scalar/trig';
 export { arccos, exp, ln } from './transcendental';
-export { simplifyTrig } from './simplify-trig';
-export { toNumber, toDecimal } from './numeric';
-export type { DecimalOptions, SymbolValues } from './numeric';
-export type { PrintOptions } from './print-core';
-export { toInfix } from './print-infix';
-export { toText } from './print-text';
-export { toLatex, latexSymbol, TEXT_ESCAPES } from './print-latex';
+export { simplifyTrig } from './scalar/simplify-trig';
+export { toNumber, toDecimal } from './scalar/numeric';
+export type { DecimalOptions, SymbolValues } from './scalar/numeric';
+export type { PrintOptions } from './print/core';
+export { toInfix } from './print/infix';
+export { toText, superscript } from './print/text';
+export { toLatex, latexSymbol, TEXT_ESCAPES } from './print/latex';

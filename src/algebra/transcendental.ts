@@ -8,16 +8,16 @@
  *   when that is decidable (no free symbol).
  * cos and sin of arccos(x) are simplified in trig.ts: cos(arccos x) = x, sin(arccos x) = √(1 − x²).
  */
-import type { Scalar, TrigFunction } from './types';
-import * as Q from './rational';
-import { AlgebraError } from './errors';
-import { trigAtom } from './atom';
-import { makeTerm } from './polynomial';
-import { polynomialScalar } from './fraction';
-import { ONE, PI, ZERO, asRational, equals, isOne, isZero, mul, ratio, sub } from './scalar';
-import { cos } from './trig';
-import { toNumber } from './numeric';
-import { toText } from './print-text';
+import type { Scalar, TrigFunction } from './scalar/types';
+import * as Q from './number/rational';
+import { AlgebraError } from './number/errors';
+import { trigAtom } from './scalar/atom';
+import { makeTerm } from './scalar/polynomial';
+import { polynomialScalar } from './scalar/fraction';
+import { ONE, PI, ZERO, asRational, equals, isOne, isZero, mul, ratio, sub } from './scalar/scalar';
+import { cos } from './scalar/trig';
+import { toNumber } from './scalar/numeric';
+import { toText } from './print/text';
 
 function atom(fn: TrigFunction, arg: Scalar): Scalar {
   return polynomialScalar([makeTerm(Q.R_ONE, 1n, [{ atom: trigAtom(fn, arg), exp: 1 }])]);

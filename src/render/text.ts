@@ -3,8 +3,7 @@
  * `√3/2 + i − k`, `[1, (1, 2, 0)]`, `q*`, `‖q‖`, `cos²(30°)`.
  */
 import type { Scalar } from '../algebra';
-import { asRational, toText } from '../algebra';
-import { superscript } from '../algebra/print-text';
+import { asRational, superscript, toText } from '../algebra';
 import type { Display, Unit } from '../symbolic/display/display';
 import type { Derivation, Step } from '../symbolic/derive/derivation';
 import type { RenderOptions, ResolvedOptions } from './options';

@@ -17,7 +17,7 @@ import {
   toNumber,
   SQRT_TRIAL_DIVISION_LIMIT,
 } from '../../src/algebra';
-import { isqrt, squareDecomposition } from '../../src/algebra/integer-roots';
+import { isqrt, squareDecomposition } from '../../src/algebra/number/integer-roots';
 
 describe('square roots of rationals in normal form', () => {
   // expected forms worked by hand: 12 = 2²·3, 2·6 = 12, 1/√2 = √2/(√2·√2), 1/3 = 3/9, 72 = 6²·2

@@ -3,7 +3,7 @@
  * value; a free symbol anywhere makes the value unknown (null).
  */
 import type { Atom, Polynomial, Scalar } from './types';
-import * as Q from './rational';
+import * as Q from '../number/rational';
 
 /** Values for free symbols, by name. */
 export type SymbolValues = Readonly<Record<string, number>> | ReadonlyMap<string, number>;

@@ -3,12 +3,12 @@
  * `\cos\left(\frac{\theta}{2}\right)`, `\pi`, `x'`, `q_{1}`; Greek letters (Unicode or spelled out,
  * θ or theta) become commands. Optionally angles in degrees: `\cos\left(22.5^{\circ}\right)`.
  */
-import type { Scalar } from './types';
-import type { PrintOptions, PrintStyle } from './print-core';
-import { isBareSymbol, juxtaposesAfterNumber, makePrinter } from './print-core';
-import { layoutScalar } from './layout';
-import { isAngleFunction, toDegreesIfNice } from './trig';
-import { degreesText } from './print-degrees';
+import type { Scalar } from '../scalar/types';
+import type { PrintOptions, PrintStyle } from './core';
+import { isBareSymbol, juxtaposesAfterNumber, makePrinter } from './core';
+import { layoutScalar } from '../scalar/layout';
+import { isAngleFunction, toDegreesIfNice } from '../scalar/trig';
+import { degreesText } from './degrees';
 
 const GREEK_NAMES = [
   'alpha',

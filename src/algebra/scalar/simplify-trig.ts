@@ -6,7 +6,7 @@
  */
 import type { Polynomial, Scalar, Term, TrigAtom } from './types';
 import { trigAtom } from './atom';
-import { AlgebraError } from './errors';
+import { AlgebraError } from '../number/errors';
 import { makeTerm } from './polynomial';
 import { polynomialScalar, fraction } from './fraction';
 import { ONE, mul, pow, sub, sum, termCount } from './scalar';

@@ -3,9 +3,9 @@
  * `sqrt(3)/2`, `a*e - b*f`, `(sqrt(6) + sqrt(2))/4`, `cos(θ/2)^2`, `pi/6`. Symbol names are kept
  * as they are (θ, x'). Angles are always in radians.
  */
-import type { Scalar } from './types';
-import type { PrintStyle } from './print-core';
-import { makePrinter } from './print-core';
+import type { Scalar } from '../scalar/types';
+import type { PrintStyle } from './core';
+import { makePrinter } from './core';
 
 const group = (s: string, yes: boolean): string => (yes ? `(${s})` : s);
 

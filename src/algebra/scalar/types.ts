@@ -5,7 +5,7 @@
  * value of a Scalar = (Σ numerator terms) / (Σ denominator terms)
  * value of a Term   = coef · √radical · Π atomᵉˣᵖ
  */
-import type { Rational } from './rational';
+import type { Rational } from '../number/rational';
 
 /**
  * The functions whose values at non-exact arguments are kept as atoms: the trig functions, and

@@ -10,9 +10,9 @@
  * Full multivariate gcd cancellation is not attempted.
  */
 import type { Factor, Polynomial, Scalar, SqrtAtom, Term } from './types';
-import * as Q from './rational';
-import { AlgebraError } from './errors';
-import { smallPrimeFactor } from './integer-roots';
+import * as Q from '../number/rational';
+import { AlgebraError } from '../number/errors';
+import { smallPrimeFactor } from '../number/integer-roots';
 import {
   POLY_ONE,
   POLY_ZERO,

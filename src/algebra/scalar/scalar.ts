@@ -3,10 +3,10 @@
  * values, so `equals` is structural. Failures throw AlgebraError (see errors.ts).
  */
 import type { Polynomial, Scalar, Term } from './types';
-import type { Rational } from './rational';
-import * as Q from './rational';
-import { AlgebraError } from './errors';
-import { MAX_EXPONENT } from './limits';
+import type { Rational } from '../number/rational';
+import * as Q from '../number/rational';
+import { AlgebraError } from '../number/errors';
+import { MAX_EXPONENT } from '../number/limits';
 import { PI_ATOM, symbolAtom } from './atom';
 import { scalarKey, polyKey } from './keys';
 import {

@@ -12,9 +12,9 @@
  * leading coefficient is positive: cos(−θ) = cos θ, sin(−θ) = −sin θ, tan(−θ) = −tan θ.
  */
 import type { AngleFunction, Scalar, TrigFunction } from './types';
-import type { Rational } from './rational';
-import * as Q from './rational';
-import { AlgebraError } from './errors';
+import type { Rational } from '../number/rational';
+import * as Q from '../number/rational';
+import { AlgebraError } from '../number/errors';
 import { trigAtom } from './atom';
 import { makeTerm } from './polynomial';
 import { polynomialScalar } from './fraction';

@@ -5,11 +5,11 @@
  * roots first, so that (√6 + √2)/4 and 2 − √3 print the usual way.
  */
 import type { Factor, Polynomial, Term } from './types';
-import type { Rational } from './rational';
-import * as Q from './rational';
+import type { Rational } from '../number/rational';
+import * as Q from '../number/rational';
 import { compareAtoms } from './atom';
-import { AlgebraError } from './errors';
-import { MAX_TERMS, MAX_TERM_PRODUCTS } from './limits';
+import { AlgebraError } from '../number/errors';
+import { MAX_TERMS, MAX_TERM_PRODUCTS } from '../number/limits';
 
 export function makeTerm(coef: Rational, radical: bigint, factors: readonly Factor[]): Term {
   let key = radical === 1n ? '' : radical.toString();

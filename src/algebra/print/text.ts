@@ -2,12 +2,12 @@
  * Readable Unicode: `√3/2`, `a·e − b·f`, `cos θ`, `cos²(θ/2)`, `π/6`, `2√(a² + b²)`; symbol names
  * as they are (x'). Optionally angles in degrees: `cos(22.5°)`.
  */
-import type { Scalar } from './types';
-import type { PrintOptions, PrintStyle } from './print-core';
-import { isBareSymbol, juxtaposesAfterNumber, makePrinter } from './print-core';
-import { layoutPolynomial, layoutScalar } from './layout';
-import { isAngleFunction, toDegreesIfNice } from './trig';
-import { degreesText } from './print-degrees';
+import type { Scalar } from '../scalar/types';
+import type { PrintOptions, PrintStyle } from './core';
+import { isBareSymbol, juxtaposesAfterNumber, makePrinter } from './core';
+import { layoutPolynomial, layoutScalar } from '../scalar/layout';
+import { isAngleFunction, toDegreesIfNice } from '../scalar/trig';
+import { degreesText } from './degrees';
 
 const SUPERSCRIPT: Record<string, string> = {
   '0': '⁰',

@@ -3,7 +3,7 @@
  * from atom keys (never from the process-local atom ids), so they also give a deterministic order.
  */
 import type { Polynomial, Scalar, Term } from './types';
-import { toString as ratToString } from './rational';
+import { toString as ratToString } from '../number/rational';
 
 const polyKeys = new WeakMap<Polynomial, string>();
 const scalarKeys = new WeakMap<Scalar, string>();

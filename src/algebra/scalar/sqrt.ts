@@ -5,10 +5,10 @@
  * √(n/d) = √(n·d)/d.
  */
 import type { Scalar } from './types';
-import type { Rational } from './rational';
-import * as Q from './rational';
-import { AlgebraError } from './errors';
-import { squareDecomposition } from './integer-roots';
+import type { Rational } from '../number/rational';
+import * as Q from '../number/rational';
+import { AlgebraError } from '../number/errors';
+import { squareDecomposition } from '../number/integer-roots';
 import { sqrtAtom } from './atom';
 import { makeTerm, polyContent, polyMul, polyScale } from './polynomial';
 import { SCALAR_ZERO, polynomialScalar } from './fraction';

@@ -2,9 +2,9 @@
  * The one printing driver: walks a ScalarLayout and asks a PrintStyle (infix, text or LaTeX) for
  * the pieces, so the three printers cannot disagree on order or grouping.
  */
-import type { Atom, Polynomial, Scalar } from './types';
-import type { Part, ScalarLayout, TermLayout } from './layout';
-import { layoutPolynomial, layoutScalar } from './layout';
+import type { Atom, Polynomial, Scalar } from '../scalar/types';
+import type { Part, ScalarLayout, TermLayout } from '../scalar/layout';
+import { layoutPolynomial, layoutScalar } from '../scalar/layout';
 
 export interface PrintOptions {
   /**

@@ -7,8 +7,8 @@
  * coefficients.
  */
 import type { Atom, Polynomial, Scalar, Term } from './types';
-import type { Rational } from './rational';
-import * as Q from './rational';
+import type { Rational } from '../number/rational';
+import * as Q from '../number/rational';
 import { POLY_ONE } from './polynomial';
 
 export type Part =
