@@ -194,6 +194,14 @@ export const parseHints: Readonly<Record<string, ParseMessage>> = {
     de: () => 'LaTeX-Befehle werden nicht gelesen: schreibe cos(30°), q*, 1/2, ·.',
     en: () => 'LaTeX commands are not read: write cos(30°), q*, 1/2, ·.',
   },
+  omicron: {
+    de: () => 'Das griechische Omikron ο sieht aus wie das lateinische o: schreibe o.',
+    en: () => 'The Greek omicron ο looks like the Latin o: type o.',
+  },
+  invisible: {
+    de: () => 'Ein unsichtbares Steuerzeichen (etwa aus einem kopierten Text): lösche es.',
+    en: () => 'An invisible control character (from copied text, say): delete it.',
+  },
   prime: {
     de: () => "Ein Strich ' gehört direkt hinter einen Buchstaben: x'.",
     en: () => "A prime ' goes directly after a letter: x'.",

@@ -1,7 +1,8 @@
 // Evaluation errors: the code and the exact source range of the node being evaluated, never an
 // exception out of calculate(); the German and English messages; the limits.
 import { describe, expect, it } from 'vitest';
-import { calculate } from '../../src/symbolic/engine';
+import { toLatex, toText } from '../../src/algebra';
+import { calculate, valueToText } from '../../src/symbolic';
 import { formatError, describeError } from '../../src/i18n/errors';
 import { MAX_POWER } from '../../src/symbolic/parse/limits';
 
@@ -104,5 +105,38 @@ describe('formatError joins message and hint', () => {
     expect(formatError(c.error, 'de')).toMatch(
       /^'1e3' sieht aus wie wissenschaftliche Schreibweise.*\. Schreibe 1·10\^3/,
     );
+  });
+});
+
+describe('letters the renderers cannot typeset, and invisible characters', () => {
+  it('final sigma ς is σ, which KaTeX typesets as \\sigma', () => {
+    const c = calculate('ς + 1');
+    if (!c.ok) throw new Error('ς was rejected');
+    const sigma = calculate('σ + 1');
+    if (!sigma.ok) throw new Error('σ was rejected');
+    expect(valueToText(c.value, toText)).toBe(valueToText(sigma.value, toText));
+    expect(valueToText(c.value, toText)).toContain('σ');
+    expect(valueToText(c.value, toLatex)).toContain('\\sigma');
+  });
+
+  it('omicron ο is not a letter of the language: the message says to type o, at its position', () => {
+    const c = calculate('2 + ο');
+    expect(c.ok).toBe(false);
+    if (c.ok) return;
+    expect(c.error).toMatchObject({ code: 'unexpected-char', start: 4, end: 5 });
+    expect(formatError(c.error, 'en')).toContain('type o');
+    expect(formatError(c.error, 'de')).toContain('schreibe o');
+  });
+
+  it('a bidi override is named by its code point, never echoed into the message', () => {
+    const c = calculate('1 + \u202Ei');
+    expect(c.ok).toBe(false);
+    if (c.ok) return;
+    expect(c.error).toMatchObject({ code: 'unexpected-char', start: 4, end: 5 });
+    for (const lang of ['de', 'en'] as const) {
+      const text = formatError(c.error, lang);
+      expect(text).not.toContain('\u202E');
+      expect(text).toContain('U+202E');
+    }
   });
 });

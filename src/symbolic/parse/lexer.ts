@@ -69,7 +69,10 @@ export type Token = TokenBase &
   );
 
 /** Variant Greek letters, normalised to the usual form. */
-const GREEK_VARIANTS: Readonly<Record<string, string>> = { ϑ: 'θ', ϕ: 'φ' };
+const GREEK_VARIANTS: Readonly<Record<string, string>> = { ϑ: 'θ', ϕ: 'φ', ς: 'σ' };
+
+/** Omicron looks like the Latin o and has no LaTeX command: it is not a letter of the language. */
+const OMICRON = 'ο';
 
 type Piece =
   | { kind: 'function'; name: string; start: number; end: number }
@@ -104,6 +107,7 @@ const CHAR_HINTS: Readonly<Record<string, string>> = {
   '•': 'dot',
   '∗': 'star',
   '"': 'prime',
+  [OMICRON]: 'omicron',
 };
 
 function isDigit(ch: string | undefined): boolean {
@@ -111,7 +115,7 @@ function isDigit(ch: string | undefined): boolean {
 }
 
 function isGreek(ch: string): boolean {
-  return (ch >= 'α' && ch <= 'ω') || ch in GREEK_VARIANTS;
+  return ((ch >= 'α' && ch <= 'ω') || ch in GREEK_VARIANTS) && ch !== OMICRON;
 }
 
 function isLetter(ch: string | undefined): boolean {
@@ -479,6 +483,11 @@ function unexpectedChar(input: string, start: number): ParseError {
     char,
     codePoint: `U+${codePoint.toString(16).toUpperCase().padStart(4, '0')}`,
   };
+  // an invisible format character (a bidi override, a zero-width joiner) is named, never echoed
+  if (/\p{Cf}/u.test(char)) {
+    params.char = params.codePoint!;
+    params.hint = 'invisible';
+  }
   const hint = CHAR_HINTS[char];
   if (hint !== undefined) params.hint = hint;
   return parseError('unexpected-char', start, start + char.length, params);
