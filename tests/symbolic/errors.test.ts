@@ -36,7 +36,7 @@ describe('evaluation errors point at their node', () => {
     ['q = 1 + i; p = q/(2j); q', 'divide-by-quaternion', '(2j)'],
     ['log(0)', 'out-of-domain', 'log(0)'],
     ['log(0i)', 'log-undefined', 'log(0i)'],
-    ['slerp(1, -1, 1/2)', 'slerp-opposite', 'slerp(1, -1, 1/2)'],
+    ['slerplong(1, -1, 1/2)', 'slerp-opposite', 'slerplong(1, -1, 1/2)'],
   ])('%s → %s at "%s"', (input, code, text) => {
     expect(error(input).code).toBe(code);
     expect(marked(input)).toBe(text);

@@ -34,6 +34,10 @@ export type RuleId =
   | 'compose'
   | 'euler'
   | 'order-matters'
+  | 'normalize'
+  | 'sign-flip'
+  | 'angle'
+  | 'weights'
   | 'result';
 
 export interface Step {

@@ -2,7 +2,7 @@
 // function's parser with its builder). `match` returns the narrowed pattern the rule needs, so
 // `derive` gets exactly that shape and no caller has to cast.
 import type { Bilingual } from '../../i18n/lang';
-import type { Expr } from '../parse/ast';
+import type { CallNode, Expr } from '../parse/ast';
 import type { Value } from '../evaluate/value';
 import type { DeriveContext } from './context';
 
@@ -44,6 +44,6 @@ export function derivationRule<P>(
 }
 
 /** The node itself when it is a call of `name`, else null. */
-export function callOf(name: string): (node: Expr) => Expr | null {
+export function callOf(name: string): (node: Expr) => CallNode | null {
   return (node) => (node.type === 'call' && node.name === name ? node : null);
 }

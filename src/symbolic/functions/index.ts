@@ -20,7 +20,7 @@ import { norm } from './norm';
 import { normalize } from './normalize';
 import { polar } from './polar';
 import { rot } from './rot';
-import { slerp } from './slerp';
+import { slerp, slerplong } from './slerp';
 
 /** In this order "did you mean …?" looks for a function a mistyped word means. */
 export const FUNCTIONS: readonly FunctionDefinition[] = [
@@ -35,6 +35,7 @@ export const FUNCTIONS: readonly FunctionDefinition[] = [
   arccos,
   rot,
   slerp,
+  slerplong,
   exp,
   log,
   matrix,

@@ -225,6 +225,9 @@ describe('derivation invariants', () => {
     '(1 + i)^3 / 2',
     'q = 1 + i; inv(2 + j)',
     'polar(1 + 2i + 3j + 4k)',
+    'slerp(rot((0,0,1), 30°), rot((0,0,1), 330°), 1/3)',
+    'slerp(1 + i, 2j, 1/3)',
+    'slerplong(rot(i, 40°), -rot(j, 100°), 1/2)',
   ])('%s', (input) => {
     expect(checkInvariants(input)).toBeGreaterThan(0);
   });

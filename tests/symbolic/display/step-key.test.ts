@@ -37,12 +37,9 @@ describe('looksSame', () => {
 });
 
 describe('no step that repeats the line before', () => {
-  it.each(['slerp(1, k, 1/2)', 'exp(i+j)', 'rot((0,0,1), θ)'])(
-    '%s has no "Compute <argument>" step',
-    (input) => {
-      expect(steps(input).map((s) => s.explanation.en)).toEqual(['Given', 'Result']);
-    },
-  );
+  it.each(['exp(i+j)', 'rot((0,0,1), θ)'])('%s has no "Compute <argument>" step', (input) => {
+    expect(steps(input).map((s) => s.explanation.en)).toEqual(['Given', 'Result']);
+  });
 
   it('q = 1+i; p = 2j + 6k: a Given line and no identical Compute line', () => {
     const labels = steps('q = 1+i; p = 2j + 6k; q·p').map((s) => s.explanation.en);
