@@ -18,8 +18,8 @@
  * determined; the result then has `singular: true` and its third listed angle is set to 0, so it is
  * deterministic.
  */
-import { normSq, quat } from './quat';
-import type { Quat } from './quat';
+import { createQuat, normSq } from './quat';
+import type { MutableQuat, Quat } from './quat';
 import { axisRotationMat3, mulMat3 } from './mat3';
 import type { AxisName, Mat3 } from './mat3';
 
@@ -90,31 +90,28 @@ const SPECS = Object.fromEntries(EULER_SEQUENCES.map((s) => [s, specOf(s)])) as 
   SequenceSpec
 >;
 
-/** Scratch buffer [s, x, y, z] for the products in {@link fromEuler}: no intermediate quaternions are allocated. */
-const scratch = new Float64Array(4);
-
-/** scratch ← scratch·(c + s·e_axis), the Hamilton product with an elementary rotation about a basis axis. */
-function mulByAxis(axis: number, c: number, s: number): void {
-  const w = scratch[0]!,
-    x = scratch[1]!,
-    y = scratch[2]!,
-    z = scratch[3]!;
+/** q ← q·(c + s·e_axis), the Hamilton product with an elementary rotation about a basis axis. */
+function mulByAxis(q: MutableQuat, axis: number, c: number, s: number): void {
+  const w = q.s,
+    x = q.x,
+    y = q.y,
+    z = q.z;
   // [w, v]·[c, s·e] = [w·c − s·(v·e), c·v + w·s·e + s·(v × e)]
   if (axis === 0) {
-    scratch[0] = w * c - s * x;
-    scratch[1] = x * c + w * s;
-    scratch[2] = y * c + z * s;
-    scratch[3] = z * c - y * s;
+    q.s = w * c - s * x;
+    q.x = x * c + w * s;
+    q.y = y * c + z * s;
+    q.z = z * c - y * s;
   } else if (axis === 1) {
-    scratch[0] = w * c - s * y;
-    scratch[1] = x * c - z * s;
-    scratch[2] = y * c + w * s;
-    scratch[3] = z * c + x * s;
+    q.s = w * c - s * y;
+    q.x = x * c - z * s;
+    q.y = y * c + w * s;
+    q.z = z * c + x * s;
   } else {
-    scratch[0] = w * c - s * z;
-    scratch[1] = x * c + y * s;
-    scratch[2] = y * c - x * s;
-    scratch[3] = z * c + w * s;
+    q.s = w * c - s * z;
+    q.x = x * c + y * s;
+    q.y = y * c - x * s;
+    q.z = z * c + w * s;
   }
 }
 
@@ -126,24 +123,29 @@ function mulByAxis(axis: number, c: number, s: number): void {
  * @example fromEuler({ sequence: 'XYZ', convention: 'intrinsic', angles: [0, 0, Math.PI / 2] }) // 90° about z
  */
 export function fromEuler(e: EulerAngles): Quat {
+  return fromEulerTo(createQuat(), e);
+}
+
+/** {@link fromEuler} written into `out` (returned): the three products are done in `out` itself. */
+export function fromEulerTo(out: MutableQuat, e: EulerAngles): MutableQuat {
   const { i, j, third } = SPECS[e.sequence];
   const a1 = e.angles[0],
     a2 = e.angles[1],
     a3 = e.angles[2];
-  scratch[0] = 1;
-  scratch[1] = 0;
-  scratch[2] = 0;
-  scratch[3] = 0;
+  out.s = 1;
+  out.x = 0;
+  out.y = 0;
+  out.z = 0;
   if (e.convention === 'intrinsic') {
-    mulByAxis(i, Math.cos(a1 / 2), Math.sin(a1 / 2));
-    mulByAxis(j, Math.cos(a2 / 2), Math.sin(a2 / 2));
-    mulByAxis(third, Math.cos(a3 / 2), Math.sin(a3 / 2));
+    mulByAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
+    mulByAxis(out, j, Math.cos(a2 / 2), Math.sin(a2 / 2));
+    mulByAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
   } else {
-    mulByAxis(third, Math.cos(a3 / 2), Math.sin(a3 / 2));
-    mulByAxis(j, Math.cos(a2 / 2), Math.sin(a2 / 2));
-    mulByAxis(i, Math.cos(a1 / 2), Math.sin(a1 / 2));
+    mulByAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
+    mulByAxis(out, j, Math.cos(a2 / 2), Math.sin(a2 / 2));
+    mulByAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
   }
-  return quat(scratch[0]!, scratch[1]!, scratch[2]!, scratch[3]!);
+  return out;
 }
 
 /**
@@ -207,8 +209,10 @@ function extrinsicAngles(q: Quat, spec: SequenceSpec, zeroFirst: boolean, tolera
   const b = proper ? vi : vi + vk;
   const c = proper ? vj : vj + w;
   const d = proper ? vk : vk - vi;
-  const ab = Math.hypot(a, b);
-  const cd = Math.hypot(c, d);
+  // Math.sqrt, not Math.hypot (several times slower): fine for components between about 1e-150 and
+  // 1e150, where the squares neither underflow nor overflow; rotations are far inside that.
+  const ab = Math.sqrt(a * a + b * b);
+  const cd = Math.sqrt(c * c + d * d);
   const theta2 = 2 * Math.atan2(cd, ab);
   const halfSum = Math.atan2(b, a);
   const halfDiff = Math.atan2(d, c);
@@ -256,13 +260,39 @@ export function toEuler(
   convention: EulerConvention = 'intrinsic',
   tolerance: number = DEFAULT_SINGULARITY_TOLERANCE,
 ): EulerResult {
+  return toEulerTo(createEulerResult(), q, sequence, convention, tolerance);
+}
+
+/** An {@link EulerResult} the `toEulerTo` twin writes into. */
+export interface MutableEulerResult {
+  sequence: EulerSequence;
+  convention: EulerConvention;
+  angles: [number, number, number];
+  singular: boolean;
+}
+
+/** A new MutableEulerResult (all angles 0, intrinsic 'XYZ'). */
+export function createEulerResult(): MutableEulerResult {
+  return { sequence: 'XYZ', convention: 'intrinsic', angles: [0, 0, 0], singular: false };
+}
+
+/** {@link toEuler} written into `out` (returned, its `angles` array reused). */
+export function toEulerTo(
+  out: MutableEulerResult,
+  q: Quat,
+  sequence: EulerSequence,
+  convention: EulerConvention = 'intrinsic',
+  tolerance: number = DEFAULT_SINGULARITY_TOLERANCE,
+): MutableEulerResult {
   const intrinsic = convention === 'intrinsic';
-  // For intrinsic angles the listed third angle is the extrinsic first one: zero that one at a lock.
-  const singular = extrinsicAngles(q, SPECS[intrinsic ? REVERSED[sequence] : sequence], intrinsic, tolerance);
-  const a1 = angleScratch[0]!,
-    a2 = angleScratch[1]!,
-    a3 = angleScratch[2]!;
-  return { sequence, convention, angles: intrinsic ? [a3, a2, a1] : [a1, a2, a3], singular };
+  out.singular = extrinsicAngles(q, SPECS[intrinsic ? REVERSED[sequence] : sequence], intrinsic, tolerance);
+  out.sequence = sequence;
+  out.convention = convention;
+  const angles = out.angles;
+  angles[0] = angleScratch[intrinsic ? 2 : 0]!;
+  angles[1] = angleScratch[1]!;
+  angles[2] = angleScratch[intrinsic ? 0 : 2]!;
+  return out;
 }
 
 /**

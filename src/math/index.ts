@@ -11,6 +11,7 @@ export {
   add,
   angleBetween,
   conj,
+  createQuat,
   dot,
   equals,
   exactEquals,
@@ -18,6 +19,7 @@ export {
   inverse,
   log,
   mul,
+  mulTo,
   negate,
   norm,
   normSq,
@@ -28,9 +30,10 @@ export {
   scale,
   sub,
 } from './quat';
-export type { Quat } from './quat';
+export type { MutableQuat, Quat } from './quat';
 export {
   addVec3,
+  createVec3,
   cross,
   dotVec3,
   equalsVec3,
@@ -40,10 +43,12 @@ export {
   subVec3,
   vec3,
 } from './vec3';
-export type { Vec3 } from './vec3';
+export type { MutableVec3, Vec3 } from './vec3';
 export {
   IDENTITY_MAT3,
   axisRotationMat3,
+  createMat3,
+  createMat4,
   detMat3,
   entry3,
   isOrthonormal,
@@ -56,22 +61,34 @@ export {
   transposeMat3,
   transposeMat4,
 } from './mat3';
-export type { AxisName, Mat3, Mat4 } from './mat3';
+export type { AxisName, Mat3, Mat4, MutableMat3, MutableMat4 } from './mat3';
 export { DEFAULT_AXIS, degToRad, fromAxisAngle, fromPolar, radToDeg, toAxisAngle, toPolar } from './polar';
 export type { AxisAngle, PolarForm } from './polar';
-export { fromUnitVectors, rotateVector, rotateVectorFast } from './rotate';
-export { DEFAULT_MATRIX_TOLERANCE, fromMat3, fromMat4, toMat3, toMat4 } from './matrix';
+export { fromUnitVectors, rotateVector, rotateVectorFast, rotateVectorFastTo } from './rotate';
+export {
+  DEFAULT_MATRIX_TOLERANCE,
+  fromMat3,
+  fromMat3To,
+  fromMat4,
+  toMat3,
+  toMat3To,
+  toMat4,
+  toMat4To,
+} from './matrix';
 export type { FromMatrixResult, NotRotationReason } from './matrix';
 export {
   DEFAULT_SINGULARITY_TOLERANCE,
   EULER_SEQUENCES,
   PROPER_EULER_SEQUENCES,
   TAIT_BRYAN_SEQUENCES,
+  createEulerResult,
   eulerToMat3,
   fromEuler,
+  fromEulerTo,
   fromPaperEuler,
   paperEuler,
   toEuler,
+  toEulerTo,
   toPaperEuler,
 } from './euler';
 export type {
@@ -80,16 +97,21 @@ export type {
   EulerResult,
   EulerSequence,
   EulerTriple,
+  MutableEulerResult,
   PaperEulerResult,
   ProperEulerSequence,
   TaitBryanSequence,
 } from './euler';
 export {
   evaluateSquadSpline,
+  evaluateSquadSplineTo,
   nlerp,
+  nlerpTo,
   slerp,
   slerpNoFlip,
+  slerpTo,
   squad,
+  squadTo,
   squadControlPoint,
   squadSpline,
 } from './interpolate';

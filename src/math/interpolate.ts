@@ -4,8 +4,8 @@
  * Dam, Koch, Lillholm 1998 ("Quaternions, Interpolation and Animation", the paper's source [5]).
  * Inputs are unit quaternions; results are normalized.
  */
-import { add, exp, inverse, log, mul, scale } from './quat';
-import type { Quat } from './quat';
+import { add, createQuat, exp, inverse, log, mul, scale } from './quat';
+import type { MutableQuat, Quat } from './quat';
 
 /**
  * slerp from a to b' (b' = b, or −b when `shortest` and a·b < 0) with Ω the angle between them:
@@ -15,7 +15,7 @@ import type { Quat } from './quat';
  * normalized anyway, so nothing is divided by a tiny sin Ω; below Ω = 1e-9 (where
  * sin(tΩ)/sin Ω = t to double precision) the weights are (1 − t, t).
  */
-function slerpWith(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
+function slerpWith(out: MutableQuat, a: Quat, b: Quat, t: number, shortest: boolean): MutableQuat {
   const sign = shortest && a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1;
   const bs = sign * b.s,
     bx = sign * b.x,
@@ -48,8 +48,12 @@ function slerpWith(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
     y = wa * a.y + wb * by,
     z = wa * a.z + wb * bz;
   const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
-  // an object literal, the same plain value `quat` builds, without the call (hot path)
-  return { s: s * k, x: x * k, y: y * k, z: z * k };
+  // every input was read above, so `out` may be `a` or `b`
+  out.s = s * k;
+  out.x = x * k;
+  out.y = y * k;
+  out.z = z * k;
+  return out;
 }
 
 /**
@@ -60,7 +64,12 @@ function slerpWith(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
  * @example slerp(IDENTITY, fromAxisAngle(vec3(0, 0, 1), Math.PI / 2), 0.5) // 45° about z
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
-  return slerpWith(a, b, t, true);
+  return slerpWith(createQuat(), a, b, t, true);
+}
+
+/** {@link slerp} written into `out` (returned); `out` may be `a` or `b`. */
+export function slerpTo(out: MutableQuat, a: Quat, b: Quat, t: number): MutableQuat {
+  return slerpWith(out, a, b, t, true);
 }
 
 /**
@@ -69,7 +78,7 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
  * For antipodal inputs (b = −a) no arc is distinguished and the result is ±a.
  */
 export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
-  return slerpWith(a, b, t, false);
+  return slerpWith(createQuat(), a, b, t, false);
 }
 
 /**
@@ -77,6 +86,11 @@ export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
  * Same path as slerp but not at constant speed; cheaper.
  */
 export function nlerp(a: Quat, b: Quat, t: number): Quat {
+  return nlerpTo(createQuat(), a, b, t);
+}
+
+/** {@link nlerp} written into `out` (returned); `out` may be `a` or `b`. */
+export function nlerpTo(out: MutableQuat, a: Quat, b: Quat, t: number): MutableQuat {
   const wb = a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -t : t;
   const wa = 1 - t;
   const s = wa * a.s + wb * b.s,
@@ -85,7 +99,11 @@ export function nlerp(a: Quat, b: Quat, t: number): Quat {
     z = wa * a.z + wb * b.z;
   const n = Math.sqrt(s * s + x * x + y * y + z * z);
   if (n === 0) throw new Error('nlerp of opposite quaternions at t = 1/2 has no direction');
-  return { s: s / n, x: x / n, y: y / n, z: z / n };
+  out.s = s / n;
+  out.x = x / n;
+  out.y = y / n;
+  out.z = z / n;
+  return out;
 }
 
 /**
@@ -95,8 +113,18 @@ export function nlerp(a: Quat, b: Quat, t: number): Quat {
  * the keys must already lie in one hemisphere (as {@link squadSpline} arranges).
  */
 export function squad(qi: Quat, qi1: Quat, si: Quat, si1: Quat, h: number): Quat {
-  return slerpNoFlip(slerpNoFlip(qi, qi1, h), slerpNoFlip(si, si1, h), 2 * h * (1 - h));
+  return squadTo(createQuat(), qi, qi1, si, si1, h);
 }
+
+/** {@link squad} written into `out` (returned); the two inner slerps go to module scratch objects. */
+export function squadTo(out: MutableQuat, qi: Quat, qi1: Quat, si: Quat, si1: Quat, h: number): MutableQuat {
+  const onKeys = slerpWith(squadScratchA, qi, qi1, h, false);
+  const onControls = slerpWith(squadScratchB, si, si1, h, false);
+  return slerpWith(out, onKeys, onControls, 2 * h * (1 - h), false);
+}
+
+const squadScratchA = createQuat();
+const squadScratchB = createQuat();
 
 /**
  * Inner control point of squad at key qᵢ (Dam et al. 1998, eq. 6.15):
@@ -145,9 +173,14 @@ export function squadSpline(keys: readonly Quat[]): SquadSpline {
  * range, so u = i gives key i exactly).
  */
 export function evaluateSquadSpline(spline: SquadSpline, u: number): Quat {
+  return evaluateSquadSplineTo(createQuat(), spline, u);
+}
+
+/** {@link evaluateSquadSpline} written into `out` (returned). */
+export function evaluateSquadSplineTo(out: MutableQuat, spline: SquadSpline, u: number): MutableQuat {
   const last = spline.keys.length - 1;
   const clamped = Math.min(Math.max(u, 0), last);
   const i = Math.min(Math.floor(clamped), last - 1);
   const h = clamped - i;
-  return squad(spline.keys[i]!, spline.keys[i + 1]!, spline.controls[i]!, spline.controls[i + 1]!, h);
+  return squadTo(out, spline.keys[i]!, spline.keys[i + 1]!, spline.controls[i]!, spline.controls[i + 1]!, h);
 }

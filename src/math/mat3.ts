@@ -20,6 +20,30 @@ export type Mat4 = readonly [
   number, number, number, number,
 ];
 
+/**
+ * Matrices the `…To` functions write into: mutable tuples of the same layout, so one is a Mat3 or
+ * Mat4 wherever a matrix is read. Plain arrays of doubles rather than Float32Array: no rounding to
+ * single precision, and the engine stores them unboxed all the same.
+ */
+export type MutableMat3 = [number, number, number, number, number, number, number, number, number];
+// prettier-ignore
+export type MutableMat4 = [
+  number, number, number, number,
+  number, number, number, number,
+  number, number, number, number,
+  number, number, number, number,
+];
+
+/** A new 3×3 identity matrix to write into. */
+export function createMat3(): MutableMat3 {
+  return [1, 0, 0, 0, 1, 0, 0, 0, 1];
+}
+
+/** A new 4×4 identity matrix to write into. */
+export function createMat4(): MutableMat4 {
+  return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+}
+
 /** Coordinate axes by name, as in the Euler sequences ('X' = 0, 'Y' = 1, 'Z' = 2). */
 export type AxisName = 'X' | 'Y' | 'Z';
 

@@ -2,9 +2,10 @@
  * Quaternion ↔ rotation matrix (paper §3.4). Matrices are row-major and act on column vectors
  * (see `mat3.ts`), so toMat3(q)·v = q·v·q⁻¹ and toMat3(q₂·q₁) = toMat3(q₂)·toMat3(q₁).
  */
-import type { Quat } from './quat';
-import { detMat3, mat3FromMat4, orthonormalityError } from './mat3';
-import type { Mat3, Mat4 } from './mat3';
+import { createQuat } from './quat';
+import type { MutableQuat, Quat } from './quat';
+import { createMat3, createMat4, detMat3, mat3FromMat4, orthonormalityError } from './mat3';
+import type { Mat3, Mat4, MutableMat3, MutableMat4 } from './mat3';
 
 /**
  * Rotation matrix of q·p·q⁻¹ for q = [s, (x, y, z)] (Shoemake 1985; Dam et al. 1998, §4.3):
@@ -19,41 +20,60 @@ import type { Mat3, Mat4 } from './mat3';
  * @throws Error for the zero quaternion.
  */
 export function toMat3(q: Quat): Mat3 {
-  const n2 = q.s * q.s + q.x * q.x + q.y * q.y + q.z * q.z;
-  if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
-  const k = 2 / n2;
-  const { s, x, y, z } = q;
-  return [
-    1 - k * (y * y + z * z),
-    k * (x * y - s * z),
-    k * (x * z + s * y),
-    k * (x * y + s * z),
-    1 - k * (x * x + z * z),
-    k * (y * z - s * x),
-    k * (x * z - s * y),
-    k * (y * z + s * x),
-    1 - k * (x * x + y * y),
-  ];
+  return toMat3To(createMat3(), q);
+}
+
+/** {@link toMat3} written into `out` (returned). @throws Error for the zero quaternion. */
+export function toMat3To(out: MutableMat3, q: Quat): MutableMat3 {
+  writeRotation(out, q, 3);
+  return out;
 }
 
 /**
  * 4×4 homogeneous rotation matrix (row-major, no translation): the entries of {@link toMat3} in the
- * upper-left block, last row and column (0, 0, 0, 1). Written out rather than built from a Mat3, so
- * that only the result is allocated.
+ * upper-left block, last row and column (0, 0, 0, 1).
  * @throws Error for the zero quaternion.
  */
 export function toMat4(q: Quat): Mat4 {
-  const n2 = q.s * q.s + q.x * q.x + q.y * q.y + q.z * q.z;
+  return toMat4To(createMat4(), q);
+}
+
+/** {@link toMat4} written into `out` (returned). @throws Error for the zero quaternion. */
+export function toMat4To(out: MutableMat4, q: Quat): MutableMat4 {
+  writeRotation(out, q, 4);
+  out[3] = 0;
+  out[7] = 0;
+  out[11] = 0;
+  out[12] = 0;
+  out[13] = 0;
+  out[14] = 0;
+  out[15] = 1;
+  return out;
+}
+
+/**
+ * The rotation matrix of q (the formula above) into the upper-left 3×3 block of a row-major matrix
+ * whose rows are `stride` entries apart (3 for a Mat3, 4 for a Mat4), so both share one formula.
+ */
+function writeRotation(out: number[], q: Quat, stride: 3 | 4): void {
+  const s = q.s,
+    x = q.x,
+    y = q.y,
+    z = q.z;
+  const n2 = s * s + x * x + y * y + z * z;
   if (n2 === 0) throw new Error('the zero quaternion is not a rotation');
   const k = 2 / n2;
-  const { s, x, y, z } = q;
-  // prettier-ignore
-  return [
-    1 - k * (y * y + z * z), k * (x * y - s * z), k * (x * z + s * y), 0,
-    k * (x * y + s * z), 1 - k * (x * x + z * z), k * (y * z - s * x), 0,
-    k * (x * z - s * y), k * (y * z + s * x), 1 - k * (x * x + y * y), 0,
-    0, 0, 0, 1,
-  ];
+  const r1 = stride,
+    r2 = 2 * stride;
+  out[0] = 1 - k * (y * y + z * z);
+  out[1] = k * (x * y - s * z);
+  out[2] = k * (x * z + s * y);
+  out[r1] = k * (x * y + s * z);
+  out[r1 + 1] = 1 - k * (x * x + z * z);
+  out[r1 + 2] = k * (y * z - s * x);
+  out[r2] = k * (x * z - s * y);
+  out[r2 + 1] = k * (y * z + s * x);
+  out[r2 + 2] = 1 - k * (x * x + y * y);
 }
 
 /** Why a matrix is not accepted as a rotation. */
@@ -94,11 +114,15 @@ export function fromMat3(m: Mat3, tolerance: number = DEFAULT_MATRIX_TOLERANCE):
     return { ok: false, reason: 'not-orthonormal', orthonormalityError: error, det: detMat3(m) };
   const det = detMat3(m);
   if (det < 0) return { ok: false, reason: 'reflection', orthonormalityError: error, det };
-  return { ok: true, quat: shepperd(m) };
+  return { ok: true, quat: fromMat3To(createQuat(), m) };
 }
 
-/** Shepperd's branch selection and formulas (see {@link fromMat3}); m must be a rotation. */
-function shepperd(m: Mat3): Quat {
+/**
+ * The quaternion of a rotation matrix written into `out` (returned), by Shepperd's method as in
+ * {@link fromMat3} but WITHOUT its checks: m must be a rotation (per-frame code that built m itself).
+ * A matrix that is not one gives some quaternion, not an error.
+ */
+export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
   // indexed reads, not array destructuring (which goes through the iterator protocol)
   // prettier-ignore
   const m00 = m[0], m01 = m[1], m02 = m[2], m10 = m[3], m11 = m[4], m12 = m[5], m20 = m[6], m21 = m[7], m22 = m[8];
@@ -132,8 +156,11 @@ function shepperd(m: Mat3): Quat {
   // Normalize (the input is orthonormal only within the tolerance) and pick the sign with s ≥ 0.
   const n = Math.sqrt(s * s + x * x + y * y + z * z);
   const k = s < 0 ? -1 / n : 1 / n;
-  // an object literal, the same plain value `quat` builds, without the call (hot path)
-  return { s: s * k, x: x * k, y: y * k, z: z * k };
+  out.s = s * k;
+  out.x = x * k;
+  out.y = y * k;
+  out.z = z * k;
+  return out;
 }
 
 /** {@link fromMat3} applied to the upper-left 3×3 block of a 4×4 matrix (the translation is ignored). */

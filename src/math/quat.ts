@@ -3,8 +3,11 @@
  * q = [s, (x, y, z)] = s + ix + jy + kz (scalar first, §2.1), and the algebra on it.
  *
  * Values are plain readonly objects; no function mutates its input and none allocates more than
- * its result, so the functions can run in a 60 fps loop. (No `Object.freeze`: the `readonly` types
- * are the immutability, freezing would cost time in hot paths.)
+ * its result. (No `Object.freeze`: the `readonly` types are the immutability, freezing would cost
+ * time in hot paths.) Per-frame code that cannot afford even that one allocation uses the opt-in
+ * twins with the suffix `To` (gl-matrix's convention: `mulTo(out, a, b)`), which write their result
+ * into `out` and return it; each immutable function is its twin applied to a fresh object, so every
+ * formula exists once.
  *
  * The zero quaternion has no inverse, no logarithm and no direction; the functions that would need
  * one throw an `Error` with a clear message. This module is for programs, not for user input: the
@@ -17,6 +20,26 @@ export interface Quat {
   readonly x: number;
   readonly y: number;
   readonly z: number;
+}
+
+/**
+ * A quaternion the `…To` functions write into. Deliberately a plain object with the same four
+ * fields as {@link Quat} rather than a Float64Array: the objects `quat` builds and these share one
+ * hidden class in the engine, so every function keeps a single fast (monomorphic) property access
+ * whichever kind it is given, and a MutableQuat can be passed wherever a Quat is read (it is one,
+ * only not promised to stay unchanged). A typed array would make those accesses polymorphic and
+ * split the API into `q.s` and `q[0]`.
+ */
+export interface MutableQuat {
+  s: number;
+  x: number;
+  y: number;
+  z: number;
+}
+
+/** A new MutableQuat, the identity [1, (0, 0, 0)] (gl-matrix `quat.create`). */
+export function createQuat(): MutableQuat {
+  return { s: 1, x: 0, y: 0, z: 0 };
 }
 
 /** Default tolerance of the approximate comparisons (relative, see {@link equals}). */
@@ -62,12 +85,24 @@ export function scale(q: Quat, k: number): Quat {
  * @example mul(quat(1, 0, 1, 1), quat(1, 1, 0, 0)) // [1, (1, 2, 0)] (the paper prints [1, (1, 1, 0)])
  */
 export function mul(a: Quat, b: Quat): Quat {
-  return quat(
-    a.s * b.s - a.x * b.x - a.y * b.y - a.z * b.z,
-    a.s * b.x + b.s * a.x + a.y * b.z - a.z * b.y,
-    a.s * b.y + b.s * a.y + a.z * b.x - a.x * b.z,
-    a.s * b.z + b.s * a.z + a.x * b.y - a.y * b.x,
-  );
+  return mulTo(createQuat(), a, b);
+}
+
+/** {@link mul} written into `out` (returned). `out` may be `a` or `b`: all inputs are read first. */
+export function mulTo(out: MutableQuat, a: Quat, b: Quat): MutableQuat {
+  const as = a.s,
+    ax = a.x,
+    ay = a.y,
+    az = a.z,
+    bs = b.s,
+    bx = b.x,
+    by = b.y,
+    bz = b.z;
+  out.s = as * bs - ax * bx - ay * by - az * bz;
+  out.x = as * bx + bs * ax + ay * bz - az * by;
+  out.y = as * by + bs * ay + az * bx - ax * bz;
+  out.z = as * bz + bs * az + ax * by - ay * bx;
+  return out;
 }
 
 /** Conjugate q* = [s, −v] (paper §2.4). (pq)* = q*·p*. */

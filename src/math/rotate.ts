@@ -2,10 +2,10 @@
  * Rotating vectors with quaternions (paper §3.2): p' = q·p·q⁻¹ with p = [0, v] a pure quaternion.
  */
 import type { Quat } from './quat';
-import type { Vec3 } from './vec3';
+import { createVec3 } from './vec3';
+import type { MutableVec3, Vec3 } from './vec3';
 
-// Hot paths of the 60 fps scene: results are written as object literals ({ x, y, z }), the same
-// plain values `vec3`/`quat` build, with no call in between.
+// Hot paths of the 60 fps scene: results are plain objects of the one shape `vec3`/`quat` build.
 
 /**
  * Rotates v by q as the paper defines it, p' = q·p·q⁻¹ with p = [0, v] (§3.2): two Hamilton
@@ -38,14 +38,25 @@ export function rotateVector(q: Quat, v: Vec3): Vec3 {
  * Issues", and three.js `Vector3.applyQuaternion`). Equal to {@link rotateVector} for |q| = 1.
  */
 export function rotateVectorFast(q: Quat, v: Vec3): Vec3 {
-  const tx = 2 * (q.y * v.z - q.z * v.y);
-  const ty = 2 * (q.z * v.x - q.x * v.z);
-  const tz = 2 * (q.x * v.y - q.y * v.x);
-  return {
-    x: v.x + q.s * tx + (q.y * tz - q.z * ty),
-    y: v.y + q.s * ty + (q.z * tx - q.x * tz),
-    z: v.z + q.s * tz + (q.x * ty - q.y * tx),
-  };
+  return rotateVectorFastTo(createVec3(), q, v);
+}
+
+/** {@link rotateVectorFast} written into `out` (returned); `out` may be `v`, which is read first. */
+export function rotateVectorFastTo(out: MutableVec3, q: Quat, v: Vec3): MutableVec3 {
+  const s = q.s,
+    x = q.x,
+    y = q.y,
+    z = q.z,
+    vx = v.x,
+    vy = v.y,
+    vz = v.z;
+  const tx = 2 * (y * vz - z * vy);
+  const ty = 2 * (z * vx - x * vz);
+  const tz = 2 * (x * vy - y * vx);
+  out.x = vx + s * tx + (y * tz - z * ty);
+  out.y = vy + s * ty + (z * tx - x * tz);
+  out.z = vz + s * tz + (x * ty - y * tx);
+  return out;
 }
 
 /**

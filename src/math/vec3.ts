@@ -10,6 +10,18 @@ export interface Vec3 {
   readonly z: number;
 }
 
+/** A vector the `…To` functions write into; a plain object like {@link Vec3} (see `MutableQuat` for why). */
+export interface MutableVec3 {
+  x: number;
+  y: number;
+  z: number;
+}
+
+/** A new MutableVec3, the zero vector. */
+export function createVec3(): MutableVec3 {
+  return { x: 0, y: 0, z: 0 };
+}
+
 /** Creates the vector (x, y, z). */
 export function vec3(x: number, y: number, z: number): Vec3 {
   return { x, y, z };
