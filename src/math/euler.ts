@@ -90,6 +90,14 @@ const SPECS = Object.fromEntries(EULER_SEQUENCES.map((s) => [s, specOf(s)])) as 
   SequenceSpec
 >;
 
+/** q ← c + s·e_axis, the elementary rotation about a basis axis (the first factor of a product). */
+function setAxis(q: MutableQuat, axis: number, c: number, s: number): void {
+  q.s = c;
+  q.x = axis === 0 ? s : 0;
+  q.y = axis === 1 ? s : 0;
+  q.z = axis === 2 ? s : 0;
+}
+
 /** q ← q·(c + s·e_axis), the Hamilton product with an elementary rotation about a basis axis. */
 function mulByAxis(q: MutableQuat, axis: number, c: number, s: number): void {
   const w = q.s,
@@ -132,16 +140,12 @@ export function fromEulerTo(out: MutableQuat, e: EulerAngles): MutableQuat {
   const a1 = e.angles[0],
     a2 = e.angles[1],
     a3 = e.angles[2];
-  out.s = 1;
-  out.x = 0;
-  out.y = 0;
-  out.z = 0;
   if (e.convention === 'intrinsic') {
-    mulByAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
+    setAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
     mulByAxis(out, j, Math.cos(a2 / 2), Math.sin(a2 / 2));
     mulByAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
   } else {
-    mulByAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
+    setAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
     mulByAxis(out, j, Math.cos(a2 / 2), Math.sin(a2 / 2));
     mulByAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
   }

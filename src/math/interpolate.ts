@@ -2,7 +2,7 @@
  * Interpolation of rotations (paper §5.1: "glattere Interpolationen"): slerp, nlerp and squad
  * after Shoemake 1985 ("Animating rotation with quaternion curves", SIGGRAPH '85) as presented in
  * Dam, Koch, Lillholm 1998 ("Quaternions, Interpolation and Animation", the paper's source [5]).
- * Inputs are unit quaternions; results are normalized.
+ * Inputs are unit quaternions; results are unit quaternions (to rounding).
  */
 import { add, createQuat, exp, inverse, log, mul, scale } from './quat';
 import type { MutableQuat, Quat } from './quat';
@@ -10,49 +10,90 @@ import type { MutableQuat, Quat } from './quat';
 /**
  * slerp from a to b' (b' = b, or −b when `shortest` and a·b < 0) with Ω the angle between them:
  * slerp(a, b', t) = [a·sin((1−t)Ω) + b'·sin(tΩ)]/sin Ω.
- * Ω is taken as 2·atan2(|a − b'|, |a + b'|), accurate to the last bit also for nearly equal inputs,
- * where acos(a·b) loses half its digits. The common factor 1/sin Ω is dropped because the result is
- * normalized anyway, so nothing is divided by a tiny sin Ω; below Ω = 1e-9 (where
- * sin(tΩ)/sin Ω = t to double precision) the weights are (1 − t, t).
+ * With D = |a − b'|² = 4·sin²(Ω/2) and P = |a + b'|² = 4·cos²(Ω/2) (unit inputs), the double-angle
+ * formulas give Ω = atan2(2·√(D·P), P − D) and sin Ω = √(D·P)/2. Both are accurate to the last bit
+ * also for nearly equal inputs, where acos(a·b) loses half its digits, because D and P are sums of
+ * squares without cancellation. Below Ω = 1e-9 (where sin(tΩ)/sin Ω = t to double precision) the
+ * weights are (1 − t, t). Beyond Ω ≈ 2.4 (P < 1/2; only without the flip, the shorter arc has
+ * Ω ≤ π/2) the inputs' own rounding (|a| = 1 ± 1e-16) would enter √(D·P) like 1e-16/P, so there
+ * the result is normalized instead of divided by sin Ω.
  */
 function slerpWith(out: MutableQuat, a: Quat, b: Quat, t: number, shortest: boolean): MutableQuat {
-  const sign = shortest && a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1;
-  const bs = sign * b.s,
-    bx = sign * b.x,
-    by = sign * b.y,
-    bz = sign * b.z;
-  const ds = a.s - bs,
-    dx = a.x - bx,
-    dy = a.y - by,
-    dz = a.z - bz;
-  const ps = a.s + bs,
-    px = a.x + bx,
-    py = a.y + by,
-    pz = a.z + bz;
-  const omega =
-    2 *
-    Math.atan2(
-      Math.sqrt(ds * ds + dx * dx + dy * dy + dz * dz),
-      Math.sqrt(ps * ps + px * px + py * py + pz * pz),
-    );
-  let wa: number, wb: number;
-  if (omega < 1e-9) {
-    wa = 1 - t;
-    wb = t;
-  } else {
-    wa = Math.sin((1 - t) * omega);
-    wb = Math.sin(t * omega);
+  const as = a.s,
+    ax = a.x,
+    ay = a.y,
+    az = a.z;
+  let bs = b.s,
+    bx = b.x,
+    by = b.y,
+    bz = b.z;
+  if (shortest && as * bs + ax * bx + ay * by + az * bz < 0) {
+    bs = -bs;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
   }
-  const s = wa * a.s + wb * bs,
-    x = wa * a.x + wb * bx,
-    y = wa * a.y + wb * by,
-    z = wa * a.z + wb * bz;
-  const k = 1 / Math.sqrt(s * s + x * x + y * y + z * z);
+  const ds = as - bs,
+    dx = ax - bx,
+    dy = ay - by,
+    dz = az - bz;
+  const ps = as + bs,
+    px = ax + bx,
+    py = ay + by,
+    pz = az + bz;
+  const d2 = ds * ds + dx * dx + dy * dy + dz * dz;
+  const p2 = ps * ps + px * px + py * py + pz * pz;
+  const root = Math.sqrt(d2 * p2); // 2·sin Ω
+  const omega = Math.atan2(2 * root, p2 - d2);
   // every input was read above, so `out` may be `a` or `b`
-  out.s = s * k;
-  out.x = x * k;
-  out.y = y * k;
-  out.z = z * k;
+  if (d2 > 1e-18 && p2 > 0.5) {
+    // the usual case, kept free of further branches (they cost more than the arithmetic)
+    const k = 2 / root;
+    const wa = Math.sin((1 - t) * omega) * k,
+      wb = Math.sin(t * omega) * k;
+    out.s = wa * as + wb * bs;
+    out.x = wa * ax + wb * bx;
+    out.y = wa * ay + wb * by;
+    out.z = wa * az + wb * bz;
+    return out;
+  }
+  // the rare cases in their own function, so this one stays small enough to be inlined
+  setQuat(endA, as, ax, ay, az);
+  setQuat(endB, bs, bx, by, bz);
+  return slerpNormalized(out, endA, endB, t, omega, d2 <= 1e-18);
+}
+
+/** Scratch copies of slerp's ends for {@link slerpNormalized} (`out` may be one of the inputs). */
+const endA = createQuat();
+const endB = createQuat();
+
+function setQuat(q: MutableQuat, s: number, x: number, y: number, z: number): void {
+  q.s = s;
+  q.x = x;
+  q.y = y;
+  q.z = z;
+}
+
+/**
+ * slerp's rare cases: for Ω < 1e-9 the weights (1 − t, t); for Ω > 2.4 the sin weights and a
+ * normalized result instead of the division by sin Ω (see {@link slerpWith}).
+ */
+function slerpNormalized(
+  out: MutableQuat,
+  a: Quat,
+  b: Quat,
+  t: number,
+  omega: number,
+  nearlyEqual: boolean,
+): MutableQuat {
+  const wa = nearlyEqual ? 1 - t : Math.sin((1 - t) * omega),
+    wb = nearlyEqual ? t : Math.sin(t * omega);
+  const s = wa * a.s + wb * b.s,
+    x = wa * a.x + wb * b.x,
+    y = wa * a.y + wb * b.y,
+    z = wa * a.z + wb * b.z;
+  const k = nearlyEqual ? 1 : 1 / Math.sqrt(s * s + x * x + y * y + z * z);
+  setQuat(out, s * k, x * k, y * k, z * k);
   return out;
 }
 
@@ -60,7 +101,7 @@ function slerpWith(out: MutableQuat, a: Quat, b: Quat, t: number, shortest: bool
  * Spherical linear interpolation along the shorter arc (Shoemake 1985; Dam et al. 1998, §6.2):
  * slerp(a, b, t) = a·(a⁻¹b)^t = [a·sin((1−t)Ω) + b·sin(tΩ)]/sin Ω with cos Ω = a·b, and b replaced by
  * −b when a·b < 0 (the same rotation, the shorter way). It turns at constant angular speed,
- * hits a at t = 0 and (±)b at t = 1, and is stable for nearly equal inputs. Result normalized.
+ * hits a at t = 0 and (±)b at t = 1, and is stable for nearly equal inputs. a and b must be unit.
  * @example slerp(IDENTITY, fromAxisAngle(vec3(0, 0, 1), Math.PI / 2), 0.5) // 45° about z
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {

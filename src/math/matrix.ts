@@ -2,7 +2,7 @@
  * Quaternion ↔ rotation matrix (paper §3.4). Matrices are row-major and act on column vectors
  * (see `mat3.ts`), so toMat3(q)·v = q·v·q⁻¹ and toMat3(q₂·q₁) = toMat3(q₂)·toMat3(q₁).
  */
-import { createQuat } from './quat';
+import { createQuat, normalize } from './quat';
 import type { MutableQuat, Quat } from './quat';
 import { createMat3, createMat4, detMat3, mat3FromMat4, orthonormalityError } from './mat3';
 import type { Mat3, Mat4, MutableMat3, MutableMat4 } from './mat3';
@@ -98,8 +98,11 @@ export const DEFAULT_MATRIX_TOLERANCE = 1e-6;
  * Unit quaternion of a rotation matrix by Shepperd's method (Shepperd 1978, "Quaternion from
  * rotation matrix", J. Guidance and Control 1(3)): of the four candidates
  * 4s² = 1 + tr, 4x² = 1 + m00 − m11 − m22, 4y² = 1 − m00 + m11 − m22, 4z² = 1 − m00 − m11 + m22
- * it takes the largest, so the square root is at least 1/2 and the divisions below are never by a
- * small number, whatever the trace (also for 180° turns, where tr = −1 and s = 0). The other three
+ * it takes one that is at least 1: 4s² = 1 + tr when tr > 0, else the one of the largest diagonal
+ * entry m_ii (then 1 + 2m_ii − tr ≥ 1 − tr/3 ≥ 1, as m_ii ≥ tr/3); it is the rule of three.js and
+ * needs one comparison where the largest of the four needs three. So the square root is at least
+ * 1/2 and the divisions below are never by a small number, whatever the trace (also for 180°
+ * turns, where tr = −1 and s = 0). The other three
  * components come from the off-diagonal sums and differences:
  * 4sx = m21 − m12, 4sy = m02 − m20, 4sz = m10 − m01, 4xy = m01 + m10, 4xz = m02 + m20, 4yz = m12 + m21.
  * The result is normalized and has s ≥ 0 (q and −q are the same rotation).
@@ -114,13 +117,15 @@ export function fromMat3(m: Mat3, tolerance: number = DEFAULT_MATRIX_TOLERANCE):
     return { ok: false, reason: 'not-orthonormal', orthonormalityError: error, det: detMat3(m) };
   const det = detMat3(m);
   if (det < 0) return { ok: false, reason: 'reflection', orthonormalityError: error, det };
-  return { ok: true, quat: fromMat3To(createQuat(), m) };
+  // Normalized: M is orthonormal only within the tolerance, so Shepperd's q is unit only within it.
+  return { ok: true, quat: normalize(fromMat3To(createQuat(), m)) };
 }
 
 /**
  * The quaternion of a rotation matrix written into `out` (returned), by Shepperd's method as in
- * {@link fromMat3} but WITHOUT its checks: m must be a rotation (per-frame code that built m itself).
- * A matrix that is not one gives some quaternion, not an error.
+ * {@link fromMat3} (s ≥ 0) but WITHOUT its checks and its final normalization: m must be a rotation
+ * to rounding (per-frame code that built m itself), then q is unit to rounding. A matrix that is
+ * not a rotation gives some quaternion, not an error.
  */
 export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
   // indexed reads, not array destructuring (which goes through the iterator protocol)
@@ -128,7 +133,7 @@ export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
   const m00 = m[0], m01 = m[1], m02 = m[2], m10 = m[3], m11 = m[4], m12 = m[5], m20 = m[6], m21 = m[7], m22 = m[8];
   const trace = m00 + m11 + m22;
   let s: number, x: number, y: number, z: number;
-  if (trace >= m00 && trace >= m11 && trace >= m22) {
+  if (trace > 0) {
     s = 0.5 * Math.sqrt(1 + trace);
     const k = 0.25 / s;
     x = (m21 - m12) * k;
@@ -153,9 +158,8 @@ export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
     x = (m02 + m20) * k;
     y = (m12 + m21) * k;
   }
-  // Normalize (the input is orthonormal only within the tolerance) and pick the sign with s ≥ 0.
-  const n = Math.sqrt(s * s + x * x + y * y + z * z);
-  const k = s < 0 ? -1 / n : 1 / n;
+  // q and −q are the same rotation: pick s ≥ 0 (only the branches without s's root can give s < 0)
+  const k = s < 0 ? -1 : 1;
   out.s = s * k;
   out.x = x * k;
   out.y = y * k;
