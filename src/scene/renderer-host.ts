@@ -1,25 +1,46 @@
 /**
  * The one WebGL host every scene view shares: it owns the renderer and its canvas, follows the
  * container's size (ResizeObserver) and the device pixel ratio, draws only when asked
- * (`requestRender`) or while an animation step wants more frames, and survives a lost WebGL context
+ * (`requestRender`) or while an animation step wants more frames (capped, and at a lower
+ * resolution when frames are slow: see `frame-budget.ts`), and survives a lost WebGL context
  * (three.js restores its own state on `webglcontextrestored`; we show a note meanwhile and draw again).
  */
 import * as THREE from 'three';
+import { MIN_FRAME_INTERVAL_MS, createResolutionGovernor } from './frame-budget';
+
+/** What a probe context tells about the graphics: WebGL2 or not, and whether it is rasterized in software. */
+interface GraphicsProbe {
+  readonly webgl2: boolean;
+  readonly software: boolean;
+}
+
+let probed: GraphicsProbe | null = null;
+
+/** Renderer names of the software rasterizers (Chromium's SwiftShader, Mesa's llvmpipe, Windows' WARP). */
+const SOFTWARE_RENDERER = /swiftshader|llvmpipe|softpipe|software|basic render/i;
 
 /**
- * True when the browser gives a WebGL2 context. Checked before three.js creates its renderer,
- * because three logs an error to the console when it cannot get one. The probe context is released
- * at once (browsers cap the number of live contexts).
+ * Probes once per page with a throw-away context, released at once (browsers cap the number of
+ * live contexts). Checked before three.js creates its renderer, because three logs an error to the
+ * console when it cannot get a context.
  */
-export function webgl2Available(): boolean {
+function probeGraphics(): GraphicsProbe {
+  if (probed) return probed;
   try {
     const gl = document.createElement('canvas').getContext('webgl2');
-    if (!gl) return false;
+    if (!gl) return (probed = { webgl2: false, software: false });
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
     gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return true;
+    return (probed = { webgl2: true, software: SOFTWARE_RENDERER.test(name) });
   } catch {
-    return false;
+    return (probed = { webgl2: false, software: false });
   }
+}
+
+/** True when the browser gives a WebGL2 context. */
+export function webgl2Available(): boolean {
+  return probeGraphics().webgl2;
 }
 
 /** One animation step: gets the milliseconds since the last frame, returns whether to keep animating. */
@@ -50,6 +71,115 @@ export interface HostOptions {
 }
 
 /**
+ * The canvas' frame loop: draws on demand (`request`) and, while an animation runs, once per frame
+ * at most {@link MAX_FPS} times a second. The pixel ratio follows the measured frame intervals (see
+ * `frame-budget.ts`), and after a frame whose own work took long the loop waits as long again
+ * before asking for the next one, so an animation never takes more than about half of the main
+ * thread and clicks and keys are answered between frames. Counts its frames in `data-frames` on
+ * the canvas and shows the current pixel ratio in `data-pixel-ratio` (tests read both).
+ */
+function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
+  const canvas = renderer.domElement;
+  const governor = createResolutionGovernor();
+  let frame = 0;
+  let pause = 0;
+  let animation: AnimationStep | null = null;
+  let lastStep: number | null = null;
+  let lastDraw = -Infinity;
+  let drawn = 0;
+  let stopped = false;
+
+  const pixelRatio = () => Math.min(window.devicePixelRatio, 2) * governor.scale;
+  const request = () => {
+    if (!frame && !pause && !stopped) frame = requestAnimationFrame(tick);
+  };
+  const tick = (time: number) => {
+    frame = 0;
+    if (time - lastDraw < MIN_FRAME_INTERVAL_MS) return void (frame = requestAnimationFrame(tick));
+    const started = performance.now();
+    if (animation) {
+      const step = animation;
+      const delta = lastStep === null ? 0 : time - lastStep;
+      if (lastStep !== null && governor.record(time - lastDraw)) renderer.setPixelRatio(pixelRatio());
+      lastStep = time;
+      if (!step(delta) && animation === step) animation = null;
+    }
+    lastDraw = time;
+    draw();
+    canvas.dataset.frames = String(++drawn);
+    canvas.dataset.pixelRatio = String(renderer.getPixelRatio());
+    if (!animation) return void (lastStep = null);
+    const work = performance.now() - started;
+    if (work < MIN_FRAME_INTERVAL_MS / 2) return request();
+    pause = window.setTimeout(() => {
+      pause = 0;
+      request();
+    }, work);
+  };
+  const cancel = () => {
+    cancelAnimationFrame(frame);
+    clearTimeout(pause);
+    frame = 0;
+    pause = 0;
+  };
+  return {
+    request,
+    pixelRatio,
+    setAnimation(step: AnimationStep | null) {
+      animation = step;
+      lastStep = null;
+      governor.reset();
+      if (step) request();
+    },
+    /** Stops drawing until `resume` (while the WebGL context is lost) or for good (`dispose`). */
+    stop() {
+      stopped = true;
+      cancel();
+    },
+    resume() {
+      stopped = false;
+      lastStep = null;
+      request();
+    },
+  };
+}
+
+/** The note shown over the scene while the WebGL context is lost. */
+function makeLostNote(container: HTMLElement, message: string): HTMLParagraphElement {
+  const note = document.createElement('p');
+  note.className = 'scene-lost';
+  note.setAttribute('role', 'status');
+  note.hidden = true;
+  note.textContent = message;
+  container.append(note);
+  return note;
+}
+
+/**
+ * Calls `onChange` when the container's size or the device pixel ratio changes (moving the window
+ * to another screen does not resize the container). Returns the function that stops watching.
+ */
+function watchSize(container: HTMLElement, onChange: () => void): () => void {
+  const observer = new ResizeObserver(onChange);
+  observer.observe(container);
+  let query: MediaQueryList | null = null;
+  const watchPixelRatio = () => {
+    query?.removeEventListener('change', onPixelRatio);
+    query = window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+    query.addEventListener('change', onPixelRatio);
+  };
+  function onPixelRatio() {
+    onChange();
+    watchPixelRatio();
+  }
+  watchPixelRatio();
+  return () => {
+    observer.disconnect();
+    query?.removeEventListener('change', onPixelRatio);
+  };
+}
+
+/**
  * Creates the renderer in `container` (which should be `position: relative` and sized by CSS).
  * Call only after {@link webgl2Available} returned true.
  */
@@ -60,7 +190,10 @@ export function createRendererHost(
   options: HostOptions,
 ): RendererHost {
   // preserveDrawingBuffer: tests and the PNG export read the canvas' pixels after drawing.
-  const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+  // Multisampling is what a software rasterizer spends most of a frame on (measured under
+  // SwiftShader: 2–4 frames/s with it, 10–16 without), and it cannot be switched off later.
+  const antialias = !probeGraphics().software;
+  const renderer = new THREE.WebGLRenderer({ antialias, alpha: true, preserveDrawingBuffer: true });
   const canvas = renderer.domElement;
   canvas.tabIndex = 0;
   canvas.setAttribute('role', 'img');
@@ -68,42 +201,15 @@ export function createRendererHost(
   canvas.style.width = '100%';
   canvas.style.height = '100%';
   container.append(canvas);
+  const lostNote = makeLostNote(container, options.lostMessage);
 
-  const lostNote = document.createElement('p');
-  lostNote.className = 'scene-lost';
-  lostNote.setAttribute('role', 'status');
-  lostNote.hidden = true;
-  lostNote.textContent = options.lostMessage;
-  container.append(lostNote);
-
-  let frame = 0;
-  let animation: AnimationStep | null = null;
-  let lastTime: number | null = null;
   let lost = false;
-  let disposed = false;
-
-  const draw = (time: number) => {
-    frame = 0;
-    if (disposed || lost) return;
-    if (animation) {
-      const delta = lastTime === null ? 0 : time - lastTime;
-      lastTime = time;
-      if (!animation(delta)) {
-        animation = null;
-        lastTime = null;
-      }
-    }
-    renderer.render(scene, camera);
-    if (animation) frame = requestAnimationFrame(draw);
-  };
-  const requestRender = () => {
-    if (!frame && !disposed) frame = requestAnimationFrame(draw);
-  };
-
+  const loop = createFrameLoop(renderer, () => renderer.render(scene, camera));
   const resize = () => {
     const { clientWidth: w, clientHeight: h } = container;
     if (w === 0 || h === 0) return;
-    if (renderer.getPixelRatio() !== window.devicePixelRatio) renderer.setPixelRatio(window.devicePixelRatio);
+    const ratio = loop.pixelRatio();
+    if (renderer.getPixelRatio() !== ratio) renderer.setPixelRatio(ratio);
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
@@ -111,60 +217,39 @@ export function createRendererHost(
     // Draw synchronously: a resized canvas is cleared, and waiting a frame would flash it blank.
     if (!lost) renderer.render(scene, camera);
   };
-  const observer = new ResizeObserver(resize);
-  observer.observe(container);
-  // Moving the window to a screen with another pixel ratio does not resize the container.
-  let dprQuery: MediaQueryList | null = null;
-  const watchPixelRatio = () => {
-    dprQuery?.removeEventListener('change', onPixelRatio);
-    dprQuery = window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
-    dprQuery.addEventListener('change', onPixelRatio);
-  };
-  function onPixelRatio() {
-    resize();
-    watchPixelRatio();
-  }
-  watchPixelRatio();
+  const stopWatching = watchSize(container, resize);
 
   const onLost = (event: Event) => {
     event.preventDefault(); // without this the browser never restores the context
     lost = true;
     lostNote.hidden = false;
-    if (frame) cancelAnimationFrame(frame);
-    frame = 0;
+    loop.stop();
   };
   const onRestored = () => {
     lost = false;
     lostNote.hidden = true;
-    lastTime = null;
     resize();
-    requestRender();
+    loop.resume();
   };
   canvas.addEventListener('webglcontextlost', onLost);
   canvas.addEventListener('webglcontextrestored', onRestored);
 
   resize();
-  requestRender();
+  loop.request();
 
   const host: RendererHost = {
     renderer,
     canvas,
     scene,
     camera,
-    requestRender,
-    setAnimation(step) {
-      animation = step;
-      lastTime = null;
-      if (step) requestRender();
-    },
+    requestRender: loop.request,
+    setAnimation: loop.setAnimation,
     get contextLost() {
       return lost;
     },
     dispose() {
-      disposed = true;
-      if (frame) cancelAnimationFrame(frame);
-      observer.disconnect();
-      dprQuery?.removeEventListener('change', onPixelRatio);
+      loop.stop();
+      stopWatching();
       canvas.removeEventListener('webglcontextlost', onLost);
       canvas.removeEventListener('webglcontextrestored', onRestored);
       renderer.dispose();

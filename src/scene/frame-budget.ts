@@ -1,0 +1,90 @@
+/**
+ * How fast the scene views draw, decided from measured frame times rather than guessed from the
+ * device: lecture-room PCs and VMs often have software WebGL (SwiftShader), where a frame at full
+ * resolution can take longer than the eye tolerates. No DOM and no three.js here, so the policy is
+ * tested in Node; `renderer-host.ts` applies it.
+ */
+
+/** At most this many frames per second: smooth enough for the views, half the work of 60. */
+export const MAX_FPS = 30;
+/** The shortest time between two drawn frames (a little less than 1/MAX_FPS: vsync jitter). */
+export const MIN_FRAME_INTERVAL_MS = 1000 / MAX_FPS - 2;
+
+/** Resolution scales, full first; the canvas' pixel ratio is the device's times the scale. */
+export const RESOLUTION_SCALES: readonly number[] = [1, 0.75, 0.5];
+
+export interface ResolutionGovernorOptions {
+  /** A frame interval above this is slow (default 1000/20: fewer than 20 frames per second). */
+  readonly slowMs?: number;
+  /** A frame interval below this leaves room for more pixels (default 1.2/MAX_FPS s, near the cap). */
+  readonly fastMs?: number;
+  /** Frames per decision: the median of this many intervals is judged (default 5). */
+  readonly window?: number;
+  /** Fast windows in a row before a higher resolution is tried (default 8, doubled after each failed try). */
+  readonly patience?: number;
+}
+
+export interface ResolutionGovernor {
+  /** The current entry of {@link RESOLUTION_SCALES}. */
+  readonly scale: number;
+  /**
+   * Records the interval between two frames drawn in a row (ms); returns true when `scale` changed.
+   * A single frame four times slower than `slowMs` lowers the scale at once.
+   */
+  record(intervalMs: number): boolean;
+  /** Forgets the intervals gathered so far (after a pause: the next interval is not a frame's). */
+  reset(): void;
+}
+
+/**
+ * Lowers the resolution one step when the median frame interval of a window is slow, and tries one
+ * step higher after `patience` fast windows in a row; a try that turns out slow doubles the
+ * patience, so a machine at its limit does not flip between two resolutions.
+ */
+export function createResolutionGovernor(options: ResolutionGovernorOptions = {}): ResolutionGovernor {
+  const slowMs = options.slowMs ?? 1000 / 20;
+  const fastMs = options.fastMs ?? 1200 / MAX_FPS;
+  const size = options.window ?? 5;
+  let patience = options.patience ?? 8;
+  let level = 0;
+  let fastWindows = 0;
+  let justRaised = false;
+  const samples: number[] = [];
+
+  const lower = (): boolean => {
+    samples.length = 0;
+    fastWindows = 0;
+    if (level === RESOLUTION_SCALES.length - 1) return false;
+    if (justRaised) patience *= 2;
+    justRaised = false;
+    level++;
+    return true;
+  };
+
+  return {
+    get scale() {
+      return RESOLUTION_SCALES[level]!;
+    },
+    record(intervalMs) {
+      if (intervalMs > 4 * slowMs) return lower();
+      samples.push(intervalMs);
+      if (samples.length < size) return false;
+      const median = [...samples].sort((a, b) => a - b)[size >> 1]!;
+      samples.length = 0;
+      if (median > slowMs) return lower();
+      justRaised = false;
+      if (median >= fastMs || level === 0) {
+        fastWindows = 0;
+        return false;
+      }
+      if (++fastWindows < patience) return false;
+      fastWindows = 0;
+      justRaised = true;
+      level--;
+      return true;
+    },
+    reset() {
+      samples.length = 0;
+    },
+  };
+}
