@@ -9,15 +9,17 @@
  * at t = i/(n − 1), so at every key all four objects agree.
  */
 import {
+  createQuat,
   degToRad,
+  evaluateSquadSplineTo,
+  fromEulerTo,
   fromPaperEuler,
-  nlerp,
+  nlerpTo,
   rotateVector,
-  slerp,
+  slerpTo,
   squadSpline,
-  evaluateSquadSpline,
 } from '../math';
-import type { Quat, SquadSpline, Vec3 } from '../math';
+import type { EulerAngles, MutableQuat, Quat, SquadSpline, Vec3 } from '../math';
 import type { EulerDegrees } from './view-params';
 
 export type InterpolationMethod = 'euler' | 'nlerp' | 'slerp' | 'squad';
@@ -54,16 +56,33 @@ export function lerpEuler(a: EulerDegrees, b: EulerDegrees, h: number): EulerDeg
 
 /** The orientation of `method` at t ∈ [0, 1]. */
 export function orientationAt(frames: Keyframes, method: InterpolationMethod, t: number): Quat {
+  return orientationAtTo(createQuat(), frames, method, t);
+}
+
+/** `paperEuler(α, β, γ)` of the euler method, rewritten each frame: the paper's M is extrinsic ZYX. */
+const eulerScratch = { sequence: 'ZYX', convention: 'extrinsic', angles: [0, 0, 0] } satisfies EulerAngles;
+
+/** {@link orientationAt} written into `out` (returned): the animation's per-frame form. */
+export function orientationAtTo(
+  out: MutableQuat,
+  frames: Keyframes,
+  method: InterpolationMethod,
+  t: number,
+): MutableQuat {
   const n = frames.quats.length;
-  if (method === 'squad') return evaluateSquadSpline(frames.spline, Math.min(Math.max(t, 0), 1) * (n - 1));
+  if (method === 'squad')
+    return evaluateSquadSplineTo(out, frames.spline, Math.min(Math.max(t, 0), 1) * (n - 1));
   const { i, h } = segmentOf(n, t);
   if (method === 'euler') {
     const e = lerpEuler(frames.euler[i]!, frames.euler[i + 1]!, h);
-    return fromPaperEuler(degToRad(e.alpha), degToRad(e.beta), degToRad(e.gamma));
+    eulerScratch.angles[0] = degToRad(e.alpha);
+    eulerScratch.angles[1] = degToRad(e.beta);
+    eulerScratch.angles[2] = degToRad(e.gamma);
+    return fromEulerTo(out, eulerScratch);
   }
   const a = frames.quats[i]!;
   const b = frames.quats[i + 1]!;
-  return method === 'slerp' ? slerp(a, b, h) : nlerp(a, b, h);
+  return method === 'slerp' ? slerpTo(out, a, b, h) : nlerpTo(out, a, b, h);
 }
 
 /** `samples + 1` positions of the tip `nose` (a vector in the object's frame) for t = 0 … 1. */

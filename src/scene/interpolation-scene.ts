@@ -4,11 +4,11 @@
  * interpolation model (src/math); three.js only draws them.
  */
 import * as THREE from 'three';
-import { addVec3, rotateVector, vec3 } from '../math';
+import { addVec3, createQuat, rotateVector, vec3 } from '../math';
 import type { Vec3 } from '../math';
 import {
   INTERPOLATION_METHODS,
-  orientationAt,
+  orientationAtTo,
   tipPath,
   type InterpolationMethod,
   type Keyframes,
@@ -131,10 +131,11 @@ export function createInterpolationScene(
   };
 
   let shownT = 0;
+  const orientation = createQuat(); // reused every frame
   const show = (t: number) => {
     shownT = t;
     for (const lane of lanes) {
-      toThreeQuaternion(orientationAt(current, lane.method, t), lane.plane.quaternion);
+      toThreeQuaternion(orientationAtTo(orientation, current, lane.method, t), lane.plane.quaternion);
       showTubePrefix(lane.traced, t);
     }
     host.requestRender();

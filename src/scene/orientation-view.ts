@@ -2,7 +2,7 @@
 // turn is slerped from the identity to q/‖q‖ (src/math), then held, then shown again; three.js
 // only draws what src/math computes.
 import * as THREE from 'three';
-import { IDENTITY, normalize, slerp, vec3, type Quat } from '../math';
+import { IDENTITY, createQuat, normalize, slerpTo, vec3, type Quat } from '../math';
 import { createRendererHost } from './renderer-host';
 import { addLights, disposeTree, makeAirplane, makeAxes, makeCamera, textColor } from './scene-kit';
 import { toThreeQuaternion } from './three-adapter';
@@ -19,7 +19,10 @@ export interface OrientationView {
 export interface OrientationOptions {
   readonly label: string;
   readonly lostMessage: string;
-  /** Called with the orientation drawn in each frame (for a readout next to the picture). */
+  /**
+   * Called with the orientation drawn in each frame (for a readout next to the picture). During the
+   * turn the same object is passed every frame with new values: read it at once, do not keep it.
+   */
   readonly onFrame: (q: Quat) => void;
   /** No animation: the final orientation at once (prefers-reduced-motion). */
   readonly still: boolean;
@@ -42,13 +45,14 @@ export function mountOrientationView(container: HTMLElement, options: Orientatio
 
   let target: Quat = IDENTITY;
   let elapsed = 0;
+  const turned = createQuat(); // the animation's orientation, reused every frame
   const show = (q: Quat) => {
     toThreeQuaternion(q, plane.quaternion);
     options.onFrame(q);
   };
   const animate = (deltaMs: number) => {
     elapsed = (elapsed + deltaMs) % (TURN_MS + HOLD_MS);
-    show(slerp(IDENTITY, target, ease(Math.min(1, elapsed / TURN_MS))));
+    show(slerpTo(turned, IDENTITY, target, ease(Math.min(1, elapsed / TURN_MS))));
     return true;
   };
 

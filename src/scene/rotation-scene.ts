@@ -4,7 +4,17 @@
  * "Play". Every position comes from the rotation model (src/math); this file only draws.
  */
 import * as THREE from 'three';
-import { addVec3, lengthVec3, normalizeVec3, rotateVector, scaleVec3, subVec3, vec3 } from '../math';
+import {
+  addVec3,
+  createVec3,
+  lengthVec3,
+  normalizeVec3,
+  rotateVector,
+  rotateVectorFastTo,
+  scaleVec3,
+  subVec3,
+  vec3,
+} from '../math';
 import type { Vec3 } from '../math';
 import { arcPoints, turnAt, type RotationModel } from './rotation-model';
 import { createRendererHost, type RendererHost } from './renderer-host';
@@ -117,6 +127,7 @@ export function createRotationScene(
   };
 
   build(model);
+  const movingAt = createVec3(); // the moving point's position, reused every frame
   return {
     host,
     update(m) {
@@ -130,7 +141,8 @@ export function createRotationScene(
       const done = t >= 1;
       moving.visible = !done;
       traced.visible = !done && t > 0 && current.radius > 1e-9;
-      toThreeVector3(rotateVector(turnAt(current, t), current.point), moving.position);
+      // turnAt is a unit quaternion, so the cheaper rotation formula applies
+      toThreeVector3(rotateVectorFastTo(movingAt, turnAt(current, t), current.point), moving.position);
       if (traced.visible) showTubePrefix(traced, t);
       host.requestRender();
     },

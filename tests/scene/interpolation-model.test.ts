@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import {
+  createQuat,
   cross,
+  fromPaperEuler,
+  degToRad,
   dotVec3,
   fromAxisAngle,
   lengthVec3,
@@ -16,6 +19,7 @@ import {
   keyframes,
   lerpEuler,
   orientationAt,
+  orientationAtTo,
   segmentOf,
   tipPath,
 } from '../../src/scene/interpolation-model';
@@ -106,5 +110,24 @@ describe('interpolation model', () => {
       expect(near(path[0]!, rotateVector(frames.quats[0]!, NOSE))).toBe(true);
       expect(near(path[30]!, scaleVec3(rotateVector(frames.quats[2]!, NOSE), 1))).toBe(true);
     }
+  });
+
+  it('orientationAtTo writes into one reused quaternion what orientationAt returns, for every method', () => {
+    const out = createQuat();
+    for (let k = 0; k <= 40; k++) {
+      const t = k / 40;
+      for (const method of INTERPOLATION_METHODS) {
+        expect(orientationAtTo(out, frames, method, t)).toBe(out);
+        expect(out).toEqual(orientationAt(frames, method, t));
+      }
+    }
+  });
+
+  it("the euler method is the paper's Euler angles interpolated linearly", () => {
+    const t = 0.3;
+    const { i, h } = segmentOf(frames.euler.length, t);
+    const e = lerpEuler(frames.euler[i]!, frames.euler[i + 1]!, h);
+    const expected = fromPaperEuler(degToRad(e.alpha), degToRad(e.beta), degToRad(e.gamma));
+    expect(orientationAtTo(createQuat(), frames, 'euler', t)).toEqual(expected);
   });
 });

@@ -1,0 +1,78 @@
+import { describe, expect, it } from 'vitest';
+import {
+  MAX_FPS,
+  MIN_FRAME_INTERVAL_MS,
+  RESOLUTION_SCALES,
+  createResolutionGovernor,
+} from '../../src/scene/frame-budget';
+
+/** Feeds `count` frames of `ms` each; returns how often the scale changed. */
+function feed(governor: ReturnType<typeof createResolutionGovernor>, ms: number, count: number): number {
+  let changes = 0;
+  for (let i = 0; i < count; i++) if (governor.record(ms)) changes++;
+  return changes;
+}
+
+describe('frame cap', () => {
+  it('lets a 60 Hz display draw every second vsync, not every one', () => {
+    const vsync = 1000 / 60;
+    expect(vsync).toBeLessThan(MIN_FRAME_INTERVAL_MS);
+    expect(2 * vsync).toBeGreaterThanOrEqual(MIN_FRAME_INTERVAL_MS);
+    expect(MAX_FPS).toBe(30);
+  });
+});
+
+describe('resolution governor', () => {
+  it('keeps full resolution while frames come at the cap', () => {
+    const g = createResolutionGovernor();
+    expect(feed(g, 1000 / MAX_FPS, 200)).toBe(0);
+    expect(g.scale).toBe(1);
+  });
+
+  it('lowers the resolution one step per slow window of five frames, down to the last step', () => {
+    const g = createResolutionGovernor();
+    expect(feed(g, 80, 4)).toBe(0); // a window is not full yet
+    expect(g.record(80)).toBe(true);
+    expect(g.scale).toBe(RESOLUTION_SCALES[1]);
+    feed(g, 80, 100);
+    expect(g.scale).toBe(RESOLUTION_SCALES[RESOLUTION_SCALES.length - 1]);
+    expect(feed(g, 80, 20)).toBe(0); // nothing lower to go to
+  });
+
+  it('judges the median, so one hiccup in a window of fast frames changes nothing', () => {
+    const g = createResolutionGovernor();
+    for (let round = 0; round < 20; round++) {
+      expect(feed(g, 33, 4)).toBe(0);
+      expect(g.record(150)).toBe(false);
+    }
+    expect(g.scale).toBe(1);
+  });
+
+  it('drops at once after a single frame four times too slow (a stalled machine adapts in one frame)', () => {
+    const g = createResolutionGovernor();
+    expect(g.record(1000)).toBe(true);
+    expect(g.scale).toBe(RESOLUTION_SCALES[1]);
+  });
+
+  it('tries a higher resolution after eight fast windows, and waits twice as long after a failed try', () => {
+    const g = createResolutionGovernor();
+    feed(g, 80, 5);
+    expect(g.scale).toBe(RESOLUTION_SCALES[1]);
+    expect(feed(g, 30, 7 * 5)).toBe(0);
+    expect(feed(g, 30, 5)).toBe(1); // the eighth fast window
+    expect(g.scale).toBe(1);
+    feed(g, 80, 5); // too slow at full resolution: back down, patience doubled
+    expect(g.scale).toBe(RESOLUTION_SCALES[1]);
+    expect(feed(g, 30, 15 * 5)).toBe(0);
+    expect(feed(g, 30, 5)).toBe(1);
+    expect(g.scale).toBe(1);
+  });
+
+  it('forgets a partial window on reset (a pause is not a slow frame)', () => {
+    const g = createResolutionGovernor();
+    feed(g, 80, 4);
+    g.reset();
+    expect(feed(g, 33, 5)).toBe(0);
+    expect(g.scale).toBe(1);
+  });
+});
