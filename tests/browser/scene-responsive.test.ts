@@ -4,7 +4,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { openPage } from './page';
+import { openPage, saveScreenshot } from './page';
 
 const CANVAS = '[data-testid="scene"] canvas';
 
@@ -44,6 +44,7 @@ describe('interpolation view under software WebGL', () => {
     );
     const fps = ((await framesDrawn(page)) - start) / ((Date.now() - started) / 1000);
     const ratio = await page.locator(CANVAS).getAttribute('data-pixel-ratio');
+    await saveScreenshot(page, 'scene-responsive-interpolation-playing');
 
     // Time from the browser's click event (its timestamp is when the input arrived) to the
     // button's new text, measured in the page: a main thread busy with frames would delay it.
