@@ -73,9 +73,9 @@ export interface HostOptions {
 /**
  * The canvas' frame loop: draws on demand (`request`) and, while an animation runs, once per frame
  * at most {@link MAX_FPS} times a second. The pixel ratio follows the measured frame intervals (see
- * `frame-budget.ts`), and after a frame whose own work took long the loop waits as long again
- * before asking for the next one, so an animation never takes more than about half of the main
- * thread and clicks and keys are answered between frames. Counts its frames in `data-frames` on
+ * `frame-budget.ts`), and after a frame whose own work took longer than a frame interval the loop
+ * waits as long again before asking for the next one, so even then an animation takes at most
+ * about half of the main thread and clicks and keys are answered between frames. Counts its frames in `data-frames` on
  * the canvas and shows the current pixel ratio in `data-pixel-ratio` (tests read both).
  */
 function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
@@ -106,11 +106,15 @@ function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
     }
     lastDraw = time;
     draw();
+    // A request made by the step (scenes call requestRender when they change) is served by this
+    // draw; dropping it keeps exactly one frame scheduled and lets the pause below take effect.
+    cancelAnimationFrame(frame);
+    frame = 0;
     canvas.dataset.frames = String(++drawn);
     canvas.dataset.pixelRatio = String(renderer.getPixelRatio());
     if (!animation) return void (lastStep = null);
     const work = performance.now() - started;
-    if (work < MIN_FRAME_INTERVAL_MS / 2) return request();
+    if (work < MIN_FRAME_INTERVAL_MS) return request();
     pause = window.setTimeout(() => {
       pause = 0;
       request();
