@@ -6,10 +6,11 @@
 import type { Lang } from '../i18n/lang';
 import { calculate } from '../symbolic/engine';
 import type { Calculation } from '../symbolic/engine';
+import type { Derivation } from '../symbolic/derivation';
 import { valueToDisplay } from '../symbolic/value';
 import type { RenderOptions } from '../render/options';
 import { derivationToText, displayToText } from '../render/text';
-import { derivationToBeamer } from '../render/beamer';
+import { beamerDocument, derivationToBeamer } from '../render/beamer';
 import { derivationToJson, valueToJson } from '../render/json';
 import type { CliArgs, Source } from './args';
 import { parseArgs } from './args';
@@ -77,6 +78,18 @@ function textReport(c: Extract<Calculation, { ok: true }>, args: CliArgs, lang: 
   return `${derivationToText(c.derivation, opts)}\n\n${result}: ${exact}${approxLine}`;
 }
 
+/** The derivation as LaTeX, after a comment that names the input. */
+function latexFor(input: string, der: Derivation, args: CliArgs, lang: Lang): string {
+  const tex = derivationToBeamer(der, {
+    ...renderOptions(args, lang),
+    layout: args.beamer ? 'frames' : 'align',
+    // frames for a document of our own are for its slides; others fit any slide
+    ...(args.aspect !== null ? { aspect: args.aspect } : args.standalone ? { aspect: '169' as const } : {}),
+  });
+  // a newline in the input would end the comment
+  return `% ${input.replace(/[\r\n]+/g, ' ')}\n${tex}`;
+}
+
 /** The language asked for, even when the rest of the command line is wrong. */
 function requestedLang(argv: readonly string[]): Lang {
   const i = argv.indexOf('--lang');
@@ -114,6 +127,8 @@ export async function main(
   }
   let status = 0;
   const inputs = await expressions(args.sources, stdin);
+  // a standalone document is written as a whole, so that it is complete or not there at all
+  const latex: string[] = [];
   inputs.forEach((input, index) => {
     const c = calculate(input);
     if (!c.ok) status = 1;
@@ -132,16 +147,10 @@ export async function main(
       return;
     }
     const separator = index > 0 ? '\n' : '';
-    if (args.format === 'latex') {
-      const tex = derivationToBeamer(c.derivation, {
-        ...renderOptions(args, lang),
-        layout: args.beamer ? 'frames' : 'align',
-      });
-      // a LaTeX comment names the input; a newline in it would end the comment
-      stdout.write(`${separator}% ${input.replace(/[\r\n]+/g, ' ')}\n${tex}\n`);
-    } else {
-      stdout.write(`${separator}${textReport(c, args, lang)}\n`);
-    }
+    if (args.format !== 'latex') stdout.write(`${separator}${textReport(c, args, lang)}\n`);
+    else if (args.standalone) latex.push(latexFor(input, c.derivation, args, lang));
+    else stdout.write(`${separator}${latexFor(input, c.derivation, args, lang)}\n`);
   });
+  if (args.standalone) stdout.write(`${beamerDocument(latex.join('\n\n'), args.aspect ?? '169')}\n`);
   return status;
 }

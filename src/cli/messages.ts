@@ -5,14 +5,18 @@ import type { UsageError } from './args';
 export const HELP: Bilingual = {
   de: `Quaternion Lab – Rechner für die Kommandozeile
 
-Aufruf: npm run --silent calc -- [--json | --latex [--beamer] | --text] [--lang de|en] AUSDRUCK...
+Aufruf: npm run --silent calc -- [--json | --latex [--beamer] [--standalone] | --text] [--lang de|en] AUSDRUCK...
 
   AUSDRUCK           ein Ausdruck der Quaternionen-Sprache, z. B. "(1 + j + k)(1 + i)"
                      oder "q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)"
   -                  liest einen Ausdruck pro Zeile von der Standardeingabe
   --text             Rechenweg und Ergebnis lesbar (Voreinstellung)
   --latex            der Rechenweg als LaTeX (align*) zum Einfügen in eine Beamer-Folie
-  --latex --beamer   ganze Beamer-Folien, eine pro Abschnitt, jede Zeile mit \\pause
+  --latex --beamer   ganze Beamer-Folien, eine pro Abschnitt: jede Zeile erscheint mit ihrer
+                     Erklärung auf der nächsten Überblendung (\\onslide), lange Zeilen umbrochen
+  --standalone       mit --latex: ein vollständiges Beamer-Dokument für pdflatex
+  --aspect 169|43    Seitenverhältnis der Folien, 16:9 oder 4:3 (ohne: Zeilen passen auf beide;
+                     --standalone nimmt 16:9)
   --json             ein JSON-Objekt pro Ausdruck und Zeile: {"input", "result", "steps"}
                      oder {"input", "error": {"message", "start", "end"}}
   --lang de|en       Sprache der Erklärungen und Meldungen (Voreinstellung: en)
@@ -27,14 +31,18 @@ Exit-Status: 0 gut, 1 mindestens ein Ausdruck fehlerhaft (die anderen werden tro
 2 falscher Aufruf.`,
   en: `Quaternion Lab – calculator for the command line
 
-Usage: npm run --silent calc -- [--json | --latex [--beamer] | --text] [--lang de|en] EXPRESSION...
+Usage: npm run --silent calc -- [--json | --latex [--beamer] [--standalone] | --text] [--lang de|en] EXPRESSION...
 
   EXPRESSION         an expression of the quaternion language, e.g. "(1 + j + k)(1 + i)"
                      or "q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)"
   -                  reads one expression per line from standard input
   --text             the working and the result, readably (default)
   --latex            the working as LaTeX (align*) to paste into a Beamer slide
-  --latex --beamer   whole Beamer frames, one per stage, each row revealed with \\pause
+  --latex --beamer   whole Beamer frames, one per stage: each row appears with its explanation
+                     on the next overlay (\\onslide), long rows broken into lines
+  --standalone       with --latex: a complete Beamer document for pdflatex
+  --aspect 169|43    the slides' aspect ratio, 16:9 or 4:3 (without: lines fit both;
+                     --standalone takes 16:9)
   --json             one JSON object per expression and line: {"input", "result", "steps"}
                      or {"input", "error": {"message", "start", "end"}}
   --lang de|en       language of explanations and messages (default: en)
@@ -73,8 +81,10 @@ export function usageMessage(error: UsageError, lang: Lang): string {
           ? `${error.first} und ${error.second} schließen einander aus`
           : `${error.first} and ${error.second} exclude each other`) + tail
       );
-    case 'beamer-needs-latex':
-      return (de ? '--beamer gibt es nur mit --latex' : '--beamer only works with --latex') + tail;
+    case 'beamer-needs-latex': {
+      const flag = error.flag ?? '--beamer';
+      return (de ? `${flag} gibt es nur mit --latex` : `${flag} only works with --latex`) + tail;
+    }
     case 'nothing-to-do':
       return (de ? 'kein Ausdruck angegeben' : 'no expression given') + tail;
   }

@@ -127,18 +127,44 @@ function stepOptions(st: Step, opts: Partial<DerivationLatexOptions>): Partial<R
   };
 }
 
-/** The rows of the aligned block (see derivation-layout.ts for how steps become rows). */
-export function derivationRows(der: Derivation, opts: Partial<DerivationLatexOptions> = {}): string[] {
+/** One row of the aligned block in parts, for renderers that lay the rows out themselves. */
+export type DerivationCells =
+  | { readonly kind: 'stage'; readonly heading: string }
+  | {
+      readonly kind: 'line';
+      /** `left op right`; left null: a continuation `op right`; op null: `right` alone */
+      readonly left: string | null;
+      readonly op: string | null;
+      readonly right: string;
+      /** the explanation of the row's last step, as plain text in the chosen language */
+      readonly explanation: string;
+    };
+
+/** The rows as cells (see derivation-layout.ts for how steps become rows). */
+export function derivationCells(der: Derivation, opts: Partial<RenderOptions> = {}): DerivationCells[] {
   const lang = opts.lang ?? 'en';
   const show = (d: Display, st: Step): string => displayToLatex(d, stepOptions(st, opts));
-  return derivationLayout(der).map((row) => {
-    if (row.kind === 'stage') return `& \\text{\\textbf{${latexText(row.step.stage?.[lang] ?? '')}}}`;
+  return derivationLayout(der).map((row): DerivationCells => {
+    if (row.kind === 'stage') return { kind: 'stage', heading: latexText(row.step.stage?.[lang] ?? '') };
     const last = row.steps[row.steps.length - 1]!;
-    const note = opts.explain ? ` && \\text{${latexText(last.explanation[lang])}}` : '';
-    const right = show(row.right.display, row.right.step);
-    if (row.op === null) return `${right}${note}`;
-    const left = row.left === null ? '' : `${show(row.left.display, row.left.step)} `;
-    return `${left}&${LATEX_STYLE.relation[row.op]} ${right}${note}`;
+    return {
+      kind: 'line',
+      left: row.left === null || row.op === null ? null : show(row.left.display, row.left.step),
+      op: row.op === null ? null : LATEX_STYLE.relation[row.op],
+      right: show(row.right.display, row.right.step),
+      explanation: last.explanation[lang],
+    };
+  });
+}
+
+/** The rows of the aligned block: `left &op right`, with `&& \text{explanation}` if asked for. */
+export function derivationRows(der: Derivation, opts: Partial<DerivationLatexOptions> = {}): string[] {
+  return derivationCells(der, opts).map((row) => {
+    if (row.kind === 'stage') return `& \\text{\\textbf{${row.heading}}}`;
+    const note = opts.explain ? ` && \\text{${latexText(row.explanation)}}` : '';
+    if (row.op === null) return `${row.right}${note}`;
+    const left = row.left === null ? '' : `${row.left} `;
+    return `${left}&${row.op} ${row.right}${note}`;
   });
 }
 
