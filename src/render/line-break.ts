@@ -2,7 +2,7 @@
  * Breaks a long line of LaTeX math into pieces that fit a width, the way one writes a long sum by
  * hand: before a `+` or `−` of the outermost sum, and only where that is not enough before a `·`
  * or `×` of the outermost product. A break is never inside braces (so never inside \frac, \sqrt or
- * a script), parentheses, `\left … \right` or an environment such as pmatrix. The pieces joined
+ * a script), parentheses, a norm, `\left … \right` or an environment such as pmatrix. The pieces joined
  * with one space are the line again; each piece after the first starts with its operator.
  */
 import { texWidth } from './tex-measure';
@@ -23,8 +23,19 @@ function afterDelimiter(tex: string, i: number): number {
   return j + (name ? name[0].length : 1);
 }
 
-/** Depth changes of a command: \left and \begin open, \right and \end close. */
-const COMMAND_DEPTH: Readonly<Record<string, number>> = { left: 1, right: -1, begin: 1, end: -1 };
+/** Depth changes of a command: \left, \begin and opening delimiters open, their partners close. */
+const COMMAND_DEPTH: Readonly<Record<string, number>> = {
+  left: 1,
+  right: -1,
+  begin: 1,
+  end: -1,
+  lVert: 1,
+  rVert: -1,
+  lvert: 1,
+  rvert: -1,
+  langle: 1,
+  rangle: -1,
+};
 
 export function breakPoints(tex: string): BreakPoints {
   const sums: number[] = [];

@@ -6,6 +6,7 @@ import { main } from '../../src/cli/main';
 import { calculate } from '../../src/symbolic/engine';
 import { formatError } from '../../src/i18n/errors';
 import { katexAccepts } from '../render/katex-check';
+import { alignBlocks } from '../render/beamer-check';
 
 async function run(argv: string[], stdin = ''): Promise<{ status: number; out: string; err: string }> {
   let out = '';
@@ -24,9 +25,6 @@ const jsonLines = (out: string): unknown[] =>
     .trim()
     .split('\n')
     .map((line) => JSON.parse(line) as unknown);
-
-const alignBlocks = (tex: string): string[] =>
-  (tex.match(/\\begin\{align\*\}[\s\S]*?\\end\{align\*\}/g) ?? []).map((b) => b.replace(/^\\pause\n/gm, ''));
 
 describe('--json', () => {
   it('prints one object per expression with result and steps', async () => {
@@ -143,7 +141,7 @@ describe('--latex', () => {
     for (const b of blocks) katexAccepts(b);
   });
 
-  it('--beamer prints frames with \\pause', async () => {
+  it('--beamer prints frames whose rows appear one per overlay, with explanations', async () => {
     const { status, out } = await run([
       '--latex',
       '--beamer',
@@ -152,10 +150,34 @@ describe('--latex', () => {
       'q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)',
     ]);
     expect(status).toBe(0);
-    expect(out).toMatch(/\\begin\{frame\}\{[^\n]+\}\n\\begin\{align\*\}/);
-    expect(out).toContain('\\pause');
+    expect(out).toMatch(/\\begin\{frame\}\{[^\n]+\}\n\\setlength[^\n]*\n\\begin\{align\*\}/);
+    expect(out).not.toContain('\\pause');
+    expect(out).not.toContain('\\documentclass');
+    expect(out).toContain('\\onslide<2->');
+    expect(out).toContain('\\intertext{\\small\\color{black!70}\\onslide<1->{Gegeben: q}}');
     expect(out.match(/\\begin\{frame\}/g)!.length).toBe(out.match(/\\end\{frame\}/g)!.length);
     for (const b of alignBlocks(out)) katexAccepts(b);
+  });
+
+  it('--standalone prints one complete document for all expressions, 16:9 unless --aspect says', async () => {
+    const { status, out, err } = await run([
+      '--latex',
+      '--standalone',
+      '--lang',
+      'en',
+      '1 + i',
+      '2 +',
+      'j*k',
+    ]);
+    expect(status).toBe(1);
+    expect(err).toContain('error: ');
+    expect(out.startsWith('\\documentclass[aspectratio=169]{beamer}\n')).toBe(true);
+    expect(out.trimEnd().endsWith('\\end{document}')).toBe(true);
+    expect(out.match(/\\begin\{document\}/g)).toHaveLength(1);
+    expect(out).toContain('% 1 + i\n\\begin{frame}');
+    expect(out).toContain('% j*k\n\\begin{frame}');
+    const four = await run(['--latex', '--standalone', '--aspect', '4:3', '1 + i']);
+    expect(four.out.startsWith('\\documentclass[aspectratio=43]{beamer}\n')).toBe(true);
   });
 });
 
@@ -164,6 +186,9 @@ describe('usage', () => {
     [['--foo', '1'], "unknown option '--foo'"],
     [['--json', '--latex', '1'], '--json and --latex exclude each other'],
     [['--beamer', '1'], '--beamer only works with --latex'],
+    [['--standalone', '1'], '--standalone only works with --latex'],
+    [['--json', '--aspect', '43', '1'], '--aspect only works with --latex'],
+    [['--latex', '--aspect', '21:9', '1'], "'21:9' is not a value for --aspect; allowed: 169, 43"],
     [['--lang', 'fr', '1'], "'fr' is not a value for --lang; allowed: de, en"],
     [['--lang'], "'--lang' needs a value"],
     [[], 'no expression given'],

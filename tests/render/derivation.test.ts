@@ -9,6 +9,7 @@ import { derivationToText } from '../../src/render/text';
 import { derivationToBeamer } from '../../src/render/beamer';
 import { derivationToJson } from '../../src/render/json';
 import { katexAccepts } from './katex-check';
+import { alignBlocks } from './beamer-check';
 import { conj, dotProd, e, mark, n, norm, prod, quat, rel, sqrt, sum } from './fixtures';
 
 const bi = (en: string, de: string) => ({ en, de });
@@ -146,43 +147,46 @@ describe('derivationToText', () => {
   });
 });
 
-/** The math of a Beamer fragment as KaTeX can check it: align* blocks without the \pause lines. */
-function alignBlocks(fragment: string): string[] {
-  return [...fragment.matchAll(/\\begin\{align\*\}[\s\S]*?\\end\{align\*\}/g)].map((m) =>
-    m[0].replace(/^\\pause\n/gm, ''),
-  );
-}
-
 describe('derivationToBeamer', () => {
+  const aligned = ROWS.map((r) => r.replace('&= ', '&{}= '));
+
   it('gives an align* block', () => {
     const tex = derivationToBeamer(DER, { lang: 'en' });
-    expect(tex).toBe(`\\begin{align*}\n${ROWS.join(' \\\\\n')}\n\\end{align*}`);
+    expect(tex).toBe(`\\begin{align*}\n${aligned.join(' \\\\\n')}\n\\end{align*}`);
     katexAccepts(tex);
   });
 
-  it('gives one frame per stage, each row revealed by \\pause, never \\htmlClass', () => {
+  it('gives one frame per stage, row n on overlay n with its explanation under it, never \\htmlClass', () => {
     const tex = derivationToBeamer(DER, { lang: 'de', layout: 'frames', marks: 'html' });
+    const explain = (n: number, text: string) =>
+      `\\intertext{\\small\\color{black!70}\\onslide<${n}->{${text}}}`;
+    const skips = '\\setlength{\\abovedisplayskip}{4pt}\\setlength{\\belowdisplayskip}{4pt}';
     expect(tex).toBe(
       [
         '\\begin{frame}{Produkt q$\\cdot$p}',
+        skips,
         '\\begin{align*}',
-        `${ROWS[0]} \\\\`,
-        '\\pause',
-        ROWS[1],
+        '\\onslide<1->{q \\cdot p} &\\onslide<1->{{}= (1 + 0i + j + k)(1 + i + 0j + 0k)} \\\\',
+        explain(1, 'Beide Faktoren als Summen schreiben.'),
+        ' &\\onslide<2->{{}= 1 + i + 2j} \\\\',
+        explain(2, 'result (de).'),
         '\\end{align*}',
         '\\end{frame}',
         '',
         '\\begin{frame}{Produkt q$\\cdot$p: Probe}',
+        skips,
         '\\begin{align*}',
-        `${ROWS[3]} \\\\`,
-        '\\pause',
-        `${ROWS[4]} \\\\`,
-        '\\pause',
-        ROWS[5],
+        '\\onslide<1->{\\lVert q \\rVert} &\\onslide<1->{{}= \\sqrt{3}} \\\\',
+        explain(1, 'check (de).'),
+        '\\onslide<2->{\\lVert p \\rVert} &\\onslide<2->{{}= \\sqrt{1 + 1}} \\\\',
+        explain(2, 'norm (de).'),
+        ' &\\onslide<3->{{}= \\sqrt{2}} \\\\',
+        explain(3, 'simplify (de).'),
         '\\end{align*}',
         '\\end{frame}',
       ].join('\n'),
     );
+    expect(tex).not.toContain('\\pause');
     const blocks = alignBlocks(tex);
     expect(blocks).toHaveLength(2);
     for (const block of blocks) katexAccepts(block);

@@ -10,6 +10,7 @@ import { derivationToBeamer } from '../../src/render/beamer';
 import { derivationToText } from '../../src/render/text';
 import { derivationToJson, valueToJson } from '../../src/render/json';
 import { katexAccepts } from './katex-check';
+import { alignBlocks } from './beamer-check';
 
 const MORE = [
   '(1 + j + k)(1 + i)',
@@ -45,8 +46,8 @@ describe('renderers on the engine’s derivations', () => {
     }
     const frames = derivationToBeamer(c.derivation, { lang: 'de', layout: 'frames' });
     expect(frames).not.toContain('htmlClass');
-    for (const block of frames.match(/\\begin\{align\*\}[\s\S]*?\\end\{align\*\}/g) ?? [])
-      katexAccepts(block.replace(/^\\pause\n/gm, ''));
+    for (const block of alignBlocks(frames)) katexAccepts(block);
+    katexAccepts(derivationToBeamer(c.derivation, { lang: 'en', layout: 'align' }));
     for (const title of frames.match(/^\\begin\{frame\}\{(.*)\}$/gm) ?? [])
       katexAccepts(`\\text{${title.slice('\\begin{frame}{'.length, -1)}}`);
     const json = valueToJson(c.value);
