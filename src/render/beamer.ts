@@ -51,7 +51,7 @@ function roomBelow(title: string, slide: Slide): number {
 }
 
 /** A left side wider than this share of the line goes on a line of its own. */
-const LEFT_SHARE = 0.3;
+const LEFT_SHARE = 0.25;
 
 const CONTINUED: Bilingual = { de: 'Forts.', en: 'cont.' };
 

@@ -11,6 +11,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main';
 import { calculate } from '../../src/symbolic/engine';
 import { latexText } from '../../src/render/latex-text';
+import { beamerDocument, derivationToBeamer } from '../../src/render/beamer';
 import type { Lang } from '../../src/i18n/lang';
 
 const EXAMPLES = [
@@ -196,5 +197,26 @@ describe.skipIf(!haveTools)('Beamer PDF of the paper’s examples', () => {
       expect(index).toBe(pages);
     },
     240_000,
+  );
+
+  it.each(['169', '43'] as const)(
+    'aspect %s: the Copy LaTeX align* block is as wide as a frame at most',
+    (aspect) => {
+      const dir = mkdtempSync(join(tmpdir(), 'qlab-beamer-'));
+      dirs.push(dir);
+      // the block is made for a slide of any shape, so it has no aspect option here
+      const frames = EXAMPLES.map((e) => {
+        const c = calculate(e);
+        if (!c.ok) throw new Error(e);
+        return `\\begin{frame}{${latexText(e)}}\n${derivationToBeamer(c.derivation, { lang: 'de' })}\n\\end{frame}`;
+      });
+      const { log, words } = compile(dir, 'align', beamerDocument(frames.join('\n\n'), aspect));
+      expect(log).not.toMatch(/Overfull \\hbox/);
+      const width = aspect === '169' ? 453.54 : 362.84;
+      for (const page of words)
+        for (const w of page.slice(1))
+          expect(w.xMax, w.text).toBeLessThanOrEqual(width - TEXT_MARGIN + SLACK);
+    },
+    120_000,
   );
 });
