@@ -84,8 +84,9 @@ export function latexText(text: string): string {
     if (math !== '') out += `$${math}$`;
     math = '';
   };
-  for (const c of text) {
-    const m = isPlainTextChar(c) ? null : mathChar(c);
+  // a letter with a combining hat (n̂, the unit axis) is one math symbol
+  for (const c of text.match(/[A-Za-z]\u0302|[^]/gu) ?? []) {
+    const m = c.endsWith('\u0302') ? `\\hat{${c[0]}}` : isPlainTextChar(c) ? null : mathChar(c);
     if (m !== null) {
       // a superscript after a superscript joins it: ⁻¹ → ^{-1}
       const joinsScript =

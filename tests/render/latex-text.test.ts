@@ -12,6 +12,7 @@ const CASES: readonly (readonly [string, string])[] = [
   ['i × j ≠ j × i', 'i $\\times$ j $\\neq$ j $\\times$ i'],
   ['emoji 😀', 'emoji ?'],
   ['Probe (§3.3)', 'Probe (\\textmd{\\S}3.3)'],
+  ['Achse n\u0302 = v/|v|, n\u0302·p', 'Achse $\\hat{n}$ = v/|v|, $\\hat{n}\\cdot$p'],
 ];
 
 describe('latexText', () => {
