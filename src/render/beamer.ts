@@ -138,20 +138,32 @@ function blockHeight(block: Block, slide: Slide): number {
   return math + lines * 12 + 8;
 }
 
-/** Consecutive blocks, as many as fit on one slide (always at least one). */
-function splitByHeight(blocks: readonly Block[], slide: Slide, room: number): Block[][] {
-  const frames: Block[][] = [];
+/** Consecutive rows, as many as fit on one slide (always at least one), measured as laid out. */
+function splitByHeight(rows: readonly LineCells[], slide: Slide, room: number): LineCells[][] {
+  const laidOut = blocks(rows, leftColumnWidth(rows, slide), slide);
+  const parts: LineCells[][] = [];
   let used = Infinity;
-  for (const b of blocks) {
-    const h = blockHeight(b, slide);
+  rows.forEach((row, i) => {
+    const h = blockHeight(laidOut[i]!, slide);
     if (used + h > room) {
-      frames.push([]);
+      parts.push([]);
       used = 0;
     }
-    frames[frames.length - 1]!.push(b);
+    parts[parts.length - 1]!.push(row);
     used += h;
-  }
-  return frames;
+  });
+  return parts;
+}
+
+/**
+ * A frame that goes on with `= …` repeats the left side the chain of equations is about
+ * (`q · q' = …`), so that its first line says what it is equal to.
+ */
+function withSubject(part: readonly LineCells[], before: readonly LineCells[]): LineCells[] {
+  const [first, ...rest] = part;
+  if (first === undefined || first.left !== null || first.op === null) return [...part];
+  const subject = [...before].reverse().find((r) => r.left !== null)?.left ?? null;
+  return [{ ...first, left: subject }, ...rest];
 }
 
 /** A stage: its heading (none before the first) and its rows. */
@@ -204,12 +216,15 @@ function frames(der: Derivation, opts: Partial<BeamerOptions>): string {
   return stages(derivationCells(der, { ...opts, marks: 'none' }))
     .flatMap((s) => {
       const stageTitle = s.heading === null ? title : `${title}: ${s.heading}`;
-      const stageBlocks = blocks(s.rows, leftColumnWidth(s.rows, slide), slide);
       const continued = `${stageTitle} (${CONTINUED[lang]})`;
       // the longer title of a continuation frame for all, so that the first does not take more
-      return splitByHeight(stageBlocks, slide, roomBelow(continued, slide)).map((part, i) => {
+      const parts = splitByHeight(s.rows, slide, roomBelow(continued, slide));
+      let done = 0;
+      return parts.map((part, i) => {
+        const rows = withSubject(part, s.rows.slice(0, done));
+        done += part.length;
         const frameTitle = i === 0 ? stageTitle : continued;
-        return `\\begin{frame}{${frameTitle}}\n${frameBody(part)}\n\\end{frame}`;
+        return `\\begin{frame}{${frameTitle}}\n${frameBody(blocks(rows, leftColumnWidth(rows, slide), slide))}\n\\end{frame}`;
       });
     })
     .join('\n\n');
