@@ -11,6 +11,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main';
 import { calculate } from '../../src/symbolic/engine';
 import { latexText } from '../../src/render/latex-text';
+import type { Aspect } from '../../src/render/beamer';
 import { beamerDocument, derivationToBeamer } from '../../src/render/beamer';
 import type { Lang } from '../../src/i18n/lang';
 
@@ -56,12 +57,18 @@ const letters = (s: string): string =>
     .replace(/[^\p{L}\p{N}]/gu, '')
     .toLowerCase();
 
-async function standalone(aspect: string, lang: Lang): Promise<string> {
+/**
+ * The slides from the command line: made for this aspect ratio (`--standalone --aspect`), or the
+ * frames a lecturer pastes into a deck of unknown shape (`--beamer` alone) in a document of ours.
+ */
+async function slides(aspect: Aspect, lang: Lang, made: 'for it' | 'for any'): Promise<string> {
   let out = '';
-  const argv = ['--latex', '--standalone', '--aspect', aspect, '--lang', lang, ...EXAMPLES];
-  const status = await main(argv, '', { write: (s: string) => (out += s) });
+  const flags = made === 'for it' ? ['--standalone', '--aspect', aspect] : ['--beamer'];
+  const status = await main(['--latex', ...flags, '--lang', lang, ...EXAMPLES], '', {
+    write: (s: string) => (out += s),
+  });
   expect(status).toBe(0);
-  return out;
+  return made === 'for it' ? out : beamerDocument(out, aspect);
 }
 
 function framesOf(tex: string): Frame[] {
@@ -127,16 +134,18 @@ afterAll(() => dirs.forEach((d) => rmSync(d, { recursive: true, force: true })))
 
 describe.skipIf(!haveTools)('Beamer PDF of the paper’s examples', () => {
   it.each([
-    ['169', 'de'],
-    ['169', 'en'],
-    ['43', 'de'],
-    ['43', 'en'],
+    ['169', 'de', 'for it'],
+    ['169', 'en', 'for it'],
+    ['43', 'de', 'for it'],
+    ['43', 'en', 'for it'],
+    ['169', 'en', 'for any'],
+    ['43', 'de', 'for any'],
   ] as const)(
-    'aspect %s, %s: overlays reveal the rows in order with their explanations, all inside the slide',
-    async (aspect, lang) => {
+    'aspect %s, %s, frames made %s: overlays reveal the rows in order with their explanations, all inside the slide',
+    async (aspect, lang, made) => {
       const dir = mkdtempSync(join(tmpdir(), 'qlab-beamer-'));
       dirs.push(dir);
-      const tex = await standalone(aspect, lang);
+      const tex = await slides(aspect, lang, made);
       const frames = framesOf(tex);
       const { log, pages, words } = compile(dir, 'slides', tex);
       expect(log).not.toMatch(/Overfull \\[hv]box/);
