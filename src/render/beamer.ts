@@ -36,11 +36,13 @@ interface Slide {
 }
 
 const FONT_PT = 11;
+/** the share of the text width the math may take: room for the estimate's error */
+const SAFETY = 0.95;
 const SLIDES: Readonly<Record<Aspect, Slide>> = {
   // 160 mm × 90 mm
-  '169': { width: (0.95 * (453.54 - 56.69)) / FONT_PT, height: 172, titleWidth: 453.54 - 17 },
+  '169': { width: (SAFETY * (453.54 - 56.69)) / FONT_PT, height: 172, titleWidth: 453.54 - 17 },
   // 128 mm × 96 mm
-  '43': { width: (0.95 * (362.84 - 56.69)) / FONT_PT, height: 188, titleWidth: 362.84 - 17 },
+  '43': { width: (SAFETY * (362.84 - 56.69)) / FONT_PT, height: 188, titleWidth: 362.84 - 17 },
 };
 const ANY_SLIDE: Slide = { ...SLIDES['43'], height: SLIDES['169'].height };
 
@@ -126,33 +128,55 @@ function rowLines(row: LineCells, leftWidth: number, slide: Slide): Line[] {
   ]);
 }
 
-/** Estimated height in pt: the lines (at least a baseline apart, plus \jot) and the explanation. */
-function blockHeight(block: Block, slide: Slide): number {
+/**
+ * Estimated height in pt: the lines (at least a baseline apart, plus \jot) and the explanation,
+ * set in a line `explanationWidth` pt wide.
+ */
+function blockHeight(block: Block, explanationWidth: number): number {
   const math = block.lines.reduce((h, l) => {
     const em = Math.max(texExtent(l.left).height, texExtent(l.right).height);
     return h + Math.max(13.6, em * FONT_PT + 2) + 3;
   }, 0);
   if (block.explanation === '') return math;
   // \small: 10pt on 12pt lines, about 5.2pt a character; the two display skips around it
-  const lines = Math.ceil((block.explanation.length * 5.2) / (slide.width * FONT_PT));
+  const lines = Math.ceil((block.explanation.length * 5.2) / explanationWidth);
   return math + lines * 12 + 8;
 }
 
-/** Consecutive rows, as many as fit on one slide (always at least one), measured as laid out. */
-function splitByHeight(rows: readonly LineCells[], slide: Slide, room: number): LineCells[][] {
-  const laidOut = blocks(rows, leftColumnWidth(rows, slide), slide);
-  const parts: LineCells[][] = [];
-  let used = Infinity;
-  rows.forEach((row, i) => {
-    const h = blockHeight(laidOut[i]!, slide);
-    if (used + h > room) {
-      parts.push([]);
-      used = 0;
-    }
-    parts[parts.length - 1]!.push(row);
-    used += h;
-  });
-  return parts;
+/** A frame's rows laid out, with the indent of its explanations and its estimated height in pt. */
+interface FrameLayout {
+  readonly blocks: readonly Block[];
+  readonly indent: number;
+  readonly height: number;
+}
+
+/**
+ * The rows aligned after the widest short left side. align* centres the block of math, so the
+ * explanations start where the block does: under the math, not at the slide's edge.
+ */
+function layOut(rows: readonly LineCells[], slide: Slide): FrameLayout {
+  const leftWidth = leftColumnWidth(rows, slide);
+  const laidOut = blocks(rows, leftWidth, slide);
+  const rightWidth = Math.max(0, ...laidOut.flatMap((b) => b.lines.map((l) => texWidth(l.right))));
+  const text = slide.width / SAFETY;
+  const indent = (Math.max(0, text - leftWidth - rightWidth) / 2) * FONT_PT;
+  const explanationWidth = text * FONT_PT - indent;
+  const height = laidOut.reduce((h, b) => h + blockHeight(b, explanationWidth), 0);
+  return { blocks: laidOut, indent, height };
+}
+
+/** The stage's rows in frames, each with as many rows as fit below its title (at least one). */
+function splitByHeight(rows: readonly LineCells[], slide: Slide, room: number): FrameLayout[] {
+  const frames: FrameLayout[] = [];
+  let start = 0;
+  while (start < rows.length) {
+    const part = (end: number): LineCells[] => withSubject(rows.slice(start, end), rows.slice(0, start));
+    let end = start + 1;
+    while (end < rows.length && layOut(part(end + 1), slide).height <= room) end++;
+    frames.push(layOut(part(end), slide));
+    start = end;
+  }
+  return frames;
 }
 
 /**
@@ -194,12 +218,14 @@ function blocks(rows: readonly LineCells[], leftWidth: number, slide: Slide): Bl
 const onslide = (n: number, tex: string): string => (tex === '' ? '' : `\\onslide<${n}->{${tex}}`);
 
 /** A frame's align*: block n appears on overlay n, its lines and its explanation. */
-function frameBody(frameBlocks: readonly Block[]): string {
-  const rows = frameBlocks.flatMap((b, i) => {
+function frameBody(frame: FrameLayout): string {
+  const indent = frame.indent >= 1 ? `\\leftskip=${frame.indent.toFixed(1)}pt` : '';
+  const rows = frame.blocks.flatMap((b, i) => {
     const n = i + 1;
     const lines = b.lines.map((l) => `${onslide(n, l.left)} &${onslide(n, l.right)} \\\\`);
     if (b.explanation === '') return lines;
-    return [...lines, `\\intertext{\\small\\color{black!70}${onslide(n, latexText(b.explanation))}}`];
+    const explanation = onslide(n, latexText(b.explanation));
+    return [...lines, `\\intertext{\\small\\color{black!70}${indent}${explanation}}`];
   });
   // without an explanation after it, the last line must not end in \\ (an empty line would follow)
   const last = rows.length - 1;
@@ -218,13 +244,9 @@ function frames(der: Derivation, opts: Partial<BeamerOptions>): string {
       const stageTitle = s.heading === null ? title : `${title}: ${s.heading}`;
       const continued = `${stageTitle} (${CONTINUED[lang]})`;
       // the longer title of a continuation frame for all, so that the first does not take more
-      const parts = splitByHeight(s.rows, slide, roomBelow(continued, slide));
-      let done = 0;
-      return parts.map((part, i) => {
-        const rows = withSubject(part, s.rows.slice(0, done));
-        done += part.length;
+      return splitByHeight(s.rows, slide, roomBelow(continued, slide)).map((frame, i) => {
         const frameTitle = i === 0 ? stageTitle : continued;
-        return `\\begin{frame}{${frameTitle}}\n${frameBody(blocks(rows, leftColumnWidth(rows, slide), slide))}\n\\end{frame}`;
+        return `\\begin{frame}{${frameTitle}}\n${frameBody(frame)}\n\\end{frame}`;
       });
     })
     .join('\n\n');

@@ -154,7 +154,9 @@ describe('--latex', () => {
     expect(out).not.toContain('\\pause');
     expect(out).not.toContain('\\documentclass');
     expect(out).toContain('\\onslide<2->');
-    expect(out).toContain('\\intertext{\\small\\color{black!70}\\onslide<1->{Gegeben: q}}');
+    expect(out).toMatch(
+      /\\intertext\{\\small\\color\{black!70\}(\\leftskip=[\d.]+pt)?\\onslide<1->\{Gegeben: q\}\}/,
+    );
     expect(out.match(/\\begin\{frame\}/g)!.length).toBe(out.match(/\\end\{frame\}/g)!.length);
     for (const b of alignBlocks(out)) katexAccepts(b);
   });

@@ -157,7 +157,11 @@ describe('derivationToBeamer', () => {
   });
 
   it('gives one frame per stage, row n on overlay n with its explanation under it, never \\htmlClass', () => {
-    const tex = derivationToBeamer(DER, { lang: 'de', layout: 'frames', marks: 'html' });
+    const raw = derivationToBeamer(DER, { lang: 'de', layout: 'frames', marks: 'html' });
+    // explanations start where the centred math does: an indent from the estimated widths
+    const indents = raw.match(/\\intertext\{\\small\\color\{black!70\}\\leftskip=\d+\.\dpt\\onslide/g);
+    expect(indents).toHaveLength(5);
+    const tex = raw.replace(/\\leftskip=\d+\.\dpt/g, '');
     const explain = (n: number, text: string) =>
       `\\intertext{\\small\\color{black!70}\\onslide<${n}->{${text}}}`;
     const skips = '\\setlength{\\abovedisplayskip}{4pt}\\setlength{\\belowdisplayskip}{4pt}';
