@@ -25,8 +25,9 @@ export interface BeamerOptions extends DerivationLatexOptions {
 
 /**
  * Room for the math on a Beamer slide at the default 11pt: the text width (paper width less the
- * two 1 cm margins) in em, kept 5% short for the estimate's error, and the height below the frame
- * title in pt, less a margin at the bottom.
+ * two 1 cm margins) in em, kept short by SAFETY for the estimate's error, and the height in pt
+ * below a one-line frame title (pdflatex overfills a frame at about 182pt on 16:9 and 200pt on
+ * 4:3; these keep 10pt of that for the estimate's error).
  */
 interface Slide {
   readonly width: number;
