@@ -8,6 +8,7 @@ import 'reveal.js/reveal.css';
 import 'reveal.js/theme/white.css';
 import './deck.css';
 import { connectEmbed, type EmbedConnection } from '../embed/host';
+import { applyChanges, readState, stateChanges } from '../ui/url-state';
 
 type Lang = 'de' | 'en';
 
@@ -22,7 +23,7 @@ const FRAME_TITLE: Record<Lang, string> = {
 
 /** The deck's language: ?lang=en, else German (the course's language). */
 function deckLang(): Lang {
-  return new URLSearchParams(location.search).get('lang') === 'en' ? 'en' : 'de';
+  return readState(location.search).lang === 'en' ? 'en' : 'de';
 }
 
 /**
@@ -30,14 +31,19 @@ function deckLang(): Lang {
  * and in dist/), so the deck works from any host and sub-path.
  */
 function embedSrc(section: HTMLElement, lang: Lang): string {
-  const params = new URLSearchParams({ embed: '1', view: section.dataset.qlabView ?? 'calc', lang });
-  params.set('theme', 'light');
-  if (section.dataset.qlabExpr !== undefined) params.set('expr', section.dataset.qlabExpr);
-  if (section.hasAttribute('data-qlab-steps')) {
+  const { view } = readState(new URLSearchParams({ view: section.dataset.qlabView ?? 'calc' }));
+  const expr = section.dataset.qlabExpr;
+  const changes = stateChanges({
+    embed: true,
+    view,
+    lang,
+    theme: 'light',
+    ...(expr === undefined ? {} : { expr }),
     // The derivation alone, one step at a time: the deck's fragments are its controls.
-    params.set('mode', 'step');
-    params.set('show', 'derivation');
-  }
+    ...(section.hasAttribute('data-qlab-steps') ? ({ mode: 'step', show: 'derivation' } as const) : {}),
+  });
+  const params = applyChanges(new URLSearchParams(), changes);
+  // The slide's own view parameters (axis=…&angle=…), as the deck's author wrote them.
   for (const [name, value] of new URLSearchParams(section.dataset.qlabParams ?? '')) params.set(name, value);
   return `../../index.html?${params.toString()}`;
 }

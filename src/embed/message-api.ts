@@ -28,17 +28,16 @@ export interface EmbedTarget {
 /** The few parts of `window` the API uses (so tests can hand in a fake one). */
 export interface MessageWindow {
   readonly parent: { postMessage(message: unknown, targetOrigin: string): void };
-  readonly location: { readonly search: string };
   addEventListener(type: 'message', listener: (event: MessageEvent) => void): void;
   removeEventListener(type: 'message', listener: (event: MessageEvent) => void): void;
 }
 
 export interface MessageApiOptions {
   /**
-   * Origins whose pages may send commands, e.g. `['https://slides.example.org']`; `'*'` allows any.
-   * Default: the `?origin=` URL parameter (comma-separated for several) when present, else any.
+   * Origins whose pages may send commands, e.g. `['https://slides.example.org']`; `['*']` allows any.
+   * The app takes them from its `?origin=` URL parameter (src/ui/url-state.ts).
    */
-  readonly allowedOrigins?: readonly string[];
+  readonly allowedOrigins: readonly string[];
   /** The window to listen on; the real one by default. */
   readonly window?: MessageWindow;
 }
@@ -48,17 +47,6 @@ export interface MessageApi {
   detach(): void;
   /** Tells the host the current state (call it after the user stepped or typed in the embed). */
   notify(): void;
-}
-
-/** The origins from `?origin=a,b`, or null when the parameter is absent or empty. */
-export function originsFromUrl(search: string): string[] | null {
-  const raw = new URLSearchParams(search).get('origin');
-  if (raw === null) return null;
-  const origins = raw
-    .split(',')
-    .map((origin) => origin.trim())
-    .filter((origin) => origin !== '');
-  return origins.length > 0 ? origins : null;
 }
 
 function run(target: EmbedTarget, command: EmbedCommand): void {
@@ -80,11 +68,11 @@ function run(target: EmbedTarget, command: EmbedCommand): void {
 
 /**
  * Listens for the host's commands on `window` and answers each with `{ type: 'qlab:state', … }`.
- * @example const api = attachMessageApi(view); … api.notify(); … api.detach();
+ * @example const api = attachMessageApi(view, { allowedOrigins: ['*'] }); … api.notify(); … api.detach();
  */
-export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions = {}): MessageApi {
+export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions): MessageApi {
   const win = options.window ?? (window as unknown as MessageWindow);
-  const allowed = options.allowedOrigins ?? originsFromUrl(win.location.search) ?? ['*'];
+  const allowed = options.allowedOrigins;
   const anyOrigin = allowed.includes('*');
   // Whom notify() may tell: the origins that have sent a command, and the ones named explicitly
   // (a postMessage to a named origin is dropped by the browser unless the parent has that origin).

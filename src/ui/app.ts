@@ -4,7 +4,7 @@ import { isLang, langFromNavigator, type Lang } from '../i18n/lang';
 import { shell, viewTitles } from '../i18n/shell-strings';
 import { h } from './dom';
 import { safeStorageGet, safeStorageSet } from './storage';
-import { readState, writeState, type AppState, type ViewName } from './url-state';
+import { applyChanges, readState, writeState, type AppState, type ViewName } from './url-state';
 import type { MountView, ViewHandle } from './view-contract';
 import { loadView } from './view-registry';
 
@@ -55,12 +55,7 @@ export function startApp(root: HTMLElement): void {
           params: new URLSearchParams(location.search),
           embedded: state.embed,
           setParams(changes) {
-            const params = new URLSearchParams(location.search);
-            for (const [name, value] of Object.entries(changes)) {
-              if (value === null) params.delete(name);
-              else params.set(name, value);
-            }
-            const query = params.toString();
+            const query = applyChanges(new URLSearchParams(location.search), changes).toString();
             history.replaceState(null, '', query ? `?${query}` : location.pathname);
           },
         });

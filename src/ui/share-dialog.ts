@@ -3,14 +3,12 @@
 import { h } from './dom';
 import type { Lang } from '../i18n/lang';
 import { share } from '../i18n/share-strings';
+import { applyChanges, stateChanges, type ParamChanges } from './url-state';
 
 /** The page's address with `changes` applied (null removes a parameter). */
-export function currentUrl(changes: Record<string, string | null> = {}): string {
+export function currentUrl(changes: ParamChanges = {}): string {
   const url = new URL(location.href);
-  for (const [name, value] of Object.entries(changes)) {
-    if (value === null) url.searchParams.delete(name);
-    else url.searchParams.set(name, value);
-  }
+  applyChanges(url.searchParams, changes);
   return url.href;
 }
 
@@ -46,7 +44,7 @@ function copyField(label: string, value: string, multiline: boolean, lang: Lang)
 
 /** Opens the dialog (a native <dialog>: Escape closes it, focus is trapped and returned). */
 export function openShareDialog(lang: Lang, title: string): void {
-  const embedUrl = currentUrl({ embed: '1' });
+  const embedUrl = currentUrl(stateChanges({ embed: true }));
   const close = h('button', { type: 'button', class: 'copy' }, share.close[lang]);
   const dialog = h(
     'dialog',

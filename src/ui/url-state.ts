@@ -1,6 +1,27 @@
 // The app's state lives in the URL, so that a reload, a shared link or a lecture slide shows the same
-// thing. This module is the one place that knows the parameter names and their defaults.
+// thing. This module is the one place that knows the parameter names and their defaults: the app's
+// (view, lang, expr, …) and the views' own (axis, alpha, keys, a, …). Views read and write their
+// parameters through the functions here; the number and vector formats come from
+// src/scene/view-params.ts, which knows no names.
+//
+// Reading never throws: a missing or malformed value falls back to the default.
 import { isLang, type Lang } from '../i18n/lang';
+import { lengthVec3, radToDeg, type Vec3 } from '../math';
+import { UNITS, type SignedUnit, type Unit } from '../scene/hamilton-model';
+import {
+  DEFAULT_KEYS,
+  DEFAULT_ROTATION,
+  formatKeys,
+  formatNumber,
+  formatVec3,
+  parseKeys,
+  parseNumber,
+  parseVec3,
+  type EulerDegrees,
+} from '../scene/view-params';
+
+/** Changes for `ViewContext.setParams`: a value per parameter name, null to remove it. */
+export type ParamChanges = Record<string, string | null>;
 
 export const VIEWS = [
   'calc',
@@ -82,6 +103,43 @@ export function readState(search: string | URLSearchParams): AppState {
 }
 
 /**
+ * The parameters for `changes` of the app state, ready for `setParams` or a link: a value equal to
+ * its default becomes null (removed), so that shared links stay short.
+ */
+export function stateChanges(changes: Partial<AppState>): ParamChanges {
+  const out: ParamChanges = {};
+  const set = (name: string, value: string | null | undefined, fallback: string | null) => {
+    if (value !== undefined) out[name] = value === fallback ? null : value;
+  };
+  const bool = (value: boolean | undefined) => (value === undefined ? undefined : value ? '1' : null);
+  set('view', changes.view, DEFAULT_STATE.view);
+  set('lang', changes.lang, null);
+  set('expr', changes.expr, null);
+  set('notation', changes.notation, DEFAULT_STATE.notation);
+  set('numbers', changes.numbers, DEFAULT_STATE.numbers);
+  set('mode', changes.mode, DEFAULT_STATE.mode);
+  set(
+    'step',
+    changes.step === undefined ? undefined : changes.step === null ? null : String(changes.step),
+    null,
+  );
+  set('embed', bool(changes.embed), null);
+  set('present', bool(changes.present), null);
+  set('theme', changes.theme, DEFAULT_STATE.theme);
+  set('show', changes.show, DEFAULT_STATE.show);
+  return out;
+}
+
+/** Applies parameter changes to `params` (null removes a parameter); returns `params`. */
+export function applyChanges(params: URLSearchParams, changes: ParamChanges): URLSearchParams {
+  for (const [name, value] of Object.entries(changes)) {
+    if (value === null) params.delete(name);
+    else params.set(name, value);
+  }
+  return params;
+}
+
+/**
  * Writes the state's non-default values into `params` (which may hold a view's own parameters, kept
  * as they are). Defaults are left out so that shared links stay short.
  */
@@ -89,20 +147,173 @@ export function writeState(
   state: AppState,
   params: URLSearchParams = new URLSearchParams(),
 ): URLSearchParams {
-  const set = (name: string, value: string | null, fallback: string | null) => {
-    if (value === null || value === fallback) params.delete(name);
-    else params.set(name, value);
+  return applyChanges(params, stateChanges(state));
+}
+
+/** The query string of a link that opens `expr` in the calculator. */
+export function calculatorQuery(expr: string, lang: Lang): string {
+  return new URLSearchParams({ view: 'calc', lang, expr }).toString();
+}
+
+/**
+ * The origins whose pages may drive an embed (`?origin=a,b`), or null when the parameter is absent
+ * or empty (then any origin may).
+ */
+export function readEmbedOrigins(params: URLSearchParams): string[] | null {
+  const raw = params.get('origin');
+  if (raw === null) return null;
+  const origins = raw
+    .split(',')
+    .map((origin) => origin.trim())
+    .filter((origin) => origin !== '');
+  return origins.length > 0 ? origins : null;
+}
+
+// ---- The 3D views (angles in degrees, vectors as `x,y,z`, decimal point `.`) ----
+
+/** A 3D view's camera: `cam` (every view), `qcam` (the gimbal view's quaternion scene). */
+export type CameraParam = 'cam' | 'qcam';
+
+/** Camera position from `cam`, null when absent, malformed or at the origin (no view direction). */
+export function readCamera(params: URLSearchParams): Vec3 | null {
+  const cam = parseVec3(params.get('cam'));
+  return cam && lengthVec3(cam) > 1e-6 ? cam : null;
+}
+
+/** The gimbal view's second camera, `qcam`, null when absent or malformed. */
+export function readQuatCamera(params: URLSearchParams): Vec3 | null {
+  return parseVec3(params.get('qcam'));
+}
+
+/** The change that remembers a camera position (already formatted `x,y,z`). */
+export function cameraChange(param: CameraParam, position: string): ParamChanges {
+  return { [param]: position };
+}
+
+export interface RotationSettings {
+  /** Rotation axis (not necessarily unit length, never zero). */
+  readonly axis: Vec3;
+  /** Angle in degrees, counter-clockwise about the axis by the right-hand rule. */
+  readonly angleDeg: number;
+  readonly point: Vec3;
+  /** Run the turn once when opened (`play=1`). */
+  readonly play: boolean;
+}
+
+/** The rotation view: `axis=0,0,-1&angle=60&point=0,2,6&play=1`. */
+export function readRotationParams(params: URLSearchParams): RotationSettings {
+  const axis = parseVec3(params.get('axis'));
+  return {
+    axis: axis && lengthVec3(axis) > 0 ? axis : DEFAULT_ROTATION.axis,
+    angleDeg: parseNumber(params.get('angle'), DEFAULT_ROTATION.angleDeg, -720, 720),
+    point: parseVec3(params.get('point')) ?? DEFAULT_ROTATION.point,
+    play: params.get('play') === '1',
   };
-  set('view', state.view, DEFAULT_STATE.view);
-  set('lang', state.lang, null);
-  set('expr', state.expr, null);
-  set('notation', state.notation, DEFAULT_STATE.notation);
-  set('numbers', state.numbers, DEFAULT_STATE.numbers);
-  set('mode', state.mode, DEFAULT_STATE.mode);
-  set('step', state.step === null ? null : String(state.step), null);
-  set('embed', state.embed ? '1' : null, null);
-  set('present', state.present ? '1' : null, null);
-  set('theme', state.theme, DEFAULT_STATE.theme);
-  set('show', state.show, DEFAULT_STATE.show);
-  return params;
+}
+
+export function rotationChanges(r: Omit<RotationSettings, 'play'>): ParamChanges {
+  return { axis: formatVec3(r.axis), angle: formatNumber(r.angleDeg), point: formatVec3(r.point) };
+}
+
+/** What the calculator knows about a rotation q·p·q*: axis, angle in RADIANS, the point. */
+export interface RotationLink {
+  readonly axis: Vec3;
+  readonly angle: number;
+  readonly point: Vec3;
+}
+
+/**
+ * The parameters that open the rotation view on this rotation, e.g. for a link
+ * `?` + new URLSearchParams(rotationViewParams(r)). The calculator calls this.
+ * @example rotationViewParams({ axis: vec3(0, 0, -1), angle: Math.PI / 3, point: vec3(0, 2, 6) })
+ *   // { view: 'rotation', axis: '0,0,-1', angle: '60', point: '0,2,6' }
+ */
+export function rotationViewParams(r: RotationLink): Record<string, string> {
+  return {
+    view: 'rotation',
+    axis: formatVec3(r.axis),
+    angle: formatNumber(radToDeg(r.angle)),
+    point: formatVec3(r.point),
+  };
+}
+
+/** The query string that opens the rotation view on `r` and turns it once. */
+export function rotationViewQuery(r: RotationLink, lang: Lang): string {
+  return new URLSearchParams({ ...rotationViewParams(r), lang, play: '1' }).toString();
+}
+
+/** The gimbal view: `alpha=…&beta=…&gamma=…`, clamped to the sliders' ranges. */
+export function readGimbalParams(params: URLSearchParams): EulerDegrees {
+  return {
+    alpha: parseNumber(params.get('alpha'), 30, -180, 180),
+    beta: parseNumber(params.get('beta'), 20, -90, 90),
+    gamma: parseNumber(params.get('gamma'), 20, -180, 180),
+  };
+}
+
+export function gimbalChanges(angles: EulerDegrees): ParamChanges {
+  return {
+    alpha: formatNumber(angles.alpha),
+    beta: formatNumber(angles.beta),
+    gamma: formatNumber(angles.gamma),
+  };
+}
+
+export interface InterpolationSettings {
+  readonly keys: readonly EulerDegrees[];
+  /** Position in [0, 1] from the first key (0) to the last (1). */
+  readonly t: number;
+  readonly play: boolean;
+  /** Seconds for one run from the first to the last key. */
+  readonly duration: number;
+}
+
+/** The interpolation view: `keys=a,b,g;a,b,g;…`, `t=0..1`, `play=0|1`, `dur=seconds`. */
+export function readInterpolationParams(params: URLSearchParams): InterpolationSettings {
+  return {
+    keys: parseKeys(params.get('keys')) ?? DEFAULT_KEYS,
+    t: parseNumber(params.get('t'), 0, 0, 1),
+    play: params.get('play') !== '0',
+    duration: parseNumber(params.get('dur'), 6, 0.5, 120),
+  };
+}
+
+/** Changes of the interpolation view; `playing: true` removes `play` (playing is the default). */
+export function interpolationChanges(changes: {
+  readonly t?: number;
+  readonly playing?: boolean;
+  readonly keys?: readonly EulerDegrees[];
+}): ParamChanges {
+  const out: ParamChanges = {};
+  if (changes.playing !== undefined) out.play = changes.playing ? null : '0';
+  if (changes.t !== undefined) out.t = formatNumber(changes.t, 3);
+  if (changes.keys !== undefined) out.keys = formatKeys(changes.keys);
+  return out;
+}
+
+export interface HamiltonSettings {
+  readonly a: SignedUnit;
+  readonly b: SignedUnit;
+}
+
+/** A factor `1`, `i`, `j`, `k` with an optional leading `-` (or `−`). */
+function parseUnit(raw: string | null, fallback: SignedUnit): SignedUnit {
+  if (raw === null) return fallback;
+  const negative = raw.startsWith('-') || raw.startsWith('−');
+  const unit = raw.replace(/^[-−]/, '');
+  return (UNITS as readonly string[]).includes(unit) ? { unit: unit as Unit, negative } : fallback;
+}
+
+const formatUnit = (u: SignedUnit) => `${u.negative ? '-' : ''}${u.unit}`;
+
+/** The Hamilton triangle: `a=i&b=-j` (default i · j). */
+export function readHamiltonParams(params: URLSearchParams): HamiltonSettings {
+  return {
+    a: parseUnit(params.get('a'), { unit: 'i', negative: false }),
+    b: parseUnit(params.get('b'), { unit: 'j', negative: false }),
+  };
+}
+
+export function hamiltonChanges(h: HamiltonSettings): ParamChanges {
+  return { a: formatUnit(h.a), b: formatUnit(h.b) };
 }

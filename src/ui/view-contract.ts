@@ -2,13 +2,14 @@
 // settings live in the URL (so a reload, a shared link or a slide shows the same thing), which the
 // shell reads into `params` and writes back through `setParams`.
 import type { Lang } from '../i18n/lang';
+import type { ParamChanges } from './url-state';
 
 export interface ViewContext {
   readonly lang: Lang;
   /** The URL's query parameters when the view was mounted (read-only snapshot). */
   readonly params: URLSearchParams;
   /** Merges parameters into the URL (history.replaceState); `null` removes one. */
-  setParams(changes: Record<string, string | null>): void;
+  setParams(changes: ParamChanges): void;
   /** True inside `?embed=1`: no page chrome, the view fills its frame. */
   readonly embedded: boolean;
 }

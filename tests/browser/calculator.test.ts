@@ -43,7 +43,7 @@ const PAPER_EXAMPLES: readonly { expr: string; components: string[] }[] = [
   { expr: 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*', components: ['0', 'sqrt(3)', '1', '6'] },
 ];
 
-describe('calculator', () => {
+describe('calculator: working and stepping', () => {
   it('works a typed product out step by step with no console error', async () => {
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en');
     // Key by key, as a student types: every prefix is re-evaluated on the way.
@@ -117,7 +117,9 @@ describe('calculator', () => {
     );
     expect(errors).toEqual([]);
   });
+});
 
+describe('calculator: state, errors and storage', () => {
   it('switches notation and language, and a reload shows the same state', async () => {
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en&expr=(1%2Bj%2Bk)(1%2Bi)');
     await expectComponents(page, ['1', '1', '2', '0']);

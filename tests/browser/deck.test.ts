@@ -6,7 +6,7 @@ import type { Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { calculate } from '../../src/symbolic/engine';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { canvasPixelStats, openPage, saveScreenshot } from './page';
+import { canvasPixelStats, openPage, saveScreenshot, waitForDrawnCanvas } from './page';
 
 const DECK = '/src/deck/index.html';
 const PRODUCT = '(1 + 0i + j + k) · (1 + i + 0j + 0k)';
@@ -33,7 +33,7 @@ beforeAll(async () => {
     state: 'attached',
     timeout: 90_000,
   });
-  await warm.page.waitForTimeout(1000);
+  await warm.page.waitForSelector('.reveal.ready', { state: 'attached', timeout: 60_000 });
   await warm.page.context().close();
   ({ page, errors } = await openPage(chromium.browser, `${DECK}#/1`, {
     viewport: { width: 1280, height: 860 },
@@ -75,10 +75,56 @@ async function focusDeck(page: Page): Promise<void> {
 }
 
 // Several live embeds on software WebGL: give each test more than the project's 60 s.
+interface StateAnswer {
+  readonly type: 'qlab:state';
+  readonly step: number;
+  readonly total: number;
+  readonly expr: string;
+}
+
+/**
+ * Posts `commands` to the embed of the slide showing `expr`, from the deck page, and gives every
+ * message the embed sent back until a state matching `until` came (the deck's own connection hears
+ * them too). The embed answers in order, so whatever came before that state was sent before it.
+ */
+function exchange(
+  page: Page,
+  expr: string,
+  commands: readonly unknown[],
+  until: Partial<StateAnswer>,
+): Promise<unknown[]> {
+  return page.evaluate(
+    ([slideExpr, messages, match]) =>
+      new Promise<unknown[]>((resolve) => {
+        const frameEl = document.querySelector<HTMLIFrameElement>(
+          `section[data-qlab-expr="${slideExpr}"] iframe`,
+        )!;
+        const heard: unknown[] = [];
+        const matches = (data: Record<string, unknown>) =>
+          data.type === 'qlab:state' && Object.entries(match).every(([key, value]) => data[key] === value);
+        const onMessage = (event: MessageEvent) => {
+          if (event.source !== frameEl.contentWindow) return;
+          heard.push(event.data);
+          if (
+            typeof event.data === 'object' &&
+            event.data !== null &&
+            matches(event.data as Record<string, unknown>)
+          ) {
+            window.removeEventListener('message', onMessage);
+            resolve(heard);
+          }
+        };
+        window.addEventListener('message', onMessage);
+        for (const message of messages) frameEl.contentWindow!.postMessage(message, location.origin);
+      }),
+    [expr, commands, until] as const,
+  );
+}
+
 const DECK_TEST_TIMEOUT = 480_000;
 const SCENE_TIMEOUT = 180_000;
 
-describe('demo deck', () => {
+describe('demo deck: stepping', () => {
   it(
     'steps the embedded derivation with the deck’s fragments and keys',
     async () => {
@@ -134,7 +180,9 @@ describe('demo deck', () => {
     },
     DECK_TEST_TIMEOUT,
   );
+});
 
+describe('demo deck: message API', () => {
   it(
     'the message API round-trips: get-state and set-expression answer with qlab:state',
     async () => {
@@ -143,54 +191,38 @@ describe('demo deck', () => {
       const frame = await embedFrame(page, PRODUCT);
       await expectStep(page, frame, PRODUCT, total - 1, total);
 
-      /**
-       * Posts `command` to the embed from the deck page and gives every state message the embed sent
-       * within `waitMs` (the deck's own connection hears them too, so the last one is the answer).
-       */
-      const ask = (command: unknown, waitMs = 1500) =>
-        page.evaluate(
-          ([expr, message, ms]) =>
-            new Promise<unknown[]>((resolve) => {
-              const frameEl = document.querySelector<HTMLIFrameElement>(
-                `section[data-qlab-expr="${expr}"] iframe`,
-              )!;
-              const heard: unknown[] = [];
-              const onMessage = (event: MessageEvent) => {
-                if (event.source === frameEl.contentWindow) heard.push(event.data);
-              };
-              window.addEventListener('message', onMessage);
-              frameEl.contentWindow!.postMessage(message, location.origin);
-              setTimeout(() => {
-                window.removeEventListener('message', onMessage);
-                resolve(heard);
-              }, ms as number);
-            }),
-          [PRODUCT, command, waitMs] as const,
-        );
-      const answer = async (command: unknown) => (await ask(command)).at(-1);
+      const answer = async (command: unknown, until: Partial<StateAnswer>) =>
+        (await exchange(page, PRODUCT, [command], until)).at(-1);
 
-      expect(await answer({ type: 'qlab:get-state' })).toEqual({
+      expect(await answer({ type: 'qlab:get-state' }, {})).toEqual({
         type: 'qlab:state',
         step: total - 1,
         total,
         expr: PRODUCT,
       });
-      expect(await answer({ type: 'qlab:goto', step: 3 })).toEqual({
+      expect(await answer({ type: 'qlab:goto', step: 3 }, { step: 3 })).toEqual({
         type: 'qlab:state',
         step: 3,
         total,
         expr: PRODUCT,
       });
-      // Not commands: no answer, nothing changes.
-      expect(await ask({ type: 'qlab:goto', step: '1' }, 700)).toEqual([]);
-      expect(await ask('slide:start', 700)).toEqual([]);
-      expect(await ask({ type: 'qlab:eval', expr: 'alert(1)' }, 700)).toEqual([]);
+      // Not commands: no answer, nothing changes. The goto after them is the fence: an answer to
+      // any of them would have come before its answer.
+      const notCommands = [
+        { type: 'qlab:goto', step: '1' },
+        'slide:start',
+        { type: 'qlab:eval', expr: 'alert(1)' },
+      ];
+      expect(
+        await exchange(page, PRODUCT, [...notCommands, { type: 'qlab:goto', step: 2 }], { step: 2 }),
+      ).toEqual([{ type: 'qlab:state', step: 2, total, expr: PRODUCT }]);
+      await answer({ type: 'qlab:goto', step: 3 }, { step: 3 });
       await expectStep(page, frame, PRODUCT, 3, total);
 
       // A new expression: the embed answers with its derivation, the deck makes its fragments anew.
       const next = '(1 + j + k)(1 + i)';
       const nextTotal = stepsOf(next);
-      expect(await answer({ type: 'qlab:set-expression', expr: next })).toEqual({
+      expect(await answer({ type: 'qlab:set-expression', expr: next }, { expr: next })).toEqual({
         type: 'qlab:state',
         step: 1,
         total: nextTotal,
@@ -209,7 +241,9 @@ describe('demo deck', () => {
     },
     DECK_TEST_TIMEOUT,
   );
+});
 
+describe('demo deck: scene slides', () => {
   it(
     'shows the scene slides: rotation and gimbal lock draw, the Hamilton triangle is there',
     async () => {
@@ -227,15 +261,11 @@ describe('demo deck', () => {
         await frame.waitForSelector(CANVAS, { timeout: SCENE_TIMEOUT });
         // canvasPixelStats only calls $eval, which a Frame has just like a Page.
         const inFrame = frame as unknown as Page;
-        let stats = await canvasPixelStats(inFrame, CANVAS);
-        for (let i = 0; i < 75; i++) {
-          if (stats.distinctColors >= 10) break;
-          await page.waitForTimeout(200); // software WebGL draws slowly
-          stats = await canvasPixelStats(inFrame, CANVAS);
-        }
+        await waitForDrawnCanvas(inFrame, CANVAS, { timeout: 15_000 });
+        const stats = await canvasPixelStats(inFrame, CANVAS);
         expect(stats.opaque).toBeGreaterThan(1000);
         expect(stats.distinctColors).toBeGreaterThanOrEqual(10);
-        await page.waitForTimeout(500);
+        await page.waitForSelector(`section[data-qlab-view="${view}"].present`, { state: 'visible' });
         await saveScreenshot(page, `deck-${view}`);
       }
       await page.evaluate(() => (location.hash = '#/5'));
@@ -244,7 +274,8 @@ describe('demo deck', () => {
         await page.waitForSelector('section[data-qlab-view="hamilton"] iframe', { timeout: SCENE_TIMEOUT })
       ).contentFrame())!;
       await hamilton.waitForSelector('svg', { timeout: SCENE_TIMEOUT });
-      await page.waitForTimeout(300);
+      await hamilton.waitForSelector('[data-testid="hamilton-product"]:not(:empty)');
+      await page.waitForSelector('section[data-qlab-view="hamilton"].present', { state: 'visible' });
       await saveScreenshot(page, 'deck-hamilton');
       expect(errors).toEqual([]);
     },

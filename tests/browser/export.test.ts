@@ -18,7 +18,7 @@ beforeAll(async () => {
   chromium = await launchChromium();
   // Warm-up: the dev server may pre-bundle three.js on the first load and reload the page once.
   const warm = await openPage(chromium.browser, FIXTURE);
-  await warm.page.waitForTimeout(2500);
+  await warm.page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: 60_000 });
   await warm.page.context().close();
   ({ page, errors } = await openPage(chromium.browser, FIXTURE));
   await page.waitForSelector('body[data-ready="true"]', { state: 'attached' });

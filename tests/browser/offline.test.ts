@@ -11,7 +11,7 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { OFFLINE_FILE_NAME } from '../../vite.offline.config';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { canvasPixelStats, saveScreenshot } from './page';
+import { canvasPixelStats, saveScreenshot, waitForDrawnCanvas } from './page';
 
 let chromium: LaunchedBrowser;
 let outDir: string;
@@ -105,11 +105,8 @@ describe('single-file offline build', () => {
     const { page, context, errors, network } = await openOffline(`view=${view}&lang=en&play=0`);
     const canvas = '[data-testid="scene"] canvas';
     await page.waitForSelector(canvas, { timeout: 20_000 });
-    let stats = await canvasPixelStats(page, canvas);
-    for (let i = 0; i < 50 && stats.distinctColors < 10; i++) {
-      await page.waitForTimeout(200); // software WebGL draws slowly
-      stats = await canvasPixelStats(page, canvas);
-    }
+    await waitForDrawnCanvas(page, canvas, { timeout: 10_000 });
+    const stats = await canvasPixelStats(page, canvas);
     expect(stats.width).toBeGreaterThan(100);
     expect(stats.opaque).toBeGreaterThan(1000);
     expect(stats.distinctColors).toBeGreaterThanOrEqual(10);

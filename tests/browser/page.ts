@@ -3,7 +3,7 @@
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, BrowserContextOptions, Frame, Page } from 'playwright-core';
-import { inject } from 'vitest';
+import { expect, inject } from 'vitest';
 
 export interface OpenedPage {
   page: Page;
@@ -61,4 +61,32 @@ export async function canvasPixelStats(
     }
     return { width: copy.width, height: copy.height, opaque, distinctColors: colors.size };
   });
+}
+
+/**
+ * Waits until the canvas at `selector` shows a drawn scene (at least `minColors` distinct colours):
+ * software WebGL may take many seconds for the first frame.
+ */
+export async function waitForDrawnCanvas(
+  page: Page | Frame,
+  selector: string,
+  { minColors = 10, timeout = 15_000 } = {},
+): Promise<void> {
+  await expect
+    .poll(async () => (await canvasPixelStats(page, selector)).distinctColors, { timeout, interval: 200 })
+    .toBeGreaterThanOrEqual(minColors);
+}
+
+/** Waits until the page's URL has `name=value` (views write the URL batched, after a moment). */
+export async function waitForUrlParam(
+  page: Page,
+  name: string,
+  value: string,
+  timeout = 10_000,
+): Promise<void> {
+  await page.waitForFunction(
+    ([n, v]) => new URLSearchParams(location.search).get(n as string) === v,
+    [name, value] as const,
+    { timeout },
+  );
 }

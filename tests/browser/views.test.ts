@@ -3,7 +3,7 @@
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { canvasPixelStats, openPage, saveScreenshot } from './page';
+import { canvasPixelStats, openPage, saveScreenshot, waitForUrlParam } from './page';
 
 const APP = '/';
 const CANVAS = '[data-testid="scene"] canvas';
@@ -22,11 +22,7 @@ afterEach(async () => {
 
 /** Waits (up to 15 s: software WebGL draws slowly) until the canvas no longer shows `before`. */
 async function waitForNewPicture(page: Page, before: number, selector = CANVAS): Promise<void> {
-  for (let i = 0; i < 75; i++) {
-    if ((await pixelHash(page, selector)) !== before) return;
-    await page.waitForTimeout(200);
-  }
-  throw new Error('the picture did not change');
+  await expect.poll(() => pixelHash(page, selector), { timeout: 15_000, interval: 200 }).not.toBe(before);
 }
 
 async function open(query: string) {
@@ -159,8 +155,8 @@ describe('gimbal view', () => {
     await frames(page);
     expect(await page.getByTestId('gimbal-q').textContent()).not.toBe(q);
     expect(await pixelHash(page, '.gimbal-quat canvas')).not.toBe(quatBefore);
-    await page.waitForTimeout(300);
-    expect(new URL(page.url()).searchParams.get('beta')).toBe('90');
+    // The view writes its URL at most every 200 ms.
+    await waitForUrlParam(page, 'beta', '90');
     expect(errors).toEqual([]);
   });
 
@@ -188,8 +184,7 @@ describe('interpolation view', () => {
     // While it animates, software WebGL leaves few idle frames for Playwright's stability check.
     await page.getByTestId('play').dispatchEvent('click');
     await expect(page.getByTestId('play').textContent()).resolves.toBe('Play');
-    await page.waitForTimeout(500);
-    expect(new URL(page.url()).searchParams.get('play')).toBe('0');
+    await waitForUrlParam(page, 'play', '0');
     expect(errors).toEqual([]);
   });
 });

@@ -18,7 +18,6 @@ export class FakePostTarget {
 /** A window with message listeners; `dispatch` plays the browser delivering a message. */
 export class FakeWindow {
   private readonly listeners = new Set<(event: MessageEvent) => void>();
-  constructor(readonly location: { search: string; href: string }) {}
   addEventListener(_type: 'message', listener: (event: MessageEvent) => void): void {
     this.listeners.add(listener);
   }
@@ -35,8 +34,8 @@ export class FakeWindow {
 }
 
 /** The embed's window: its parent is a post target. */
-export function fakeEmbedWindow(search = ''): FakeWindow & MessageWindow & { parent: FakePostTarget } {
-  const win = new FakeWindow({ search, href: `https://qlab.example/${search}` }) as FakeWindow & {
+export function fakeEmbedWindow(): FakeWindow & MessageWindow & { parent: FakePostTarget } {
+  const win = new FakeWindow() as FakeWindow & {
     parent: FakePostTarget;
   };
   win.parent = new FakePostTarget();

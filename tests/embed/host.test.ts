@@ -12,9 +12,7 @@ const EMBED = 'https://qlab.example';
 class FakeHostWindow extends FakeWindow implements HostWindow {
   private timers = new Map<number, () => void>();
   private nextId = 1;
-  constructor() {
-    super({ search: '', href: `${HOST}/deck/` });
-  }
+  readonly location = { href: `${HOST}/deck/` };
   setInterval(handler: () => void): number {
     const id = this.nextId++;
     this.timers.set(id, handler);
@@ -101,7 +99,7 @@ describe('round trip host ↔ embed', () => {
   it('steps the embed’s derivation and hears back each step', () => {
     // Two windows wired like a page and its iframe: a post from one is a message event at the other.
     const host = new FakeHostWindow();
-    const embedWindow = fakeEmbedWindow(`?embed=1&origin=${encodeURIComponent(HOST)}`);
+    const embedWindow = fakeEmbedWindow();
     const frameProxy = {
       postMessage: (message: unknown, targetOrigin: string) => {
         if (targetOrigin === '*' || targetOrigin === EMBED)
@@ -112,7 +110,7 @@ describe('round trip host ↔ embed', () => {
       if (targetOrigin === '*' || targetOrigin === HOST) host.dispatch(message, EMBED, frameProxy);
     };
     const target = new FakeTarget(3, 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*');
-    const api = attachMessageApi(target, { window: embedWindow });
+    const api = attachMessageApi(target, { window: embedWindow, allowedOrigins: [HOST] });
     const embed = connectEmbed({ src: `${EMBED}/?embed=1`, contentWindow: frameProxy }, { window: host });
     // The answer to connectEmbed's first get-state came synchronously, before this subscription.
     expect(embed.state?.step).toBe(1);

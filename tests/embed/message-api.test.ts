@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { attachMessageApi, originsFromUrl } from '../../src/embed/message-api';
+import { attachMessageApi } from '../../src/embed/message-api';
 import { parseCommand, parseStateMessage, targetOriginFor } from '../../src/embed/protocol';
 import { MAX_INPUT_LENGTH } from '../../src/symbolic/limits';
 import { FakePostTarget, FakeTarget, fakeEmbedWindow } from './fakes';
@@ -66,17 +66,7 @@ describe('parseStateMessage', () => {
   });
 });
 
-describe('originsFromUrl and targetOriginFor', () => {
-  it('reads ?origin= as a comma-separated list', () => {
-    expect(originsFromUrl('?embed=1')).toBeNull();
-    expect(originsFromUrl('?origin=')).toBeNull();
-    expect(originsFromUrl(`?origin=${encodeURIComponent(HOST)}`)).toEqual([HOST]);
-    expect(originsFromUrl('?origin=https://a.example,%20https://b.example')).toEqual([
-      'https://a.example',
-      'https://b.example',
-    ]);
-  });
-
+describe('targetOriginFor', () => {
   it('posts to opaque origins (file://) with "*", to all others by name', () => {
     expect(targetOriginFor('null')).toBe('*');
     expect(targetOriginFor(HOST)).toBe(HOST);
@@ -84,10 +74,10 @@ describe('originsFromUrl and targetOriginFor', () => {
 });
 
 describe('attachMessageApi', () => {
-  function setup(search = '', total = 4, allowedOrigins?: string[]) {
-    const win = fakeEmbedWindow(search);
+  function setup(allowedOrigins = ['*'], total = 4) {
+    const win = fakeEmbedWindow();
     const target = new FakeTarget(total);
-    const api = attachMessageApi(target, { window: win, ...(allowedOrigins ? { allowedOrigins } : {}) });
+    const api = attachMessageApi(target, { window: win, allowedOrigins });
     const send = (data: unknown, origin = HOST, source: unknown = win.parent) =>
       win.dispatch(data, origin, source);
     return { win, target, api, send };
@@ -133,23 +123,17 @@ describe('attachMessageApi', () => {
     expect(win.parent.posted).toEqual([]);
   });
 
-  it('takes commands from the origins of ?origin= only', () => {
-    const { target, win, send } = setup(`?embed=1&origin=${encodeURIComponent(HOST)}`);
+  it('takes commands from the allowed origins only', () => {
+    const { target, win, send } = setup([HOST, 'https://b.example']);
     send({ type: 'qlab:next' }, 'https://evil.example');
     expect(target.calls).toEqual([]);
     send({ type: 'qlab:next' }, HOST);
-    expect(target.calls).toEqual(['next']);
-    expect(win.parent.posted).toHaveLength(1);
-  });
-
-  it('prefers allowedOrigins over ?origin=', () => {
-    const { target, send } = setup(`?origin=${encodeURIComponent(HOST)}`, 4, ['https://b.example']);
-    send({ type: 'qlab:next' }, HOST);
     send({ type: 'qlab:next' }, 'https://b.example');
-    expect(target.calls).toEqual(['next']);
+    expect(target.calls).toEqual(['next', 'next']);
+    expect(win.parent.posted.map((p) => p.targetOrigin)).toEqual([HOST, 'https://b.example']);
   });
 
-  it('takes any origin by default, answering a file:// host (origin "null") with "*"', () => {
+  it('takes any origin with "*", answering a file:// host (origin "null") with "*"', () => {
     const { win, target, send } = setup();
     send({ type: 'qlab:next' }, 'null');
     expect(target.calls).toEqual(['next']);
@@ -168,7 +152,7 @@ describe('attachMessageApi', () => {
       targetOrigin: HOST,
     });
 
-    const named = setup('', 4, [HOST]);
+    const named = setup([HOST]);
     named.api.notify();
     expect(named.win.parent.posted).toEqual([
       { message: { type: 'qlab:state', step: 1, total: 4, expr: named.target.expr }, targetOrigin: HOST },
@@ -176,7 +160,7 @@ describe('attachMessageApi', () => {
   });
 
   it('detach() stops listening and notifying', () => {
-    const { win, target, api, send } = setup('', 4, [HOST]);
+    const { win, target, api, send } = setup([HOST]);
     api.detach();
     expect(win.listenerCount).toBe(0);
     send({ type: 'qlab:next' });

@@ -1,5 +1,27 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_STATE, readState, writeState, type AppState } from '../../src/ui/url-state';
+import { vec3 } from '../../src/math';
+import { DEFAULT_KEYS } from '../../src/scene/view-params';
+import {
+  DEFAULT_STATE,
+  calculatorQuery,
+  cameraChange,
+  gimbalChanges,
+  hamiltonChanges,
+  interpolationChanges,
+  readCamera,
+  readEmbedOrigins,
+  readGimbalParams,
+  readHamiltonParams,
+  readInterpolationParams,
+  readQuatCamera,
+  readRotationParams,
+  readState,
+  rotationChanges,
+  rotationViewParams,
+  stateChanges,
+  writeState,
+  type AppState,
+} from '../../src/ui/url-state';
 
 describe('readState', () => {
   it('gives the defaults for an empty query', () => {
@@ -64,5 +86,106 @@ describe('writeState', () => {
     expect(params.get('axis')).toBe('0,0,-1');
     expect(params.get('angle')).toBe('60');
     expect(params.get('view')).toBe('rotation');
+  });
+});
+
+const q = (s: string) => new URLSearchParams(s);
+
+describe('the scene views’ URL parameters', () => {
+  it("defaults the rotation view to the paper's §3.3 example and ignores bad values", () => {
+    expect(readRotationParams(q(''))).toEqual({
+      axis: vec3(0, 0, -1),
+      angleDeg: 60,
+      point: vec3(0, 2, 6),
+      play: false,
+    });
+    const r = readRotationParams(q('axis=0,0,0&angle=x&point=1,2&play=1'));
+    expect(r).toEqual({ axis: vec3(0, 0, -1), angleDeg: 60, point: vec3(0, 2, 6), play: true });
+    expect(readRotationParams(q('axis=1,1,0&angle=-45&point=3,0,0')).axis).toEqual(vec3(1, 1, 0));
+  });
+
+  it('writes the rotation view’s settings back in the form it reads', () => {
+    const changes = rotationChanges({ axis: vec3(1, 0, 0), angleDeg: 90.00001, point: vec3(0, -2.5, 6) });
+    expect(changes).toEqual({ axis: '1,0,0', angle: '90', point: '0,-2.5,6' });
+    const back = readRotationParams(q(new URLSearchParams(changes as Record<string, string>).toString()));
+    expect(back).toEqual({ axis: vec3(1, 0, 0), angleDeg: 90, point: vec3(0, -2.5, 6), play: false });
+  });
+
+  it('builds the link the calculator uses (angle in radians in, degrees in the URL)', () => {
+    const params = rotationViewParams({ axis: vec3(0, 0, -1), angle: Math.PI / 3, point: vec3(0, 2, 6) });
+    expect(params).toEqual({ view: 'rotation', axis: '0,0,-1', angle: '60', point: '0,2,6' });
+    const back = readRotationParams(new URLSearchParams(params));
+    expect(back.angleDeg).toBe(60);
+    expect(back.point).toEqual(vec3(0, 2, 6));
+  });
+
+  it('reads the gimbal angles clamped to their slider ranges, and writes them back', () => {
+    expect(readGimbalParams(q('alpha=10&beta=120&gamma=-400'))).toEqual({ alpha: 10, beta: 90, gamma: -180 });
+    expect(gimbalChanges({ alpha: -0.00001, beta: 90, gamma: 12.5 })).toEqual({
+      alpha: '0',
+      beta: '90',
+      gamma: '12.5',
+    });
+  });
+
+  it('reads the interpolation view and writes play only when paused', () => {
+    expect(readInterpolationParams(q('keys=oops&t=2&dur=0')).keys).toBe(DEFAULT_KEYS);
+    expect(readInterpolationParams(q('t=2&dur=0'))).toMatchObject({ t: 1, duration: 0.5, play: true });
+    expect(readInterpolationParams(q('play=0')).play).toBe(false);
+    expect(interpolationChanges({ playing: false, t: 0.12345 })).toEqual({ play: '0', t: '0.123' });
+    expect(interpolationChanges({ playing: true })).toEqual({ play: null });
+    const keys = [
+      { alpha: 0, beta: 0, gamma: 0 },
+      { alpha: 90, beta: 10, gamma: -5 },
+    ];
+    expect(interpolationChanges({ keys })).toEqual({ keys: '0,0,0;90,10,-5' });
+  });
+
+  it('reads a camera position, not the origin; the quaternion camera as given', () => {
+    expect(readCamera(q('cam=1,2,3'))).toEqual(vec3(1, 2, 3));
+    expect(readCamera(q('cam=0,0,0'))).toBeNull();
+    expect(readCamera(q(''))).toBeNull();
+    expect(readQuatCamera(q('qcam=4,5,6&cam=1,2,3'))).toEqual(vec3(4, 5, 6));
+    expect(cameraChange('qcam', '1,2,3')).toEqual({ qcam: '1,2,3' });
+  });
+
+  it.each([
+    ['', 'i', 'j'],
+    ['a=-k&b=1', '-k', '1'],
+    ['a=−j&b=x', '-j', 'j'],
+    ['a=&b=--i', 'i', 'j'],
+  ])('reads the Hamilton factors from %j', (search, a, b) => {
+    const read = readHamiltonParams(q(search));
+    expect(hamiltonChanges(read)).toEqual({ a, b });
+  });
+});
+
+describe('links and embed origins', () => {
+  it('names the origins that may drive an embed', () => {
+    expect(readEmbedOrigins(q('embed=1'))).toBeNull();
+    expect(readEmbedOrigins(q('origin='))).toBeNull();
+    expect(readEmbedOrigins(q('origin=https://a.example,%20https://b.example'))).toEqual([
+      'https://a.example',
+      'https://b.example',
+    ]);
+  });
+
+  it('drops defaults from state changes', () => {
+    expect(stateChanges({ notation: 'sum', mode: 'step', step: null, present: true })).toEqual({
+      notation: null,
+      mode: 'step',
+      step: null,
+      present: '1',
+    });
+    expect(stateChanges({ embed: false, step: 3 })).toEqual({ embed: null, step: '3' });
+  });
+
+  it('links to an expression in the calculator', () => {
+    const params = q(calculatorQuery('(1 + i)·j', 'en'));
+    expect([...params]).toEqual([
+      ['view', 'calc'],
+      ['lang', 'en'],
+      ['expr', '(1 + i)·j'],
+    ]);
   });
 });

@@ -10,7 +10,7 @@ import { calculate } from '../../symbolic/engine';
 import { valueToDisplay } from '../../symbolic/value';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
-import type { Notation, NumberMode } from '../url-state';
+import { calculatorQuery, type Notation, type NumberMode } from '../url-state';
 import { renderDerivationList } from './derivation-list';
 
 export interface PanelOptions {
@@ -23,7 +23,7 @@ export interface PanelOptions {
 }
 
 export function calculatorLink(expr: string, lang: Lang): string {
-  return `?${new URLSearchParams({ view: 'calc', lang, expr }).toString()}`;
+  return `?${calculatorQuery(expr, lang)}`;
 }
 
 export function mountDerivationPanel(container: HTMLElement, options: PanelOptions): { dispose(): void } {

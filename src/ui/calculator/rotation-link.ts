@@ -1,9 +1,10 @@
 // From a calculated rotation q·p·q* to the 3D rotation view: axis, angle and point as numbers.
 import { toNumber } from '../../algebra';
 import { toAxisAngle, vec3, type Vec3 } from '../../math';
-import { rotationViewParams } from '../../scene/view-params';
+import type { Lang } from '../../i18n/lang';
 import type { Calculation } from '../../symbolic/engine';
 import type { Value } from '../../symbolic/value';
+import { rotationViewQuery as queryFor } from '../url-state';
 import { asRotation } from './orientation-preview';
 
 /** The point p as numbers: a pure quaternion's vector part or a vector; null with free symbols. */
@@ -18,12 +19,12 @@ function asPoint(value: Value): Vec3 | null {
 /** The query string that opens the rotation view on this calculation's rotation, or null. */
 export function rotationViewQuery(
   calculation: Extract<Calculation, { ok: true }>,
-  lang: string,
+  lang: Lang,
 ): string | null {
   if (!calculation.rotation) return null;
   const q = asRotation(calculation.rotation.q);
   const point = asPoint(calculation.rotation.p);
   if (!q || !point) return null;
   const { axis, angle } = toAxisAngle(q);
-  return new URLSearchParams({ ...rotationViewParams({ axis, angle, point }), lang, play: '1' }).toString();
+  return queryFor({ axis, angle, point }, lang);
 }

@@ -12,6 +12,7 @@ import { renderMath } from '../../render/katex';
 import { mountDerivationPanel } from '../calculator/derivation-panel';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
+import { readState } from '../url-state';
 import type { MountView, ViewContext } from '../view-contract';
 import { renderPaperNotes } from './paper-notes';
 
@@ -170,7 +171,7 @@ function goToSection(root: HTMLElement, id: string, smooth: boolean): boolean {
 
 export const mountChapterView: MountView = (container: HTMLElement, context: ViewContext) => {
   const { lang } = context;
-  const chapter = chapterOfView(context.params.get('view')) ?? CHAPTERS[0];
+  const chapter = chapterOfView(readState(context.params).view) ?? CHAPTERS[0];
   if (!chapter) throw new Error('no chapters');
   const mounted: Mounted[] = [];
   const titleId = `chapter-${chapter.number}-title`;

@@ -5,6 +5,7 @@ import { common } from '../../i18n/views-strings';
 import { webgl2Available } from '../../scene/renderer-host';
 import { vec3, type Vec3 } from '../../math';
 import { h } from '../dom';
+import type { ParamChanges } from '../url-state';
 import { addScenePngExport } from './scene-export';
 
 let uid = 0;
@@ -165,10 +166,10 @@ export function prefersReducedMotion(): boolean {
  * history.replaceState when a slider or an animation calls it on every frame).
  */
 export function batchedParams(
-  setParams: (changes: Record<string, string | null>) => void,
+  setParams: (changes: ParamChanges) => void,
   ms = 200,
-): { set(changes: Record<string, string | null>): void; flush(): void } {
-  let pending: Record<string, string | null> = {};
+): { set(changes: ParamChanges): void; flush(): void } {
+  let pending: ParamChanges = {};
   let timer: ReturnType<typeof setTimeout> | null = null;
   const flush = () => {
     if (timer) clearTimeout(timer);

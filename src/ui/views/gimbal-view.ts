@@ -1,18 +1,36 @@
-// The gimbal-lock view (issue 4 §2, paper §4): three nested rings driven by the paper's Euler angles
-// M = Rx(γ)·Ry(β)·Rz(α), and beside it the same aeroplane turned by a quaternion. URL parameters:
-// `alpha`, `beta`, `gamma` (degrees), `cam` (Euler scene camera), `qcam` (quaternion scene camera).
+// The gimbal-lock view (paper §4): three nested rings driven by the paper's Euler angles
+// M = Rx(γ)·Ry(β)·Rz(α), and beside it the same aeroplane turned by a quaternion. URL parameters
+// (see src/ui/url-state.ts): `alpha`, `beta`, `gamma` (degrees), `cam` (Euler scene camera), `qcam`
+// (quaternion scene camera).
 import './views.css';
 import { degToRad, fromPaperEuler, radToDeg, toPaperEuler, vec3, type Quat, type Vec3 } from '../../math';
 import type { Lang } from '../../i18n/lang';
-import { common, gimbalStrings as s } from '../../i18n/views-strings';
+import { gimbalStrings as s } from '../../i18n/views-strings';
 import { gimbalModel, turnQuaternion, type GimbalModel } from '../../scene/gimbal-model';
 import { createGimbalScene, createQuaternionScene } from '../../scene/gimbal-scene';
-import { formatNumber, parseVec3, readCamera, readGimbalParams } from '../../scene/view-params';
+import type { EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
+import { cameraChange, gimbalChanges, readCamera, readGimbalParams, readQuatCamera } from '../url-state';
 import type { MountView } from '../view-contract';
 import { batchedParams, button, formatLocal, sceneBox, sliderField, withWebgl } from './controls';
+import { quatText, sceneOptions, viewSection } from './view-parts';
 
 const STEP_DEG = 15;
+const AXES: [string, Vec3][] = [
+  ['x', vec3(1, 0, 0)],
+  ['y', vec3(0, 1, 0)],
+  ['z', vec3(0, 0, 1)],
+];
+
+/** The Euler angles the rings show, the quaternion the second aeroplane shows, the turn frame. */
+interface GimbalState {
+  angles: EulerDegrees;
+  q: Quat;
+  frame: 'world' | 'object';
+}
+
+const eulerQuat = (a: EulerDegrees): Quat =>
+  fromPaperEuler(degToRad(a.alpha), degToRad(a.beta), degToRad(a.gamma));
 
 function statusText(model: GimbalModel, lang: Lang): string {
   return model.state === 'locked'
@@ -22,175 +40,177 @@ function statusText(model: GimbalModel, lang: Lang): string {
       : s.free[lang];
 }
 
-export const mountGimbalView: MountView = (container, context) => {
-  const { lang } = context;
-  const url = batchedParams(context.setParams);
-  let angles = readGimbalParams(context.params);
-  const modelOf = () => gimbalModel(angles.alpha, angles.beta, angles.gamma);
-  const eulerQuat = () =>
-    fromPaperEuler(degToRad(angles.alpha), degToRad(angles.beta), degToRad(angles.gamma));
-  let model = modelOf();
-  let q: Quat = eulerQuat();
-  let frame: 'world' | 'object' = 'world';
-
-  const eulerBox = sceneBox(s.eulerLabel[lang], 'gimbal-euler');
-  const quatBox = sceneBox(s.quatLabel[lang], 'gimbal-quat');
-  const sceneOptions = (label: string, camParam: string) => ({
-    label: `${label}. ${common.orbitHint[lang]}`,
-    lostMessage: common.contextLost[lang],
-    camera: camParam === 'cam' ? readCamera(context.params) : readQuatCamera(),
-    saveCamera: (cam: string) => url.set({ [camParam]: cam }),
-  });
-  const readQuatCamera = (): Vec3 | null => parseVec3(context.params.get('qcam'));
-  const eulerScene = withWebgl(eulerBox, lang, () =>
-    createGimbalScene(eulerBox, model, sceneOptions(s.eulerLabel[lang], 'cam')),
-  );
-  const quatScene = eulerScene
-    ? withWebgl(quatBox, lang, () =>
-        createQuaternionScene(quatBox, q, sceneOptions(s.quatLabel[lang], 'qcam')),
-      )
-    : (quatBox.remove(), null);
-
-  const status = h('p', {
+/** Free / near the lock / locked, for the rings. */
+function createStatus(lang: Lang) {
+  const element = h('p', {
     class: 'status',
     role: 'status',
     'aria-live': 'polite',
     'data-testid': 'gimbal-status',
   });
-  const qOut = h('output', { class: 'readout', 'data-testid': 'gimbal-q' });
-  const qEulerOut = h('output', { class: 'readout muted', 'data-testid': 'gimbal-q-euler' });
+  return {
+    element,
+    show(model: GimbalModel) {
+      element.textContent = statusText(model, lang);
+      element.dataset.state = model.state;
+    },
+  };
+}
 
-  const showQuat = () => {
-    const n = (v: number) => formatLocal(v, lang);
-    qOut.textContent = `q = [${n(q.s)}; (${n(q.x)}; ${n(q.y)}; ${n(q.z)})]`;
-    // Tolerance 1e-6: in the lock, where only α ± γ is known, say so rather than print noise.
-    const e = toPaperEuler(q, 1e-6);
-    const d = (v: number) => `${formatLocal(radToDeg(v), lang, 1)}°`;
-    qEulerOut.textContent =
-      `${s.eulerOfQ[lang]}: α = ${d(e.alpha)}, β = ${d(e.beta)}, γ = ${d(e.gamma)} ${e.singular ? s.singular[lang] : ''}`.trim();
-    quatScene?.update(q);
+/** The quaternion and the Euler angles read back from it (which in the lock are not unique). */
+function createQuatReadout(lang: Lang) {
+  const q = h('output', { class: 'readout', 'data-testid': 'gimbal-q' });
+  const euler = h('output', { class: 'readout muted', 'data-testid': 'gimbal-q-euler' });
+  return {
+    element: h('div', { class: 'readouts' }, q, euler),
+    show(value: Quat) {
+      q.textContent = quatText(value, lang);
+      // Tolerance 1e-6: in the lock, where only α ± γ is known, say so rather than print noise.
+      const e = toPaperEuler(value, 1e-6);
+      const d = (v: number) => `${formatLocal(radToDeg(v), lang, 1)}°`;
+      euler.textContent =
+        `${s.eulerOfQ[lang]}: α = ${d(e.alpha)}, β = ${d(e.beta)}, γ = ${d(e.gamma)} ${e.singular ? s.singular[lang] : ''}`.trim();
+    },
   };
-  const apply = () => {
-    model = modelOf();
-    q = eulerQuat();
-    eulerScene?.update(model);
-    status.textContent = statusText(model, lang);
-    status.dataset.state = model.state;
-    showQuat();
-    url.set({
-      alpha: formatNumber(angles.alpha),
-      beta: formatNumber(angles.beta),
-      gamma: formatNumber(angles.gamma),
-    });
-  };
+}
 
-  const sliders = {
-    alpha: sliderField(
-      s.alpha[lang],
-      angles.alpha,
-      { min: -180, max: 180, step: 1 },
-      (v) => ((angles = { ...angles, alpha: v }), apply()),
-      'alpha',
-    ),
-    beta: sliderField(
-      s.beta[lang],
-      angles.beta,
-      { min: -90, max: 90, step: 1 },
-      (v) => ((angles = { ...angles, beta: v }), apply()),
-      'beta',
-    ),
-    gamma: sliderField(
-      s.gamma[lang],
-      angles.gamma,
-      { min: -180, max: 180, step: 1 },
-      (v) => ((angles = { ...angles, gamma: v }), apply()),
-      'gamma',
-    ),
-  };
+/** The three angle sliders and the button into the lock; `changed` runs after each change. */
+function createAngleInputs(state: GimbalState, lang: Lang, changed: () => void) {
+  const slider = (name: keyof EulerDegrees, label: string, limit: number) =>
+    sliderField(
+      label,
+      state.angles[name],
+      { min: -limit, max: limit, step: 1 },
+      (v) => ((state.angles = { ...state.angles, [name]: v }), changed()),
+      name,
+    );
+  const beta = slider('beta', s.beta[lang], 90);
   const lockButton = button(
     s.makeLock[lang],
     () => {
-      angles = { ...angles, beta: 90 };
-      sliders.beta.set(90);
-      apply();
+      state.angles = { ...state.angles, beta: 90 };
+      beta.set(90);
+      changed();
     },
     { 'data-testid': 'make-lock' },
   );
+  return [
+    slider('alpha', s.alpha[lang], 180).element,
+    beta.element,
+    slider('gamma', s.gamma[lang], 180).element,
+    h('div', { class: 'button-row' }, lockButton),
+  ];
+}
 
+/** Turns of the quaternion aeroplane by ±15° about x, y, z, in the world or the object frame. */
+function createTurnInputs(state: GimbalState, lang: Lang, turned: () => void) {
   const frameButtons = (['world', 'object'] as const).map((f) =>
     button(
       f === 'world' ? s.world[lang] : s.object[lang],
       () => {
-        frame = f;
+        state.frame = f;
         frameButtons.forEach((b, i) => b.setAttribute('aria-pressed', String((i === 0) === (f === 'world'))));
       },
-      { 'aria-pressed': String(f === frame) },
+      { 'aria-pressed': String(f === state.frame) },
     ),
   );
-  const axes: [string, Vec3][] = [
-    ['x', vec3(1, 0, 0)],
-    ['y', vec3(0, 1, 0)],
-    ['z', vec3(0, 0, 1)],
-  ];
-  const turnButtons = axes.flatMap(([name, axis]) =>
-    [STEP_DEG, -STEP_DEG].map((deg) =>
-      button(
-        `${name} ${deg > 0 ? '+' : '−'}${STEP_DEG}°`,
+  const turnButtons = AXES.flatMap(([name, axis]) =>
+    [STEP_DEG, -STEP_DEG].map((deg) => {
+      const label = `${name} ${deg > 0 ? '+' : '−'}${STEP_DEG}°`;
+      return button(
+        label,
         () => {
-          q = turnQuaternion(q, axis, deg, frame);
-          showQuat();
+          state.q = turnQuaternion(state.q, axis, deg, state.frame);
+          turned();
         },
-        {
-          'aria-label': `${s.turn[lang]} ${name} ${deg > 0 ? '+' : '−'}${STEP_DEG}°`,
-          'data-testid': `turn-${name}${deg > 0 ? '+' : '-'}`,
-        },
-      ),
-    ),
+        { 'aria-label': `${s.turn[lang]} ${label}`, 'data-testid': `turn-${name}${deg > 0 ? '+' : '-'}` },
+      );
+    }),
   );
   const syncButton = button(s.fromEuler[lang], () => {
-    q = eulerQuat();
-    showQuat();
+    state.q = eulerQuat(state.angles);
+    turned();
   });
-
-  status.textContent = statusText(model, lang);
-  status.dataset.state = model.state;
-  showQuat();
-  container.replaceChildren(
+  return [
     h(
-      'section',
-      { class: 'scene-view', 'aria-labelledby': 'gimbal-title' },
-      h('h2', { id: 'gimbal-title' }, s.title[lang]),
-      context.embedded ? null : h('p', { class: 'view-intro' }, s.intro[lang]),
-      h(
-        'div',
-        { class: 'scene-layout' },
-        h(
-          'div',
-          {},
-          h('div', { class: 'gimbal-scenes' }, eulerBox, eulerScene ? quatBox : null),
-          context.embedded ? null : h('p', { class: 'scene-caption' }, s.quatIntro[lang]),
-        ),
-        h(
-          'div',
-          { class: 'panel' },
-          sliders.alpha.element,
-          sliders.beta.element,
-          sliders.gamma.element,
-          h('div', { class: 'button-row' }, lockButton),
-          status,
-          h('p', { class: 'hint' }, s.lockHow[lang]),
-          h(
-            'div',
-            { class: 'button-row', role: 'group', 'aria-label': s.frame[lang] },
-            h('span', {}, `${s.frame[lang]}:`),
-            ...frameButtons,
-          ),
-          h('div', { class: 'button-row', role: 'group', 'aria-label': s.turn[lang] }, ...turnButtons),
-          h('div', { class: 'button-row' }, syncButton),
-          h('div', { class: 'readouts' }, qOut, qEulerOut),
-        ),
+      'div',
+      { class: 'button-row', role: 'group', 'aria-label': s.frame[lang] },
+      h('span', {}, `${s.frame[lang]}:`),
+      ...frameButtons,
+    ),
+    h('div', { class: 'button-row', role: 'group', 'aria-label': s.turn[lang] }, ...turnButtons),
+    h('div', { class: 'button-row' }, syncButton),
+  ];
+}
+
+export const mountGimbalView: MountView = (container, context) => {
+  const { lang } = context;
+  const url = batchedParams(context.setParams);
+  const angles = readGimbalParams(context.params);
+  const state: GimbalState = { angles, q: eulerQuat(angles), frame: 'world' };
+  let model = gimbalModel(angles.alpha, angles.beta, angles.gamma);
+
+  const eulerBox = sceneBox(s.eulerLabel[lang], 'gimbal-euler');
+  const quatBox = sceneBox(s.quatLabel[lang], 'gimbal-quat');
+  const eulerScene = withWebgl(eulerBox, lang, () =>
+    createGimbalScene(
+      eulerBox,
+      model,
+      sceneOptions(lang, s.eulerLabel[lang], readCamera(context.params), (cam) =>
+        url.set(cameraChange('cam', cam)),
       ),
     ),
+  );
+  const quatScene = eulerScene
+    ? withWebgl(quatBox, lang, () =>
+        createQuaternionScene(
+          quatBox,
+          state.q,
+          sceneOptions(lang, s.quatLabel[lang], readQuatCamera(context.params), (cam) =>
+            url.set(cameraChange('qcam', cam)),
+          ),
+        ),
+      )
+    : (quatBox.remove(), null);
+
+  const status = createStatus(lang);
+  const readout = createQuatReadout(lang);
+  const showQuat = () => {
+    readout.show(state.q);
+    quatScene?.update(state.q);
+  };
+  const angleInputs = createAngleInputs(state, lang, () => {
+    model = gimbalModel(state.angles.alpha, state.angles.beta, state.angles.gamma);
+    state.q = eulerQuat(state.angles);
+    eulerScene?.update(model);
+    status.show(model);
+    showQuat();
+    url.set(gimbalChanges(state.angles));
+  });
+  const turnInputs = createTurnInputs(state, lang, showQuat);
+
+  status.show(model);
+  showQuat();
+  container.replaceChildren(
+    viewSection({
+      id: 'gimbal',
+      title: s.title[lang],
+      intro: s.intro[lang],
+      embedded: context.embedded,
+      picture: h(
+        'div',
+        {},
+        h('div', { class: 'gimbal-scenes' }, eulerBox, eulerScene ? quatBox : null),
+        context.embedded ? null : h('p', { class: 'scene-caption' }, s.quatIntro[lang]),
+      ),
+      panel: [
+        ...angleInputs,
+        status.element,
+        h('p', { class: 'hint' }, s.lockHow[lang]),
+        ...turnInputs,
+        readout.element,
+      ],
+    }),
   );
   return {
     dispose() {

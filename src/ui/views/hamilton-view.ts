@@ -1,4 +1,4 @@
-// The Hamilton triangle (issue 4 §2, paper figure 1) as an interactive SVG: pick two units, see the
+// The Hamilton triangle (paper figure 1) as an interactive SVG: pick two units, see the
 // product (computed by src/math's `mul`) and which way round the triangle explains its sign.
 // URL parameters: `a`, `b` — the factors as 1, i, j, k, optionally with a leading minus (`-j`).
 import './views.css';
@@ -10,11 +10,12 @@ import {
   hamiltonProduct,
   type HamiltonProduct,
   type SignedUnit,
-  type Unit,
 } from '../../scene/hamilton-model';
 import { h } from '../dom';
+import { hamiltonChanges, readHamiltonParams, type HamiltonSettings } from '../url-state';
 import type { MountView } from '../view-contract';
 import { button, nextId } from './controls';
+import { viewSection } from './view-parts';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const CENTRE = 200;
@@ -37,13 +38,6 @@ const at = (deg: number) => {
   return [CENTRE + RADIUS * Math.cos(r), CENTRE + RADIUS * Math.sin(r)] as const;
 };
 
-function parseUnit(raw: string | null, fallback: SignedUnit): SignedUnit {
-  if (raw === null) return fallback;
-  const negative = raw.startsWith('-') || raw.startsWith('−');
-  const unit = raw.replace(/^[-−]/, '');
-  return (UNITS as readonly string[]).includes(unit) ? { unit: unit as Unit, negative } : fallback;
-}
-
 function explanation(p: HamiltonProduct, lang: Lang): string {
   const a = p.a.unit;
   const b = p.b.unit;
@@ -60,13 +54,10 @@ function explanation(p: HamiltonProduct, lang: Lang): string {
   return `${s.because[lang]} ${core}${signs}`;
 }
 
-export const mountHamiltonView: MountView = (container, context) => {
-  const { lang } = context;
-  let a = parseUnit(context.params.get('a'), { unit: 'i', negative: false });
-  let b = parseUnit(context.params.get('b'), { unit: 'j', negative: false });
+/** The triangle i → j → k → i, with the arcs and nodes `show` highlights for a product. */
+function createTriangle(lang: Lang) {
   const markerId = nextId('arrowhead');
   const markerHotId = nextId('arrowhead-hot');
-
   const root = svg('svg', { viewBox: '0 0 400 400', role: 'img', 'aria-label': s.diagramLabel[lang] });
   const defs = svg('defs', {});
   for (const [id, cls] of [
@@ -84,25 +75,22 @@ export const mountHamiltonView: MountView = (container, context) => {
       markerHeight: 16,
       orient: 'auto-start-reverse',
     });
-    const head = svg('path', { d: 'M0,0 L10,5 L0,10 z', class: cls });
-    marker.append(head);
+    marker.append(svg('path', { d: 'M0,0 L10,5 L0,10 z', class: cls }));
     defs.append(marker);
   }
   root.append(defs);
   // The three arcs i → j → k → i along the circle, shortened so they end at the node circles.
   const arcs = {} as Record<'i' | 'j' | 'k', SVGPathElement>;
   for (const from of ['i', 'j', 'k'] as const) {
-    const to = NEXT[from];
     const start = at(ANGLE[from] + 17);
     const end = at(ANGLE[from] + 120 - 17);
-    const path = svg('path', {
+    arcs[from] = svg('path', {
       d: `M${start[0]},${start[1]} A${RADIUS},${RADIUS} 0 0 1 ${end[0]},${end[1]}`,
       class: 'arc',
       'marker-end': `url(#${markerId})`,
-      'data-arc': `${from}${to}`,
+      'data-arc': `${from}${NEXT[from]}`,
     });
-    arcs[from] = path;
-    root.append(path);
+    root.append(arcs[from]);
   }
   const nodes = {} as Record<'i' | 'j' | 'k', SVGGElement>;
   for (const u of ['i', 'j', 'k'] as const) {
@@ -123,107 +111,116 @@ export const mountHamiltonView: MountView = (container, context) => {
   centreText.setAttribute('style', 'font: 600 34px system-ui, sans-serif; fill: currentColor');
   root.append(centreText);
 
-  const productOut = h('p', { class: 'product', 'data-testid': 'hamilton-product', 'aria-live': 'polite' });
-  const explainOut = h('p', { 'data-testid': 'hamilton-explanation' });
-  const swapOut = h('p', { class: 'muted' });
+  return {
+    element: root,
+    show(p: HamiltonProduct) {
+      centreText.textContent = formatSignedUnit(p.result);
+      const walked = p.rule === 'with-arrow' || p.rule === 'against-arrow';
+      for (const u of ['i', 'j', 'k'] as const) {
+        nodes[u].classList.toggle('active', u === p.a.unit || u === p.b.unit);
+        nodes[u].classList.toggle('result', walked && u === p.result.unit);
+        arcs[u].classList.remove('active', 'against');
+        arcs[u].setAttribute('marker-end', `url(#${markerId})`);
+      }
+      // Highlight the arc walked from a to b: the arrow a → b, or the arrow b → a walked backwards.
+      if (walked) {
+        const from = (p.rule === 'with-arrow' ? p.a.unit : p.b.unit) as 'i' | 'j' | 'k';
+        arcs[from].classList.add('active');
+        if (p.rule === 'against-arrow') arcs[from].classList.add('against');
+        arcs[from].setAttribute('marker-end', `url(#${markerHotId})`);
+      }
+    },
+  };
+}
 
-  const picker = (label: string, get: () => SignedUnit, set: (u: SignedUnit) => void, testId: string) => {
-    const unitButtons = UNITS.map((u) =>
-      button(
-        u,
-        () => {
-          set({ ...get(), unit: u });
-          update();
-        },
-        { 'aria-pressed': 'false', 'data-testid': `${testId}-${u}`, 'aria-label': `${label}: ${u}` },
-      ),
-    );
-    const minus = button(
-      '−',
-      () => {
-        set({ ...get(), negative: !get().negative });
-        update();
-      },
-      {
-        'aria-pressed': 'false',
-        'aria-label': `${label}: ${s.negative[lang]}`,
-        'data-testid': `${testId}-minus`,
-      },
-    );
-    const refresh = () => {
-      const u = get();
-      unitButtons.forEach((btn, i) => btn.setAttribute('aria-pressed', String(UNITS[i] === u.unit)));
-      minus.setAttribute('aria-pressed', String(u.negative));
-    };
-    const element = h(
+/** Buttons for one factor: its sign and its unit 1, i, j, k. */
+function unitPicker(
+  label: string,
+  lang: Lang,
+  testId: string,
+  picked: (change: Partial<SignedUnit>) => void,
+) {
+  const unitButtons = UNITS.map((u) =>
+    button(u, () => picked({ unit: u }), {
+      'aria-pressed': 'false',
+      'data-testid': `${testId}-${u}`,
+      'aria-label': `${label}: ${u}`,
+    }),
+  );
+  const minus = button('−', () => picked({}), {
+    'aria-pressed': 'false',
+    'aria-label': `${label}: ${s.negative[lang]}`,
+    'data-testid': `${testId}-minus`,
+  });
+  return {
+    element: h(
       'div',
       { class: 'field' },
       h('span', { class: 'field-label' }, label),
       h('div', { class: 'button-row', role: 'group', 'aria-label': label }, minus, ...unitButtons),
-    );
-    return { element, refresh };
+    ),
+    show(u: SignedUnit) {
+      unitButtons.forEach((btn, i) => btn.setAttribute('aria-pressed', String(UNITS[i] === u.unit)));
+      minus.setAttribute('aria-pressed', String(u.negative));
+    },
   };
-  const first = picker(
-    s.first[lang],
-    () => a,
-    (u) => (a = u),
-    'first',
-  );
-  const second = picker(
-    s.second[lang],
-    () => b,
-    (u) => (b = u),
-    'second',
-  );
+}
+
+/** The product, why it has its sign, and (for i, j, k) that the other order differs. */
+function createProductReadout(lang: Lang) {
+  const product = h('p', { class: 'product', 'data-testid': 'hamilton-product', 'aria-live': 'polite' });
+  const why = h('p', { 'data-testid': 'hamilton-explanation' });
+  const swap = h('p', { class: 'muted' });
+  return {
+    elements: [product, why, swap],
+    show(p: HamiltonProduct) {
+      const { a, b } = p;
+      product.textContent = `${formatSignedUnit(a)} · ${formatSignedUnit(b)} = ${formatSignedUnit(p.result)}`;
+      why.textContent = explanation(p, lang);
+      swap.textContent =
+        p.rule === 'with-arrow' || p.rule === 'against-arrow'
+          ? fill(s.notCommutative[lang], {
+              ba: `${formatSignedUnit(b)} · ${formatSignedUnit(a)}`,
+              rev: formatSignedUnit(hamiltonProduct(b, a).result),
+            })
+          : '';
+    },
+  };
+}
+
+export const mountHamiltonView: MountView = (container, context) => {
+  const { lang } = context;
+  const state: { -readonly [K in keyof HamiltonSettings]: SignedUnit } = readHamiltonParams(context.params);
+  const triangle = createTriangle(lang);
+  const readout = createProductReadout(lang);
+  /** A click on a unit picks it; a click on − (no unit in the change) flips the sign. */
+  const pick = (factor: 'a' | 'b') => (change: Partial<SignedUnit>) => {
+    const old = state[factor];
+    state[factor] = change.unit ? { ...old, unit: change.unit } : { ...old, negative: !old.negative };
+    update();
+  };
+  const first = unitPicker(s.first[lang], lang, 'first', pick('a'));
+  const second = unitPicker(s.second[lang], lang, 'second', pick('b'));
 
   function update() {
-    first.refresh();
-    second.refresh();
-    const p = hamiltonProduct(a, b);
-    const text = `${formatSignedUnit(a)} · ${formatSignedUnit(b)} = ${formatSignedUnit(p.result)}`;
-    productOut.textContent = text;
-    centreText.textContent = formatSignedUnit(p.result);
-    explainOut.textContent = explanation(p, lang);
-    const rev = hamiltonProduct(b, a);
-    swapOut.textContent =
-      p.rule === 'with-arrow' || p.rule === 'against-arrow'
-        ? fill(s.notCommutative[lang], {
-            ba: `${formatSignedUnit(b)} · ${formatSignedUnit(a)}`,
-            rev: formatSignedUnit(rev.result),
-          })
-        : '';
-    for (const u of ['i', 'j', 'k'] as const) {
-      nodes[u].classList.toggle('active', u === a.unit || u === b.unit);
-      nodes[u].classList.toggle(
-        'result',
-        (p.rule === 'with-arrow' || p.rule === 'against-arrow') && u === p.result.unit,
-      );
-      arcs[u].classList.remove('active', 'against');
-      arcs[u].setAttribute('marker-end', `url(#${markerId})`);
-    }
-    // Highlight the arc walked from a to b: the arrow a → b, or the arrow b → a walked backwards.
-    if (p.rule === 'with-arrow' || p.rule === 'against-arrow') {
-      const from = (p.rule === 'with-arrow' ? a.unit : b.unit) as 'i' | 'j' | 'k';
-      arcs[from].classList.add('active');
-      if (p.rule === 'against-arrow') arcs[from].classList.add('against');
-      arcs[from].setAttribute('marker-end', `url(#${markerHotId})`);
-    }
-    context.setParams({ a: `${a.negative ? '-' : ''}${a.unit}`, b: `${b.negative ? '-' : ''}${b.unit}` });
+    first.show(state.a);
+    second.show(state.b);
+    const p = hamiltonProduct(state.a, state.b);
+    readout.show(p);
+    triangle.show(p);
+    context.setParams(hamiltonChanges(state));
   }
 
   container.replaceChildren(
-    h(
-      'section',
-      { class: 'scene-view', 'aria-labelledby': 'hamilton-title' },
-      h('h2', { id: 'hamilton-title' }, s.title[lang]),
-      context.embedded ? null : h('p', { class: 'view-intro' }, s.intro[lang]),
-      h(
-        'div',
-        { class: 'hamilton' },
-        h('div', { 'data-testid': 'hamilton-diagram' }, root),
-        h('div', { class: 'panel' }, first.element, second.element, productOut, explainOut, swapOut),
-      ),
-    ),
+    viewSection({
+      id: 'hamilton',
+      title: s.title[lang],
+      intro: s.intro[lang],
+      embedded: context.embedded,
+      layoutClass: 'hamilton',
+      picture: h('div', { 'data-testid': 'hamilton-diagram' }, triangle.element),
+      panel: [first.element, second.element, ...readout.elements],
+    }),
   );
   update();
   return { dispose() {} };

@@ -1,113 +1,22 @@
-// The interpolation view (issue 4 §2, paper §5.1): Euler-angle lerp, nlerp, slerp and squad through
-// the same keyframes, animated together. URL parameters: `keys=a,b,g;…` (the paper's Euler angles in
-// degrees), `t`, `play=0|1`, `dur` (seconds per run), `cam` (see src/scene/view-params.ts).
+// The interpolation view (paper §5.1): Euler-angle lerp, nlerp, slerp and squad through the same
+// keyframes, animated together. URL parameters (see src/ui/url-state.ts): `keys=a,b,g;…` (the
+// paper's Euler angles in degrees), `t`, `play=0|1`, `dur` (seconds per run), `cam`.
 import './views.css';
-import { common, interpolationStrings as s } from '../../i18n/views-strings';
-import { INTERPOLATION_METHODS, keyframes } from '../../scene/interpolation-model';
+import type { Lang } from '../../i18n/lang';
+import { interpolationStrings as s } from '../../i18n/views-strings';
+import { INTERPOLATION_METHODS, keyframes, type InterpolationMethod } from '../../scene/interpolation-model';
 import { METHOD_COLORS, createInterpolationScene } from '../../scene/interpolation-scene';
-import {
-  formatKeys,
-  formatNumber,
-  parseKeys,
-  readCamera,
-  readInterpolationParams,
-} from '../../scene/view-params';
+import { formatKeys, parseKeys, type EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
+import { viewMessages } from '../strings-views';
+import { cameraChange, interpolationChanges, readCamera, readInterpolationParams } from '../url-state';
 import type { MountView } from '../view-contract';
-import {
-  batchedParams,
-  button,
-  nextId,
-  prefersReducedMotion,
-  sceneBox,
-  sliderField,
-  withWebgl,
-} from './controls';
+import { batchedParams, nextId, prefersReducedMotion, sceneBox, sliderField, withWebgl } from './controls';
+import { orbitHint, playToggle, sceneOptions, viewSection } from './view-parts';
 
-export const mountInterpolationView: MountView = (container, context) => {
-  const { lang } = context;
-  const url = batchedParams(context.setParams);
-  const settings = readInterpolationParams(context.params);
-  let frames = keyframes(settings.keys);
-  let t = settings.t;
-  const names = { euler: s.euler[lang], nlerp: s.nlerp[lang], slerp: s.slerp[lang], squad: s.squad[lang] };
-
-  const box = sceneBox(s.sceneLabel[lang], 'interpolation-scene');
-  const scene = withWebgl(box, lang, () =>
-    createInterpolationScene(box, frames, {
-      label: `${s.sceneLabel[lang]}. ${common.orbitHint[lang]}`,
-      lostMessage: common.contextLost[lang],
-      camera: readCamera(context.params),
-      saveCamera: (cam) => url.set({ cam }),
-      names,
-    }),
-  );
-
-  const tField = sliderField(
-    s.t[lang],
-    t,
-    { min: 0, max: 1, step: 0.001 },
-    (v) => {
-      pause();
-      t = v;
-      scene?.show(t);
-      url.set({ t: formatNumber(t, 3) });
-    },
-    't',
-  );
-
-  let playing = false;
-  const playButton = button(common.play[lang], () => (playing ? pause() : play()), { 'data-testid': 'play' });
-  function pause() {
-    if (!playing) return;
-    playing = false;
-    scene?.host.setAnimation(null);
-    playButton.textContent = common.play[lang];
-    url.set({ play: '0', t: formatNumber(t, 3) });
-  }
-  function play() {
-    if (!scene) return;
-    playing = true;
-    playButton.textContent = common.pause[lang];
-    url.set({ play: null });
-    if (t >= 1) t = 0;
-    scene.host.setAnimation((delta) => {
-      // One run takes `duration` seconds; at the end it waits a moment and starts again.
-      t += delta / (settings.duration * 1000);
-      const shown = Math.min(t, 1);
-      if (t > 1.25) t = 0;
-      scene.show(shown);
-      tField.set(shown);
-      return true;
-    });
-  }
-
-  const keysId = nextId('keys');
-  const keysInput = h('input', {
-    id: keysId,
-    type: 'text',
-    value: formatKeys(settings.keys),
-    spellcheck: 'false',
-    'data-testid': 'keys',
-    class: 'keys-input mono-field',
-  });
-  const keysError = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
-  keysInput.addEventListener('change', () => {
-    const keys = parseKeys(keysInput.value);
-    if (!keys) {
-      keysError.textContent =
-        lang === 'de'
-          ? 'Bitte 2 bis 8 Tripel „α,β,γ“ mit ; getrennt.'
-          : 'Please give 2 to 8 triples “α,β,γ” separated by ;.';
-      return;
-    }
-    keysError.textContent = '';
-    frames = keyframes(keys);
-    scene?.setKeys(frames);
-    url.set({ keys: formatKeys(keys) });
-  });
-
-  const legend = h(
+/** The four methods' colours beside their names. */
+function legend(names: Record<InterpolationMethod, string>, lang: Lang): HTMLElement {
+  return h(
     'ul',
     { class: 'legend', 'aria-label': s.legend[lang] },
     ...INTERPOLATION_METHODS.map((m) =>
@@ -122,37 +31,106 @@ export const mountInterpolationView: MountView = (container, context) => {
       ),
     ),
   );
+}
+
+/** The keyframes as text; `changed` gets them when the text is valid, else a message shows. */
+function keysField(keys: readonly EulerDegrees[], lang: Lang, changed: (keys: EulerDegrees[]) => void) {
+  const id = nextId('keys');
+  const input = h('input', {
+    id,
+    type: 'text',
+    value: formatKeys(keys),
+    spellcheck: 'false',
+    'data-testid': 'keys',
+    class: 'keys-input mono-field',
+  });
+  const error = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
+  input.addEventListener('change', () => {
+    const parsed = parseKeys(input.value);
+    error.textContent = parsed ? '' : viewMessages.badKeys[lang];
+    if (parsed) changed(parsed);
+  });
+  return h(
+    'div',
+    { class: 'field' },
+    h('label', { for: id, class: 'field-label' }, s.keys[lang]),
+    input,
+    error,
+  );
+}
+
+export const mountInterpolationView: MountView = (container, context) => {
+  const { lang } = context;
+  const url = batchedParams(context.setParams);
+  const settings = readInterpolationParams(context.params);
+  /** The position shown, 0 (first key) to 1 (last); while playing it runs on to 1.25 (a pause). */
+  let t = settings.t;
+  const names = { euler: s.euler[lang], nlerp: s.nlerp[lang], slerp: s.slerp[lang], squad: s.squad[lang] };
+
+  const box = sceneBox(s.sceneLabel[lang], 'interpolation-scene');
+  const scene = withWebgl(box, lang, () =>
+    createInterpolationScene(box, keyframes(settings.keys), {
+      ...sceneOptions(lang, s.sceneLabel[lang], readCamera(context.params), (cam) =>
+        url.set(cameraChange('cam', cam)),
+      ),
+      names,
+    }),
+  );
+
+  const player = playToggle(lang, scene !== null, {
+    start() {
+      url.set(interpolationChanges({ playing: true }));
+      if (t >= 1) t = 0;
+      scene?.host.setAnimation((delta) => {
+        // One run takes `duration` seconds; at the end it waits a moment and starts again.
+        t += delta / (settings.duration * 1000);
+        const shown = Math.min(t, 1);
+        if (t > 1.25) t = 0;
+        scene.show(shown);
+        tField.set(shown);
+        return true;
+      });
+    },
+    stop() {
+      scene?.host.setAnimation(null);
+      url.set(interpolationChanges({ playing: false, t }));
+    },
+  });
+  const tField = sliderField(
+    s.t[lang],
+    t,
+    { min: 0, max: 1, step: 0.001 },
+    (v) => {
+      player.pause();
+      t = v;
+      scene?.show(t);
+      url.set(interpolationChanges({ t }));
+    },
+    't',
+  );
+  const keys = keysField(settings.keys, lang, (parsed) => {
+    scene?.setKeys(keyframes(parsed));
+    url.set(interpolationChanges({ keys: parsed }));
+  });
 
   container.replaceChildren(
-    h(
-      'section',
-      { class: 'scene-view', 'aria-labelledby': 'interpolation-title' },
-      h('h2', { id: 'interpolation-title' }, s.title[lang]),
-      context.embedded ? null : h('p', { class: 'view-intro' }, s.intro[lang]),
-      h(
-        'div',
-        { class: 'scene-layout' },
-        h('div', {}, box, legend),
-        h(
-          'div',
-          { class: 'panel' },
-          tField.element,
-          h('div', { class: 'play-row' }, playButton),
-          h(
-            'div',
-            { class: 'field' },
-            h('label', { for: keysId, class: 'field-label' }, s.keys[lang]),
-            keysInput,
-            keysError,
-          ),
-          h('p', { class: 'hint' }, s.whatToSee[lang]),
-          context.embedded ? null : h('p', { class: 'hint' }, common.orbitHint[lang]),
-        ),
-      ),
-    ),
+    viewSection({
+      id: 'interpolation',
+      title: s.title[lang],
+      intro: s.intro[lang],
+      embedded: context.embedded,
+      picture: h('div', {}, box, legend(names, lang)),
+      panel: [
+        tField.element,
+        h('div', { class: 'play-row' }, player.button),
+        keys,
+        h('p', { class: 'hint' }, s.whatToSee[lang]),
+        orbitHint(lang, context.embedded),
+      ],
+    }),
   );
   scene?.show(t);
-  if (settings.play && !prefersReducedMotion()) play();
+  if (settings.play && !prefersReducedMotion()) player.play();
   return {
     dispose() {
       url.flush();

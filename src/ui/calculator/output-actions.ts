@@ -1,0 +1,79 @@
+// What a student or lecturer takes away: the derivation as LaTeX (an align* block for Beamer), as an
+// SVG or PNG picture for slides, the share/embed dialog, and the presentation mode.
+import { calc } from '../../i18n/calc-strings';
+import type { Lang } from '../../i18n/lang';
+import { share } from '../../i18n/share-strings';
+import { derivationToBeamer } from '../../render/beamer';
+import type { RenderOptions } from '../../render/options';
+import type { Derivation } from '../../symbolic/derivation';
+import { derivationToPng, derivationToSvg, downloadBlob, fileNameFor } from '../../export';
+import { h } from '../dom';
+import { currentUrl, openShareDialog } from '../share-dialog';
+import { stateChanges } from '../url-state';
+
+export interface ActionSource {
+  /** The derivation on screen, or null when there is none. */
+  derivation(): Derivation | null;
+  expression(): string;
+  render(): RenderOptions;
+}
+
+/** The row of buttons under the working. `presenting`: the link leads out of present mode instead. */
+export function createOutputActions(lang: Lang, presenting: boolean, source: ActionSource): HTMLElement {
+  const status = h('span', { class: 'copy-status', role: 'status' });
+  const action = (text: string, attrs: Record<string, string>, run: (derivation: Derivation) => void) => {
+    const b = h('button', { type: 'button', class: 'copy', ...attrs }, text);
+    b.addEventListener('click', () => {
+      const derivation = source.derivation();
+      if (derivation) run(derivation);
+    });
+    return b;
+  };
+  // The derivation as a picture for slides (PowerPoint, Keynote): SVG scales, PNG at 2× for projectors.
+  const exportImage = (derivation: Derivation, kind: 'svg' | 'png') => {
+    const render = source.render();
+    const image = kind === 'svg' ? derivationToSvg(derivation, render) : derivationToPng(derivation, render);
+    image.then(
+      (blob) => downloadBlob(blob, fileNameFor(source.expression(), kind)),
+      () => (status.textContent = calc.exportFailed[lang]),
+    );
+  };
+  const copyLatex = (derivation: Derivation) => {
+    // An align* block: pastes into a Beamer frame (or any LaTeX document) as it is.
+    const latex = derivationToBeamer(derivation, { ...source.render(), layout: 'align' });
+    navigator.clipboard.writeText(latex).then(
+      () => (status.textContent = calc.copied[lang]),
+      () => (status.textContent = calc.copyFailed[lang]),
+    );
+  };
+  const shareButton = h(
+    'button',
+    { type: 'button', class: 'copy', 'data-testid': 'share' },
+    share.button[lang],
+  );
+  shareButton.addEventListener('click', () =>
+    openShareDialog(lang, `Quaternion Lab: ${source.expression()}`),
+  );
+  const presentLink = h(
+    'a',
+    {
+      class: 'copy present-link',
+      href: currentUrl(
+        presenting
+          ? stateChanges({ present: false })
+          : { ...stateChanges({ present: true }), ...stateChanges({ mode: 'step' }) },
+      ),
+    },
+    presenting ? share.endPresent[lang] : share.present[lang],
+  );
+  return h(
+    'div',
+    { class: 'output-actions' },
+    action(calc.copyLatex[lang], {}, copyLatex),
+    action('SVG', { title: calc.exportSvg[lang] }, (d) => exportImage(d, 'svg')),
+    action('PNG', { title: calc.exportPng[lang] }, (d) => exportImage(d, 'png')),
+    shareButton,
+    presentLink,
+    status,
+  );
+}

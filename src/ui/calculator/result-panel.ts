@@ -1,0 +1,67 @@
+// The result of a calculation: the value typeset, its components for tests and tools, a link that
+// opens a rotation in the 3D view, and (on the student's own page) the value as an orientation.
+import { calc } from '../../i18n/calc-strings';
+import type { Lang } from '../../i18n/lang';
+import { valueToJson } from '../../render/json';
+import { renderMath } from '../../render/katex';
+import { displayToLatex } from '../../render/latex';
+import type { RenderOptions } from '../../render/options';
+import type { Calculation } from '../../symbolic/engine';
+import { valueToDisplay } from '../../symbolic/value';
+import { h } from '../dom';
+import { createOrientationPreview } from './orientation-preview';
+import { rotationViewQuery } from './rotation-link';
+
+export type Good = Extract<Calculation, { ok: true }>;
+
+export interface ResultPanel {
+  /** The heading and the result row. */
+  readonly elements: readonly HTMLElement[];
+  show(good: Good, render: RenderOptions): void;
+  dispose(): void;
+}
+
+/**
+ * `preview`: the 3D orientation beside the result (slides and projectors show the working alone);
+ * `linkToScene`: a link into the rotation view (inside a slide's frame it would navigate the frame
+ * itself, away from the working).
+ */
+export function createResultPanel(
+  lang: Lang,
+  options: { preview: boolean; linkToScene: boolean },
+): ResultPanel {
+  const result = h('div', { class: 'result', 'data-testid': 'result', 'aria-live': 'polite' });
+  const sceneLink = h(
+    'a',
+    { class: 'scene-link', 'data-testid': 'scene-link', hidden: true },
+    calc.showInScene[lang],
+  );
+  const preview = options.preview ? createOrientationPreview(lang) : null;
+  return {
+    elements: [
+      h('h3', { class: 'result-heading' }, calc.result[lang]),
+      h(
+        'div',
+        { class: 'result-row' },
+        h('div', { class: 'result-col' }, result, sceneLink),
+        preview?.element,
+      ),
+    ],
+    show(good, render) {
+      const { value } = good;
+      const json = valueToJson(value);
+      result.dataset.components = JSON.stringify(json.components);
+      result.dataset.kind = json.kind;
+      renderMath(result, displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }), {
+        displayMode: true,
+      });
+      preview?.show(value);
+      const rotation = rotationViewQuery(good, lang);
+      sceneLink.hidden = rotation === null || !options.linkToScene;
+      if (rotation) sceneLink.href = `?${rotation}`;
+    },
+    dispose() {
+      preview?.dispose();
+    },
+  };
+}

@@ -1,0 +1,40 @@
+// The working: the derivation's steps, and in step mode the player that moves through them.
+import { calc } from '../../i18n/calc-strings';
+import type { Lang } from '../../i18n/lang';
+import type { RenderOptions } from '../../render/options';
+import type { Derivation } from '../../symbolic/derivation';
+import { h } from '../dom';
+import { watchOverflow } from '../overflow';
+import { renderDerivationList } from './derivation-list';
+import { createStepPlayer, type StepMove } from './step-player';
+
+export interface WorkingView {
+  /** The player (hidden unless in step mode), then the list of steps. */
+  readonly elements: readonly HTMLElement[];
+  /**
+   * Shows `derivation`; with `shown`, steps 1…shown in step mode, of which only the current one and
+   * `context` before it stay in sight (all when undefined).
+   */
+  show(derivation: Derivation, render: RenderOptions, reading: { shown?: number; context?: number }): void;
+  dispose(): void;
+}
+
+/** `scroll`: keep the current step in sight (a slide's frame has no page of its own to scroll). */
+export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove) => void): WorkingView {
+  const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
+  const overflow = watchOverflow(steps, '.step-math', calc.wideLine[lang]);
+  const player = createStepPlayer(lang, move);
+  return {
+    elements: [player.element, steps],
+    show(derivation, render, { shown, context }) {
+      renderDerivationList(steps, derivation, { ...render, shown, context });
+      overflow.update();
+      if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
+      player.element.hidden = shown === undefined;
+      if (shown !== undefined) player.show(shown, derivation.steps.length);
+    },
+    dispose() {
+      overflow.dispose();
+    },
+  };
+}

@@ -1,0 +1,112 @@
+// The pieces every scene view is built from: the section with its title and intro, the options a
+// 3D scene gets, a play/pause button, and the quaternion readout. One definition each, so the views
+// look and behave alike.
+import type { Quat, Vec3 } from '../../math';
+import type { Lang } from '../../i18n/lang';
+import { common } from '../../i18n/views-strings';
+import { h } from '../dom';
+import { button, formatLocal } from './controls';
+
+export interface ViewSection {
+  /** Used for the heading's id (`${id}-title`). */
+  readonly id: string;
+  readonly title: string;
+  /** The paragraph under the title; left out in an embed, where the slide says it. */
+  readonly intro: string;
+  readonly embedded: boolean;
+  /** `scene-layout` (scene beside the panel) unless the view lays out its own way. */
+  readonly layoutClass?: string;
+  /** The picture side: the scene(s) and what goes under them. */
+  readonly picture: Node;
+  /** The control panel's children, top to bottom (null and '' are left out). */
+  readonly panel: readonly (Node | string | null)[];
+}
+
+/** The view's section: title, intro, then picture and control panel side by side. */
+export function viewSection(view: ViewSection): HTMLElement {
+  const titleId = `${view.id}-title`;
+  return h(
+    'section',
+    { class: 'scene-view', 'aria-labelledby': titleId },
+    h('h2', { id: titleId }, view.title),
+    view.embedded ? null : h('p', { class: 'view-intro' }, view.intro),
+    h(
+      'div',
+      { class: view.layoutClass ?? 'scene-layout' },
+      view.picture,
+      h('div', { class: 'panel' }, ...view.panel),
+    ),
+  );
+}
+
+/** The orbit hint under a panel, which an embed leaves out (the presenter knows it). */
+export function orbitHint(lang: Lang, embedded: boolean): HTMLElement | null {
+  return embedded ? null : h('p', { class: 'hint' }, common.orbitHint[lang]);
+}
+
+/** What every 3D scene is given: its label (with the orbit hint), the lost-context message, its camera. */
+export function sceneOptions(
+  lang: Lang,
+  label: string,
+  camera: Vec3 | null,
+  saveCamera: (cam: string) => void,
+): { label: string; lostMessage: string; camera: Vec3 | null; saveCamera: (cam: string) => void } {
+  return {
+    label: `${label}. ${common.orbitHint[lang]}`,
+    lostMessage: common.contextLost[lang],
+    camera,
+    saveCamera,
+  };
+}
+
+/** `q = [s; (x; y; z)]` with the page's decimal separator. */
+export function quatText(q: Quat, lang: Lang): string {
+  const n = (v: number) => formatLocal(v, lang);
+  return `q = [${n(q.s)}; (${n(q.x)}; ${n(q.y)}; ${n(q.z)})]`;
+}
+
+export interface PlayToggle {
+  /** The Play/Pause button (`data-testid="play"`). */
+  readonly button: HTMLButtonElement;
+  readonly playing: boolean;
+  play(): void;
+  pause(): void;
+  /** The animation ended by itself: the button offers Play again. */
+  ended(): void;
+}
+
+/**
+ * A Play/Pause button over an animation. `start` runs when playing begins (not when there is no
+ * scene to play in: `canPlay` false), `stop` when the user pauses or the view interrupts it.
+ */
+export function playToggle(
+  lang: Lang,
+  canPlay: boolean,
+  animation: { start(): void; stop(): void },
+): PlayToggle {
+  let playing = false;
+  const setPlaying = (value: boolean) => {
+    playing = value;
+    toggle.textContent = value ? common.pause[lang] : common.play[lang];
+  };
+  const play = () => {
+    if (!canPlay) return;
+    setPlaying(true);
+    animation.start();
+  };
+  const pause = () => {
+    if (!playing) return;
+    setPlaying(false);
+    animation.stop();
+  };
+  const toggle = button(common.play[lang], () => (playing ? pause() : play()), { 'data-testid': 'play' });
+  return {
+    button: toggle,
+    get playing() {
+      return playing;
+    },
+    play,
+    pause,
+    ended: () => setPlaying(false),
+  };
+}
