@@ -77,6 +77,9 @@ export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions
   // Whom notify() may tell: the origins that have sent a command, and the ones named explicitly
   // (a postMessage to a named origin is dropped by the browser unless the parent has that origin).
   const listeners = new Set(allowed.filter((origin) => origin !== '*'));
+  // While a command runs, the view's own notify() is held back: the command's answer follows it, and
+  // a host hears exactly one state per command.
+  let running = false;
 
   const reply = (origin: string) => {
     const message: StateMessage = { type: 'qlab:state', ...target.state() };
@@ -90,7 +93,12 @@ export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions
     const command = parseCommand(event.data);
     if (!command) return;
     listeners.add(event.origin);
-    run(target, command);
+    running = true;
+    try {
+      run(target, command);
+    } finally {
+      running = false;
+    }
     reply(event.origin);
   };
 
@@ -102,7 +110,7 @@ export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions
       win.removeEventListener('message', onMessage);
     },
     notify() {
-      if (!attached) return;
+      if (!attached || running) return;
       for (const origin of listeners) reply(origin);
     },
   };

@@ -33,7 +33,8 @@ export function startApp(root: HTMLElement): void {
   const render = () => {
     const state = readState(location.search);
     const lang = resolveLang(state);
-    safeStorageSet(LANG_KEY, lang);
+    // An embed is someone else's page (a slide): its ?lang= is the lecturer's, not the student's.
+    if (!state.embed) safeStorageSet(LANG_KEY, lang);
     document.documentElement.lang = lang;
     document.documentElement.dataset.theme = state.theme;
     document.documentElement.classList.toggle('embedded', state.embed);

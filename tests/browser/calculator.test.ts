@@ -180,3 +180,63 @@ describe('calculator: state, errors and storage', () => {
     expect(errors).toEqual([]);
   });
 });
+
+describe('calculator: step by step keeps the answer back', () => {
+  const PRODUCT = encodeURIComponent('(1 + j + k)(1 + i)');
+  const total = (() => {
+    const c = calculate('(1 + j + k)(1 + i)');
+    return c.ok ? c.derivation.steps.length : 0;
+  })();
+  const result = (page: Page) => page.locator('[data-testid="result"]');
+  const toggle = (page: Page) => page.locator('[data-testid="show-result"]');
+
+  it('shows the result and the 3D preview only at the last step, or earlier on request', async () => {
+    const { page, errors } = await openPage(chromium.browser, `/?lang=en&mode=step&expr=${PRODUCT}`);
+    const count = page.locator('[data-testid="step-count"]');
+    await expect(count.textContent()).resolves.toBe(`Step 1 of ${total}`);
+    // Computed (for tools and the message API), but not on screen.
+    await page.locator('[data-testid="result"][data-components]').waitFor({ state: 'attached' });
+    await expect(result(page).isVisible()).resolves.toBe(false);
+    await expect(page.locator('.result-heading').isVisible()).resolves.toBe(false);
+    await expect(page.locator('.preview').isVisible()).resolves.toBe(false);
+    await expect(toggle(page).textContent()).resolves.toBe('Show the result early');
+    await expect(toggle(page).getAttribute('aria-pressed')).resolves.toBe('false');
+    await saveScreenshot(page, 'calc-step-answer-held-back');
+
+    await toggle(page).click();
+    await result(page).waitFor({ state: 'visible' });
+    await expect(toggle(page).getAttribute('aria-pressed')).resolves.toBe('true');
+    await toggle(page).click();
+    await result(page).waitFor({ state: 'hidden' });
+
+    await page.locator('.steps').click();
+    await page.keyboard.press('End');
+    await expect(count.textContent()).resolves.toBe(`Step ${total} of ${total}`);
+    await result(page).waitFor({ state: 'visible' });
+    // 1 + i + 2j is a rotation: its preview is there beside the result.
+    await page.locator('.preview').waitFor({ state: 'visible' });
+    await expect(toggle(page).isVisible()).resolves.toBe(false);
+    await page.keyboard.press('Home');
+    await result(page).waitFor({ state: 'hidden' });
+
+    // With all steps on screen the answer is there too.
+    await page.getByRole('button', { name: 'All steps' }).click();
+    await result(page).waitFor({ state: 'visible' });
+    await expect(toggle(page).isVisible()).resolves.toBe(false);
+    expect(errors).toEqual([]);
+  });
+
+  it.each([
+    ['present mode', `/?present=1&lang=de&expr=${PRODUCT}`, 'Ergebnis vorab zeigen'],
+    ['an embed', `/?embed=1&mode=step&show=derivation&lang=en&expr=${PRODUCT}`, 'Show the result early'],
+  ])('holds the answer back in %s too', async (_name, url, label) => {
+    const { page, errors } = await openPage(chromium.browser, url);
+    await page.locator('[data-testid="step"].current').waitFor();
+    await expect(result(page).isVisible()).resolves.toBe(false);
+    await expect(toggle(page).textContent()).resolves.toBe(label);
+    await page.keyboard.press('End');
+    await result(page).waitFor({ state: 'visible' });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});

@@ -131,7 +131,8 @@ describe('demo deck: stepping', () => {
       const total = stepsOf(PRODUCT);
       expect(total).toBeGreaterThan(2);
       const frame = await embedFrame(page, PRODUCT);
-      // The embed shows the derivation: typeset steps and the result (§2.3 corrected: 1 + i + 2j).
+      // The embed shows the derivation; its result (§2.3 corrected: 1 + i + 2j) is computed but held
+      // back until the last step.
       await frame.waitForSelector('[data-testid="step"] .katex', { timeout: 60_000 });
       expect(
         JSON.parse((await frame.locator('[data-testid="result"]').getAttribute('data-components')) ?? ''),
@@ -206,6 +207,12 @@ describe('demo deck: message API', () => {
         total,
         expr: PRODUCT,
       });
+      // Exactly one answer per command: three gotos, three states (the last one ends the wait).
+      expect(total).toBeGreaterThanOrEqual(4);
+      const gotos = [2, 3, 4].map((step) => ({ type: 'qlab:goto', step }));
+      expect(await exchange(page, PRODUCT, gotos, { step: 4 })).toEqual(
+        [2, 3, 4].map((step) => ({ type: 'qlab:state', step, total, expr: PRODUCT })),
+      );
       // Not commands: no answer, nothing changes. The goto after them is the fence: an answer to
       // any of them would have come before its answer.
       const notCommands = [
@@ -237,6 +244,17 @@ describe('demo deck: message API', () => {
           document.querySelectorAll(`section[data-qlab-expr="${expr}"] .fragment.qlab-step`).length === n,
         [PRODUCT, nextTotal - 1] as const,
       );
+      // An expression with an error: 0 of 0 steps while it has one, as documented (the last good
+      // working stays on screen, dimmed, but there is nothing to step).
+      const broken = '(1 + i';
+      expect(await answer({ type: 'qlab:set-expression', expr: broken }, { expr: broken })).toEqual({
+        type: 'qlab:state',
+        step: 0,
+        total: 0,
+        expr: broken,
+      });
+      expect(await answer({ type: 'qlab:get-state' }, {})).toMatchObject({ step: 0, total: 0 });
+      await frame.locator('[data-testid="error"]:not([hidden])').waitFor({ state: 'attached' });
       expect(errors).toEqual([]);
     },
     DECK_TEST_TIMEOUT,

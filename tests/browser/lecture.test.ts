@@ -49,7 +49,7 @@ function pngSize(bytes: Buffer): { width: number; height: number } {
   return { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) };
 }
 
-describe('lecture', () => {
+describe('lecture: embeds and what they keep', () => {
   it.each([
     [320, 240],
     [1920, 1080],
@@ -89,6 +89,37 @@ describe('lecture', () => {
     await expect(page.evaluate(() => localStorage.getItem('qlab.expr'))).resolves.toBe('a + bi');
   });
 
+  it('never writes the student’s remembered settings from an embed (language, expression, theme)', async () => {
+    const { page, errors } = await openPage(chromium.browser, '/?lang=de');
+    await page.locator('[data-testid="expr-input"]').fill('a + bi');
+    await page.waitForFunction(() => localStorage.getItem('qlab.expr') === 'a + bi');
+    const remembered = () => page.evaluate(() => JSON.stringify(Object.entries(localStorage).sort()));
+    const before = await remembered();
+    expect(JSON.parse(before)).toEqual([
+      ['qlab.expr', 'a + bi'],
+      ['qlab.lang', 'de'],
+    ]);
+    for (const [query, ready] of [
+      ['embed=1&lang=en&theme=dark&expr=k', '[data-testid="result"][data-components]'],
+      ['embed=1&lang=en&mode=step&expr=(1%2Bi)j', '[data-testid="step"].current'],
+      ['embed=1&view=hamilton&lang=en&theme=light&a=j', '[data-testid="hamilton-product"]:not(:empty)'],
+    ] as const) {
+      await page.goto(new URL(`/?${query}`, page.url()).href);
+      await page.locator(ready).waitFor({ state: 'attached' });
+      // The embed still takes its settings from the URL.
+      await expect(page.evaluate(() => document.documentElement.lang)).resolves.toBe('en');
+      await page.keyboard.press('PageDown');
+      expect(await remembered()).toBe(before);
+    }
+    // The app on its own page remembers as before.
+    await page.goto(new URL('/?lang=en', page.url()).href);
+    await page.locator('[data-testid="result"][data-components]').waitFor({ state: 'attached' });
+    await expect(page.evaluate(() => localStorage.getItem('qlab.lang'))).resolves.toBe('en');
+    expect(errors).toEqual([]);
+  });
+});
+
+describe('lecture: presenting, sharing, exporting', () => {
   it('presents one step at a time in large type, with the previous step for context', async () => {
     const { page, errors } = await openPage(chromium.browser, `/?present=1&lang=en&step=5&expr=${PRODUCT}`, {
       viewport: { width: 1024, height: 768 },

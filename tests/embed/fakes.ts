@@ -46,6 +46,8 @@ export function fakeEmbedWindow(): FakeWindow & MessageWindow & { parent: FakePo
 export class FakeTarget {
   readonly calls: string[] = [];
   step = 1;
+  /** Runs after every change, as the calculator tells the message API of each change. */
+  changed: () => void = () => {};
   constructor(
     public total: number,
     public expr = '(1 + j + k)(1 + i)',
@@ -53,23 +55,28 @@ export class FakeTarget {
   next(): void {
     this.calls.push('next');
     this.step = Math.min(this.step + 1, this.total);
+    this.changed();
   }
   prev(): void {
     this.calls.push('prev');
     this.step = Math.max(this.step - 1, 1);
+    this.changed();
   }
   goto(n: number): void {
     this.calls.push(`goto ${n}`);
     this.step = Math.max(1, Math.min(n, this.total));
+    this.changed();
   }
   reset(): void {
     this.calls.push('reset');
     this.step = 1;
+    this.changed();
   }
   setExpression(expr: string): void {
     this.calls.push(`set ${expr}`);
     this.expr = expr;
     this.step = 1;
+    this.changed();
   }
   state(): EmbedState {
     return { step: this.step, total: this.total, expr: this.expr };

@@ -102,6 +102,21 @@ describe('attachMessageApi', () => {
     expect(win.parent.posted.every((p) => p.targetOrigin === HOST)).toBe(true);
   });
 
+  it('answers each command exactly once, though the view tells of its own changes', () => {
+    const { win, target, api, send } = setup();
+    // The calculator calls notify() after every step and every new expression, commands included.
+    target.changed = () => api.notify();
+    send({ type: 'qlab:next' });
+    send({ type: 'qlab:goto', step: 4 });
+    send({ type: 'qlab:set-expression', expr: 'i · j' });
+    send({ type: 'qlab:get-state' });
+    expect(win.parent.posted.map((p) => (p.message as { step: number }).step)).toEqual([2, 4, 1, 1]);
+    // A change inside the embed (a presenter's key) is still told, once.
+    target.next();
+    expect(win.parent.posted).toHaveLength(5);
+    expect(win.parent.posted.at(-1)?.message).toMatchObject({ step: 2 });
+  });
+
   it('ignores invalid messages: no call, no answer', () => {
     const { win, target, send } = setup();
     send({ type: 'qlab:goto', step: '3' });

@@ -5,7 +5,6 @@ import './calculator.css';
 import { calc } from '../../i18n/calc-strings';
 import { ui } from '../../i18n/ui-strings';
 import type { MessageApi } from '../../embed/message-api';
-import type { EmbedState } from '../../embed/protocol';
 import { calculate } from '../../symbolic/engine';
 import { h } from '../dom';
 import { safeStorageGet, safeStorageSet } from '../storage';
@@ -14,26 +13,28 @@ import type { MountView, ViewContext } from '../view-contract';
 import { createExpressionInput, type ExpressionInput } from './expression-input';
 import { linkToHost } from './host-link';
 import { createOutputActions } from './output-actions';
-import { createReadingToggles, type Reading } from './reading-toggles';
-import { createResultPanel, type Good, type ResultPanel } from './result-panel';
+import { createReadingToggles } from './reading-toggles';
+import { createAnswerToggle, type AnswerToggle } from './answer-toggle';
+import {
+  answerHeldBack,
+  answerShown,
+  embedState,
+  shownStep,
+  stepAfter,
+  type CalculatorState,
+} from './calculator-state';
+import { createResultPanel, type ResultPanel } from './result-panel';
 import { attachStepKeys, type StepMove } from './step-player';
 import { createWorking, type WorkingView } from './working';
 
 const EXPR_KEY = 'qlab.expr';
 const DEFAULT_EXPR = '(1 + j + k)(1 + i)';
 
-/** Everything the calculator shows follows from this. */
-interface CalculatorState extends Reading {
-  /** The step shown in step mode (1-based), null for the first. */
-  step: number | null;
-  /** The last expression that calculated; it stays on screen (dimmed) while the input has an error. */
-  good: Good | null;
-}
-
 interface Parts {
   readonly input: ExpressionInput;
   readonly working: WorkingView;
   readonly result: ResultPanel;
+  readonly answer: AnswerToggle;
   /** The working and the result, hidden until something calculated. */
   readonly output: HTMLElement;
 }
@@ -42,19 +43,6 @@ interface Parts {
 function contextSteps(app: AppState, embedded: boolean): number | undefined {
   // On a projector the previous step stays for context; a slide frame shows the current one alone.
   return app.present ? 1 : embedded ? 0 : undefined;
-}
-
-/** The step a move leads to, from `step` (null: the first) among `total`. */
-function stepAfter(move: StepMove, step: number | null, total: number): number {
-  const current = Math.min(step ?? 1, total);
-  const target = move === 'first' ? 1 : move === 'last' ? total : current + move;
-  return Math.max(1, Math.min(target, total));
-}
-
-/** What the message API reports to a hosting deck. */
-function embedState(state: CalculatorState, expr: string): EmbedState {
-  const total = state.good?.derivation.steps.length ?? 0;
-  return { step: state.mode === 'step' ? Math.min(state.step ?? 1, total) : 0, total, expr };
 }
 
 function welcome(context: ViewContext, app: AppState): HTMLElement | string {
@@ -76,19 +64,20 @@ function createBehaviour(
   env: { context: ViewContext; app: AppState; notify(): void },
 ) {
   const { context, app } = env;
-  const { input, working, result, output } = parts;
+  const { input, working, result, answer, output } = parts;
   const render = () => ({ notation: state.notation, numbers: state.numbers, lang: context.lang });
 
   function redraw(): void {
     output.hidden = state.good === null;
     if (!state.good) return;
-    const { derivation } = state.good;
-    const stepMode = state.mode === 'step';
-    working.show(derivation, render(), {
-      shown: stepMode ? Math.min(state.step ?? 1, derivation.steps.length) : undefined,
-      context: stepMode ? contextSteps(app, context.embedded) : undefined,
+    const shown = shownStep(state);
+    working.show(state.good.derivation, render(), {
+      shown,
+      context: shown === undefined ? undefined : contextSteps(app, context.embedded),
     });
     result.show(state.good, render());
+    result.setVisible(answerShown(state));
+    answer.show(answerHeldBack(state), state.revealed);
   }
 
   /** Moves the one-step reading; false when there is nothing to move (the key is left alone). */
@@ -108,6 +97,7 @@ function createBehaviour(
     // (a framing site could otherwise read it through the message API).
     if (!context.embedded) safeStorageSet(EXPR_KEY, text);
     const calculation = calculate(text);
+    state.failed = !calculation.ok;
     if (calculation.ok) {
       state.good = calculation;
       input.clearError();
@@ -141,6 +131,8 @@ export const mountCalculatorView: MountView = (container, context) => {
     mode,
     step: app.step,
     good: null,
+    failed: false,
+    revealed: false,
   };
   let messages: MessageApi | null = null;
 
@@ -163,6 +155,10 @@ export const mountCalculatorView: MountView = (container, context) => {
   });
   const working = createWorking(lang, !embedded, (move) => behaviour.moveStep(move));
   const result = createResultPanel(lang, { preview: !embedded && !app.present, linkToScene: !embedded });
+  const answer = createAnswerToggle(lang, (revealed) => {
+    state.revealed = revealed;
+    behaviour.redraw();
+  });
   const actions = embedded
     ? ''
     : createOutputActions(lang, app.present, {
@@ -175,12 +171,13 @@ export const mountCalculatorView: MountView = (container, context) => {
     { class: 'output', 'aria-label': calc.derivation[lang] },
     h('h2', { class: 'visually-hidden' }, calc.derivation[lang]),
     ...working.elements,
+    answer.element,
     ...result.elements,
     actions,
   );
   const behaviour = createBehaviour(
     state,
-    { input, working, result, output },
+    { input, working, result, answer, output },
     // Tells a hosting slide deck the new step.
     { context, app, notify: () => messages?.notify() },
   );

@@ -18,6 +18,8 @@ export interface ResultPanel {
   /** The heading and the result row. */
   readonly elements: readonly HTMLElement[];
   show(good: Good, render: RenderOptions): void;
+  /** Shows or hides the answer (step by step it waits for the last step); it stays up to date either way. */
+  setVisible(visible: boolean): void;
   dispose(): void;
 }
 
@@ -37,16 +39,15 @@ export function createResultPanel(
     calc.showInScene[lang],
   );
   const preview = options.preview ? createOrientationPreview(lang) : null;
+  const elements = [
+    h('h3', { class: 'result-heading' }, calc.result[lang]),
+    h('div', { class: 'result-row' }, h('div', { class: 'result-col' }, result, sceneLink), preview?.element),
+  ];
   return {
-    elements: [
-      h('h3', { class: 'result-heading' }, calc.result[lang]),
-      h(
-        'div',
-        { class: 'result-row' },
-        h('div', { class: 'result-col' }, result, sceneLink),
-        preview?.element,
-      ),
-    ],
+    elements,
+    setVisible(visible) {
+      for (const element of elements) element.hidden = !visible;
+    },
     show(good, render) {
       const { value } = good;
       const json = valueToJson(value);
