@@ -4,8 +4,8 @@
  * 0 all fine, 1 some expression had an error, 2 wrong usage.
  */
 import type { Lang } from '../i18n/lang';
-import { calculate } from '../symbolic/engine';
-import type { Calculation } from '../symbolic/engine';
+import { calculate } from '../symbolic';
+import type { Calculation } from '../symbolic';
 import type { Derivation } from '../symbolic';
 import { valueToDisplay } from '../symbolic';
 import type { RenderOptions } from '../render/options';

@@ -6,10 +6,10 @@
  */
 import { toInfix, toNumber } from '../algebra';
 import type { Bilingual, Lang } from '../i18n/lang';
-import type { Value } from '../symbolic/evaluate/value';
-import { valueComponents } from '../symbolic/evaluate/value';
-import { valueToDisplay } from '../symbolic/display/display-value';
-import type { Derivation, RuleId } from '../symbolic/derive/derivation';
+import type { Value } from '../symbolic';
+import { valueComponents } from '../symbolic';
+import { valueToDisplay } from '../symbolic';
+import type { Derivation, RuleId } from '../symbolic';
 import type { RenderOptions } from './options';
 import { displayToLatex } from './latex';
 import { displayToText } from './text';

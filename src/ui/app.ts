@@ -4,7 +4,7 @@ import { isLang, langFromNavigator, type Lang } from '../i18n/lang';
 import { shell, viewTitles } from '../i18n/shell-strings';
 import { h } from './dom';
 import { safeStorageGet, safeStorageSet } from './storage';
-import { readState, writeState, type AppState, type ViewName } from './url-state';
+import { applyChanges, readState, writeState, type AppState, type ViewName } from './url-state';
 import type { MountView, ViewHandle } from './view-contract';
 import { loadView } from './view-registry';
 
@@ -33,7 +33,8 @@ export function startApp(root: HTMLElement): void {
   const render = () => {
     const state = readState(location.search);
     const lang = resolveLang(state);
-    safeStorageSet(LANG_KEY, lang);
+    // An embed is someone else's page (a slide): its ?lang= is the lecturer's, not the student's.
+    if (!state.embed) safeStorageSet(LANG_KEY, lang);
     document.documentElement.lang = lang;
     document.documentElement.dataset.theme = state.theme;
     document.documentElement.classList.toggle('embedded', state.embed);
@@ -55,12 +56,7 @@ export function startApp(root: HTMLElement): void {
           params: new URLSearchParams(location.search),
           embedded: state.embed,
           setParams(changes) {
-            const params = new URLSearchParams(location.search);
-            for (const [name, value] of Object.entries(changes)) {
-              if (value === null) params.delete(name);
-              else params.set(name, value);
-            }
-            const query = params.toString();
+            const query = applyChanges(new URLSearchParams(location.search), changes).toString();
             history.replaceState(null, '', query ? `?${query}` : location.pathname);
           },
         });

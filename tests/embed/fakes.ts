@@ -18,7 +18,6 @@ export class FakePostTarget {
 /** A window with message listeners; `dispatch` plays the browser delivering a message. */
 export class FakeWindow {
   private readonly listeners = new Set<(event: MessageEvent) => void>();
-  constructor(readonly location: { search: string; href: string }) {}
   addEventListener(_type: 'message', listener: (event: MessageEvent) => void): void {
     this.listeners.add(listener);
   }
@@ -35,8 +34,8 @@ export class FakeWindow {
 }
 
 /** The embed's window: its parent is a post target. */
-export function fakeEmbedWindow(search = ''): FakeWindow & MessageWindow & { parent: FakePostTarget } {
-  const win = new FakeWindow({ search, href: `https://qlab.example/${search}` }) as FakeWindow & {
+export function fakeEmbedWindow(): FakeWindow & MessageWindow & { parent: FakePostTarget } {
+  const win = new FakeWindow() as FakeWindow & {
     parent: FakePostTarget;
   };
   win.parent = new FakePostTarget();
@@ -47,6 +46,8 @@ export function fakeEmbedWindow(search = ''): FakeWindow & MessageWindow & { par
 export class FakeTarget {
   readonly calls: string[] = [];
   step = 1;
+  /** Runs after every change, as the calculator tells the message API of each change. */
+  changed: () => void = () => {};
   constructor(
     public total: number,
     public expr = '(1 + j + k)(1 + i)',
@@ -54,23 +55,28 @@ export class FakeTarget {
   next(): void {
     this.calls.push('next');
     this.step = Math.min(this.step + 1, this.total);
+    this.changed();
   }
   prev(): void {
     this.calls.push('prev');
     this.step = Math.max(this.step - 1, 1);
+    this.changed();
   }
   goto(n: number): void {
     this.calls.push(`goto ${n}`);
     this.step = Math.max(1, Math.min(n, this.total));
+    this.changed();
   }
   reset(): void {
     this.calls.push('reset');
     this.step = 1;
+    this.changed();
   }
   setExpression(expr: string): void {
     this.calls.push(`set ${expr}`);
     this.expr = expr;
     this.step = 1;
+    this.changed();
   }
   state(): EmbedState {
     return { step: this.step, total: this.total, expr: this.expr };
