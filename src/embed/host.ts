@@ -52,7 +52,9 @@ export interface EmbedConnection {
 }
 
 export function connectEmbed(frame: FrameLike, options: ConnectOptions = {}): EmbedConnection {
-  const win = options.window ?? (window as unknown as HostWindow);
+  // the real window has every member HostWindow names (a test passes a fake)
+  const realWindow: unknown = typeof window === 'undefined' ? undefined : window;
+  const win = options.window ?? (realWindow as HostWindow);
   const origin = options.origin ?? new URL(frame.src, win.location.href).origin;
   const callbacks = new Set<(state: EmbedState) => void>();
   const queue: EmbedCommand[] = [];

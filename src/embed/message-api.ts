@@ -71,7 +71,9 @@ function run(target: EmbedTarget, command: EmbedCommand): void {
  * @example const api = attachMessageApi(view, { allowedOrigins: ['*'] }); … api.notify(); … api.detach();
  */
 export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions): MessageApi {
-  const win = options.window ?? (window as unknown as MessageWindow);
+  // the real window has every member MessageWindow names (a test passes a fake)
+  const realWindow: unknown = typeof window === 'undefined' ? undefined : window;
+  const win = options.window ?? (realWindow as MessageWindow);
   const allowed = options.allowedOrigins;
   const anyOrigin = allowed.includes('*');
   // Whom notify() may tell: the origins that have sent a command, and the ones named explicitly

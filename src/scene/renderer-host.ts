@@ -53,9 +53,9 @@ export interface RendererHost {
   readonly scene: THREE.Scene;
   readonly camera: THREE.PerspectiveCamera;
   /** Draws once on the next animation frame (several requests in one frame draw once). */
-  requestRender(): void;
+  readonly requestRender: () => void;
   /** Runs `step` before every frame until it returns false or another animation replaces it; null stops. */
-  setAnimation(step: AnimationStep | null): void;
+  readonly setAnimation: (step: AnimationStep | null) => void;
   /** True between webglcontextlost and webglcontextrestored. */
   readonly contextLost: boolean;
   dispose(): void;
@@ -129,7 +129,7 @@ function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
   return {
     request,
     pixelRatio,
-    setAnimation(step: AnimationStep | null) {
+    setAnimation: (step: AnimationStep | null) => {
       animation = step;
       lastStep = null;
       governor.reset();

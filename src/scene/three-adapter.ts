@@ -48,9 +48,9 @@ export function toThreeMatrix4(q: Quat, target: Matrix4 = new Matrix4()): Matrix
 export function fromThreeMatrix4(m: Matrix4, tolerance?: number): FromMatrixResult {
   const e = m.elements;
   const rows: Mat3 = [
-    e[0]!, e[4]!, e[8]!,
-    e[1]!, e[5]!, e[9]!,
-    e[2]!, e[6]!, e[10]!,
+    e[0], e[4], e[8],
+    e[1], e[5], e[9],
+    e[2], e[6], e[10],
   ]; // prettier-ignore
   return tolerance === undefined ? fromMat3(rows) : fromMat3(rows, tolerance);
 }
@@ -71,7 +71,7 @@ export function toThreeEuler(q: Quat, order: ThreeEulerOrder = 'XYZ', target: Eu
 
 /** A three.js Euler → quaternion, reading it as the intrinsic sequence named by its order. */
 export function fromThreeEuler(e: Euler): Quat {
-  const order = e.order as ThreeEulerOrder;
+  const order = e.order;
   const angleOf = (axis: string) => (axis === 'X' ? e.x : axis === 'Y' ? e.y : e.z);
   return fromEuler({
     sequence: order,

@@ -9,7 +9,7 @@ export interface ViewContext {
   /** The URL's query parameters when the view was mounted (read-only snapshot). */
   readonly params: URLSearchParams;
   /** Merges parameters into the URL (history.replaceState); `null` removes one. */
-  setParams(changes: ParamChanges): void;
+  readonly setParams: (changes: ParamChanges) => void;
   /** True inside `?embed=1`: no page chrome, the view fills its frame. */
   readonly embedded: boolean;
 }

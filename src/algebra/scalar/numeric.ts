@@ -10,7 +10,8 @@ export type SymbolValues = Readonly<Record<string, number>> | ReadonlyMap<string
 
 function lookup(values: SymbolValues | undefined, name: string): number | null {
   if (values === undefined) return null;
-  const v = values instanceof Map ? values.get(name) : (values as Readonly<Record<string, number>>)[name];
+  const v: unknown =
+    values instanceof Map ? values.get(name) : (values as Readonly<Record<string, number>>)[name];
   return typeof v === 'number' ? v : null;
 }
 

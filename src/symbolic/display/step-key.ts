@@ -36,12 +36,7 @@ function unitTerm(c: Scalar, u: string): string | null {
 function quaternionText(d: Extract<Display, { type: 'quaternion' }>): string {
   const parts = [d.s, d.x, d.y, d.z];
   if (parts.every((p) => p.type === 'exact')) {
-    const [s, x, y, z] = parts.map((p) => (p as Extract<Display, { type: 'exact' }>).value) as [
-      Scalar,
-      Scalar,
-      Scalar,
-      Scalar,
-    ];
+    const [s, x, y, z] = parts.map((p) => p.value) as [Scalar, Scalar, Scalar, Scalar];
     const terms = [isZero(s) ? null : toText(s), unitTerm(x, 'i'), unitTerm(y, 'j'), unitTerm(z, 'k')];
     return joinSum(terms.filter((t): t is string => t !== null));
   }

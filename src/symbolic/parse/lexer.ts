@@ -21,7 +21,7 @@
 // Newlines separate statements, except inside `(…)` or `[…]`, where they are white space.
 import type { UnitName } from './ast';
 import { GREEK_NAMES, type Grammar } from './grammar';
-import { parseError, type ParseError } from './parse-error';
+import { ParseFailure, parseError, type ParseError } from './parse-error';
 import { MAX_NUMBER_DIGITS } from './limits';
 
 interface TokenBase {
@@ -229,11 +229,6 @@ export function tokenize(input: string, grammar: Grammar): Token[] {
   return new Lexer(input, grammar).run();
 }
 
-/** Thrown inside the Lexer to stop at the first character it cannot read. */
-class LexFailure {
-  constructor(readonly error: ParseError) {}
-}
-
 class Lexer {
   private readonly tokens: Token[] = [];
   private readonly bracketCommas: Map<number, number>;
@@ -252,7 +247,7 @@ class Lexer {
       while (this.pos < this.input.length) this.next();
       this.push({ kind: 'end', start: this.input.length, end: this.input.length, text: '' });
     } catch (e) {
-      if (!(e instanceof LexFailure)) throw e;
+      if (!(e instanceof ParseFailure)) throw e;
       const { error } = e;
       const text = this.input.slice(error.start, error.end);
       this.tokens.push({ kind: 'error', error, start: error.start, end: error.end, text });
@@ -304,20 +299,20 @@ class Lexer {
     const isPoint = (c: string | undefined): boolean =>
       (c === '.' || (c === ',' && this.decimalCommaAllowed())) && isDigit(this.char(1));
     if (this.char() === '.' && !isDigit(this.char(1)))
-      throw new LexFailure(parseError('bad-number', start, this.pos + 1, { hint: 'trailing-point' }));
+      throw new ParseFailure(parseError('bad-number', start, this.pos + 1, { hint: 'trailing-point' }));
     if (isPoint(this.char())) {
       this.pos += 1;
       fracDigits = this.digits();
       if (isPoint(this.char())) {
         this.pos += 1;
         this.digits();
-        throw new LexFailure(parseError('bad-number', start, this.pos, { hint: 'two-points' }));
+        throw new ParseFailure(parseError('bad-number', start, this.pos, { hint: 'two-points' }));
       }
     }
     this.rejectExponentNotation(start);
     const digits = intDigits.length + fracDigits.length;
     if (digits > MAX_NUMBER_DIGITS)
-      throw new LexFailure(
+      throw new ParseFailure(
         parseError('number-too-long', start, this.pos, { digits, max: MAX_NUMBER_DIGITS }),
       );
     const value = normalizeDecimal(intDigits, fracDigits);
@@ -335,7 +330,7 @@ class Lexer {
       mantissa: this.input.slice(start, mantissaEnd),
       exponent: this.input.slice(mantissaEnd + 1, this.pos),
     };
-    throw new LexFailure(parseError('exponent-notation', start, this.pos, params));
+    throw new ParseFailure(parseError('exponent-notation', start, this.pos, params));
   }
 
   /** A run of letters: known words and single letters, the last symbol with subscript and primes. */
@@ -345,7 +340,7 @@ class Lexer {
     const run = this.input.slice(start, this.pos);
     const pieces = splitLetters(run, start, this.grammar);
     const error = checkWord(run, pieces, start, this.pos, this.char() === '(', this.grammar);
-    if (error) throw new LexFailure(error);
+    if (error) throw new ParseFailure(error);
     const last = pieces[pieces.length - 1];
     for (const piece of pieces.slice(0, -1)) this.push(pieceToken(piece, this.input, null, 0, piece.end));
     if (last === undefined) return;
@@ -363,7 +358,7 @@ class Lexer {
     if (this.char() === '_') {
       if (!isDigit(this.char(1))) {
         this.push(pieceToken(symbol, this.input, null, 0, this.pos));
-        throw new LexFailure(parseError('bad-subscript', this.pos, this.pos + 1));
+        throw new ParseFailure(parseError('bad-subscript', this.pos, this.pos + 1));
       }
       this.pos += 1;
       return this.digits();
@@ -402,11 +397,11 @@ class Lexer {
     }
     if (digits === '') {
       const params = { char: ch, codePoint: 'U+207B', hint: 'superscript' };
-      throw new LexFailure(parseError('unexpected-char', start, start + 1, params));
+      throw new ParseFailure(parseError('unexpected-char', start, start + 1, params));
     }
     if (digits.length > MAX_NUMBER_DIGITS) {
       const params = { digits: digits.length, max: MAX_NUMBER_DIGITS };
-      throw new LexFailure(parseError('number-too-long', digitsStart, this.pos, params));
+      throw new ParseFailure(parseError('number-too-long', digitsStart, this.pos, params));
     }
     const text = this.input.slice(start, this.pos);
     this.push({ kind: 'superscript', negative, digits, digitsStart, start, end: this.pos, text });
@@ -416,7 +411,7 @@ class Lexer {
   private punctuation(ch: string): void {
     const start = this.pos;
     const token = this.punctuationToken(ch, start);
-    if (token === null) throw new LexFailure(unexpectedChar(this.input, start));
+    if (token === null) throw new ParseFailure(unexpectedChar(this.input, start));
     this.pos += 1;
     this.push(token);
   }

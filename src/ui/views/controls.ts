@@ -102,7 +102,7 @@ export function vec3Field(
     'fieldset',
     { class: 'field vec3-field' },
     h('legend', {}, legend),
-    ...inputs.map((input, k) => h('label', {}, h('span', { class: 'coord' }, 'xyz'[k]!), input)),
+    ...inputs.map((input, k) => h('label', {}, h('span', { class: 'coord' }, 'xyz'[k]), input)),
   );
   return {
     element,
