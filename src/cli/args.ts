@@ -1,5 +1,5 @@
 /**
- * The command line of `npm run calc` (issue 3 §5, issue 5 §3):
+ * The command line of `npm run calc`:
  * `[--json | --latex [--beamer] [--standalone] [--aspect 169|43] | --text] [--lang de|en]
  * [--notation sum|bracket] [--decimal] EXPRESSION...`, `-` reads one expression per line from standard input, `--paper-check` prints
  * the paper's claims. An argument that starts with `--` is a flag; `-` and `-h` are special; any

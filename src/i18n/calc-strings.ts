@@ -67,3 +67,13 @@ export function fill(template: string, values: Record<string, string | number>):
     name in values ? String(values[name]) : whole,
   );
 }
+
+export const answerStrings = {
+  /** The toggle that shows the result before the last step. */
+  showEarly: { de: 'Ergebnis vorab zeigen', en: 'Show the result early' },
+  /** Where the result would be, while it is held back. */
+  heldBack: {
+    de: 'Das Ergebnis erscheint beim letzten Schritt.',
+    en: 'The result appears at the last step.',
+  },
+} satisfies Record<string, Bilingual>;

@@ -201,3 +201,10 @@ export const hamiltonStrings = {
 export function fill(template: string, values: Record<string, string>): string {
   return template.replace(/\{(\w+)\}/g, (match, name: string) => values[name] ?? match);
 }
+
+export const viewMessages = {
+  badKeys: {
+    de: 'Bitte 2 bis 8 Tripel „α,β,γ“ mit ; getrennt.',
+    en: 'Please give 2 to 8 triples “α,β,γ” separated by ;.',
+  },
+} satisfies Record<string, Bilingual>;

@@ -1,5 +1,5 @@
 /**
- * Plain data at the boundary (issue 3 §5): a value as `{ kind, text, latex, components, numeric }`
+ * Plain data at the boundary (as compute-engine keeps it): a value as `{ kind, text, latex, components, numeric }`
  * and a derivation's steps as data. `components` are exact infix strings (`sqrt(3)/2`, `a*e - b*f`)
  * in the order s, x, y, z (a matrix row by row); `numeric` their decimal values, or null when any
  * component has a free symbol.

@@ -1,4 +1,4 @@
-// The command line of issue 3 §5 and issue 5 §3, run in-process through main(argv, stdin, stdout,
+// The command line (npm run calc), run in-process through main(argv, stdin, stdout,
 // stderr); one test spawns the real `tsx src/cli.ts` and `npm run calc` to prove the wiring.
 import { spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';

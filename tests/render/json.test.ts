@@ -1,4 +1,4 @@
-// valueToJson: the CLI's and the web app's result shape (issue 3 §5). Expected components are
+// valueToJson: the CLI's and the web app's result shape. Expected components are
 // written by hand in the algebra's infix syntax; numeric values from Math directly.
 import { describe, expect, it } from 'vitest';
 import { PI, cos, div, int, ratio, sqrtOf, symbol } from '../../src/algebra';

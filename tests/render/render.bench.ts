@@ -1,4 +1,4 @@
-// Issue 3 §6: every paper example from parse to LaTeX (calculate = parse + evaluate + derive, then
+// Every paper example from parse to LaTeX (calculate = parse + evaluate + derive, then
 // derivationToLatex as the browser renders it), and the renderer alone on the largest derivation.
 import { bench, describe } from 'vitest';
 import { calculate } from '../../src/symbolic/engine';

@@ -1,4 +1,4 @@
-// The chapters of the guided path (issue 4 §3) as plain data: a chapter is a list of sections, a
+// The chapters of the guided path as plain data: a chapter is a list of sections, a
 // section a list of blocks. The view (src/ui/chapters/chapter-view.ts) is a function over this data;
 // tests check every formula against KaTeX and every example against the engine, so the text can
 // never show something the calculator would refuse.
@@ -7,7 +7,7 @@ import type { Bilingual } from '../lang';
 /** A piece of running text: prose in both languages, or inline math (LaTeX, the same in both). */
 export type Inline = { readonly text: Bilingual } | { readonly math: string };
 
-/** The scene views a chapter can open, with the URL parameters of src/scene/view-params.ts. */
+/** The scene views a chapter can open, with their URL parameters (src/ui/url-state.ts). */
 export type SceneViewName = 'rotation' | 'gimbal' | 'interpolation' | 'hamilton';
 
 export interface ParagraphBlock {

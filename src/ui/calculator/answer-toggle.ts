@@ -1,7 +1,7 @@
 // Step by step the answer waits for the last step; this toggle lets the reader see it earlier.
 import type { Lang } from '../../i18n/lang';
 import { h } from '../dom';
-import { answerStrings } from '../strings-calculator';
+import { answerStrings } from '../../i18n/calc-strings';
 
 export interface AnswerToggle {
   readonly element: HTMLElement;

@@ -8,7 +8,7 @@ import { INTERPOLATION_METHODS, keyframes, type InterpolationMethod } from '../.
 import { METHOD_COLORS, createInterpolationScene } from '../../scene/interpolation-scene';
 import { formatKeys, parseKeys, type EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
-import { viewMessages } from '../strings-views';
+import { viewMessages } from '../../i18n/views-strings';
 import { cameraChange, interpolationChanges, readCamera, readInterpolationParams } from '../url-state';
 import type { MountView } from '../view-contract';
 import { batchedParams, nextId, prefersReducedMotion, sceneBox, sliderField, withWebgl } from './controls';
