@@ -26,7 +26,17 @@ export const LAYERS = {
     'algebra',
     'i18n',
   ],
+  'symbolic/check': [
+    'symbolic/parse',
+    'symbolic/evaluate',
+    'symbolic/display',
+    'symbolic/derive',
+    'symbolic/functions',
+    'algebra',
+    'i18n',
+  ],
   symbolic: [
+    'symbolic/check',
     'symbolic/parse',
     'symbolic/evaluate',
     'symbolic/display',

@@ -19,6 +19,7 @@ export type { ParseError, ParseErrorCode, ParseResult } from './parse/parse-erro
 export type { Expr, Program, Statement } from './parse/ast';
 export type { Token } from './parse/lexer';
 export { FUNCTIONS, GRAMMAR } from './functions';
+export { checkWorking, type CheckedLine, type CheckedWorking, type Verdict } from './check/working';
 
 /**
  * Parses an input of the language (one or more statements). Never throws.

@@ -41,6 +41,13 @@ export class Bindings implements Environment {
     this.map.set(name, binding);
   }
 
+  /** A copy that later assignments do not share. */
+  clone(): Bindings {
+    const copy = new Bindings(this.functions);
+    for (const [name, binding] of this.map) copy.set(name, binding);
+    return copy;
+  }
+
   /** name → value of every assignment, in the order they were made */
   values(): ReadonlyMap<string, Value> {
     return new Map([...this.map].map(([name, b]) => [name, b.value]));
