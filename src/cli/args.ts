@@ -26,6 +26,8 @@ export interface CliArgs {
   readonly notation: 'sum' | 'bracket';
   readonly decimal: boolean;
   readonly paperCheck: boolean;
+  /** check a working read from standard input: the task, then one line of working per line */
+  readonly check: boolean;
   readonly help: boolean;
   readonly sources: readonly Source[];
 }
@@ -58,6 +60,7 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
   let notation: 'sum' | 'bracket' = 'sum';
   let decimal = false;
   let paperCheck = false;
+  let check = false;
   let help = false;
   let onlyExpressions = false;
   const sources: Source[] = [];
@@ -110,6 +113,7 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
       beamerFlag ??= flag;
     } else if (flag === '--decimal') decimal = true;
     else if (flag === '--paper-check') paperCheck = true;
+    else if (flag === '--check') check = true;
     else if (flag === '--help' || flag === '-h') help = true;
     else return fail({ code: 'unknown-flag', flag });
   }
@@ -120,7 +124,7 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
         ? { code: 'beamer-needs-latex' }
         : { code: 'beamer-needs-latex', flag: beamerFlag },
     );
-  if (!help && !paperCheck && sources.length === 0) return fail({ code: 'nothing-to-do' });
+  if (!help && !paperCheck && !check && sources.length === 0) return fail({ code: 'nothing-to-do' });
   const args = {
     format: resolved,
     beamer,
@@ -130,6 +134,7 @@ export function parseArgs(argv: readonly string[]): ParsedArgs {
     notation,
     decimal,
     paperCheck,
+    check,
     help,
     sources,
   };

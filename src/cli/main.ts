@@ -17,6 +17,7 @@ import { parseArgs } from './args';
 import { helpText, usageMessage } from './messages';
 import { formatError } from '../i18n/errors';
 import { paperCheck } from '../paper/paper-check';
+import { runCheck } from './check';
 
 export interface Output {
   write(text: string): unknown;
@@ -115,6 +116,7 @@ export async function main(
     stdout.write(`${helpText(args.lang)}\n`);
     return 0;
   }
+  if (args.check) return runCheck(await readAll(stdin), stdout, args.format === 'json', lang);
   if (args.paperCheck) {
     const claims = paperCheck();
     if (args.format === 'json') stdout.write(`${JSON.stringify(claims)}\n`);

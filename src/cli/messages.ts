@@ -23,6 +23,8 @@ Aufruf: npm run --silent calc -- [--json | --latex [--beamer] [--standalone] | -
   --notation sum|bracket   s + xi + yj + zk oder [s, (x, y, z)]
   --decimal          Zahlen im Text und LaTeX dezimal statt exakt
   --paper-check      prüft jedes Beispiel der Ausarbeitung (mit --json als JSON-Liste)
+  --check            prüft einen Rechenweg von der Standardeingabe: erste Zeile die Aufgabe, jede
+                     weitere eine Zeile „= …“; Exit-Status 0, wenn jede Zeile stimmt
   --                 alles danach sind Ausdrücke
   -h, --help         diese Hilfe
 
@@ -49,6 +51,8 @@ Usage: npm run --silent calc -- [--json | --latex [--beamer] [--standalone] | --
   --notation sum|bracket   s + xi + yj + zk or [s, (x, y, z)]
   --decimal          numbers in text and LaTeX as decimals instead of exact
   --paper-check      checks every example of the paper (with --json as a JSON array)
+  --check            checks a working from standard input: the task on the first line, each
+                     further line one step "= …"; exit status 0 when every line is right
   --                 everything after it is an expression
   -h, --help         this help
 

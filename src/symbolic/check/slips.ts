@@ -100,7 +100,7 @@ function productSlip(task: TaskShape, line: Value): Bilingual | null {
   const dropped = (missing: readonly TermProduct[]): Bilingual => {
     const names = missing.map(termName).join(', ');
     return {
-      de: `Es fehlt ${missing.length === 1 ? 'das Produkt' : 'die Produkte'} ${names}: beim Ausmultiplizieren gibt es 4 · 4 = 16 Produkte.`,
+      de: `Es ${missing.length === 1 ? 'fehlt das Produkt' : 'fehlen die Produkte'} ${names}: beim Ausmultiplizieren gibt es 4 · 4 = 16 Produkte.`,
       en: `The product${missing.length === 1 ? '' : 's'} ${names} ${missing.length === 1 ? 'is' : 'are'} missing: multiplied out there are 4 · 4 = 16 products.`,
     };
   };
