@@ -19,6 +19,7 @@ import type { Value } from './evaluate/value';
 import { valueToDisplay } from './display/display-value';
 import { looksSame } from './display/step-key';
 import { rotationPattern } from './derive/rotation';
+import { undefinedSymbolWarnings, type Warning } from './derive/warnings';
 
 export type { EngineError } from './evaluate/eval-error';
 
@@ -31,6 +32,8 @@ export type Calculation =
       readonly bindings: ReadonlyMap<string, Value>;
       /** When the last statement is a rotation q·p·q* (or q·p·q⁻¹): its q and p, for the 3D view. */
       readonly rotation: { readonly q: Value; readonly p: Value } | null;
+      /** what the student may not expect, such as an undefined letter read as a real number */
+      readonly warnings: readonly Warning[];
     }
   | { readonly ok: false; readonly input: string; readonly error: EngineError };
 
@@ -110,7 +113,13 @@ export function calculate(input: string): Calculation {
     const env = new Bindings(FUNCTION_TABLE);
     const rec = new StepRecorder();
     const ctx: DeriveContext = { input, env, rec };
+    const warnings = new Map<string, Warning>();
+    const warn = (statement: Statement) => {
+      for (const w of undefinedSymbolWarnings(statement.value, env))
+        if (!warnings.has(w.name)) warnings.set(w.name, w);
+    };
     for (const statement of statements.slice(0, -1)) {
+      warn(statement);
       const value = evaluate(statement.value, env);
       if (statement.type === 'assign') {
         recordAssignment(statement.name, statement.value, value, ctx);
@@ -126,9 +135,11 @@ export function calculate(input: string): Calculation {
         );
       }
     }
+    warn(last);
     const { value, title, rotation } = deriveLast(last, ctx, env);
     const bindings = env.values();
-    return { ok: true, input, value, derivation: { title, steps: rec.steps }, bindings, rotation };
+    const derivation = { title, steps: rec.steps };
+    return { ok: true, input, value, derivation, bindings, rotation, warnings: [...warnings.values()] };
   } catch (e) {
     if (e instanceof EvalFailure) return failure(input, e.error);
     const converted = fromAlgebraError(e, { start: 0, end: input.length });
