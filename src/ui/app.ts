@@ -3,8 +3,17 @@
 import { isLang, langFromNavigator, type Lang } from '../i18n/lang';
 import { shell, viewTitles } from '../i18n/shell-strings';
 import { h } from './dom';
+import './embed.css';
+import { attachEmbedFit } from './embed-fit';
 import { safeStorageGet, safeStorageSet } from './storage';
-import { applyChanges, readState, writeState, type AppState, type ViewName } from './url-state';
+import {
+  applyChanges,
+  readInputMode,
+  readState,
+  writeState,
+  type AppState,
+  type ViewName,
+} from './url-state';
 import type { MountView, ViewHandle } from './view-contract';
 import { loadView } from './view-registry';
 
@@ -29,6 +38,7 @@ function urlFor(changes: Partial<AppState>): string {
 export function startApp(root: HTMLElement): void {
   let current: ViewHandle | null = null;
   let generation = 0;
+  let fitting = false;
 
   const render = () => {
     const state = readState(location.search);
@@ -39,6 +49,8 @@ export function startApp(root: HTMLElement): void {
     document.documentElement.dataset.theme = state.theme;
     document.documentElement.classList.toggle('embedded', state.embed);
     document.documentElement.classList.toggle('presenting', state.present);
+    // The embed's layout (styles.css, "Embedded views") reads how much of the input a slide shows.
+    document.documentElement.dataset.input = readInputMode(new URLSearchParams(location.search));
     document.title = `${viewTitles[state.view][lang]} · Quaternion Lab`;
 
     current?.dispose();
@@ -46,6 +58,10 @@ export function startApp(root: HTMLElement): void {
     const container = h('div', { class: `view view-${state.view}` });
     const main = h('main', { id: 'main', tabindex: '-1' }, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
+    if (state.embed && !fitting) {
+      attachEmbedFit(root); // lives as long as the page: an embed stays an embed
+      fitting = true;
+    }
 
     const mine = ++generation;
     loadView(state.view)

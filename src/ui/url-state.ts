@@ -317,3 +317,19 @@ export function readHamiltonParams(params: URLSearchParams): HamiltonSettings {
 export function hamiltonChanges(h: HamiltonSettings): ParamChanges {
   return { a: formatUnit(h.a), b: formatUnit(h.b) };
 }
+
+// ---- Embeds ----
+
+/** How an embedded calculator shows its input: in full, one compact line, or not at all. */
+export type InputMode = 'full' | 'compact' | 'hidden';
+
+/**
+ * `input=full|compact|hidden`. A slide is derivation-first, so an embed defaults to `compact`, and
+ * `show=derivation` (the older way to say it) to `hidden`; outside an embed the input is in full.
+ */
+export function readInputMode(params: URLSearchParams): InputMode {
+  const state = readState(params);
+  if (!state.embed) return 'full';
+  const fallback: InputMode = state.show === 'derivation' ? 'hidden' : 'compact';
+  return oneOf(params.get('input'), ['full', 'compact', 'hidden'] as const, fallback);
+}

@@ -197,6 +197,7 @@ export const mountGimbalView: MountView = (container, context) => {
       title: s.title[lang],
       intro: s.intro[lang],
       embedded: context.embedded,
+      lang,
       picture: h(
         'div',
         {},

@@ -217,6 +217,7 @@ export const mountHamiltonView: MountView = (container, context) => {
       title: s.title[lang],
       intro: s.intro[lang],
       embedded: context.embedded,
+      lang,
       layoutClass: 'hamilton',
       picture: h('div', { 'data-testid': 'hamilton-diagram' }, triangle.element),
       panel: [first.element, second.element, ...readout.elements],

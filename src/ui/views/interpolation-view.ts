@@ -119,6 +119,7 @@ export const mountInterpolationView: MountView = (container, context) => {
       title: s.title[lang],
       intro: s.intro[lang],
       embedded: context.embedded,
+      lang,
       picture: h('div', {}, box, legend(names, lang)),
       panel: [
         tField.element,

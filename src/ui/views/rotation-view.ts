@@ -156,6 +156,7 @@ export const mountRotationView: MountView = (container, context) => {
       title: s.title[lang],
       intro: s.intro[lang],
       embedded: context.embedded,
+      lang,
       picture: box,
       panel: [
         ...inputs,

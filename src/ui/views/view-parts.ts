@@ -3,6 +3,7 @@
 // look and behave alike.
 import type { Quat, Vec3 } from '../../math';
 import type { Lang } from '../../i18n/lang';
+import { lecture } from '../../i18n/lecture-strings';
 import { common } from '../../i18n/views-strings';
 import { h } from '../dom';
 import { button, formatLocal } from './controls';
@@ -14,6 +15,8 @@ export interface ViewSection {
   /** The paragraph under the title; left out in an embed, where the slide says it. */
   readonly intro: string;
   readonly embedded: boolean;
+  /** The language of the embed's panel toggle. */
+  readonly lang: Lang;
   /** `scene-layout` (scene beside the panel) unless the view lays out its own way. */
   readonly layoutClass?: string;
   /** The picture side: the scene(s) and what goes under them. */
@@ -22,20 +25,45 @@ export interface ViewSection {
   readonly panel: readonly (Node | string | null)[];
 }
 
+/**
+ * The button that folds an embed's control panel over the picture and away again. Only small frames
+ * show it (styles.css, "Embedded views"); larger ones have the panel beside the picture.
+ */
+function panelToggle(panel: HTMLElement, lang: Lang): HTMLButtonElement {
+  const toggle = h(
+    'button',
+    {
+      type: 'button',
+      class: 'btn panel-toggle',
+      'aria-expanded': 'false',
+      'aria-controls': panel.id,
+      'data-testid': 'panel-toggle',
+    },
+    lecture.controls[lang],
+  );
+  toggle.addEventListener('click', () => {
+    const open = toggle.getAttribute('aria-expanded') !== 'true';
+    toggle.setAttribute('aria-expanded', String(open));
+    panel.classList.toggle('panel-open', open);
+  });
+  return toggle;
+}
+
 /** The view's section: title, intro, then picture and control panel side by side. */
 export function viewSection(view: ViewSection): HTMLElement {
   const titleId = `${view.id}-title`;
+  const panel = h('div', { class: 'panel', id: `${view.id}-panel` }, ...view.panel);
   return h(
     'section',
     { class: 'scene-view', 'aria-labelledby': titleId },
-    h('h2', { id: titleId }, view.title),
-    view.embedded ? null : h('p', { class: 'view-intro' }, view.intro),
     h(
       'div',
-      { class: view.layoutClass ?? 'scene-layout' },
-      view.picture,
-      h('div', { class: 'panel' }, ...view.panel),
+      { class: 'view-head' },
+      h('h2', { id: titleId }, view.title),
+      view.embedded ? panelToggle(panel, view.lang) : null,
     ),
+    view.embedded ? null : h('p', { class: 'view-intro' }, view.intro),
+    h('div', { class: view.layoutClass ?? 'scene-layout' }, view.picture, panel),
   );
 }
 
