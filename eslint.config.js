@@ -72,7 +72,11 @@ function layerOf(folder) {
 }
 
 const layersRule = {
-  meta: { type: 'problem', schema: [], messages: { upward: "'{{from}}' may not import from '{{to}}' (see LAYERS)" } },
+  meta: {
+    type: 'problem',
+    schema: [],
+    messages: { upward: "'{{from}}' may not import from '{{to}}' (see LAYERS)" },
+  },
   create(context) {
     const from = layerOf(path.dirname(context.filename));
     if (from === null) return {};
@@ -100,8 +104,19 @@ function isFolderKey(target) {
   return rel in LAYERS;
 }
 
-const DOM_GLOBALS = ['window', 'document', 'navigator', 'localStorage', 'sessionStorage', 'location', 'HTMLElement'];
-const noDom = DOM_GLOBALS.map((name) => ({ name, message: 'This layer is pure: no DOM here (pass values in).' }));
+const DOM_GLOBALS = [
+  'window',
+  'document',
+  'navigator',
+  'localStorage',
+  'sessionStorage',
+  'location',
+  'HTMLElement',
+];
+const noDom = DOM_GLOBALS.map((name) => ({
+  name,
+  message: 'This layer is pure: no DOM here (pass values in).',
+}));
 const onlyIn = (pkg, where) => ({ regex: `^${pkg}(/|$)`, message: `${pkg} is imported only in ${where}.` });
 
 export default tseslint.config(
@@ -149,7 +164,9 @@ export default tseslint.config(
   },
   {
     files: ['src/scene/**/*.ts'],
-    rules: { 'no-restricted-imports': ['error', { patterns: [onlyIn('katex', 'src/render and src/export')] }] },
+    rules: {
+      'no-restricted-imports': ['error', { patterns: [onlyIn('katex', 'src/render and src/export')] }],
+    },
   },
   {
     files: ['src/math/**/*.ts', 'src/algebra/**/*.ts', 'src/symbolic/**/*.ts', 'src/paper/**/*.ts'],
