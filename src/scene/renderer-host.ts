@@ -38,6 +38,17 @@ function probeGraphics(): GraphicsProbe {
   }
 }
 
+/**
+ * Thrown by {@link createRendererHost} when the browser refuses a WebGL context, so that views tell
+ * "no WebGL here" apart from a scene that failed for any other reason (a bug).
+ */
+export class WebglUnavailableError extends Error {
+  constructor(cause: unknown) {
+    super('WebGL is not available', { cause });
+    this.name = 'WebglUnavailableError';
+  }
+}
+
 /** True when the browser gives a WebGL2 context. */
 export function webgl2Available(): boolean {
   return probeGraphics().webgl2;
@@ -183,9 +194,18 @@ function watchSize(container: HTMLElement, onChange: () => void): () => void {
   };
 }
 
+function createRenderer(antialias: boolean): THREE.WebGLRenderer {
+  try {
+    return new THREE.WebGLRenderer({ antialias, alpha: true, preserveDrawingBuffer: true });
+  } catch (error) {
+    throw new WebglUnavailableError(error);
+  }
+}
+
 /**
  * Creates the renderer in `container` (which should be `position: relative` and sized by CSS).
  * Call only after {@link webgl2Available} returned true.
+ * @throws WebglUnavailableError when the browser still refuses the context.
  */
 export function createRendererHost(
   container: HTMLElement,
@@ -197,7 +217,7 @@ export function createRendererHost(
   // Multisampling is what a software rasterizer spends most of a frame on (measured under
   // SwiftShader: 2–4 frames/s with it, 10–16 without), and it cannot be switched off later.
   const antialias = !probeGraphics().software;
-  const renderer = new THREE.WebGLRenderer({ antialias, alpha: true, preserveDrawingBuffer: true });
+  const renderer = createRenderer(antialias);
   const canvas = renderer.domElement;
   canvas.tabIndex = 0;
   canvas.setAttribute('role', 'img');

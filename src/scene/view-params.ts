@@ -3,29 +3,86 @@
  * decimal point `.`, keyframes as `a,b,g;a,b,g;…`) and the views' defaults. Pure and
  * three.js-free. Which parameter holds which value is known only to src/ui/url-state.ts.
  *
- * Parsing never throws: a malformed value gives null (or the fallback).
+ * Parsing never throws: a malformed value gives null (or the fallback). Numbers must be finite and
+ * within limits the scenes can draw: squaring a coordinate of 1e200 overflows to Infinity, and a
+ * point of 1e308 turns into NaN on its way through q·p·q*.
  */
-import { vec3 } from '../math';
+import { lengthVec3, vec3 } from '../math';
 import type { Vec3 } from '../math';
 
 /** The paper's §3.3 example: P(0, 2, 6) turned 60° clockwise about z, i.e. +60° about (0, 0, −1). */
 export const DEFAULT_ROTATION = { axis: vec3(0, 0, -1), angleDeg: 60, point: vec3(0, 2, 6) } as const;
 
+/** A decimal number as the URL formats hold it (`-1.5`, `2e-3`): no hex, no "Infinity". */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
+/** The finite decimal number in `raw` (spaces around it allowed), or NaN. */
+export function decimal(raw: string): number {
+  const text = raw.trim();
+  return DECIMAL.test(text) ? Number(text) : Number.NaN;
+}
+
 /** A finite number from the parameter, clamped to [min, max], or the fallback. */
 export function parseNumber(raw: string | null, fallback: number, min = -Infinity, max = Infinity): number {
-  if (raw === null || raw.trim() === '') return fallback;
-  const value = Number(raw);
+  if (raw === null) return fallback;
+  const value = decimal(raw);
   if (!Number.isFinite(value)) return fallback;
   return Math.min(max, Math.max(min, value));
 }
 
-/** Parses `x,y,z` (three finite numbers); null when malformed. */
-export function parseVec3(raw: string | null): Vec3 | null {
+/** The largest coordinate of a point or camera position the scenes accept. */
+export const COORDINATE_LIMIT = 1e6;
+
+/** The largest Euler angle (degrees) of a keyframe: two full turns either way. */
+export const KEY_ANGLE_LIMIT = 720;
+
+/** True for three finite coordinates no larger than `limit` in size. */
+export function withinLimit(v: Vec3, limit = COORDINATE_LIMIT): boolean {
+  return [v.x, v.y, v.z].every((c) => Number.isFinite(c) && Math.abs(c) <= limit);
+}
+
+/** Parses `x,y,z` (three finite numbers, none larger than `limit`); null when malformed. */
+export function parseVec3(raw: string | null, limit = COORDINATE_LIMIT): Vec3 | null {
   if (raw === null) return null;
   const parts = raw.split(',');
-  if (parts.length !== 3 || parts.some((p) => p.trim() === '')) return null;
-  const [x, y, z] = parts.map(Number) as [number, number, number];
-  return [x, y, z].every(Number.isFinite) ? vec3(x, y, z) : null;
+  if (parts.length !== 3) return null;
+  const [x, y, z] = parts.map(decimal) as [number, number, number];
+  const v = vec3(x, y, z);
+  return withinLimit(v, limit) ? v : null;
+}
+
+/**
+ * The unit vector along `v`, or null when it has no direction (zero) or is not finite. Scaled by
+ * its largest coordinate first, so that (1e200, 0, 0) and (1e-200, 0, 0) both give (1, 0, 0)
+ * where x² would overflow or underflow.
+ */
+export function unitAxis(v: Vec3): Vec3 | null {
+  const coords = [v.x, v.y, v.z];
+  if (!coords.every(Number.isFinite)) return null;
+  const largest = Math.max(...coords.map(Math.abs));
+  if (largest === 0) return null;
+  const [x, y, z] = coords.map((c) => c / largest) as [number, number, number];
+  const length = Math.sqrt(x * x + y * y + z * z);
+  return vec3(x / length, y / length, z / length);
+}
+
+/** Axes at least this long (and within the coordinate limit) are kept as typed. */
+const MIN_AXIS_LENGTH = 1e-6;
+
+/**
+ * An axis the scenes can use: `v` itself when it is of ordinary size, so that (1, 1, 0) stays as
+ * typed, else its unit vector; null when it has no direction.
+ */
+export function usableAxis(v: Vec3): Vec3 | null {
+  const unit = unitAxis(v);
+  if (!unit) return null;
+  return withinLimit(v) && lengthVec3(v) >= MIN_AXIS_LENGTH ? v : unit;
+}
+
+/** Parses an axis `x,y,z` of any finite size (see {@link usableAxis}); null when malformed or zero. */
+export function parseAxis(raw: string | null): Vec3 | null {
+  const v = parseVec3(raw, Number.MAX_VALUE);
+  return v && usableAxis(v);
 }
 
 /** A number for the URL: at most `digits` decimals, no trailing zeros, no exponent, no "-0". */
@@ -56,10 +113,10 @@ export const DEFAULT_KEYS: readonly EulerDegrees[] = [
   { alpha: -60, beta: 70, gamma: 170 },
 ];
 
-/** Parses `a,b,g;a,b,g;…` (2 to 8 keyframes); null when malformed. */
+/** Parses `a,b,g;a,b,g;…` (2 to 8 keyframes, angles within ±720°); null when malformed. */
 export function parseKeys(raw: string | null): EulerDegrees[] | null {
   if (raw === null) return null;
-  const triples = raw.split(';').map(parseVec3);
+  const triples = raw.split(';').map((triple) => parseVec3(triple, KEY_ANGLE_LIMIT));
   if (triples.length < 2 || triples.length > 8) return null;
   const keys: EulerDegrees[] = [];
   for (const v of triples) {

@@ -11,10 +11,13 @@ import { UNITS, type SignedUnit, type Unit } from '../scene/hamilton-model';
 import {
   DEFAULT_KEYS,
   DEFAULT_ROTATION,
+  decimal,
   formatKeys,
   formatNumber,
   formatVec3,
+  parseAxis,
   parseKeys,
+  usableAxis,
   parseNumber,
   parseVec3,
   type EulerDegrees,
@@ -174,15 +177,35 @@ export function readEmbedOrigins(params: URLSearchParams): string[] | null {
 /** A 3D view's camera: `cam` (every view), `qcam` (the gimbal view's quaternion scene). */
 export type CameraParam = 'cam' | 'qcam';
 
+/** A camera position, null when malformed, too far or at the origin (no view direction). */
+function parseCamera(raw: string | null): Vec3 | null {
+  const cam = parseVec3(raw);
+  return cam && lengthVec3(cam) > 1e-6 ? cam : null;
+}
+
 /** Camera position from `cam`, null when absent, malformed or at the origin (no view direction). */
 export function readCamera(params: URLSearchParams): Vec3 | null {
-  const cam = parseVec3(params.get('cam'));
-  return cam && lengthVec3(cam) > 1e-6 ? cam : null;
+  return parseCamera(params.get('cam'));
 }
 
 /** The gimbal view's second camera, `qcam`, null when absent or malformed. */
 export function readQuatCamera(params: URLSearchParams): Vec3 | null {
-  return parseVec3(params.get('qcam'));
+  return parseCamera(params.get('qcam'));
+}
+
+/** The ranges numeric view parameters are clamped to. */
+const RANGES = {
+  angle: [-720, 720],
+  alpha: [-180, 180],
+  beta: [-90, 90],
+  gamma: [-180, 180],
+  t: [0, 1],
+  dur: [0.5, 120],
+} as const satisfies Record<string, readonly [number, number]>;
+
+function readRanged(params: URLSearchParams, name: keyof typeof RANGES, fallback: number): number {
+  const [min, max] = RANGES[name];
+  return parseNumber(params.get(name), fallback, min, max);
 }
 
 /** The change that remembers a camera position (already formatted `x,y,z`). */
@@ -202,10 +225,9 @@ export interface RotationSettings {
 
 /** The rotation view: `axis=0,0,-1&angle=60&point=0,2,6&play=1`. */
 export function readRotationParams(params: URLSearchParams): RotationSettings {
-  const axis = parseVec3(params.get('axis'));
   return {
-    axis: axis && lengthVec3(axis) > 0 ? axis : DEFAULT_ROTATION.axis,
-    angleDeg: parseNumber(params.get('angle'), DEFAULT_ROTATION.angleDeg, -720, 720),
+    axis: parseAxis(params.get('axis')) ?? DEFAULT_ROTATION.axis,
+    angleDeg: readRanged(params, 'angle', DEFAULT_ROTATION.angleDeg),
     point: parseVec3(params.get('point')) ?? DEFAULT_ROTATION.point,
     play: params.get('play') === '1',
   };
@@ -245,9 +267,9 @@ export function rotationViewQuery(r: RotationLink, lang: Lang): string {
 /** The gimbal view: `alpha=…&beta=…&gamma=…`, clamped to the sliders' ranges. */
 export function readGimbalParams(params: URLSearchParams): EulerDegrees {
   return {
-    alpha: parseNumber(params.get('alpha'), 30, -180, 180),
-    beta: parseNumber(params.get('beta'), 20, -90, 90),
-    gamma: parseNumber(params.get('gamma'), 20, -180, 180),
+    alpha: readRanged(params, 'alpha', 30),
+    beta: readRanged(params, 'beta', 20),
+    gamma: readRanged(params, 'gamma', 20),
   };
 }
 
@@ -272,9 +294,9 @@ export interface InterpolationSettings {
 export function readInterpolationParams(params: URLSearchParams): InterpolationSettings {
   return {
     keys: parseKeys(params.get('keys')) ?? DEFAULT_KEYS,
-    t: parseNumber(params.get('t'), 0, 0, 1),
+    t: readRanged(params, 't', 0),
     play: params.get('play') !== '0',
-    duration: parseNumber(params.get('dur'), 6, 0.5, 120),
+    duration: readRanged(params, 'dur', 6),
   };
 }
 
@@ -297,11 +319,11 @@ export interface HamiltonSettings {
 }
 
 /** A factor `1`, `i`, `j`, `k` with an optional leading `-` (or `−`). */
-function parseUnit(raw: string | null, fallback: SignedUnit): SignedUnit {
-  if (raw === null) return fallback;
+function parseUnit(raw: string | null): SignedUnit | null {
+  if (raw === null) return null;
   const negative = raw.startsWith('-') || raw.startsWith('−');
   const unit = raw.replace(/^[-−]/, '');
-  return (UNITS as readonly string[]).includes(unit) ? { unit: unit as Unit, negative } : fallback;
+  return (UNITS as readonly string[]).includes(unit) ? { unit: unit as Unit, negative } : null;
 }
 
 const formatUnit = (u: SignedUnit) => `${u.negative ? '-' : ''}${u.unit}`;
@@ -309,11 +331,57 @@ const formatUnit = (u: SignedUnit) => `${u.negative ? '-' : ''}${u.unit}`;
 /** The Hamilton triangle: `a=i&b=-j` (default i · j). */
 export function readHamiltonParams(params: URLSearchParams): HamiltonSettings {
   return {
-    a: parseUnit(params.get('a'), { unit: 'i', negative: false }),
-    b: parseUnit(params.get('b'), { unit: 'j', negative: false }),
+    a: parseUnit(params.get('a')) ?? { unit: 'i', negative: false },
+    b: parseUnit(params.get('b')) ?? { unit: 'j', negative: false },
   };
 }
 
 export function hamiltonChanges(h: HamiltonSettings): ParamChanges {
   return { a: formatUnit(h.a), b: formatUnit(h.b) };
+}
+
+// ---- Which of a view's parameters could not be used as given ----
+
+/** True when a parameter's text is usable as it stands (not replaced by a default, not clamped). */
+type ParamCheck = (raw: string) => boolean;
+
+const inRange =
+  (name: keyof typeof RANGES): ParamCheck =>
+  (raw) => {
+    const [min, max] = RANGES[name];
+    const value = decimal(raw);
+    return value >= min && value <= max;
+  };
+const ranged = (...names: (keyof typeof RANGES)[]) =>
+  Object.fromEntries(names.map((name) => [name, inRange(name)]));
+const isCamera: ParamCheck = (raw) => parseCamera(raw) !== null;
+
+const PARAM_CHECKS: Partial<Record<ViewName, Record<string, ParamCheck>>> = {
+  rotation: {
+    // an axis replaced by its unit vector (1e200,0,0) was not used as given either
+    axis: (raw) => {
+      const v = parseVec3(raw, Number.MAX_VALUE);
+      return v !== null && usableAxis(v) === v;
+    },
+    ...ranged('angle'),
+    point: (raw) => parseVec3(raw) !== null,
+    cam: isCamera,
+  },
+  gimbal: { ...ranged('alpha', 'beta', 'gamma'), cam: isCamera, qcam: isCamera },
+  interpolation: { keys: (raw) => parseKeys(raw) !== null, ...ranged('t', 'dur'), cam: isCamera },
+  hamilton: { a: (raw) => parseUnit(raw) !== null, b: (raw) => parseUnit(raw) !== null },
+};
+
+/**
+ * The names of `view`'s parameters in `params` whose values were malformed, not finite or out of
+ * range, so that the view shows a default or a clamped value instead (and can say so).
+ */
+export function rejectedParams(view: ViewName, params: URLSearchParams): string[] {
+  const checks = PARAM_CHECKS[view] ?? {};
+  return Object.entries(checks)
+    .filter(([name, check]) => {
+      const raw = params.get(name);
+      return raw !== null && !check(raw);
+    })
+    .map(([name]) => name);
 }

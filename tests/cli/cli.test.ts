@@ -234,4 +234,17 @@ describe('the real command', () => {
       result: { kind: 'quaternion', numeric: [1, 1, 0, 0] },
     });
   }, 60_000);
+
+  it('stops quietly with status 0 when the reader closes the pipe early (head -c 100)', () => {
+    // (a+b+c)^40 prints about 140 kB, more than a pipe holds, so the writer meets the closed end.
+    const piped = spawnSync(
+      'bash',
+      ['-c', "set -o pipefail; npm run --silent calc -- --json '(a+b+c)^40' | head -c 100"],
+      { encoding: 'utf8' },
+    );
+    expect(piped.stderr).toBe('');
+    expect(piped.status).toBe(0);
+    expect(Buffer.byteLength(piped.stdout)).toBe(100);
+    expect(piped.stdout.startsWith('{"input":"(a+b+c)^40","result":{"kind":"scalar"')).toBe(true);
+  }, 60_000);
 });

@@ -16,6 +16,7 @@ import {
   readQuatCamera,
   readRotationParams,
   readState,
+  rejectedParams,
   rotationChanges,
   rotationViewParams,
   stateChanges,
@@ -187,5 +188,39 @@ describe('links and embed origins', () => {
       ['lang', 'en'],
       ['expr', '(1 + i)·j'],
     ]);
+  });
+});
+
+describe('rejectedParams: what a view could not use as given', () => {
+  const names = (view: Parameters<typeof rejectedParams>[0], query: string) => rejectedParams(view, q(query));
+
+  it('names nothing for good or absent values', () => {
+    expect(names('rotation', '')).toEqual([]);
+    expect(names('rotation', 'axis=1,1,0&angle=-45&point=3,0,0&cam=5,5,5&play=1')).toEqual([]);
+    expect(names('gimbal', 'alpha=180&beta=-90&gamma=0&qcam=1,2,3')).toEqual([]);
+    expect(names('interpolation', 'keys=0,0,0;90,0,0&t=0.5&dur=0.5')).toEqual([]);
+    expect(names('hamilton', 'a=-k&b=1')).toEqual([]);
+    expect(names('calc', 'expr=1e308')).toEqual([]);
+  });
+
+  it.each([
+    ['rotation', 'axis=1e200,0,0', ['axis']],
+    ['rotation', 'axis=0,0,0&angle=NaN&point=1e308,1e308,1e308', ['axis', 'angle', 'point']],
+    ['rotation', 'angle=1e308&cam=Infinity,0,0', ['angle', 'cam']],
+    ['rotation', 'angle=&point=1,2', ['angle', 'point']],
+    ['gimbal', 'alpha=-Infinity&beta=91&gamma=abc&qcam=0,0,0', ['alpha', 'beta', 'gamma', 'qcam']],
+    ['interpolation', 'keys=0,0,0;1e308,1e308,1e308&t=2&dur=1e308', ['keys', 't', 'dur']],
+    ['interpolation', 'keys=0,0,0', ['keys']],
+    ['hamilton', 'a=x&b=--i', ['a', 'b']],
+  ] as const)('%s ?%s names %j', (view, query, expected) => {
+    expect(names(view, query)).toEqual(expected);
+  });
+
+  it('reads what it names as defaults or clamped values, all finite', () => {
+    const r = readRotationParams(q('axis=1e200,0,0&angle=1e308&point=1e308,1e308,1e308'));
+    expect(r).toEqual({ axis: vec3(1, 0, 0), angleDeg: 720, point: vec3(0, 2, 6), play: false });
+    expect(readInterpolationParams(q('keys=0,0,0;1e308,1e308,1e308&t=-Infinity')).keys).toEqual(DEFAULT_KEYS);
+    expect(readCamera(q('cam=1e308,1e308,1e308'))).toBeNull();
+    expect(readQuatCamera(q('qcam=0,0,0'))).toBeNull();
   });
 });

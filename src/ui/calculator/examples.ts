@@ -71,3 +71,17 @@ export const PAPER_EXAMPLES: readonly Example[] = [
     expr: 'euler(α, β, γ)',
   },
 ];
+
+/**
+ * Puts an example into the input as one edit in the browser's own undo history, so that Ctrl+Z
+ * brings back what was typed before, whole. True when the browser made the edit (and fired
+ * `input`); false when it could not, and the text was replaced without an undo step.
+ */
+export function insertExample(textarea: HTMLTextAreaElement, expr: string): boolean {
+  textarea.focus();
+  textarea.select();
+  // execCommand is deprecated, yet it is the only edit of a text field the undo history records.
+  if (document.execCommand('insertText', false, expr)) return true;
+  textarea.value = expr;
+  return false;
+}

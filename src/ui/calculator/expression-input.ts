@@ -5,7 +5,7 @@ import { formatError } from '../../i18n/errors';
 import type { Lang } from '../../i18n/lang';
 import type { Calculation } from '../../symbolic';
 import { h } from '../dom';
-import { PAPER_EXAMPLES } from './examples';
+import { PAPER_EXAMPLES, insertExample } from './examples';
 import { renderKeypad } from './keypad';
 
 export type Failed = Extract<Calculation, { ok: false }>;
@@ -60,8 +60,7 @@ export function createExpressionInput(options: InputOptions): ExpressionInput {
   textarea.value = options.initial;
   textarea.addEventListener('input', () => options.changed('typed'));
   const examples = examplePicker(lang, (expr) => {
-    textarea.value = expr;
-    options.changed('picked');
+    if (!insertExample(textarea, expr)) options.changed('picked');
   });
   const error = h('div', {
     id: 'expr-error',

@@ -157,6 +157,20 @@ function renderContents(chapter: Chapter, lang: Lang): HTMLElement {
 }
 
 /**
+ * The section id in a URL fragment (`#sec-3-3`, percent-encoded or not), or null when there is
+ * none. A malformed escape (`#%`, `#%E0%A4%A`) cannot name one of our ids, which are plain ASCII.
+ */
+export function sectionFromHash(hash: string): string | null {
+  const raw = hash.replace(/^#/, '');
+  if (raw === '') return null;
+  try {
+    return decodeURIComponent(raw);
+  } catch {
+    return null;
+  }
+}
+
+/**
  * Jumps to a section without a navigation: a fragment navigation would fire `popstate`, and the
  * app shell re-renders the whole view on `popstate`. The fragment still goes into the URL (so a
  * link to a section can be shared) through replaceState, which fires nothing.
@@ -204,7 +218,8 @@ export const mountChapterView: MountView = (container: HTMLElement, context: Vie
   article.addEventListener('click', onClick);
   container.replaceChildren(article);
   const overflow = watchOverflow(article, '.chapter-formula', str.wideFormula[lang]);
-  if (location.hash) goToSection(article, decodeURIComponent(location.hash.slice(1)), false);
+  const section = sectionFromHash(location.hash);
+  if (section) goToSection(article, section, false);
 
   return {
     dispose() {

@@ -2,10 +2,11 @@
 // through h() (textContent), never innerHTML.
 import type { Lang } from '../../i18n/lang';
 import { common } from '../../i18n/views-strings';
-import { webgl2Available } from '../../scene/renderer-host';
+import { hardening, rejectedParamsMessage } from '../../i18n/hardening-strings';
+import { WebglUnavailableError, webgl2Available } from '../../scene/renderer-host';
 import { vec3, type Vec3 } from '../../math';
 import { h } from '../dom';
-import type { ParamChanges } from '../url-state';
+import { rejectedParams, type ParamChanges, type ViewName } from '../url-state';
 import { addScenePngExport } from './scene-export';
 
 let uid = 0;
@@ -136,24 +137,44 @@ export function sceneBox(label: string, extraClass = ''): HTMLElement {
 }
 
 /**
- * Runs `mount` when WebGL2 is available; otherwise (or when creating the renderer fails) puts the
- * bilingual message into `box` and returns null. Nothing reaches the console.
+ * Runs `mount` when WebGL2 is available; otherwise (or when the browser refuses the renderer's
+ * context) puts the bilingual "needs WebGL" message into `box`, with nothing on the console. Any
+ * other failure is a bug: the box says the view failed, and the error goes to the console.
+ * Returns null when there is no scene.
  */
 export function withWebgl<T>(box: HTMLElement, lang: Lang, mount: () => T): T | null {
-  const message = () =>
-    box.replaceChildren(h('p', { class: 'no-webgl', role: 'alert' }, common.noWebgl[lang]));
+  const message = (text: string, testId: string) =>
+    box.replaceChildren(h('p', { class: 'no-webgl', role: 'alert', 'data-testid': testId }, text));
   if (!webgl2Available()) {
-    message();
+    message(common.noWebgl[lang], 'no-webgl');
     return null;
   }
   try {
     const mounted = mount();
     addScenePngExport(box, lang);
     return mounted;
-  } catch {
-    message();
+  } catch (error) {
+    if (error instanceof WebglUnavailableError) message(common.noWebgl[lang], 'no-webgl');
+    else {
+      console.error('The scene failed to mount:', error);
+      message(hardening.viewFailed[lang], 'view-failed');
+    }
     return null;
   }
+}
+
+/**
+ * The note under a view's controls naming the URL parameters it could not use as given (`view`'s
+ * own, see url-state.ts), or null when all were fine.
+ */
+export function rejectedParamsNote(view: ViewName, params: URLSearchParams, lang: Lang): HTMLElement | null {
+  const names = rejectedParams(view, params);
+  if (names.length === 0) return null;
+  return h(
+    'p',
+    { class: 'field-error', role: 'status', 'data-testid': 'param-notice' },
+    rejectedParamsMessage(names, lang),
+  );
 }
 
 /** True when the user asked the system for less motion (no autoplay then). */

@@ -12,7 +12,15 @@ import type { EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
 import { cameraChange, gimbalChanges, readCamera, readGimbalParams, readQuatCamera } from '../url-state';
 import type { MountView } from '../view-contract';
-import { batchedParams, button, formatLocal, sceneBox, sliderField, withWebgl } from './controls';
+import {
+  batchedParams,
+  button,
+  formatLocal,
+  rejectedParamsNote,
+  sceneBox,
+  sliderField,
+  withWebgl,
+} from './controls';
 import { quatText, sceneOptions, viewSection } from './view-parts';
 
 const STEP_DEG = 15;
@@ -209,6 +217,7 @@ export const mountGimbalView: MountView = (container, context) => {
         h('p', { class: 'hint' }, s.lockHow[lang]),
         ...turnInputs,
         readout.element,
+        rejectedParamsNote('gimbal', context.params, lang),
       ],
     }),
   );

@@ -14,7 +14,7 @@ import {
 import { h } from '../dom';
 import { hamiltonChanges, readHamiltonParams, type HamiltonSettings } from '../url-state';
 import type { MountView } from '../view-contract';
-import { button, nextId } from './controls';
+import { button, nextId, rejectedParamsNote } from './controls';
 import { viewSection } from './view-parts';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -219,7 +219,12 @@ export const mountHamiltonView: MountView = (container, context) => {
       embedded: context.embedded,
       layoutClass: 'hamilton',
       picture: h('div', { 'data-testid': 'hamilton-diagram' }, triangle.element),
-      panel: [first.element, second.element, ...readout.elements],
+      panel: [
+        first.element,
+        second.element,
+        ...readout.elements,
+        rejectedParamsNote('hamilton', context.params, lang),
+      ],
     }),
   );
   update();

@@ -7,11 +7,19 @@ import { interpolationStrings as s } from '../../i18n/views-strings';
 import { INTERPOLATION_METHODS, keyframes, type InterpolationMethod } from '../../scene/interpolation-model';
 import { METHOD_COLORS, createInterpolationScene } from '../../scene/interpolation-scene';
 import { formatKeys, parseKeys, type EulerDegrees } from '../../scene/view-params';
+import { hardening } from '../../i18n/hardening-strings';
 import { h } from '../dom';
-import { viewMessages } from '../strings-views';
 import { cameraChange, interpolationChanges, readCamera, readInterpolationParams } from '../url-state';
 import type { MountView } from '../view-contract';
-import { batchedParams, nextId, prefersReducedMotion, sceneBox, sliderField, withWebgl } from './controls';
+import {
+  batchedParams,
+  nextId,
+  prefersReducedMotion,
+  rejectedParamsNote,
+  sceneBox,
+  sliderField,
+  withWebgl,
+} from './controls';
 import { orbitHint, playToggle, sceneOptions, viewSection } from './view-parts';
 
 /** The four methods' colours beside their names. */
@@ -47,7 +55,7 @@ function keysField(keys: readonly EulerDegrees[], lang: Lang, changed: (keys: Eu
   const error = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
   input.addEventListener('change', () => {
     const parsed = parseKeys(input.value);
-    error.textContent = parsed ? '' : viewMessages.badKeys[lang];
+    error.textContent = parsed ? '' : hardening.badKeys[lang];
     if (parsed) changed(parsed);
   });
   return h(
@@ -126,6 +134,7 @@ export const mountInterpolationView: MountView = (container, context) => {
         keys,
         h('p', { class: 'hint' }, s.whatToSee[lang]),
         orbitHint(lang, context.embedded),
+        rejectedParamsNote('interpolation', context.params, lang),
       ],
     }),
   );

@@ -3,10 +3,12 @@
 // calculator drives it: it links to `?view=rotation&…` (rotationViewQuery).
 import './views.css';
 import { lengthVec3, vec3, type Vec3 } from '../../math';
+import { hardening } from '../../i18n/hardening-strings';
 import type { Lang } from '../../i18n/lang';
 import { rotationStrings as s } from '../../i18n/views-strings';
 import { rotationModel, type RotationModel } from '../../scene/rotation-model';
 import { createRotationScene } from '../../scene/rotation-scene';
+import { usableAxis, withinLimit } from '../../scene/view-params';
 import { h } from '../dom';
 import { cameraChange, readCamera, readRotationParams, rotationChanges } from '../url-state';
 import type { MountView } from '../view-contract';
@@ -14,6 +16,7 @@ import {
   button,
   formatLocal,
   prefersReducedMotion,
+  rejectedParamsNote,
   sceneBox,
   sliderField,
   vec3Field,
@@ -73,8 +76,10 @@ function createRotationInputs(state: RotationState, lang: Lang, changed: () => v
     state.axis,
     (v) => {
       if (!v) return void (message.textContent = s.badNumber[lang]);
-      if (lengthVec3(v) === 0) return void (message.textContent = s.zeroAxis[lang]);
-      accept(() => (state.axis = v));
+      // Any finite direction will do: 1e200 or 1e-200 become the unit vector along them.
+      const axis = usableAxis(v);
+      if (!axis) return void (message.textContent = s.zeroAxis[lang]);
+      accept(() => (state.axis = axis));
     },
     'axis',
   );
@@ -99,6 +104,7 @@ function createRotationInputs(state: RotationState, lang: Lang, changed: () => v
     state.point,
     (v) => {
       if (!v) return void (message.textContent = s.badNumber[lang]);
+      if (!withinLimit(v)) return void (message.textContent = hardening.tooLarge[lang]);
       accept(() => (state.point = v));
     },
     'point',
@@ -162,6 +168,7 @@ export const mountRotationView: MountView = (container, context) => {
         h('div', { class: 'play-row' }, player.button, h('span', { class: 'muted' }, s.playHint[lang])),
         readouts.element,
         orbitHint(lang, context.embedded),
+        rejectedParamsNote('rotation', context.params, lang),
       ],
     }),
   );
