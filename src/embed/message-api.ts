@@ -3,6 +3,10 @@
  * the expression with `postMessage`, and hears back where it stands. Only messages from the frame's
  * own parent are read, only from allowed origins, and only the commands of protocol.ts; the
  * expression goes to `setExpression` as text and nothing else sent here is ever evaluated.
+ *
+ * Commands are not run as they arrive but gathered and run together a moment later, the last state
+ * winning: of a burst only the last expression is calculated, and its moves become one jump. So a
+ * flood of messages costs one update, not thousands, and the embed keeps answering its user.
  */
 import {
   parseCommand,
@@ -40,6 +44,12 @@ export interface MessageApiOptions {
   readonly allowedOrigins: readonly string[];
   /** The window to listen on; the real one by default. */
   readonly window?: MessageWindow;
+  /**
+   * Runs the gathered commands after `delayMs` (setTimeout by default; tests run them at once).
+   * The delay is as long as the last batch took, so a stream of costly commands leaves at least
+   * half of the time to the page.
+   */
+  readonly schedule?: (run: () => void, delayMs: number) => void;
 }
 
 export interface MessageApi {
@@ -66,20 +76,61 @@ function run(target: EmbedTarget, command: EmbedCommand): void {
   }
 }
 
+type Move = Exclude<EmbedCommand, { type: 'qlab:set-expression' } | { type: 'qlab:get-state' }>;
+
+/** The step a move leads to from `step` of `total`, by the calculator's rules (clamped to 1…total). */
+function stepAfterMove(move: Move, step: number, total: number): number {
+  const target =
+    move.type === 'qlab:next'
+      ? step + 1
+      : move.type === 'qlab:prev'
+        ? step - 1
+        : move.type === 'qlab:goto'
+          ? move.step
+          : 1;
+  return Math.max(1, Math.min(target, total));
+}
+
 /**
- * Listens for the host's commands on `window` and answers each with `{ type: 'qlab:state', … }`.
+ * Runs a batch of commands as one: the last expression set (the ones before it are overwritten
+ * anyway), then the moves after it, folded into a single jump to where they would have led.
+ */
+function runBatch(target: EmbedTarget, commands: readonly EmbedCommand[]): void {
+  let lastSet = commands.length - 1;
+  while (lastSet >= 0 && commands[lastSet]?.type !== 'qlab:set-expression') lastSet--;
+  const set = commands[lastSet];
+  if (set?.type === 'qlab:set-expression') target.setExpression(set.expr);
+  const moves = commands.slice(lastSet + 1).filter((c): c is Move => c.type !== 'qlab:get-state');
+  const last = moves.at(-1);
+  if (!last) return;
+  const { step, total } = target.state();
+  // One move as it is; with no step on screen (all steps shown, or an error) moves change nothing
+  // a host can see, and the last one stands for all.
+  if (moves.length === 1 || step === 0 || total === 0) return run(target, last);
+  target.goto(moves.reduce((at, move) => stepAfterMove(move, at, total), step));
+}
+
+/**
+ * Listens for the host's commands on `window` and answers each batch of them with
+ * `{ type: 'qlab:state', … }`, once to every origin that sent one.
  * @example const api = attachMessageApi(view, { allowedOrigins: ['*'] }); … api.notify(); … api.detach();
  */
 export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions): MessageApi {
   const win = options.window ?? (window as unknown as MessageWindow);
+  const schedule = options.schedule ?? ((run, delayMs) => void setTimeout(run, delayMs));
   const allowed = options.allowedOrigins;
   const anyOrigin = allowed.includes('*');
   // Whom notify() may tell: the origins that have sent a command, and the ones named explicitly
   // (a postMessage to a named origin is dropped by the browser unless the parent has that origin).
   const listeners = new Set(allowed.filter((origin) => origin !== '*'));
-  // While a command runs, the view's own notify() is held back: the command's answer follows it, and
-  // a host hears exactly one state per command.
+  // While commands run, the view's own notify() is held back: the batch's answer follows, and a host
+  // hears exactly one state per batch.
   let running = false;
+  let attached = true;
+  /** Commands received and not yet run, with their senders. */
+  const pending: { command: EmbedCommand; origin: string }[] = [];
+  let scheduled = false;
+  let lastBatchMs = 0;
 
   const reply = (origin: string) => {
     const message: StateMessage = { type: 'qlab:state', ...target.state() };
@@ -93,17 +144,31 @@ export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions
     const command = parseCommand(event.data);
     if (!command) return;
     listeners.add(event.origin);
-    running = true;
-    try {
-      run(target, command);
-    } finally {
-      running = false;
-    }
-    reply(event.origin);
+    pending.push({ command, origin: event.origin });
+    if (scheduled) return;
+    scheduled = true;
+    schedule(runPending, Math.min(lastBatchMs, 100));
   };
 
+  function runPending(): void {
+    scheduled = false;
+    const batch = pending.splice(0);
+    if (!attached || batch.length === 0) return;
+    const started = performance.now();
+    running = true;
+    try {
+      runBatch(
+        target,
+        batch.map((p) => p.command),
+      );
+    } finally {
+      running = false;
+      lastBatchMs = performance.now() - started;
+    }
+    for (const origin of new Set(batch.map((p) => p.origin))) reply(origin);
+  }
+
   win.addEventListener('message', onMessage);
-  let attached = true;
   return {
     detach() {
       attached = false;

@@ -110,7 +110,12 @@ describe('round trip host ↔ embed', () => {
       if (targetOrigin === '*' || targetOrigin === HOST) host.dispatch(message, EMBED, frameProxy);
     };
     const target = new FakeTarget(3, 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*');
-    const api = attachMessageApi(target, { window: embedWindow, allowedOrigins: [HOST] });
+    // Each command runs as it arrives (in a page, a burst would run as one batch).
+    const api = attachMessageApi(target, {
+      window: embedWindow,
+      allowedOrigins: [HOST],
+      schedule: (run) => run(),
+    });
     const embed = connectEmbed({ src: `${EMBED}/?embed=1`, contentWindow: frameProxy }, { window: host });
     // The answer to connectEmbed's first get-state came synchronously, before this subscription.
     expect(embed.state?.step).toBe(1);

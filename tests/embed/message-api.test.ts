@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { attachMessageApi } from '../../src/embed/message-api';
 import { parseCommand, parseStateMessage, targetOriginFor } from '../../src/embed/protocol';
@@ -77,7 +78,8 @@ describe('attachMessageApi', () => {
   function setup(allowedOrigins = ['*'], total = 4) {
     const win = fakeEmbedWindow();
     const target = new FakeTarget(total);
-    const api = attachMessageApi(target, { window: win, allowedOrigins });
+    // Each command runs as it arrives: a batch of one behaves exactly like the command itself.
+    const api = attachMessageApi(target, { window: win, allowedOrigins, schedule: (run) => run() });
     const send = (data: unknown, origin = HOST, source: unknown = win.parent) =>
       win.dispatch(data, origin, source);
     return { win, target, api, send };
@@ -182,5 +184,108 @@ describe('attachMessageApi', () => {
     api.notify();
     expect(target.calls).toEqual([]);
     expect(win.parent.posted).toEqual([]);
+  });
+});
+
+describe('attachMessageApi under a burst of commands', () => {
+  /** An API whose batches run only when the test says so, as a busy page gets to them. */
+  function deferred(total = 6) {
+    const win = fakeEmbedWindow();
+    const target = new FakeTarget(total);
+    const runs: (() => void)[] = [];
+    const api = attachMessageApi(target, {
+      window: win,
+      allowedOrigins: ['*'],
+      schedule: (r) => runs.push(r),
+    });
+    target.changed = () => api.notify();
+    const send = (data: unknown, origin = HOST) => win.dispatch(data, origin, win.parent);
+    const flush = () => runs.splice(0).forEach((r) => r());
+    return { win, target, api, send, flush, runs };
+  }
+
+  /** The same commands, each run at once: what the batch must end in. */
+  function oneByOne(commands: readonly unknown[], total: number) {
+    const win = fakeEmbedWindow();
+    const target = new FakeTarget(total);
+    attachMessageApi(target, { window: win, allowedOrigins: ['*'], schedule: (r) => r() });
+    for (const c of commands) win.dispatch(c, HOST, win.parent);
+    return target.state();
+  }
+
+  it('runs 3000 commands as one update and one answer, ending where they lead', () => {
+    const { win, target, send, flush, runs } = deferred();
+    const commands: unknown[] = [];
+    for (let i = 0; i < 3000; i++) {
+      commands.push(
+        i % 1000 === 999
+          ? { type: 'qlab:set-expression', expr: `i^${i}` }
+          : { type: i % 3 ? 'qlab:next' : 'qlab:prev' },
+      );
+    }
+    commands.forEach((c) => send(c));
+    expect(runs).toHaveLength(1); // one batch scheduled, nothing run yet
+    expect(target.calls).toEqual([]);
+    flush();
+    // the last expression (i^2999), then the 0 moves after it: no move at all
+    expect(target.calls).toEqual(['set i^2999']);
+    expect(win.parent.posted).toHaveLength(1);
+    expect(win.parent.posted[0]?.message).toEqual({ type: 'qlab:state', ...oneByOne(commands, 6) });
+  });
+
+  it('folds the moves after the last expression into one jump', () => {
+    const { win, target, send, flush } = deferred(6);
+    const commands = [
+      { type: 'qlab:next' },
+      { type: 'qlab:set-expression', expr: 'j · k' },
+      ...Array.from({ length: 10 }, () => ({ type: 'qlab:next' })),
+      { type: 'qlab:prev' },
+      { type: 'qlab:get-state' },
+    ];
+    commands.forEach((c) => send(c));
+    flush();
+    // from step 1, ten times next stops at 6, prev gives 5
+    expect(target.calls).toEqual(['set j · k', 'goto 5']);
+    expect(win.parent.posted.map((p) => p.message)).toEqual([
+      { type: 'qlab:state', step: 5, total: 6, expr: 'j · k' },
+    ]);
+    expect(oneByOne(commands, 6)).toEqual({ step: 5, total: 6, expr: 'j · k' });
+  });
+
+  it('answers each sender once per batch, and nothing after detach', () => {
+    const { win, api, send, flush, runs } = deferred();
+    send({ type: 'qlab:next' }, HOST);
+    send({ type: 'qlab:next' }, 'https://b.example');
+    send({ type: 'qlab:next' }, HOST);
+    flush();
+    expect(win.parent.posted.map((p) => p.targetOrigin)).toEqual([HOST, 'https://b.example']);
+    send({ type: 'qlab:next' });
+    api.detach();
+    flush();
+    expect(runs).toHaveLength(0);
+    expect(win.parent.posted).toHaveLength(2);
+  });
+
+  it('ends in the same state as running the commands one by one (any sequence)', () => {
+    const command = fc.oneof(
+      fc.constantFrom(
+        { type: 'qlab:next' },
+        { type: 'qlab:prev' },
+        { type: 'qlab:reset' },
+        { type: 'qlab:get-state' },
+      ),
+      fc.integer({ min: 1, max: 12 }).map((step) => ({ type: 'qlab:goto', step })),
+      fc.constantFrom('i', 'j · k').map((expr) => ({ type: 'qlab:set-expression', expr })),
+    );
+    fc.assert(
+      fc.property(fc.array(command, { maxLength: 40 }), fc.integer({ min: 1, max: 8 }), (commands, total) => {
+        const { target, send, flush } = deferred(total);
+        commands.forEach((c) => send(c));
+        flush();
+        expect(target.state()).toEqual(oneByOne(commands, total));
+        // at most one expression and one move reach the view
+        expect(target.calls.length).toBeLessThanOrEqual(2);
+      }),
+    );
   });
 });
