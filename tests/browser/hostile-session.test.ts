@@ -137,6 +137,11 @@ describe('an embed flooded with messages', () => {
       { timeout: 20_000 },
     );
     await expect(embed.locator('[data-testid="expr-input"]').inputValue()).resolves.toBe(final);
+    // One answer per batch, not per message: the flood cost a few updates, not 3000 (which took
+    // the embed about a minute on a loaded machine before bursts were batched).
+    const answers = await page.evaluate(() => (window as unknown as { states: unknown[] }).states.length);
+    console.log(`embed flooded with 3000 messages: ${answers} state answers`);
+    expect(answers).toBeLessThan(100);
     await expect(embed.getByTestId('step-count').textContent()).resolves.toMatch(/^Step 3 of /);
     expect(errors).toEqual([]);
   });
