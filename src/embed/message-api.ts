@@ -4,9 +4,10 @@
  * own parent are read, only from allowed origins, and only the commands of protocol.ts; the
  * expression goes to `setExpression` as text and nothing else sent here is ever evaluated.
  *
- * Commands are not run as they arrive but gathered and run together a moment later, the last state
- * winning: of a burst only the last expression is calculated, and its moves become one jump. So a
- * flood of messages costs one update, not thousands, and the embed keeps answering its user.
+ * Commands are not run as they arrive but gathered and run a moment later: a few one by one, each
+ * answered; a longer burst together, the last state winning: only its last expression is
+ * calculated, and the moves after it become one jump. So a flood of messages costs one update, not
+ * thousands, and the embed keeps answering its user.
  */
 import {
   parseCommand,
@@ -75,6 +76,9 @@ function run(target: EmbedTarget, command: EmbedCommand): void {
       return;
   }
 }
+
+/** Up to this many commands arriving together are run and answered one by one. */
+const ONE_BY_ONE = 8;
 
 type Move = Exclude<EmbedCommand, { type: 'qlab:set-expression' } | { type: 'qlab:get-state' }>;
 
@@ -155,17 +159,22 @@ export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions
     const batch = pending.splice(0);
     if (!attached || batch.length === 0) return;
     const started = performance.now();
-    running = true;
-    try {
-      runBatch(
-        target,
-        batch.map((p) => p.command),
-      );
-    } finally {
-      running = false;
-      lastBatchMs = performance.now() - started;
+    // A few commands (a deck's fragment steps) each run and get their own answer; a longer burst
+    // runs as one, and each sender hears the state after all of it.
+    const steps =
+      batch.length <= ONE_BY_ONE
+        ? batch.map((p) => ({ commands: [p.command], origins: [p.origin] }))
+        : [{ commands: batch.map((p) => p.command), origins: [...new Set(batch.map((p) => p.origin))] }];
+    for (const { commands, origins } of steps) {
+      running = true;
+      try {
+        runBatch(target, commands);
+      } finally {
+        running = false;
+      }
+      for (const origin of origins) reply(origin);
     }
-    for (const origin of new Set(batch.map((p) => p.origin))) reply(origin);
+    lastBatchMs = performance.now() - started;
   }
 
   win.addEventListener('message', onMessage);

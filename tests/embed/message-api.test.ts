@@ -252,18 +252,31 @@ describe('attachMessageApi under a burst of commands', () => {
     expect(oneByOne(commands, 6)).toEqual({ step: 5, total: 6, expr: 'j · k' });
   });
 
-  it('answers each sender once per batch, and nothing after detach', () => {
-    const { win, api, send, flush, runs } = deferred();
+  it('runs and answers up to 8 commands one by one (a deck stepping), and nothing after detach', () => {
+    const { win, target, api, send, flush, runs } = deferred();
     send({ type: 'qlab:next' }, HOST);
     send({ type: 'qlab:next' }, 'https://b.example');
-    send({ type: 'qlab:next' }, HOST);
+    send({ type: 'qlab:goto', step: 5 }, HOST);
     flush();
-    expect(win.parent.posted.map((p) => p.targetOrigin)).toEqual([HOST, 'https://b.example']);
+    expect(target.calls).toEqual(['next', 'next', 'goto 5']);
+    expect(win.parent.posted.map((p) => [p.targetOrigin, (p.message as { step: number }).step])).toEqual([
+      [HOST, 2],
+      ['https://b.example', 3],
+      [HOST, 5],
+    ]);
     send({ type: 'qlab:next' });
     api.detach();
     flush();
     expect(runs).toHaveLength(0);
-    expect(win.parent.posted).toHaveLength(2);
+    expect(win.parent.posted).toHaveLength(3);
+  });
+
+  it('answers each sender once after a longer burst', () => {
+    const { win, target, send, flush } = deferred(6);
+    for (let i = 0; i < 9; i++) send({ type: 'qlab:next' }, i % 2 ? 'https://b.example' : HOST);
+    flush();
+    expect(target.calls).toEqual(['goto 6']);
+    expect(win.parent.posted.map((p) => p.targetOrigin)).toEqual([HOST, 'https://b.example']);
   });
 
   it('ends in the same state as running the commands one by one (any sequence)', () => {
@@ -283,8 +296,8 @@ describe('attachMessageApi under a burst of commands', () => {
         commands.forEach((c) => send(c));
         flush();
         expect(target.state()).toEqual(oneByOne(commands, total));
-        // at most one expression and one move reach the view
-        expect(target.calls.length).toBeLessThanOrEqual(2);
+        // of a burst, at most one expression and one move reach the view
+        if (commands.length > 8) expect(target.calls.length).toBeLessThanOrEqual(2);
       }),
     );
   });
