@@ -76,7 +76,9 @@ function textReport(c: Extract<Calculation, { ok: true }>, args: CliArgs, lang: 
   const approx = displayToText(display, { ...opts, numbers: 'decimal' });
   const result = lang === 'de' ? 'Ergebnis' : 'Result';
   const approxLine = json.numeric !== null && approx !== exact ? ` ≈ ${approx}` : '';
-  return `${derivationToText(c.derivation, opts)}\n\n${result}: ${exact}${approxLine}`;
+  const label = lang === 'de' ? 'Hinweis' : 'Note';
+  const warnings = c.warnings.map((w) => `\n${label}: ${w[lang]}`).join('');
+  return `${derivationToText(c.derivation, opts)}\n\n${result}: ${exact}${approxLine}${warnings}`;
 }
 
 /** The derivation as LaTeX, after a comment that names the input. */
@@ -136,7 +138,12 @@ export async function main(
     if (!c.ok) status = 1;
     if (args.format === 'json') {
       const line = c.ok
-        ? { input, result: valueToJson(c.value, lang), steps: derivationToJson(c.derivation, lang).steps }
+        ? {
+            input,
+            result: valueToJson(c.value, lang),
+            steps: derivationToJson(c.derivation, lang).steps,
+            warnings: c.warnings,
+          }
         : { input, error: { message: formatError(c.error, lang), start: c.error.start, end: c.error.end } };
       stdout.write(`${JSON.stringify(line)}\n`);
       return;

@@ -53,3 +53,20 @@ describe('--check', () => {
     expect(out).toContain('Die erste falsche Zeile ist Zeile 2.');
   });
 });
+
+describe('warnings', () => {
+  it('--json carries a top-level warnings list: undefined letters read as real numbers', async () => {
+    const { out } = await run(['--json', 'q·p'], '');
+    const line = JSON.parse(out) as { warnings: { code: string; name: string; de: string; en: string }[] };
+    expect(line.warnings.map((w) => [w.code, w.name])).toEqual([
+      ['undefined-symbol', 'q'],
+      ['undefined-symbol', 'p'],
+    ]);
+    const plain = JSON.parse((await run(['--json', '(1 + i)(1 + j)'], '')).out) as { warnings: unknown[] };
+    expect(plain.warnings).toEqual([]);
+  });
+
+  it('the text report says it after the result', async () => {
+    expect((await run(['--lang', 'de', 'conj(q)'], '')).out).toContain('Hinweis: q ist nicht definiert');
+  });
+});
