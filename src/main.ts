@@ -1,5 +1,5 @@
 import './ui/styles.css';
-import { startApp } from './ui/app';
+import { startApp } from './ui/shell/app';
 
 const root = document.getElementById('app');
 if (root) startApp(root);

@@ -1,11 +1,11 @@
 // The app shell: header with navigation and language switch, and one view at a time, chosen by the
 // URL (`?view=`). Views are loaded on demand, so three.js never delays the calculator.
-import { isLang, langFromNavigator, type Lang } from '../i18n/lang';
-import { shell, viewTitles } from '../i18n/shell-strings';
-import { h } from './dom';
-import './embed.css';
-import { attachEmbedFit } from './embed-fit';
-import { safeStorageGet, safeStorageSet } from './storage';
+import { isLang, langFromNavigator, type Lang } from '../../i18n/lang';
+import { shell, viewTitles } from '../../i18n/shell-strings';
+import { h } from '../dom';
+import '../embed.css';
+import { attachEmbedFit } from '../embed-fit';
+import { safeStorageGet, safeStorageSet } from '../storage';
 import {
   applyChanges,
   readInputMode,
@@ -13,8 +13,8 @@ import {
   writeState,
   type AppState,
   type ViewName,
-} from './url-state';
-import type { MountView, ViewHandle } from './view-contract';
+} from '../url-state';
+import type { MountView, ViewHandle } from '../view-contract';
 import { loadView } from './view-registry';
 
 const LANG_KEY = 'qlab.lang';
