@@ -24,11 +24,26 @@ export function katexWoff2Only(): Plugin {
 /** Where the single file goes; the offline browser test builds into a temporary folder instead. */
 export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
 
+/**
+ * A page opened from file:// may not start a worker from another file: the calculator's engine
+ * worker is inlined (started from a blob URL) in the single file only.
+ */
+export function inlineEngineWorker(): Plugin {
+  return {
+    name: 'qlab:inline-engine-worker',
+    enforce: 'pre',
+    async resolveId(source, importer, options) {
+      if (!source.endsWith('/engine-worker-factory') || !importer) return null;
+      return this.resolve(`${source}.inline`, importer, { ...options, skipSelf: true });
+    },
+  };
+}
+
 export default mergeConfig(
   base,
   defineConfig({
     publicDir: false,
-    plugins: [katexWoff2Only(), viteSingleFile({ outputFileName: OFFLINE_FILE_NAME })],
+    plugins: [katexWoff2Only(), inlineEngineWorker(), viteSingleFile({ outputFileName: OFFLINE_FILE_NAME })],
     build: {
       // The normal build's dist/ is already there: add the one file beside it.
       emptyOutDir: false,

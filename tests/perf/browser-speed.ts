@@ -1,19 +1,30 @@
-// Browser benchmark (part of `npm run bench`): builds the app, serves dist/ with vite preview, and
-// measures in Chromium what a student feels: time from navigation to the rendered derivation of the
-// paper's §3.3 example, time per keystroke to re-render it, and the JavaScript bytes (gzip) loaded
-// before that first derivation and in total. Prints a table; asserts nothing (speed is reported,
-// not unit-tested).
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { join } from 'node:path';
+// Browser benchmark (part of `npm run bench`): builds the app (served by vite preview) and the
+// single file, and measures in Chromium what a student feels: navigation → first derivation on
+// screen, keystroke → the changed derivation painted, the JavaScript bytes (gzip) loaded before the
+// first derivation and in all of dist/, the single file from file://, and an expression whose
+// expansion is huge (does the page keep answering?). Prints a table; asserts nothing (speed is
+// reported, not unit-tested).
+import { mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { gzipSync } from 'node:zlib';
+import type { Browser, Page } from 'playwright-core';
 import { build, preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 
-const EXAMPLE = 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*';
+const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
+const PRODUCT = (k: number) => `(1 + j + ${k}k)(1 + i)`;
+const HUGE = '(1234567a+7654321b+999c)^40';
 const RUNS = 5;
+const KEYS = 20;
+/** Longer than this counts as frozen (the page is given up on). */
+const FREEZE_CAP_MS = 20_000;
 const OUT_DIR = 'node_modules/.cache/qlab-bench-dist';
+const OFFLINE_FILE = 'quaternion-lab.html';
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+const ms = (value: number) => `${value.toFixed(1)} ms`;
 
 function gzipSize(file: string): number {
   return gzipSync(readFileSync(file), { level: 9 }).length;
@@ -25,6 +36,128 @@ function allJs(dir: string): string[] {
     if (statSync(path).isDirectory()) return allJs(path);
     return name.endsWith('.js') ? [path] : [];
   });
+}
+
+/**
+ * Installed before any page script: records (in page time, from navigation start) when a result
+ * with components, or a message, first appears and has been painted. A string, not a function:
+ * tsx would add helpers to a function's source that the page lacks.
+ */
+const RECORD_FIRST_DERIVATION = `
+  const shown = () =>
+    document.querySelector('[data-testid="result"][data-components]') ??
+    document.querySelector('[data-testid="error"]:not([hidden])') ??
+    document.querySelector('[data-testid="line-limit"]') ??
+    document.querySelector('[data-testid="calc-status"]:not([hidden])');
+  new MutationObserver(() => {
+    if (window.__shown !== undefined || !shown()) return;
+    window.__shown = -1;
+    // The next frame's paint is done when a task queued from its rAF callback runs.
+    requestAnimationFrame(() => setTimeout(() => (window.__shown = performance.now())));
+  }).observe(document, { subtree: true, childList: true, attributes: true });
+`;
+
+async function firstDerivationTime(page: Page): Promise<number> {
+  await page.waitForFunction(() => ((window as unknown as { __shown?: number }).__shown ?? -1) > 0);
+  return page.evaluate(() => (window as unknown as { __shown: number }).__shown);
+}
+
+/**
+ * Keystroke → painted: the input event is dispatched, then we wait until the result shows the
+ * new value and the frame with it has been painted. Median over KEYS keystrokes.
+ */
+async function keystrokeTimes(page: Page, expressions: string[]): Promise<number> {
+  // A string for the same reason as above.
+  const times = await page.evaluate<number[]>(`(async () => {
+    const input = document.querySelector('[data-testid="expr-input"]');
+    const result = document.querySelector('[data-testid="result"]');
+    const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
+    const out = [];
+    for (const expr of ${JSON.stringify(expressions)}) {
+      const before = result.dataset.components;
+      const start = performance.now();
+      input.value = expr;
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+      while (result.dataset.components === before) await painted();
+      await painted();
+      out.push(performance.now() - start);
+    }
+    return out;
+  })()`);
+  return times.sort((a, b) => a - b)[Math.floor(times.length / 2)]!;
+}
+
+interface FreezeFigures {
+  /** Navigation → a result or a message painted (capped). */
+  shown: number;
+  /** A click on the input → its handler ran and the frame is painted (capped). */
+  click: number;
+}
+
+/** Opens the huge expression from the URL, then (remembered in localStorage) a second time. */
+async function freezeCase(
+  browser: Browser,
+  base: string,
+): Promise<{ first: FreezeFigures; again: FreezeFigures }> {
+  const context = await browser.newContext();
+  await context.addInitScript({ content: RECORD_FIRST_DERIVATION });
+  const capped = <T>(promise: Promise<T>, fallback: T) =>
+    Promise.race([promise, new Promise<T>((done) => setTimeout(() => done(fallback), FREEZE_CAP_MS))]);
+  const visit = async (url: string): Promise<FreezeFigures> => {
+    const page = await context.newPage();
+    const start = Date.now();
+    await page.goto(url, { waitUntil: 'commit' });
+    const shown = await capped(
+      firstDerivationTime(page).catch(() => FREEZE_CAP_MS),
+      FREEZE_CAP_MS,
+    );
+    const clickStart = Date.now();
+    const click = await capped(
+      page
+        .locator('[data-testid="expr-input"]')
+        .click({ timeout: FREEZE_CAP_MS })
+        .then(() => page.evaluate('new Promise((done) => requestAnimationFrame(() => setTimeout(done)))'))
+        .then(() => Date.now() - clickStart),
+      FREEZE_CAP_MS,
+    );
+    await capped(
+      page.close().catch(() => {}),
+      undefined,
+    );
+    return { shown: shown >= FREEZE_CAP_MS ? Date.now() - start : shown, click };
+  };
+  const first = await visit(`${base}?view=calc&lang=de&expr=${encodeURIComponent(HUGE)}`);
+  // The same origin again, without the expression in the URL: the calculator opens what it remembers.
+  const again = await visit(`${base}?view=calc&lang=de`);
+  await capped(
+    context.close().catch(() => {}),
+    undefined,
+  );
+  return { first, again };
+}
+
+async function offlineFirstDerivation(browser: Browser): Promise<number> {
+  const outDir = mkdtempSync(join(tmpdir(), 'qlab-bench-offline-'));
+  try {
+    await build({
+      configFile: resolve('vite.offline.config.ts'),
+      logLevel: 'error',
+      build: { outDir, emptyOutDir: true },
+    });
+    const url = `${pathToFileURL(join(outDir, OFFLINE_FILE)).href}?view=calc&lang=de&expr=${encodeURIComponent(ROTATION(6))}`;
+    const times: number[] = [];
+    for (let run = 0; run < RUNS; run++) {
+      const context = await browser.newContext();
+      await context.addInitScript({ content: RECORD_FIRST_DERIVATION });
+      const page = await context.newPage();
+      await page.goto(url, { waitUntil: 'commit' });
+      times.push(await firstDerivationTime(page));
+      await context.close();
+    }
+    return median(times);
+  } finally {
+    rmSync(outDir, { recursive: true, force: true });
+  }
 }
 
 async function main(): Promise<void> {
@@ -39,10 +172,12 @@ async function main(): Promise<void> {
   const chromium = await launchChromium();
   try {
     const firstDerivation: number[] = [];
-    const keystroke: number[] = [];
+    const rotationKey: number[] = [];
+    const productKey: number[] = [];
     let bytesBeforeDerivation = 0;
     for (let run = 0; run < RUNS; run++) {
       const context = await chromium.browser.newContext();
+      await context.addInitScript({ content: RECORD_FIRST_DERIVATION });
       const page = await context.newPage();
       const loaded: string[] = [];
       let derived = false;
@@ -50,11 +185,13 @@ async function main(): Promise<void> {
         const url = new URL(response.url());
         if (url.pathname.endsWith('.js') && !derived) loaded.push(url.pathname);
       });
-      const url = `${base}?view=calc&lang=de&expr=${encodeURIComponent(EXAMPLE)}`;
-      const start = Date.now();
+      // Warm cache: a first visit fills it, the second is measured.
+      const url = `${base}?view=calc&lang=de&expr=${encodeURIComponent(ROTATION(6))}`;
       await page.goto(url);
-      await page.locator('[data-testid="result"][data-components]').waitFor();
-      firstDerivation.push(Date.now() - start);
+      await firstDerivationTime(page);
+      loaded.length = 0;
+      await page.goto(url);
+      firstDerivation.push(await firstDerivationTime(page));
       derived = true;
       if (run === 0) {
         bytesBeforeDerivation = [...new Set(loaded)].reduce(
@@ -62,34 +199,31 @@ async function main(): Promise<void> {
           0,
         );
       }
-      // Keystrokes that change the value: the point's k coefficient typed as 6 → 7 → 8 …, so every
-      // key re-parses, re-derives and re-typesets the lines that changed.
-      const perKey = await page.evaluate(async () => {
-        const input = document.querySelector('[data-testid="expr-input"]') as HTMLTextAreaElement;
-        const times: number[] = [];
-        for (let i = 0; i < 20; i++) {
-          input.value = `q = cos(30°) - 0,5k; p = 2j + ${7 + i}k; q · p · q*`;
-          input.dispatchEvent(new Event('input', { bubbles: true }));
-          // The view re-derives and re-typesets in the next animation frame, in a callback queued
-          // before ours: the time from that frame's start to our callback is the view's work.
-          const work = await new Promise<number>((resolve) =>
-            requestAnimationFrame((frameStart) => resolve(performance.now() - frameStart)),
-          );
-          times.push(work);
-        }
-        return times;
-      });
-      keystroke.push(median(perKey));
+      // Keystrokes that change the value (a coefficient typed as 7, 8, …): every key re-parses,
+      // re-derives and re-typesets the lines that changed.
+      const keys = Array.from({ length: KEYS }, (_, i) => 7 + i);
+      rotationKey.push(await keystrokeTimes(page, keys.map(ROTATION)));
+      productKey.push(await keystrokeTimes(page, keys.map(PRODUCT)));
       await context.close();
     }
     const totalJs = allJs(OUT_DIR).reduce((sum, file) => sum + gzipSize(file), 0);
+    const offline = await offlineFirstDerivation(chromium.browser);
+    const freeze = await freezeCase(chromium.browser, base);
     const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
+    const capped = (value: number) =>
+      value >= FREEZE_CAP_MS ? `> ${FREEZE_CAP_MS / 1000} s (frozen)` : ms(value);
     console.log('\nQuaternion Lab in Chromium (production build, median of %d runs)', RUNS);
     console.table({
-      'navigation → §3.3 derivation rendered': `${median(firstDerivation)} ms`,
-      'keystroke → derivation re-derived and re-typeset': `${median(keystroke).toFixed(1)} ms`,
+      'keystroke → §3.3 rotation painted': ms(median(rotationKey)),
+      'keystroke → (1 + j + k)(1 + i) painted': ms(median(productKey)),
+      'navigation → §3.3 derivation painted (warm cache)': ms(median(firstDerivation)),
       'JS (gzip) before the first derivation': kb(bytesBeforeDerivation),
-      'JS (gzip) in total, all views': kb(totalJs),
+      'JS (gzip) in all of dist/': kb(totalJs),
+      'single file (file://) → §3.3 derivation painted': ms(offline),
+      [`${HUGE} from the URL → result or message`]: capped(freeze.first.shown),
+      [`${HUGE} from the URL → a click answered`]: capped(freeze.first.click),
+      [`${HUGE} remembered, next visit → result or message`]: capped(freeze.again.shown),
+      [`${HUGE} remembered, next visit → a click answered`]: capped(freeze.again.click),
     });
   } finally {
     await chromium.close();

@@ -5,7 +5,8 @@ import './calculator.css';
 import { calc } from '../../i18n/calc-strings';
 import { ui } from '../../i18n/ui-strings';
 import type { MessageApi } from '../../embed/message-api';
-import { calculate } from '../../symbolic';
+import { speed } from '../../i18n/speed-strings';
+import { calculate, type Calculation } from '../../symbolic';
 import { h } from '../dom';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import { readEmbedOrigins, readState, stateChanges, type AppState } from '../url-state';
@@ -26,9 +27,13 @@ import {
 import { createResultPanel, type ResultPanel } from './result-panel';
 import { attachStepKeys, type StepMove } from './step-player';
 import { createWorking, type WorkingView } from './working';
+import { createEngineClient, type EngineAnswer } from './engine-client';
 
 const EXPR_KEY = 'qlab.expr';
 const DEFAULT_EXPR = '(1 + j + k)(1 + i)';
+/** The engine's time for one expression; the student is told to wait only when it takes longer. */
+const ENGINE_BUDGET_MS = 3000;
+const SHOW_BUSY_AFTER_MS = 150;
 
 interface Parts {
   readonly input: ExpressionInput;
@@ -37,6 +42,8 @@ interface Parts {
   readonly answer: AnswerToggle;
   /** The working and the result, hidden until something calculated. */
   readonly output: HTMLElement;
+  /** "Calculating …" while the engine works, or why it stopped. */
+  readonly status: HTMLElement;
 }
 
 /** How many steps before the current one stay visible in step mode (undefined: all of them). */
@@ -64,7 +71,7 @@ function createBehaviour(
   env: { context: ViewContext; app: AppState; notify(): void },
 ) {
   const { context, app } = env;
-  const { input, working, result, answer, output } = parts;
+  const { input, working, result, answer, output, status } = parts;
   const render = () => ({ notation: state.notation, numbers: state.numbers, lang: context.lang });
 
   function redraw(): void {
@@ -90,13 +97,7 @@ function createBehaviour(
     return true;
   }
 
-  function update(): void {
-    const text = input.textarea.value;
-    context.setParams(stateChanges({ expr: text }));
-    // An embed is someone else's page: it neither shows nor overwrites what the student typed last
-    // (a framing site could otherwise read it through the message API).
-    if (!context.embedded) safeStorageSet(EXPR_KEY, text);
-    const calculation = calculate(text);
+  function show(calculation: Calculation): void {
     state.failed = !calculation.ok;
     if (calculation.ok) {
       state.good = calculation;
@@ -109,15 +110,43 @@ function createBehaviour(
     env.notify();
   }
 
-  // Re-typeset at most once per frame while the user types.
-  let pending = 0;
-  const scheduleUpdate = () => {
-    pending ||= requestAnimationFrame(() => {
-      pending = 0;
-      update();
+  function stopped(): void {
+    state.failed = true;
+    status.textContent = speed.tooLong[context.lang];
+    status.hidden = false;
+    output.classList.toggle('stale', state.good !== null);
+    redraw();
+    env.notify();
+  }
+
+  const engine = createEngineClient({ budgetMs: ENGINE_BUDGET_MS, staleAfterMs: 50 });
+  let busy = 0;
+  /** `now`: on this thread, answered before returning (a hosting deck hears one state per command). */
+  function update(now = false): void {
+    const text = input.textarea.value;
+    context.setParams(stateChanges({ expr: text }));
+    // An embed is someone else's page: it neither shows nor overwrites what the student typed last
+    // (a framing site could otherwise read it through the message API).
+    if (!context.embedded) safeStorageSet(EXPR_KEY, text);
+    if (now) return show(calculate(text));
+    clearTimeout(busy);
+    busy = window.setTimeout(() => {
+      status.textContent = speed.calculating[context.lang];
+      status.hidden = false;
+    }, SHOW_BUSY_AFTER_MS);
+    engine.request(text, (answer: EngineAnswer) => {
+      clearTimeout(busy);
+      status.hidden = true;
+      if (answer.kind === 'done') show(answer.calculation);
+      else stopped();
     });
+  }
+
+  const dispose = () => {
+    clearTimeout(busy);
+    engine.dispose();
   };
-  return { render, redraw, moveStep, update, scheduleUpdate, dispose: () => cancelAnimationFrame(pending) };
+  return { render, redraw, moveStep, update, dispose };
 }
 
 export const mountCalculatorView: MountView = (container, context) => {
@@ -147,10 +176,9 @@ export const mountCalculatorView: MountView = (container, context) => {
     initial: app.expr ?? (embedded ? null : safeStorageGet(EXPR_KEY)) ?? DEFAULT_EXPR,
     hidden: app.show === 'derivation',
     toggles,
-    changed: (how) => {
+    changed: () => {
       state.step = null;
-      if (how === 'picked') behaviour.update();
-      else behaviour.scheduleUpdate();
+      behaviour.update();
     },
   });
   const working = createWorking(lang, !embedded, (move) => behaviour.moveStep(move));
@@ -175,13 +203,14 @@ export const mountCalculatorView: MountView = (container, context) => {
     ...result.elements,
     actions,
   );
+  const status = h('p', { class: 'calc-status', 'data-testid': 'calc-status', role: 'status', hidden: true });
   const behaviour = createBehaviour(
     state,
-    { input, working, result, answer, output },
+    { input, working, result, answer, output, status },
     // Tells a hosting slide deck the new step.
     { context, app, notify: () => messages?.notify() },
   );
-  container.append(welcome(context, app), input.element, output);
+  container.append(welcome(context, app), input.element, status, output);
 
   // On the document, not the view: after a click on the math, the focus is on <body>.
   const detachKeys = attachStepKeys(document, behaviour.moveStep);
@@ -193,7 +222,7 @@ export const mountCalculatorView: MountView = (container, context) => {
       setExpression(expr: string) {
         input.textarea.value = expr;
         state.step = null;
-        behaviour.update();
+        behaviour.update(true);
       },
       state: () => embedState(state, input.textarea.value),
     };

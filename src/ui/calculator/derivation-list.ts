@@ -1,10 +1,11 @@
 // Draws a derivation's steps: each step is its line of working (typeset with KaTeX) and its
 // explanation. Highlighting is data-driven: a step names the marks it touched, and the LaTeX
 // renderer gives those marks the class `qlab-highlight`, which CSS shows for the current step.
+import './lazy-steps.css';
 import type { Lang } from '../../i18n/lang';
 import { derivationStepLines } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
-import { renderMath } from '../../render/katex';
+import { renderLimitedMath } from './limited-math';
 import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
 
@@ -26,17 +27,31 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
 const typeset = new Map<string, Node>();
 const TYPESET_CACHE_LIMIT = 400;
 
-function renderLine(math: HTMLElement, latex: string): void {
+function renderLine(math: HTMLElement, latex: string, lang: Lang): void {
   const cached = typeset.get(latex);
   if (cached) {
     math.append(cached.cloneNode(true));
     return;
   }
-  const result = renderMath(math, latex);
-  if (!result.ok) return; // the source is shown as text; not worth keeping
+  if (!renderLimitedMath(math, latex, lang)) return; // collapsed or shown as source: not worth keeping
   if (typeset.size >= TYPESET_CACHE_LIMIT) typeset.clear();
   const first = math.firstChild;
   if (first) typeset.set(latex, first.cloneNode(true));
+}
+
+/**
+ * The items of a list's last rendering by what they show, so that a re-rendering keeps the
+ * unchanged ones in place: the browser then styles, lays out and paints only the new lines.
+ */
+const previousItems = new WeakMap<HTMLElement, Map<string, HTMLElement>>();
+
+/** Makes `list`'s children exactly `items`, touching only the positions that differ. */
+function reconcile(list: HTMLElement, items: readonly HTMLElement[]): void {
+  items.forEach((item, index) => {
+    const at = list.children[index];
+    if (at !== item) list.insertBefore(item, at ?? null);
+  });
+  while (list.children.length > items.length) list.lastElementChild!.remove();
 }
 
 /** Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current. */
@@ -44,6 +59,15 @@ export function renderDerivationList(list: HTMLElement, derivation: Derivation, 
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);
   const items: HTMLElement[] = [];
+  const previous = previousItems.get(list) ?? new Map<string, HTMLElement>();
+  const kept = new Map<string, HTMLElement>();
+  /** The previous rendering's element for `key`, or a new one from `make`. */
+  const item = (key: string, make: () => HTMLElement) => {
+    const element = previous.get(key) ?? make();
+    previous.delete(key);
+    kept.set(key, element);
+    items.push(element);
+  };
   // The same lines as the exported aligned block; typeset inline with \displaystyle, because KaTeX
   // breaks inline math after top-level + and =, so the 16 products of a distribution wrap.
   const lines = derivationStepLines(derivation, renderOptions);
@@ -56,15 +80,17 @@ export function renderDerivationList(list: HTMLElement, derivation: Derivation, 
       return;
     }
     if (stageTitle && stageTitle !== stage) {
-      items.push(h('li', { class: 'stage' }, stageTitle));
+      item(`stage ${index} ${stageTitle}`, () => h('li', { class: 'stage' }, stageTitle));
     }
     stage = stageTitle ?? stage;
-    const math = h('div', { class: 'step-math' });
-    renderLine(math, `\\displaystyle ${lines[index] ?? ''}`);
+    const latex = `\\displaystyle ${lines[index] ?? ''}`;
+    const explanation = step.explanation[options.lang];
     // Only the one-step reading has a current step; the all-steps reading shows every step alike.
     const current = options.shown !== undefined && index === shown - 1;
-    items.push(
-      h(
+    item(`${current} ${step.rule} ${explanation} ${latex}`, () => {
+      const math = h('div', { class: 'step-math' });
+      renderLine(math, latex, options.lang);
+      return h(
         'li',
         {
           class: current ? 'step current' : 'step',
@@ -73,9 +99,10 @@ export function renderDerivationList(list: HTMLElement, derivation: Derivation, 
           'aria-current': current ? 'step' : undefined,
         },
         math,
-        h('p', { class: 'step-explanation' }, step.explanation[options.lang]),
-      ),
-    );
+        h('p', { class: 'step-explanation' }, explanation),
+      );
+    });
   });
-  list.replaceChildren(...items);
+  previousItems.set(list, kept);
+  reconcile(list, items);
 }

@@ -3,12 +3,12 @@
 import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
 import { valueToJson } from '../../render/json';
-import { renderMath } from '../../render/katex';
 import { displayToLatex } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
 import type { Calculation } from '../../symbolic';
 import { valueToDisplay } from '../../symbolic';
 import { h } from '../dom';
+import { renderLimitedMath } from './limited-math';
 import { createOrientationPreview } from './orientation-preview';
 import { rotationViewQuery } from './rotation-link';
 
@@ -53,7 +53,7 @@ export function createResultPanel(
       const json = valueToJson(value);
       result.dataset.components = JSON.stringify(json.components);
       result.dataset.kind = json.kind;
-      renderMath(result, displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }), {
+      renderLimitedMath(result, displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }), lang, {
         displayMode: true,
       });
       preview?.show(value);

@@ -24,16 +24,21 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
   const overflow = watchOverflow(steps, '.step-math', calc.wideLine[lang]);
   const player = createStepPlayer(lang, move);
+  let check = 0;
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
       renderDerivationList(steps, derivation, { ...render, shown, context });
-      overflow.update();
+      // Once the new lines are painted: measured now, right after the change, their widths
+      // would force the browser to lay the page out before it can paint.
+      cancelAnimationFrame(check);
+      check = requestAnimationFrame(() => setTimeout(overflow.update));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },
     dispose() {
+      cancelAnimationFrame(check);
       overflow.dispose();
     },
   };

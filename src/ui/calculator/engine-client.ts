@@ -1,0 +1,113 @@
+// The calculator's line to the engine worker. One expression at a time: a newer one replaces the
+// one waiting, and a calculation that has run for long when the student types on is stopped (the
+// worker is terminated and a fresh one started), so that the newest input is always answered soon.
+// Without workers (or if one cannot start) the engine runs on the page's thread, as before.
+import { calculate, type Calculation } from '../../symbolic';
+import type { EngineRequest } from './engine-worker';
+import { createEngineWorker } from './engine-worker-factory';
+
+/** What a request ends in: the calculation, or `too-long` when the engine ran out of time. */
+export type EngineAnswer =
+  { readonly kind: 'done'; readonly calculation: Calculation } | { readonly kind: 'too-long' };
+
+export interface EngineOptions {
+  /** A calculation running longer is stopped and answered `too-long`. */
+  readonly budgetMs: number;
+  /** A running calculation older than this is stopped when a newer expression arrives. */
+  readonly staleAfterMs: number;
+}
+
+export interface EngineClient {
+  /** Calculates `text`; `answer` is called once, unless a newer request supersedes this one. */
+  request(text: string, answer: (result: EngineAnswer) => void): void;
+  dispose(): void;
+}
+
+interface Job {
+  readonly id: number;
+  readonly text: string;
+  readonly answer: (result: EngineAnswer) => void;
+}
+
+function startWorker(): Worker | null {
+  try {
+    return typeof Worker === 'undefined' ? null : createEngineWorker();
+  } catch {
+    return null;
+  }
+}
+
+export function createEngineClient(options: EngineOptions): EngineClient {
+  let worker = startWorker();
+  let nextId = 1;
+  let running: (Job & { readonly started: number }) | null = null;
+  let waiting: Job | null = null;
+  let budget = 0;
+
+  const listen = () => {
+    if (!worker) return;
+    worker.onmessage = onMessage;
+    // The worker's script could not load (a strict page policy): the page's thread takes over.
+    worker.onerror = () => {
+      worker?.terminate();
+      worker = null;
+      if (running) waiting ??= running;
+      running = null;
+      clearTimeout(budget);
+      runNext();
+    };
+  };
+  const restart = () => {
+    worker?.terminate();
+    worker = startWorker();
+    listen();
+  };
+
+  const finish = (result: EngineAnswer) => {
+    clearTimeout(budget);
+    const job = running;
+    running = null;
+    // A newer expression is waiting: this answer is stale, the newer one is what the student sees.
+    if (job && !waiting) job.answer(result);
+    runNext();
+  };
+
+  function onMessage(event: MessageEvent<{ id: number; calculation: Calculation }>): void {
+    if (event.data.id === running?.id) finish({ kind: 'done', calculation: event.data.calculation });
+  }
+
+  function runNext(): void {
+    if (running || !waiting) return;
+    const job = waiting;
+    waiting = null;
+    if (!worker) {
+      job.answer({ kind: 'done', calculation: calculate(job.text) });
+      return;
+    }
+    running = { ...job, started: performance.now() };
+    const message: EngineRequest = { id: job.id, text: job.text };
+    worker.postMessage(message);
+    budget = window.setTimeout(() => {
+      restart();
+      finish({ kind: 'too-long' });
+    }, options.budgetMs);
+  }
+
+  listen();
+  return {
+    request(text, answer) {
+      waiting = { id: nextId++, text, answer };
+      if (running && performance.now() - running.started > options.staleAfterMs) {
+        clearTimeout(budget);
+        running = null;
+        restart();
+      }
+      runNext();
+    },
+    dispose() {
+      clearTimeout(budget);
+      worker?.terminate();
+      worker = null;
+    },
+  };
+}
