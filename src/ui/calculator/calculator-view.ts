@@ -30,6 +30,11 @@ import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine-client';
 
 const EXPR_KEY = 'qlab.expr';
+/**
+ * The expression whose first calculation on the page's thread has begun and not yet ended: still
+ * there on the next visit, that calculation froze or crashed the tab, and the worker takes it.
+ */
+const PENDING_KEY = 'qlab.expr.pending';
 const DEFAULT_EXPR = '(1 + j + k)(1 + i)';
 /** The engine's time for one expression; the student is told to wait only when it takes longer. */
 const ENGINE_BUDGET_MS = 3000;
@@ -121,14 +126,23 @@ function createBehaviour(
 
   const engine = createEngineClient({ budgetMs: ENGINE_BUDGET_MS, staleAfterMs: 50 });
   let busy = 0;
-  /** `now`: on this thread, answered before returning (a hosting deck hears one state per command). */
+  /**
+   * `now`: on this thread, answered before returning: the first derivation is then on screen with
+   * the page (no wait for the worker to start), and a hosting deck hears one state per command.
+   */
   function update(now = false): void {
     const text = input.textarea.value;
     context.setParams(stateChanges({ expr: text }));
     // An embed is someone else's page: it neither shows nor overwrites what the student typed last
     // (a framing site could otherwise read it through the message API).
-    if (!context.embedded) safeStorageSet(EXPR_KEY, text);
-    if (now) return show(calculate(text));
+    const remember = !context.embedded;
+    if (remember) safeStorageSet(EXPR_KEY, text);
+    if (now && !(remember && safeStorageGet(PENDING_KEY) === text)) {
+      if (remember) safeStorageSet(PENDING_KEY, text);
+      show(calculate(text));
+      if (remember) safeStorageSet(PENDING_KEY, '');
+      return;
+    }
     clearTimeout(busy);
     busy = window.setTimeout(() => {
       status.textContent = speed.calculating[context.lang];
@@ -229,7 +243,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     messages = linkToHost(calculator, readEmbedOrigins(context.params) ?? ['*']);
   }
 
-  behaviour.update();
+  behaviour.update(true);
   return {
     dispose() {
       behaviour.dispose();

@@ -3,10 +3,8 @@
 import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
 import { share } from '../../i18n/share-strings';
-import { derivationToBeamer } from '../../render/beamer';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
-import { derivationToPng, derivationToSvg, downloadBlob, fileNameFor } from '../../export';
 import { h } from '../dom';
 import { currentUrl, openShareDialog } from '../share-dialog';
 import { stateChanges } from '../url-state';
@@ -30,21 +28,30 @@ export function createOutputActions(lang: Lang, presenting: boolean, source: Act
     return b;
   };
   // The derivation as a picture for slides (PowerPoint, Keynote): SVG scales, PNG at 2× for projectors.
+  // The export code is loaded on the first click, not before the first derivation.
   const exportImage = (derivation: Derivation, kind: 'svg' | 'png') => {
     const render = source.render();
-    const image = kind === 'svg' ? derivationToSvg(derivation, render) : derivationToPng(derivation, render);
-    image.then(
-      (blob) => downloadBlob(blob, fileNameFor(source.expression(), kind)),
-      () => (status.textContent = calc.exportFailed[lang]),
-    );
+    import('../../export')
+      .then(async (exporter) => {
+        const image = await (kind === 'svg'
+          ? exporter.derivationToSvg(derivation, render)
+          : exporter.derivationToPng(derivation, render));
+        exporter.downloadBlob(image, exporter.fileNameFor(source.expression(), kind));
+      })
+      .catch(() => (status.textContent = calc.exportFailed[lang]));
   };
   const copyLatex = (derivation: Derivation) => {
     // An align* block: pastes into a Beamer frame (or any LaTeX document) as it is.
-    const latex = derivationToBeamer(derivation, { ...source.render(), layout: 'align' });
-    navigator.clipboard.writeText(latex).then(
-      () => (status.textContent = calc.copied[lang]),
-      () => (status.textContent = calc.copyFailed[lang]),
+    const render = source.render();
+    const latex = import('../../render/beamer').then((beamer) =>
+      beamer.derivationToBeamer(derivation, { ...render, layout: 'align' }),
     );
+    latex
+      .then((text) => navigator.clipboard.writeText(text))
+      .then(
+        () => (status.textContent = calc.copied[lang]),
+        () => (status.textContent = calc.copyFailed[lang]),
+      );
   };
   const shareButton = h(
     'button',
