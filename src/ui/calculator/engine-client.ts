@@ -43,6 +43,8 @@ export function createEngineClient(options: EngineOptions): EngineClient {
   let running: (Job & { readonly started: number }) | null = null;
   let waiting: Job | null = null;
   let budget = 0;
+  /** The worker has loaded its script: a request's time is then the engine's own. */
+  let ready = false;
 
   const listen = () => {
     if (!worker) return;
@@ -58,6 +60,7 @@ export function createEngineClient(options: EngineOptions): EngineClient {
     };
   };
   const restart = () => {
+    ready = false;
     worker?.terminate();
     worker = startWorker();
     listen();
@@ -72,8 +75,23 @@ export function createEngineClient(options: EngineOptions): EngineClient {
     runNext();
   };
 
-  function onMessage(event: MessageEvent<{ id: number; calculation: Calculation }>): void {
-    if (event.data.id === running?.id) finish({ kind: 'done', calculation: event.data.calculation });
+  const startBudget = () => {
+    clearTimeout(budget);
+    budget = window.setTimeout(() => {
+      restart();
+      finish({ kind: 'too-long' });
+    }, options.budgetMs);
+  };
+
+  function onMessage(event: MessageEvent<{ id?: number; ready?: true; calculation: Calculation }>): void {
+    if (event.data.ready) {
+      ready = true;
+      if (!running) return;
+      running = { ...running, started: performance.now() };
+      startBudget();
+    } else if (event.data.id === running?.id) {
+      finish({ kind: 'done', calculation: event.data.calculation });
+    }
   }
 
   function runNext(): void {
@@ -87,17 +105,15 @@ export function createEngineClient(options: EngineOptions): EngineClient {
     running = { ...job, started: performance.now() };
     const message: EngineRequest = { id: job.id, text: job.text };
     worker.postMessage(message);
-    budget = window.setTimeout(() => {
-      restart();
-      finish({ kind: 'too-long' });
-    }, options.budgetMs);
+    if (ready) startBudget();
   }
 
   listen();
   return {
     request(text, answer) {
       waiting = { id: nextId++, text, answer };
-      if (running && performance.now() - running.started > options.staleAfterMs) {
+      // (A worker still loading its script is left to load: a fresh one would only start over.)
+      if (running && ready && performance.now() - running.started > options.staleAfterMs) {
         clearTimeout(budget);
         running = null;
         restart();

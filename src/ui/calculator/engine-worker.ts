@@ -12,3 +12,5 @@ self.onmessage = (event: MessageEvent<EngineRequest>) => {
   const { id, text } = event.data;
   self.postMessage({ id, calculation: calculate(text) });
 };
+// Loaded: from now on the time a request takes is the engine's (the page's budget starts here).
+self.postMessage({ ready: true });
