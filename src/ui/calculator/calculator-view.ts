@@ -156,7 +156,10 @@ function createBehaviour(
     });
   }
 
+  // The worker's script loads once the first derivation is on screen and the page is idle.
+  const idle = requestIdleCallback(() => engine.warm(), { timeout: 2000 });
   const dispose = () => {
+    cancelIdleCallback(idle);
     clearTimeout(busy);
     engine.dispose();
   };

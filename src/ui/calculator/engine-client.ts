@@ -20,6 +20,8 @@ export interface EngineOptions {
 export interface EngineClient {
   /** Calculates `text`; `answer` is called once, unless a newer request supersedes this one. */
   request(text: string, answer: (result: EngineAnswer) => void): void;
+  /** Starts the worker ahead of the first request. */
+  warm(): void;
   dispose(): void;
 }
 
@@ -38,7 +40,9 @@ function startWorker(): Worker | null {
 }
 
 export function createEngineClient(options: EngineOptions): EngineClient {
-  let worker = startWorker();
+  // Started when first needed (or warmed up once the page is idle), not before the first derivation.
+  let worker: Worker | null = null;
+  let started = false;
   let nextId = 1;
   let running: (Job & { readonly started: number }) | null = null;
   let waiting: Job | null = null;
@@ -94,7 +98,15 @@ export function createEngineClient(options: EngineOptions): EngineClient {
     }
   }
 
+  const start = () => {
+    if (started) return;
+    started = true;
+    worker = startWorker();
+    listen();
+  };
+
   function runNext(): void {
+    start();
     if (running || !waiting) return;
     const job = waiting;
     waiting = null;
@@ -108,8 +120,8 @@ export function createEngineClient(options: EngineOptions): EngineClient {
     if (ready) startBudget();
   }
 
-  listen();
   return {
+    warm: start,
     request(text, answer) {
       waiting = { id: nextId++, text, answer };
       // (A worker still loading its script is left to load: a fresh one would only start over.)
