@@ -157,9 +157,14 @@ function createBehaviour(
   }
 
   // The worker's script loads once the first derivation is on screen and the page is idle.
-  const idle = requestIdleCallback(() => engine.warm(), { timeout: 2000 });
+  // (Safari has no requestIdleCallback: there a short timeout.)
+  const idle =
+    'requestIdleCallback' in window
+      ? requestIdleCallback(() => engine.warm(), { timeout: 2000 })
+      : setTimeout(() => engine.warm(), 500);
   const dispose = () => {
-    cancelIdleCallback(idle);
+    if ('cancelIdleCallback' in window) cancelIdleCallback(idle);
+    else clearTimeout(idle);
     clearTimeout(busy);
     engine.dispose();
   };
