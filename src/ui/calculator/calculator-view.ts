@@ -158,12 +158,12 @@ function createBehaviour(
 
   // The worker's script loads once the first derivation is on screen and the page is idle.
   // (Safari has no requestIdleCallback: there a short timeout.)
-  const idle =
-    'requestIdleCallback' in window
-      ? requestIdleCallback(() => engine.warm(), { timeout: 2000 })
-      : setTimeout(() => engine.warm(), 500);
+  const idleApi = 'requestIdleCallback' in window;
+  const idle = idleApi
+    ? requestIdleCallback(() => engine.warm(), { timeout: 2000 })
+    : window.setTimeout(() => engine.warm(), 500);
   const dispose = () => {
-    if ('cancelIdleCallback' in window) cancelIdleCallback(idle);
+    if (idleApi) cancelIdleCallback(idle);
     else clearTimeout(idle);
     clearTimeout(busy);
     engine.dispose();
