@@ -179,22 +179,18 @@ async function main(): Promise<void> {
       const context = await chromium.browser.newContext();
       await context.addInitScript({ content: RECORD_FIRST_DERIVATION });
       const page = await context.newPage();
-      const loaded: string[] = [];
-      let derived = false;
-      page.on('response', (response) => {
-        const url = new URL(response.url());
-        if (url.pathname.endsWith('.js') && !derived) loaded.push(url.pathname);
-      });
       // Warm cache: a first visit fills it, the second is measured.
       const url = `${base}?view=calc&lang=de&expr=${encodeURIComponent(ROTATION(6))}`;
       await page.goto(url);
       await firstDerivationTime(page);
-      loaded.length = 0;
       await page.goto(url);
       firstDerivation.push(await firstDerivationTime(page));
-      derived = true;
       if (run === 0) {
-        bytesBeforeDerivation = [...new Set(loaded)].reduce(
+        // The scripts the page had requested by the time the derivation was painted.
+        const before = await page.evaluate<string[]>(`performance.getEntriesByType('resource')
+          .filter((entry) => entry.startTime < window.__shown && entry.name.endsWith('.js'))
+          .map((entry) => new URL(entry.name).pathname)`);
+        bytesBeforeDerivation = [...new Set(before)].reduce(
           (sum, path) => sum + gzipSize(join(OUT_DIR, path.replace(/^\//, ''))),
           0,
         );
