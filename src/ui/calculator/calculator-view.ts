@@ -35,6 +35,13 @@ const EXPR_KEY = 'qlab.expr';
  * there on the next visit, that calculation froze or crashed the tab, and the worker takes it.
  */
 const PENDING_KEY = 'qlab.expr.pending';
+const forgetPending = () => {
+  try {
+    localStorage.removeItem(PENDING_KEY);
+  } catch {
+    // Storage blocked (private mode, a sandboxed frame): there was no mark to remove.
+  }
+};
 const DEFAULT_EXPR = '(1 + j + k)(1 + i)';
 /** The engine's time for one expression; the student is told to wait only when it takes longer. */
 const ENGINE_BUDGET_MS = 3000;
@@ -140,7 +147,7 @@ function createBehaviour(
     if (now && !(remember && safeStorageGet(PENDING_KEY) === text)) {
       if (remember) safeStorageSet(PENDING_KEY, text);
       show(calculate(text));
-      if (remember) safeStorageSet(PENDING_KEY, '');
+      if (remember) forgetPending();
       return;
     }
     clearTimeout(busy);
