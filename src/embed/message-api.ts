@@ -14,6 +14,7 @@ import {
   targetOriginFor,
   type EmbedCommand,
   type EmbedState,
+  type PassKeyMessage,
   type StateMessage,
 } from './protocol';
 
@@ -58,6 +59,8 @@ export interface MessageApi {
   detach(): void;
   /** Tells the host the current state (call it after the user stepped or typed in the embed). */
   notify(): void;
+  /** Tells the host that a step key went past the first or last step, so the deck may move on. */
+  passKey(direction: 'next' | 'prev'): void;
 }
 
 function run(target: EmbedTarget, command: EmbedCommand): void {
@@ -188,6 +191,11 @@ export function attachMessageApi(target: EmbedTarget, options: MessageApiOptions
     notify() {
       if (!attached || running) return;
       for (const origin of listeners) reply(origin);
+    },
+    passKey(direction) {
+      if (!attached) return;
+      const message: PassKeyMessage = { type: 'qlab:pass-key', direction };
+      for (const origin of listeners) win.parent.postMessage(message, targetOriginFor(origin));
     },
   };
 }

@@ -27,6 +27,24 @@ export interface StateMessage extends EmbedState {
   readonly type: 'qlab:state';
 }
 
+/**
+ * The embed's note that a presenter's key went past its last step (or before its first): the host
+ * may move on, as if the key had been pressed on the deck. Sent only to origins that may hear the
+ * state.
+ */
+export interface PassKeyMessage {
+  readonly type: 'qlab:pass-key';
+  readonly direction: 'next' | 'prev';
+}
+
+/** The pass-key note in `data`, or null when it is not one. */
+export function parsePassKeyMessage(data: unknown): PassKeyMessage | null {
+  if (!hasExactKeys(data, ['type', 'direction']) || data.type !== 'qlab:pass-key') return null;
+  return data.direction === 'next' || data.direction === 'prev'
+    ? { type: 'qlab:pass-key', direction: data.direction }
+    : null;
+}
+
 const BARE_COMMANDS: ReadonlySet<string> = new Set([
   'qlab:next',
   'qlab:prev',

@@ -32,7 +32,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
       // Once the new lines are painted: measured now, right after the change, their widths
       // would force the browser to lay the page out before it can paint.
       cancelAnimationFrame(check);
-      check = requestAnimationFrame(() => setTimeout(overflow.update));
+      check = requestAnimationFrame(() => setTimeout(() => overflow.update()));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
