@@ -13,6 +13,7 @@
  * Reveal.initialize({ plugins: [QuaternionLab], quaternionLab: { onEnter: 'keep' } });
  */
 import { connectEmbed, type EmbedConnection } from './host';
+import { parsePassKeyMessage } from './protocol';
 
 /** The parts of reveal.js's API the plugin uses. */
 export interface RevealDeck {
@@ -24,6 +25,8 @@ export interface RevealDeck {
   isOverview(): boolean;
   isPaused(): boolean;
   isOverlayOpen?(): boolean;
+  next(): void;
+  prev(): void;
 }
 
 export interface QuaternionLabOptions {
@@ -142,6 +145,22 @@ function install(deck: RevealDeck): void {
     for (const embed of embeds) embed.enter(from);
   };
   deck.on('slidechanged', onSlide);
+
+  // A presenter who clicked into a frame: the embed hands a key past its last (or first) step back,
+  // and the deck moves on and takes the focus, so the next keys reach it again.
+  const onMessage = (event: MessageEvent): void => {
+    const note = parsePassKeyMessage(event.data);
+    if (note === null) return;
+    const embed = embedsOf(deck.getCurrentSlide()).find((e) => e.frame.contentWindow === event.source);
+    if (embed === undefined) return;
+    const origin = new URL(embed.src, location.href).origin;
+    if (origin !== 'null' && event.origin !== origin) return;
+    embed.frame.blur();
+    window.focus();
+    if (note.direction === 'next') deck.next();
+    else deck.prev();
+  };
+  window.addEventListener('message', onMessage);
   deck.on('ready', () => embedsOf(deck.getCurrentSlide()));
 }
 

@@ -88,4 +88,18 @@ describe('the reveal.js plugin', () => {
     await expectSlide(1);
     expect(errors).toEqual([]);
   }, 240_000);
+
+  it('hands a key past the last step back to the deck when the focus is inside the frame', async () => {
+    const total = totalSteps();
+    await expectSlide(1);
+    const frame = await embed();
+    await frame.locator('[data-testid="step-count"]').click(); // the presenter clicked into the frame
+    await page.keyboard.press('End');
+    await expectEmbedStep(total, total);
+    await page.keyboard.press('ArrowRight'); // past the last step: the deck moves on
+    await expectSlide(2);
+    await page.keyboard.press('ArrowRight'); // and has the focus again: its fragment shows
+    await page.waitForSelector('section.present .fragment.visible', { state: 'attached' });
+    expect(errors).toEqual([]);
+  }, 240_000);
 });

@@ -242,7 +242,15 @@ export const mountCalculatorView: MountView = (container, context) => {
   container.append(welcome(context, app), input.element, status, output);
 
   // On the document, not the view: after a click on the math, the focus is on <body>.
-  const detachKeys = attachStepKeys(document, behaviour.moveStep);
+  // In a slide, a step key past the first or last step is handed back to the deck, so a presenter
+  // who clicked into the frame is not stuck on the slide.
+  const detachKeys = attachStepKeys(document, (move) => {
+    const before = shownStep(state);
+    const moved = behaviour.moveStep(move);
+    if (moved && (move === 1 || move === -1) && shownStep(state) === before)
+      messages?.passKey(move === 1 ? 'next' : 'prev');
+    return moved;
+  });
   // Inside a slide's iframe, the hosting page can step the derivation (see src/embed/README.md).
   if (embedded) {
     const calculator = {
