@@ -6,7 +6,7 @@ import type { Lang } from '../i18n/lang';
 import { lecture } from '../i18n/lecture-strings';
 import { share } from '../i18n/share-strings';
 import { viewTitles } from '../i18n/shell-strings';
-import { segmented, type Choice } from './controls';
+import { segmented, type Choice } from './choice-group';
 import {
   defaultChoices,
   embedUrl,

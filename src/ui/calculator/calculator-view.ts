@@ -27,7 +27,7 @@ import {
 import { createResultPanel, type ResultPanel } from './result-panel';
 import { attachStepKeys, type StepMove } from './step-player';
 import { createWorking, type WorkingView } from './working';
-import { createEngineClient, type EngineAnswer } from './engine-client';
+import { createEngineClient, type EngineAnswer } from './engine/engine-client';
 
 const EXPR_KEY = 'qlab.expr';
 /**

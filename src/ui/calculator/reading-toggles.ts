@@ -2,7 +2,7 @@
 // one at a time.
 import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
-import { segmented } from '../controls';
+import { segmented } from '../choice-group';
 import { h } from '../dom';
 import type { Notation, NumberMode, ReadingMode } from '../url-state';
 

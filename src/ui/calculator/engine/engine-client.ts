@@ -2,7 +2,7 @@
 // one waiting, and a calculation that has run for long when the student types on is stopped (the
 // worker is terminated and a fresh one started), so that the newest input is always answered soon.
 // Without workers (or if one cannot start) the engine runs on the page's thread, as before.
-import { calculate, type Calculation } from '../../symbolic';
+import { calculate, type Calculation } from '../../../symbolic';
 import type { EngineRequest } from './engine-worker';
 import { createEngineWorker } from './engine-worker-factory';
 
