@@ -91,7 +91,7 @@ describe('rapid typing', () => {
 describe('an embed flooded with messages', () => {
   it('stays responsive under 3000 messages and ends in the last state', async () => {
     const final = '(1 + j + k)(1 + i)';
-    const embedUrl = `/?embed=1&view=calc&mode=step&lang=en&expr=${encodeURIComponent('i · j')}`;
+    const embedUrl = `/?embed=1&view=calc&mode=step&input=full&lang=en&expr=${encodeURIComponent('i · j')}`;
     await page.goto(new URL('/?view=hamilton&lang=en', inject('baseUrl')).href);
     // The host: a same-origin page with the embed in an <iframe>, hearing its state messages.
     await page.evaluate((src) => {
