@@ -1,11 +1,10 @@
 // How a claim of the paper is judged: the printed value is parsed by our own parser and evaluated,
 // the engine's value comes from calculate(), and `ok` is exact equality of the two values (component
 // by component, with sin²u + cos²u = 1 applied).
-import type { Scalar } from '../algebra';
 import { isZero, simplifyTrig, sub, toDecimal, toText } from '../algebra';
 import type { Bilingual } from '../i18n/lang';
 import type { Value } from '../symbolic';
-import { calculate, toQuat, valueComponents, valueToText } from '../symbolic';
+import { calculate, exactlyEqual, valueFrame, valueToText } from '../symbolic';
 
 export interface PaperClaim {
   readonly section: string;
@@ -29,27 +28,16 @@ export function text(v: Value | null): string {
   return v === null ? '—' : valueToText(v, toText);
 }
 
-/** Components in a common frame: a scalar is [s, 0, 0, 0], a vector [0, v], a matrix row by row. */
-export function frame(v: Value): readonly Scalar[] {
-  if (v.kind === 'matrix') return valueComponents(v);
-  const q = toQuat(v)!;
-  return [q.s, q.x, q.y, q.z];
-}
-
 /** Exact equality of two values (with the Pythagorean identity for trig atoms). */
 export function sameValue(a: Value | null, b: Value | null): boolean {
-  if (a === null || b === null) return false;
-  if ((a.kind === 'matrix') !== (b.kind === 'matrix')) return false;
-  const ca = frame(a);
-  const cb = frame(b);
-  return ca.length === cb.length && ca.every((x, n) => isZero(simplifyTrig(sub(x, cb[n]!))));
+  return a !== null && b !== null && exactlyEqual(a, b);
 }
 
 /** Do the printed decimals agree with the exact values rounded to as many digits as printed? */
 export function agreesWhenRounded(exact: Value | null, printed: Value | null, digits: number): boolean {
   if (exact === null || printed === null) return false;
-  const a = frame(exact);
-  const b = frame(printed);
+  const a = valueFrame(exact);
+  const b = valueFrame(printed);
   return a.length === b.length && a.every((x, n) => toDecimal(x, digits) === toDecimal(b[n]!, digits));
 }
 

@@ -1,9 +1,9 @@
 // The claims that need more than one comparison: the polar form (a counter-example), the inverse
 // (with the check q·q⁻¹ = 1), the rounded result of the rotation and the order of a composition.
 import { ZERO, toDegreesIfNice, toNumber, toText, rational } from '../algebra';
-import { polarParts, toQuat } from '../symbolic';
+import { polarParts, toQuat, valueFrame } from '../symbolic';
 import type { PaperClaim } from './compare';
-import { RIGHT, agreesWhenRounded, compare, frame, right, sameValue, text, valueOf } from './compare';
+import { RIGHT, agreesWhenRounded, compare, right, sameValue, text, valueOf } from './compare';
 
 /** The paper's worked rotation (§3.3) in the calculator's language. */
 export const ROTATION = 'q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)';
@@ -71,7 +71,7 @@ export function roundedResultClaim(): PaperClaim {
   const printed = valueOf('(1.73, 1, 6)');
   const ok = sameValue(engine, printed);
   const rounded = agreesWhenRounded(engine, printed, 2);
-  const x = engine === null ? null : (frame(engine)[1] ?? ZERO);
+  const x = engine === null ? null : (valueFrame(engine)[1] ?? ZERO);
   const decimal = x === null ? '—' : (toNumber(x) ?? NaN).toFixed(7);
   return {
     section: '3.3',

@@ -49,13 +49,23 @@ function vanishesNumerically(diff: readonly Scalar[]): boolean {
   );
 }
 
-/** Compares a and b; `difference` is a − b. */
-export function compareValues(a: Value, b: Value): Comparison {
+/** a − b in the common frame (with sin²u + cos²u = 1 applied), or null when the shapes differ. */
+export function exactDifference(a: Value, b: Value): readonly Scalar[] | null {
   const fa = frame(a);
   const fb = frame(b);
-  if ((a.kind === 'matrix') !== (b.kind === 'matrix') || fa.length !== fb.length)
-    return { equal: false, decidedBy: 'exact', difference: null };
-  const difference = fa.map((x, n) => simplifyTrig(sub(x, fb[n]!)));
+  if ((a.kind === 'matrix') !== (b.kind === 'matrix') || fa.length !== fb.length) return null;
+  return fa.map((x, n) => simplifyTrig(sub(x, fb[n]!)));
+}
+
+/** Exact equality only, as the paper check judges. */
+export function exactlyEqual(a: Value, b: Value): boolean {
+  return exactDifference(a, b)?.every(isZero) ?? false;
+}
+
+/** Compares a and b; `difference` is a − b. */
+export function compareValues(a: Value, b: Value): Comparison {
+  const difference = exactDifference(a, b);
+  if (difference === null) return { equal: false, decidedBy: 'exact', difference: null };
   if (difference.every(isZero)) return { equal: true, decidedBy: 'exact', difference };
   const symbolic = difference.some((d) => freeSymbols(d).size > 0);
   if (symbolic && vanishesNumerically(difference)) return { equal: true, decidedBy: 'numeric', difference };

@@ -6,13 +6,14 @@ import type { Scalar } from '../../algebra';
 import { ZERO, int, isZero, mul, neg, simplifyTrig, sub, toText } from '../../algebra';
 import type { Bilingual } from '../../i18n/lang';
 import type { Basis } from '../evaluate/hamilton';
+import { BASIS } from '../display/display-build';
 import { unitProduct } from '../evaluate/hamilton';
 import type { Quat4 } from '../evaluate/quaternion-exact';
 import { qMul, qScale, qSub, quat4 } from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
 import { quaternionValue, valueToText } from '../evaluate/value';
 import { fromQuat, toQuat } from '../evaluate/value-ops';
-import { compareValues, frame } from './compare';
+import { exactlyEqual, frame } from './compare';
 
 /** The task's value and, when its last statement is a product, its factors (value and source text). */
 export interface TaskShape {
@@ -20,7 +21,6 @@ export interface TaskShape {
   readonly factors: readonly { readonly value: Value; readonly text: string }[];
 }
 
-const BASIS: readonly Basis[] = ['1', 'i', 'j', 'k'];
 const PART_NAME: Record<Basis, Bilingual> = {
   '1': { de: 'der Skalarteil', en: 'the scalar part' },
   i: { de: 'der i-Teil', en: 'the i part' },
@@ -54,7 +54,8 @@ function termProducts(a: Quat4, b: Quat4): TermProduct[] {
   );
 }
 
-const same = (a: Value, b: Value): boolean => compareValues(a, b).equal;
+// guesses are compared exactly: a slip is named only when it explains the line exactly
+const same = exactlyEqual;
 const termName = (t: TermProduct): string => `${t.u}·${t.v}`;
 
 function otherOrder(task: TaskShape, line: Value): Bilingual | null {

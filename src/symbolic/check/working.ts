@@ -11,6 +11,7 @@ import type { EngineError } from '../evaluate/eval-error';
 import { EvalFailure, fromAlgebraError } from '../evaluate/eval-error';
 import { evaluate } from '../evaluate/evaluate';
 import type { Value } from '../evaluate/value';
+import { quaternionValue } from '../evaluate/value';
 import { stripGroups } from '../derive/context';
 import { FUNCTION_TABLE, GRAMMAR } from '../functions';
 import { compareValues, type Decision } from './compare';
@@ -40,14 +41,11 @@ export interface CheckedWorking {
 }
 
 type Evaluated =
-  { readonly ok: true; readonly value: Value } | { readonly ok: false; readonly error: EngineError };
+  | { readonly ok: true; readonly value: Value; readonly statements: readonly Statement[] }
+  | { readonly ok: false; readonly error: EngineError };
 
 /** Evaluates `source` with `env`; the error's range points into `source`. */
-function evaluateSource(
-  source: string,
-  env: Bindings,
-  offset = 0,
-): Evaluated & { statements?: readonly Statement[] } {
+function evaluateSource(source: string, env: Bindings, offset = 0): Evaluated {
   const parsed = parse(source, GRAMMAR);
   const shift = (e: EngineError): EngineError => ({ ...e, start: e.start + offset, end: e.end + offset });
   if (!parsed.ok) return { ok: false, error: shift(parsed.error) };
@@ -113,7 +111,7 @@ function checkLine(line: number, text: string, task: TaskShape, env: Bindings): 
     };
   const diffValue: Value | null =
     difference !== null && difference.length === 4
-      ? { kind: 'quaternion', s: difference[0]!, x: difference[1]!, y: difference[2]!, z: difference[3]! }
+      ? quaternionValue(difference[0]!, difference[1]!, difference[2]!, difference[3]!)
       : null;
   return {
     line,
@@ -146,7 +144,7 @@ export function checkWorking(task: string, lines: readonly string[]): CheckedWor
     };
     return { task, lines: [taskLine], firstWrong: 1 };
   }
-  const last = evaluated.statements!.at(-1)!.value;
+  const last = evaluated.statements.at(-1)!.value;
   const factors = factorsOf(last).map((node) => ({
     value: evaluate(node, env),
     text: task.slice(node.start, node.end),
