@@ -26,14 +26,14 @@ export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
 
 /**
  * A page opened from file:// may not start a worker from another file: the calculator's engine
- * worker is inlined (started from a blob URL) in the single file only.
+ * worker and the check view's worker are inlined (started from a blob URL) in the single file only.
  */
 export function inlineEngineWorker(): Plugin {
   return {
     name: 'qlab:inline-engine-worker',
     enforce: 'pre',
     async resolveId(source, importer, options) {
-      if (!source.endsWith('/engine-worker-factory') || !importer) return null;
+      if (!/\/(engine|check)-worker-factory$/.test(source) || !importer) return null;
       return this.resolve(`${source}.inline`, importer, { ...options, skipSelf: true });
     },
   };

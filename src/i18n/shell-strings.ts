@@ -11,6 +11,7 @@ export const viewTitles = {
   'chapter-3': { de: '3 Rotation', en: '3 Rotation' },
   'chapter-4': { de: '4 Gimbal Lock', en: '4 Gimbal lock' },
   'chapter-5': { de: '5 Vor- und Nachteile', en: '5 Advantages and disadvantages' },
+  check: { de: 'Rechnung prüfen', en: 'Check my working' },
 } satisfies Record<string, Bilingual>;
 
 export const shell = {

@@ -22,6 +22,7 @@ export type { Token } from './parse/lexer';
 export { FUNCTIONS, GRAMMAR } from './functions';
 export { exactlyEqual, frame as valueFrame } from './check/compare';
 export { checkWorking, type CheckedLine, type CheckedWorking, type Verdict } from './check/working';
+export { lineToDisplay } from './check/line-display';
 
 /**
  * Parses an input of the language (one or more statements). Never throws.

@@ -36,6 +36,7 @@ export const VIEWS = [
   'chapter-3',
   'chapter-4',
   'chapter-5',
+  'check',
 ] as const;
 export type ViewName = (typeof VIEWS)[number];
 
@@ -156,6 +157,44 @@ export function writeState(
 /** The query string of a link that opens `expr` in the calculator. */
 export function calculatorQuery(expr: string, lang: Lang): string {
   return new URLSearchParams({ view: 'calc', lang, expr }).toString();
+}
+
+// ---- Check my working (`view=check`): the task is `expr`, the student's lines `work` ----
+
+/** The longest `work` read from a URL: as many lines as a student writes, not a flood. */
+const MAX_WORK_LENGTH = 20000;
+
+export interface CheckSettings {
+  /** The student's lines of working, in order (empty lines kept: nothing typed is lost). */
+  readonly lines: readonly string[];
+  /** The chapter exercise being worked on (`exercise=2-1`), or null. */
+  readonly exercise: string | null;
+}
+
+/** `work=line\nline…` (newline-separated, \r\n read too) and `exercise=id`. */
+export function readCheckParams(params: URLSearchParams): CheckSettings {
+  const work = (params.get('work') ?? '').slice(0, MAX_WORK_LENGTH);
+  const exercise = params.get('exercise');
+  return {
+    lines: work === '' ? [] : work.split(/\r\n|\r|\n/),
+    exercise: exercise !== null && /^[\w-]{1,40}$/.test(exercise) ? exercise : null,
+  };
+}
+
+/** The change that keeps the lines in the URL; no lines (or only one empty one) remove `work`. */
+export function workChange(lines: readonly string[]): ParamChanges {
+  const work = lines.join('\n');
+  return { work: work === '' ? null : work };
+}
+
+/** The query string that opens the check view on `task` (and, from a chapter, its exercise). */
+export function checkQuery(task: string, lang: Lang, exercise?: string): string {
+  return new URLSearchParams({
+    view: 'check',
+    lang,
+    expr: task,
+    ...(exercise !== undefined && { exercise }),
+  }).toString();
 }
 
 /**

@@ -4,6 +4,7 @@
 import type { Bilingual } from '../lang';
 import type {
   ExampleBlock,
+  ExerciseBlock,
   FormulaBlock,
   Inline,
   ListBlock,
@@ -75,4 +76,15 @@ export function scene(
   caption: Bilingual,
 ): SceneBlock {
   return { type: 'scene', view, params, caption };
+}
+
+/** An exercise; the prompt is a [German, English] pair with `$…$` math, like a paragraph. */
+export function exercise(
+  id: string,
+  level: ExerciseBlock['level'],
+  prompt: readonly [string, string],
+  task: string,
+  solution: readonly string[],
+): ExerciseBlock {
+  return { type: 'exercise', id, level, prompt: inline(prompt[0], prompt[1]), task, solution };
 }

@@ -1,6 +1,6 @@
 // Chapter 2 of the guided path: the algebra of quaternions (paper §2.1–2.6), in our own words.
 // Every result below was worked by hand; the examples are recomputed live by the engine.
-import { example, formula, paperCheck, paragraph, scene } from './build';
+import { example, exercise, formula, paperCheck, paragraph, scene } from './build';
 import type { Chapter } from './types';
 
 const r = String.raw;
@@ -230,6 +230,40 @@ export const chapter2: Chapter = {
           r`In a skew field there is no fraction bar between quaternions: $q'\,q^{-1}$ and $q^{-1}\,q'$ differ in general. Inverting a product reverses the order, as conjugating does: $(q\,q')^{-1} = q'^{-1}\,q^{-1}$.`,
         ),
         paperCheck('2.6'),
+        exercise(
+          '2-1',
+          0,
+          [
+            r`Multipliziere $(1 + 2i)(3 - j)$ aus; achte auf die Reihenfolge in $i\,j$.`,
+            r`Multiply out $(1 + 2i)(3 - j)$; mind the order in $i\,j$.`,
+          ],
+          '(1 + 2i)(3 - j)',
+          ['= 3 - j + 6i - 2ij', '= 3 + 6i - j - 2k'],
+        ),
+        exercise(
+          '2-2',
+          1,
+          [
+            r`Berechne $q\,q^*$ für $q = 1 + i + j + k$: das Quadrat der Norm.`,
+            r`Compute $q\,q^*$ for $q = 1 + i + j + k$: the square of the norm.`,
+          ],
+          '(1 + i + j + k) · conj(1 + i + j + k)',
+          ['= (1 + i + j + k)(1 - i - j - k)', '= 1^2 + 1^2 + 1^2 + 1^2', '= 4'],
+        ),
+        exercise(
+          '2-3',
+          2,
+          [
+            r`Bestimme die Inverse $q^{-1} = q^*/\|q\|^2$ von $q = 1 + i + j + k$.`,
+            r`Find the inverse $q^{-1} = q^*/\|q\|^2$ of $q = 1 + i + j + k$.`,
+          ],
+          'inv(1 + i + j + k)',
+          [
+            '= conj(1 + i + j + k) / norm(1 + i + j + k)^2',
+            '= (1 - i - j - k)/4',
+            '= 1/4 - 1/4 i - 1/4 j - 1/4 k',
+          ],
+        ),
       ],
     },
   ],

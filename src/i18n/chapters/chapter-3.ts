@@ -1,6 +1,6 @@
 // Chapter 3 of the guided path: rotations with quaternions (paper §3.1–3.4), in our own words.
 // The §3.3 working was redone by hand: q·p = 3 + i + √3 j + 3√3 k, then ·q* gives √3 i + j + 6k.
-import { example, formula, list, paperCheck, paragraph, scene } from './build';
+import { example, exercise, formula, list, paperCheck, paragraph, scene } from './build';
 import type { Chapter } from './types';
 
 const r = String.raw;
@@ -241,6 +241,40 @@ export const chapter3: Chapter = {
           de: 'Das Produkt Rx(γ)·Ry(β)·Rz(α), symbolisch ausgerechnet.',
           en: 'The product Rx(γ)·Ry(β)·Rz(α), worked out symbolically.',
         }),
+        exercise(
+          '3-1',
+          0,
+          [
+            r`Die Probe vor jeder Drehung: Ist $q = \cos 30° - \sin 30°\,k$ eine Einheitsquaternion?`,
+            r`The check before any rotation: is $q = \cos 30° - \sin 30°\,k$ a unit quaternion?`,
+          ],
+          'norm(cos(30°) - sin(30°)k)',
+          ['= sqrt(cos(30°)^2 + sin(30°)^2)', '= sqrt(1)', '= 1'],
+        ),
+        exercise(
+          '3-2',
+          1,
+          [
+            r`Drehe $p = 2j + 6k$ mit $q = \cos 30° - \sin 30°\,k$: berechne $q\,p\,q^*$ (erst $q\,p$, dann mal $q^*$).`,
+            r`Rotate $p = 2j + 6k$ by $q = \cos 30° - \sin 30°\,k$: compute $q\,p\,q^*$ (first $q\,p$, then times $q^*$).`,
+          ],
+          'q = cos(30°) - sin(30°)k; p = 2j + 6k; q · p · q*',
+          [
+            '= (cos(30°) - sin(30°)k)(2j + 6k)(cos(30°) + sin(30°)k)',
+            '= (3 + i + √3 j + 3√3 k)(√3/2 + 1/2 k)',
+            '= √3 i + j + 6k',
+          ],
+        ),
+        exercise(
+          '3-3',
+          2,
+          [
+            r`Ein Eintrag der Rotationsmatrix: $r_{12} = 2(xy - sz)$ für $q = \cos 30° - \sin 30°\,k$, also $s = \cos 30°$, $x = y = 0$, $z = -\sin 30°$.`,
+            r`One entry of the rotation matrix: $r_{12} = 2(xy - sz)$ for $q = \cos 30° - \sin 30°\,k$, so $s = \cos 30°$, $x = y = 0$, $z = -\sin 30°$.`,
+          ],
+          '2·(0·0 - cos(30°)·(-sin(30°)))',
+          ['= 2·cos(30°)·sin(30°)', '= sin(60°)', '= √3/2'],
+        ),
       ],
     },
   ],

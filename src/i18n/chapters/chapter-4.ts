@@ -2,7 +2,7 @@
 // Ry(90°)·Rz(α) = Rx(α)·Ry(90°), holds because Ry(90°) turns the z axis onto the x axis; that no
 // three-angle description of all rotations is free of such points is Stuelpnagel's theorem
 // (J. Stuelpnagel, On the parametrization of the three-dimensional rotation group, SIAM Review 6, 1964).
-import { example, formula, paragraph, scene } from './build';
+import { example, exercise, formula, paragraph, scene } from './build';
 import type { Chapter } from './types';
 
 const r = String.raw;
@@ -81,6 +81,40 @@ export const chapter4: Chapter = {
         paragraph(
           r`Quaternionen helfen allerdings nur, wenn man mit ihnen rechnet. Wer weiter drei Winkel speichert und bei jeder Änderung in eine Quaternion umrechnet, behält den Gimbal Lock, denn er steckt in den Winkeln.`,
           r`Quaternions only help if one computes with them, though. Whoever keeps storing three angles and converts them to a quaternion after every change keeps gimbal lock, because it lives in the angles.`,
+        ),
+        exercise(
+          '4-1',
+          0,
+          [
+            r`Schreibe die Drehung um die $y$-Achse um $90°$ als Quaternion $\cos 45° + \sin 45°\,j$ aus.`,
+            r`Write the rotation about the $y$ axis by $90°$ out as the quaternion $\cos 45° + \sin 45°\,j$.`,
+          ],
+          'rot((0, 1, 0), 90°)',
+          ['= cos(45°) + sin(45°) j', '= √2/2 + √2/2 j'],
+        ),
+        exercise(
+          '4-2',
+          1,
+          [
+            r`Gimbal Lock: Bei $\beta = 90°$ zählt nur noch $\alpha + \gamma$. Schreibe $R(45°, 90°, 0°)$ mit anderen Winkeln $\alpha$, $\gamma$.`,
+            r`Gimbal lock: at $\beta = 90°$ only $\alpha + \gamma$ counts. Write $R(45°, 90°, 0°)$ with other angles $\alpha$, $\gamma$.`,
+          ],
+          'euler(45°, 90°, 0°)',
+          ['= euler(0°, 90°, 45°)', '= euler(30°, 90°, 15°)'],
+        ),
+        exercise(
+          '4-3',
+          2,
+          [
+            r`Ohne Gimbal Lock: Verkette $90°$ um $z$ nach $90°$ um $x$ als Produkt der Quaternionen.`,
+            r`Without gimbal lock: compose $90°$ about $z$ after $90°$ about $x$ as a product of quaternions.`,
+          ],
+          'rot((0, 0, 1), 90°) · rot((1, 0, 0), 90°)',
+          [
+            '= (√2/2 + √2/2 k)(√2/2 + √2/2 i)',
+            '= 1/2 + 1/2 i + 1/2 k + 1/2 ki',
+            '= 1/2 + 1/2 i + 1/2 j + 1/2 k',
+          ],
         ),
       ],
     },

@@ -2,7 +2,7 @@
 // words. Operation counts are counted from the formulas: the product of 2.3 takes 16 multiplications
 // and 12 additions, a 3×3 matrix product 27 and 18, a matrix times a vector 9 and 6. Slerp: Shoemake,
 // "Animating rotation with quaternion curves", SIGGRAPH 1985.
-import { example, formula, paragraph, scene } from './build';
+import { example, exercise, formula, paragraph, scene } from './build';
 import type { Chapter } from './types';
 
 const r = String.raw;
@@ -103,6 +103,36 @@ export const chapter5: Chapter = {
         paragraph(
           r`In der Praxis ergänzen sich beide: Orientierungen speichert, verkettet und interpoliert man als Quaternionen, und erst zum Zeichnen rechnet man einmal in eine Matrix um.`,
           r`In practice the two complement each other: orientations are stored, chained and interpolated as quaternions, and converted once to a matrix for drawing.`,
+        ),
+        exercise(
+          '5-1',
+          0,
+          [
+            r`Normiere $1 + i + j + k$: teile durch die Norm.`,
+            r`Normalize $1 + i + j + k$: divide by the norm.`,
+          ],
+          'normalize(1 + i + j + k)',
+          ['= (1 + i + j + k)/norm(1 + i + j + k)', '= (1 + i + j + k)/2', '= 1/2 + 1/2 i + 1/2 j + 1/2 k'],
+        ),
+        exercise(
+          '5-2',
+          1,
+          [
+            r`Doppelte Überdeckung: $-q$ dreht wie $q$. Rechne $(-q)\,i\,\overline{(-q)}$ für $q$ = $90°$ um $z$.`,
+            r`Double cover: $-q$ rotates as $q$ does. Compute $(-q)\,i\,\overline{(-q)}$ for $q$ = $90°$ about $z$.`,
+          ],
+          'q = rot((0, 0, 1), 90°); p = i; (-q) · p · conj(-q)',
+          ['= q · p · conj(q)', '= j'],
+        ),
+        exercise(
+          '5-3',
+          2,
+          [
+            r`Slerp auf halbem Weg von $1$ zur Drehung um $90°$ um $z$: welche Drehung ist das?`,
+            r`Slerp halfway from $1$ to the rotation by $90°$ about $z$: which rotation is that?`,
+          ],
+          'slerp(1, rot((0, 0, 1), 90°), 1/2)',
+          ['= rot((0, 0, 1), 45°)', '= cos(22.5°) + sin(22.5°) k'],
         ),
       ],
     },

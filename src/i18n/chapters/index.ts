@@ -4,9 +4,9 @@ import { chapter2 } from './chapter-2';
 import { chapter3 } from './chapter-3';
 import { chapter4 } from './chapter-4';
 import { chapter5 } from './chapter-5';
-import type { Chapter, ChapterNumber } from './types';
+import type { Chapter, ChapterNumber, ExerciseBlock } from './types';
 
-export type { Block, Chapter, ChapterNumber, Inline, Section, SceneViewName } from './types';
+export type { Block, Chapter, ChapterNumber, ExerciseBlock, Inline, Section, SceneViewName } from './types';
 
 /** All chapters in reading order. */
 export const CHAPTERS: readonly Chapter[] = [chapter2, chapter3, chapter4, chapter5];
@@ -15,6 +15,20 @@ export const CHAPTERS: readonly Chapter[] = [chapter2, chapter3, chapter4, chapt
 export function chapterOfView(view: string | null): Chapter | undefined {
   const match = /^chapter-([2-5])$/.exec(view ?? '');
   return match ? CHAPTERS.find((c) => c.number === (Number(match[1]) as ChapterNumber)) : undefined;
+}
+
+/** Every chapter's exercises, in reading order, each with its chapter. */
+export function allExercises(): { readonly chapter: Chapter; readonly exercise: ExerciseBlock }[] {
+  return CHAPTERS.flatMap((chapter) =>
+    chapter.sections.flatMap((section) =>
+      section.blocks.flatMap((block) => (block.type === 'exercise' ? [{ chapter, exercise: block }] : [])),
+    ),
+  );
+}
+
+/** The exercise with this id, or undefined. */
+export function findExercise(id: string | null): ReturnType<typeof allExercises>[number] | undefined {
+  return id === null ? undefined : allExercises().find((e) => e.exercise.id === id);
 }
 
 /** The `id` of a section's heading, used as its anchor (`#section-2-3`). */

@@ -53,7 +53,26 @@ export interface SceneBlock {
   readonly caption: Bilingual;
 }
 
-export type Block = ParagraphBlock | ListBlock | FormulaBlock | ExampleBlock | PaperCheckBlock | SceneBlock;
+/**
+ * An exercise: the student works it out in "Check my working" (`?view=check&expr=task`), which
+ * remembers it as solved; the solution folds out on request. Tests check that the task calculates
+ * and that every solution line is right.
+ */
+export interface ExerciseBlock {
+  readonly type: 'exercise';
+  /** Stable and unique: the progress key in localStorage and `?exercise=` (e.g. '2-1'). */
+  readonly id: string;
+  /** 0 easy, 1 medium, 2 hard */
+  readonly level: 0 | 1 | 2;
+  readonly prompt: readonly Inline[];
+  /** An input of the calculator's language (statements allowed: `q = …; q·p·q*`). */
+  readonly task: string;
+  /** The solution, one line of working per entry; the last is the result. */
+  readonly solution: readonly string[];
+}
+
+export type Block =
+  ParagraphBlock | ListBlock | FormulaBlock | ExampleBlock | PaperCheckBlock | SceneBlock | ExerciseBlock;
 
 export interface Section {
   /** The paper's numbering, e.g. '2.3' (or '4' for a chapter without subsections). */

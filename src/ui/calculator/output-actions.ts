@@ -1,13 +1,14 @@
 // What a student or lecturer takes away: the derivation as LaTeX (an align* block for Beamer), as an
 // SVG or PNG picture for slides, the share/embed dialog, and the presentation mode.
 import { calc } from '../../i18n/calc-strings';
+import { check } from '../../i18n/check-strings';
 import type { Lang } from '../../i18n/lang';
 import { share } from '../../i18n/share-strings';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
 import { currentUrl, openShareDialog } from '../share-dialog';
-import { stateChanges } from '../url-state';
+import { checkQuery, stateChanges } from '../url-state';
 
 export interface ActionSource {
   /** The derivation on screen, or null when there is none. */
@@ -73,9 +74,20 @@ export function createOutputActions(lang: Lang, presenting: boolean, source: Act
     },
     presenting ? share.endPresent[lang] : share.present[lang],
   );
+  // "Check my working" on the expression in the input (its link follows the input when used)
+  const checkLink = h(
+    'a',
+    { class: 'copy check-link', 'data-testid': 'calc-check' },
+    check.calculatorButton[lang],
+  );
+  const pointCheck = () => checkLink.setAttribute('href', `?${checkQuery(source.expression(), lang)}`);
+  for (const event of ['pointerenter', 'focus', 'click', 'auxclick'])
+    checkLink.addEventListener(event, pointCheck);
+  pointCheck();
   return h(
     'div',
     { class: 'output-actions' },
+    checkLink,
     action(calc.copyLatex[lang], {}, copyLatex),
     action('SVG', { title: calc.exportSvg[lang] }, (d) => exportImage(d, 'svg')),
     action('PNG', { title: calc.exportPng[lang] }, (d) => exportImage(d, 'png')),

@@ -14,6 +14,7 @@ import { h } from '../dom';
 import { watchOverflow } from '../overflow';
 import { readState } from '../url-state';
 import type { MountView, ViewContext } from '../view-contract';
+import { renderExercise } from './exercise-block';
 import { renderPaperNotes } from './paper-notes';
 
 /**
@@ -77,7 +78,12 @@ function renderScene(block: SceneBlock, lang: Lang): HTMLElement {
   );
 }
 
-function renderBlock(block: Block, lang: Lang, exampleNumber: () => string, mounted: Mounted[]): HTMLElement {
+interface Counters {
+  example(): string;
+  exercise(): string;
+}
+
+function renderBlock(block: Block, lang: Lang, counters: Counters, mounted: Mounted[]): HTMLElement {
   switch (block.type) {
     case 'paragraph':
       return h('p', {}, ...renderInline(block.parts, lang));
@@ -89,24 +95,30 @@ function renderBlock(block: Block, lang: Lang, exampleNumber: () => string, moun
       return div;
     }
     case 'example':
-      return renderExample(block, lang, exampleNumber(), mounted);
+      return renderExample(block, lang, counters.example(), mounted);
     case 'paper-check':
       return renderPaperNotes(block.paperCheck, lang);
     case 'scene':
       return renderScene(block, lang);
+    case 'exercise':
+      return renderExercise(block, lang, counters.exercise(), renderInline);
   }
 }
 
 function renderSection(section: Section, lang: Lang, mounted: Mounted[]): HTMLElement {
   const id = sectionAnchor(section.number);
   let examples = 0;
-  const exampleNumber = () => `${section.number}.${++examples}`;
+  let exercises = 0;
+  const counters: Counters = {
+    example: () => `${section.number}.${++examples}`,
+    exercise: () => `${section.number}.${++exercises}`,
+  };
   const heading = h('h3', { id, tabindex: '-1' }, `${section.number} ${section.title[lang]}`);
   return h(
     'section',
     { class: 'chapter-section', 'aria-labelledby': id },
     heading,
-    ...section.blocks.map((block) => renderBlock(block, lang, exampleNumber, mounted)),
+    ...section.blocks.map((block) => renderBlock(block, lang, counters, mounted)),
   );
 }
 

@@ -15,6 +15,7 @@ const loaders: Record<ViewName, () => Promise<MountView>> = {
   'chapter-3': chapter,
   'chapter-4': chapter,
   'chapter-5': chapter,
+  check: () => import('../check/check-view').then((m) => m.mountCheckView),
 };
 
 export function loadView(view: ViewName): Promise<MountView> {
