@@ -230,7 +230,11 @@ export const mountCheckView: MountView = (container, context) => {
     h(
       'section',
       { class: 'check-view', 'data-testid': 'check-view', 'aria-labelledby': 'check-title' },
-      h('h2', { id: 'check-title', class: embedded ? 'visually-hidden' : 'check-title' }, check.title[lang]),
+      h(
+        'h2',
+        { id: 'check-title', class: embedded ? 'check-visually-hidden' : 'check-title' },
+        check.title[lang],
+      ),
       embedded ? '' : h('p', { class: 'check-intro' }, check.intro[lang]),
       ...exerciseHeader(found, ex !== undefined && isExerciseSolved(ex.id), embedded, lang),
       task.element,
