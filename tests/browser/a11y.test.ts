@@ -34,6 +34,7 @@ const VIEWS = [
   ['chapter-3', ''],
   ['chapter-4', ''],
   ['chapter-5', ''],
+  ['check', 'expr=(1%2B2i)(3-j)&work=%3D3-j%2B6i-2ij%0A%3D3%2B6i-j%2B2k%0A%3D3%2B*'],
 ] as const;
 
 describe('accessibility (axe-core)', () => {

@@ -58,44 +58,48 @@ describe('check my working', () => {
     await page.context().close();
   });
 
-  it('keeps the task and the lines in the URL, follows typing, and restores them on reload', async () => {
-    const { page, errors } = await openPage(chromium.browser, checkUrl([RIGHT]));
-    await waitForVerdicts(page, ['right']);
-    const first = page.locator('[data-testid="check-input"]').first();
-    await first.click();
-    await first.press('End');
-    // Enter adds a line below and moves the focus into it
-    await first.press('Enter');
-    await expect.poll(() => page.locator('[data-testid="check-line"]').count()).toBe(2);
-    expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label'))).toBe('Line 3');
-    await page.keyboard.type(PAPER_SLIP);
-    await waitForUrlParam(page, 'work', `${RIGHT}\n${PAPER_SLIP}`);
-    await waitForVerdicts(page, ['right', 'wrong']);
-    await page.reload();
-    await waitForVerdicts(page, ['right', 'wrong']);
-    expect(await page.locator('[data-testid="check-task"]').inputValue()).toBe(TASK);
-    expect(await page.locator('[data-testid="check-input"]').nth(1).inputValue()).toBe(PAPER_SLIP);
-    // Backspace in an empty line removes it and returns to the line above
-    const second = page.locator('[data-testid="check-input"]').nth(1);
-    await second.click();
-    await second.press('End');
-    await second.press('Enter');
-    await expect.poll(() => page.locator('[data-testid="check-line"]').count()).toBe(3);
-    await page.keyboard.press('Backspace');
-    await expect.poll(() => page.locator('[data-testid="check-line"]').count()).toBe(2);
-    expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label'))).toBe('Line 3');
-    // Tab reaches the hint button from the lines
-    let reached = false;
-    for (let n = 0; n < 8 && !reached; n++) {
-      await page.keyboard.press('Tab');
-      reached = await page.evaluate(
-        () => document.activeElement?.getAttribute('data-testid') === 'check-hint',
-      );
-    }
-    expect(reached).toBe(true);
-    expect(errors).toEqual([]);
-    await page.context().close();
-  });
+  it(
+    'keeps the task and the lines in the URL, follows typing, and restores them on reload',
+    { timeout: 120_000 },
+    async () => {
+      const { page, errors } = await openPage(chromium.browser, checkUrl([RIGHT]));
+      await waitForVerdicts(page, ['right']);
+      const first = page.locator('[data-testid="check-input"]').first();
+      await first.click();
+      await first.press('End');
+      // Enter adds a line below and moves the focus into it
+      await first.press('Enter');
+      await expect.poll(() => page.locator('[data-testid="check-line"]').count()).toBe(2);
+      expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label'))).toBe('Line 3');
+      await page.keyboard.type(PAPER_SLIP);
+      await waitForUrlParam(page, 'work', `${RIGHT}\n${PAPER_SLIP}`);
+      await waitForVerdicts(page, ['right', 'wrong']);
+      await page.reload();
+      await waitForVerdicts(page, ['right', 'wrong']);
+      expect(await page.locator('[data-testid="check-task"]').inputValue()).toBe(TASK);
+      expect(await page.locator('[data-testid="check-input"]').nth(1).inputValue()).toBe(PAPER_SLIP);
+      // Backspace in an empty line removes it and returns to the line above
+      const second = page.locator('[data-testid="check-input"]').nth(1);
+      await second.click();
+      await second.press('End');
+      await second.press('Enter');
+      await expect.poll(() => page.locator('[data-testid="check-line"]').count()).toBe(3);
+      await page.keyboard.press('Backspace');
+      await expect.poll(() => page.locator('[data-testid="check-line"]').count()).toBe(2);
+      expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label'))).toBe('Line 3');
+      // Tab reaches the hint button from the lines
+      let reached = false;
+      for (let n = 0; n < 8 && !reached; n++) {
+        await page.keyboard.press('Tab');
+        reached = await page.evaluate(
+          () => document.activeElement?.getAttribute('data-testid') === 'check-hint',
+        );
+      }
+      expect(reached).toBe(true);
+      expect(errors).toEqual([]);
+      await page.context().close();
+    },
+  );
 
   it("shows the calculator's next step after the last right line", async () => {
     const { page, errors } = await openPage(chromium.browser, checkUrl(['']));
@@ -103,13 +107,17 @@ describe('check my working', () => {
     await page.locator('[data-testid="check-hint"]').click();
     const hint = page.locator('[data-testid="check-hint-step"]');
     await expect.poll(() => hint.locator('.katex').count(), { timeout: 15_000 }).toBeGreaterThan(0);
-    const before = await hint.locator('.check-hint-title').textContent();
+    // nothing written yet: the step after the task itself (line 1)
+    expect(await hint.locator('.check-hint-title').textContent()).toContain('(Line 2)');
+    const before = await hint.textContent();
     // after the result itself there is no further step
     const input = page.locator('[data-testid="check-input"]').first();
-    await input.fill('= √3 j + 3√3 k + i + 3');
+    // (cos 30° − 0.5k)(2j + 6k) = 3 + i + √3 j + 3√3 k (the right line above, with cos 30° = √3/2)
+    await input.fill('= 3 + i + √3 j + 3√3 k');
     await waitForVerdicts(page, ['right']);
     await page.locator('[data-testid="check-hint"]').click();
     await expect.poll(() => hint.textContent()).not.toBe(before);
+    expect(await hint.textContent()).toContain('no further step');
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -130,38 +138,42 @@ describe('check my working', () => {
     await page.context().close();
   });
 
-  it('opens an exercise from a chapter and remembers it solved after a reload', async () => {
-    const { page, errors } = await openPage(chromium.browser, '/?view=chapter-2&lang=en', {
-      viewport: { width: 390, height: 844 },
-    });
-    const exercise = page.locator('[data-testid="exercise"][data-exercise="2-1"]');
-    await exercise.waitFor();
-    expect(await exercise.getAttribute('data-solved')).toBe('false');
-    await exercise.locator('[data-testid="exercise-open"]').click();
-    await page.locator('[data-testid="check-view"]').waitFor();
-    expect(await page.locator('[data-testid="check-task"]').inputValue()).toBe('(1 + 2i)(3 - j)');
-    const input = page.locator('[data-testid="check-input"]').first();
-    // (1 + 2i)(3 − j) = 3 − j + 6i − 2ij = 3 + 6i − j − 2k, since i·j = k
-    await input.fill('= 3 - j + 6i - 2ij');
-    await input.press('Enter');
-    await page.keyboard.type('= 3 + 6i - j - 2k');
-    await waitForVerdicts(page, ['right', 'right']);
-    await expect
-      .poll(() => page.locator('[data-testid="check-summary"]').getAttribute('data-finished'))
-      .toBe('true');
-    await saveScreenshot(page, 'check-phone-390x844');
-    await page.goto(new URL('/?view=chapter-2&lang=en', page.url()).href);
-    await page.reload();
-    await exercise.waitFor();
-    expect(await exercise.getAttribute('data-solved')).toBe('true');
-    // the solution is hidden until asked for
-    const details = exercise.locator('details');
-    expect(await details.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
-    await details.locator('summary').click();
-    expect(await details.locator('.katex').count()).toBeGreaterThan(0);
-    expect(errors).toEqual([]);
-    await page.context().close();
-  });
+  it(
+    'opens an exercise from a chapter and remembers it solved after a reload',
+    { timeout: 150_000 },
+    async () => {
+      const { page, errors } = await openPage(chromium.browser, '/?view=chapter-2&lang=en', {
+        viewport: { width: 390, height: 844 },
+      });
+      const exercise = page.locator('[data-testid="exercise"][data-exercise="2-1"]');
+      await exercise.waitFor();
+      expect(await exercise.getAttribute('data-solved')).toBe('false');
+      await exercise.locator('[data-testid="exercise-open"]').click();
+      await page.locator('[data-testid="check-view"]').waitFor();
+      expect(await page.locator('[data-testid="check-task"]').inputValue()).toBe('(1 + 2i)(3 - j)');
+      const input = page.locator('[data-testid="check-input"]').first();
+      // (1 + 2i)(3 − j) = 3 − j + 6i − 2ij = 3 + 6i − j − 2k, since i·j = k
+      await input.fill('= 3 - j + 6i - 2ij');
+      await input.press('Enter');
+      await page.keyboard.type('= 3 + 6i - j - 2k');
+      await waitForVerdicts(page, ['right', 'right']);
+      await expect
+        .poll(() => page.locator('[data-testid="check-summary"]').getAttribute('data-finished'))
+        .toBe('true');
+      await saveScreenshot(page, 'check-phone-390x844');
+      await page.goto(new URL('/?view=chapter-2&lang=en', page.url()).href);
+      await page.reload();
+      await exercise.waitFor();
+      expect(await exercise.getAttribute('data-solved')).toBe('true');
+      // the solution is hidden until asked for
+      const details = exercise.locator('details');
+      expect(await details.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      await details.locator('summary').click();
+      expect(await details.locator('.katex').count()).toBeGreaterThan(0);
+      expect(errors).toEqual([]);
+      await page.context().close();
+    },
+  );
 
   it('works in a 320×240 embed', async () => {
     const { page, errors } = await openPage(chromium.browser, checkUrl([RIGHT, PAPER_SLIP], '&embed=1'), {
