@@ -32,31 +32,36 @@ const verdicts = (page: Page) =>
     rows.map((r) => (r as HTMLElement).dataset.verdict ?? ''),
   );
 
+/** The first check waits for the worker's script, which a cold dev server compiles first: up to 45 s. */
 async function waitForVerdicts(page: Page, expected: string[]): Promise<void> {
-  await expect.poll(() => verdicts(page), { timeout: 15_000 }).toEqual(expected);
+  await expect.poll(() => verdicts(page), { timeout: 45_000 }).toEqual(expected);
 }
 
 describe('check my working', () => {
-  it('shows a verdict for a right, a wrong and an error line, with the slip and the place', async () => {
-    const { page, errors } = await openPage(chromium.browser, checkUrl([RIGHT, PAPER_SLIP, UNREADABLE]));
-    await waitForVerdicts(page, ['right', 'wrong', 'error']);
-    const rows = page.locator('[data-testid="check-line"]');
-    await expect
-      .poll(() => rows.nth(0).locator('[data-testid="check-verdict"]').textContent())
-      .toContain('Right');
-    expect(await rows.nth(1).locator('[data-testid="check-verdict"]').textContent()).toContain('Wrong');
-    expect(await rows.nth(1).locator('.check-difference .katex').count()).toBe(1);
-    expect(
-      (await rows.nth(1).locator('[data-testid="check-message"]').textContent())?.length,
-    ).toBeGreaterThan(10);
-    expect(await rows.nth(2).locator('.check-error-place mark').count()).toBe(1);
-    // every line is typeset as typed
-    expect(await rows.nth(0).locator('.check-line-math .katex').count()).toBe(1);
-    expect(await page.locator('[data-testid="check-summary"]').textContent()).toContain('line 3');
-    await saveScreenshot(page, 'check-laptop-1280x800');
-    expect(errors).toEqual([]);
-    await page.context().close();
-  });
+  it(
+    'shows a verdict for a right, a wrong and an error line, with the slip and the place',
+    { timeout: 120_000 },
+    async () => {
+      const { page, errors } = await openPage(chromium.browser, checkUrl([RIGHT, PAPER_SLIP, UNREADABLE]));
+      await waitForVerdicts(page, ['right', 'wrong', 'error']);
+      const rows = page.locator('[data-testid="check-line"]');
+      await expect
+        .poll(() => rows.nth(0).locator('[data-testid="check-verdict"]').textContent())
+        .toContain('Right');
+      expect(await rows.nth(1).locator('[data-testid="check-verdict"]').textContent()).toContain('Wrong');
+      expect(await rows.nth(1).locator('.check-difference .katex').count()).toBe(1);
+      expect(
+        (await rows.nth(1).locator('[data-testid="check-message"]').textContent())?.length,
+      ).toBeGreaterThan(10);
+      expect(await rows.nth(2).locator('.check-error-place mark').count()).toBe(1);
+      // every line is typeset as typed
+      expect(await rows.nth(0).locator('.check-line-math .katex').count()).toBe(1);
+      expect(await page.locator('[data-testid="check-summary"]').textContent()).toContain('line 3');
+      await saveScreenshot(page, 'check-laptop-1280x800');
+      expect(errors).toEqual([]);
+      await page.context().close();
+    },
+  );
 
   it(
     'keeps the task and the lines in the URL, follows typing, and restores them on reload',
@@ -101,12 +106,12 @@ describe('check my working', () => {
     },
   );
 
-  it("shows the calculator's next step after the last right line", async () => {
+  it("shows the calculator's next step after the last right line", { timeout: 120_000 }, async () => {
     const { page, errors } = await openPage(chromium.browser, checkUrl(['']));
     await page.locator('[data-testid="check-view"]').waitFor();
     await page.locator('[data-testid="check-hint"]').click();
     const hint = page.locator('[data-testid="check-hint-step"]');
-    await expect.poll(() => hint.locator('.katex').count(), { timeout: 15_000 }).toBeGreaterThan(0);
+    await expect.poll(() => hint.locator('.katex').count(), { timeout: 45_000 }).toBeGreaterThan(0);
     // nothing written yet: the step after the task itself (line 1)
     expect(await hint.locator('.check-hint-title').textContent()).toContain('(Line 2)');
     const before = await hint.textContent();
@@ -175,7 +180,7 @@ describe('check my working', () => {
     },
   );
 
-  it('works in a 320×240 embed', async () => {
+  it('works in a 320×240 embed', { timeout: 120_000 }, async () => {
     const { page, errors } = await openPage(chromium.browser, checkUrl([RIGHT, PAPER_SLIP], '&embed=1'), {
       viewport: { width: 320, height: 240 },
     });
