@@ -64,6 +64,8 @@ function createTaskInput(initial: string, lang: Lang) {
 
 function renderHint(panel: HTMLElement, answer: CheckAnswer, afterLine: number, lang: Lang): void {
   panel.hidden = false;
+  // (a slide's frame scrolls the view, not the page: the hint may be below its edge)
+  requestAnimationFrame(() => panel.scrollIntoView({ block: 'nearest' }));
   if (answer.kind === 'too-long') {
     panel.replaceChildren(h('p', {}, check.hintTooLong[lang]));
     return;
