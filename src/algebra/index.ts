@@ -59,10 +59,12 @@ export {
   coefficientOf,
   freeSymbols,
 } from './scalar/scalar';
-export { sqrt, sqrtOf, sqrtRational } from './scalar/sqrt';
+export { sqrt, sqrtOf, sqrtRational, squareRootUpToSign } from './scalar/sqrt';
 export { cos, sin, tan, fromDegrees, toDegreesIfNice, asPiMultiple, isAngleFunction } from './scalar/trig';
 export { arccos, exp, ln } from './transcendental';
 export { simplifyTrig } from './scalar/simplify-trig';
+export { harmonicsOf, hasTrigProduct, linearize, sumOfHarmonics } from './scalar/trig-linear';
+export type { Harmonic, HarmonicFunction } from './scalar/trig-linear';
 export { toNumber, toDecimal } from './scalar/numeric';
 export type { DecimalOptions, SymbolValues } from './scalar/numeric';
 export type { PrintOptions } from './print/core';

@@ -2,7 +2,8 @@
  * arccos, exp and ln of exact scalars, for the polar form (θ = arccos(s/‖q‖), paper §3.1), the
  * quaternion exp and log, and slerp. Exact where the value is known, else an atom:
  * - arccos(cos(k·15°)) = k·15° for the table values (arccos(√3/2) = π/6), arccos(±cos(qπ)) for a
- *   reduced trig atom (arccos(−cos(π/8)) = π − π/8), since arccos takes values in [0, π];
+ *   reduced trig atom (arccos(−cos(π/8)) = π − π/8), since arccos takes values in [0, π], and
+ *   arccos(±cos u) for any u without free symbols whose value lies in (0, π) (arccos(cos 2) = 2);
  * - exp(0) = 1, exp(ln u) = u; ln(1) = 0, ln(exp u) = u;
  * - arguments outside the real domain (|x| > 1 for arccos, x ≤ 0 for ln) throw 'out-of-domain'
  *   when that is decidable (no free symbol).
@@ -14,7 +15,19 @@ import { AlgebraError } from './number/errors';
 import { trigAtom } from './scalar/atom';
 import { makeTerm } from './scalar/polynomial';
 import { polynomialScalar } from './scalar/fraction';
-import { ONE, PI, ZERO, asRational, equals, isOne, isZero, mul, ratio, sub } from './scalar/scalar';
+import {
+  ONE,
+  PI,
+  ZERO,
+  asRational,
+  equals,
+  freeSymbols,
+  isOne,
+  isZero,
+  mul,
+  ratio,
+  sub,
+} from './scalar/scalar';
 import { cos } from './scalar/trig';
 import { toNumber } from './scalar/numeric';
 import { toText } from './print/text';
@@ -46,10 +59,22 @@ export function arccos(x: Scalar): Scalar {
   const reduced = singleAtom(x, 'cos');
   const q = reduced === null ? null : asPiMultipleOf(reduced.arg);
   if (reduced !== null && q !== null) return reduced.negative ? sub(PI, reduced.arg) : reduced.arg;
+  if (reduced !== null && inUpperHalfTurn(reduced.arg))
+    return reduced.negative ? sub(PI, reduced.arg) : reduced.arg;
   const v = toNumber(x);
   if (v !== null && Math.abs(v) > 1 + 1e-12)
     throw new AlgebraError('out-of-domain', { fn: 'arccos', value: toText(x) });
   return atom('arccos', x);
+}
+
+/**
+ * u is known to lie in [0, π]: no free symbols and a decimal value inside (with a margin far above
+ * the rounding error), so arccos(cos u) = u and arccos(−cos u) = π − u (log(exp(2i)) = 2i).
+ */
+function inUpperHalfTurn(u: Scalar): boolean {
+  if (freeSymbols(u).size > 0) return false;
+  const v = toNumber(u);
+  return v !== null && v > 1e-9 && v < Math.PI - 1e-9;
 }
 
 /** The argument is q·π with 0 ≤ q ≤ 1/2 (how trig.ts stores reduced atoms). */

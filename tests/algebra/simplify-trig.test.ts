@@ -44,11 +44,14 @@ describe('simplifyTrig: sin²u + cos²u = 1 where it shortens', () => {
     expect(toInfix(simplifyTrig(pow(add(sq(sin(theta)), sq(cos(theta))), 2)))).toBe('1');
   });
 
-  it('keeps the original on a tie: cos²θ − sin²θ and 1 − 2 sin²θ stay', () => {
-    const x = sub(sq(cos(theta)), sq(sin(theta)));
-    expect(simplifyTrig(x)).toBe(x);
-    const y = sub(ONE, mul(int(2), sq(sin(theta))));
-    expect(simplifyTrig(y)).toBe(y);
+  it('keeps the original when no form is shorter: cos²θ, cos a·cos b, a·cos²θ + b·sin²θ stay', () => {
+    for (const x of [
+      sq(cos(theta)),
+      mul(cos(a), cos(b)),
+      add(mul(a, sq(cos(theta))), mul(b, sq(sin(theta)))),
+      sub(ONE, mul(a, sq(sin(theta)))),
+    ])
+      expect(simplifyTrig(x)).toBe(x);
   });
 
   it('rewrites in a denominator too: a/(sin²θ + cos²θ + b) = a/(b + 1)', () => {

@@ -1,8 +1,13 @@
 /**
- * The Pythagorean identity sin²u + cos²u = 1, applied where it makes a scalar shorter. For each
- * angle u that occurs squared, both rewrites sin²ᵏ⁺ʳu → (1 − cos²u)ᵏ·sinʳu and
- * cos²ᵏ⁺ʳu → (1 − sin²u)ᵏ·cosʳu are tried on the whole scalar; the one with the fewest terms is kept,
- * and on a tie the scalar is left as it was (so the result is never longer than the input).
+ * The trig normal form used wherever the engine simplifies: of the scalar as it is, its
+ * product-to-sum form (trig-linear.ts: cos a cos b − sin a sin b = cos(a + b), cos² − sin² = cos 2θ,
+ * powers by de Moivre, exact at multiples of 15°) and its Pythagorean rewrites (sin²u + cos²u = 1),
+ * the one with the fewest terms is kept, on a tie the one with the lower total power of cos and sin
+ * (sin θ cos θ → sin(2θ)/2), and on a further tie the scalar as it was (so the result is never
+ * longer than the input). The Pythagorean rewrites: for each angle u that occurs squared, both
+ * sin²ᵏ⁺ʳu → (1 − cos²u)ᵏ·sinʳu and cos²ᵏ⁺ʳu → (1 − sin²u)ᵏ·cosʳu are tried on the whole scalar.
+ * Every candidate is an identity, so the value never changes; a candidate that hits a limit (too
+ * many terms) is simply not taken.
  */
 import type { Polynomial, Scalar, Term, TrigAtom } from './types';
 import { trigAtom } from './atom';
@@ -11,6 +16,7 @@ import { makeTerm } from './polynomial';
 import { polynomialScalar, fraction } from './fraction';
 import { ONE, mul, pow, sub, sum, termCount } from './scalar';
 import { scalarKey } from './keys';
+import { hasTrigProduct, linearize, trigWeight } from './trig-linear';
 
 function squaredTrigArgs(s: Scalar): Scalar[] {
   const args = new Map<string, Scalar>();
@@ -51,18 +57,25 @@ function rewrite(s: Scalar, from: TrigAtom, to: TrigAtom): Scalar {
   return mul(num, fraction(den.den, den.num));
 }
 
-/** A rewrite that hits a limit (too many terms) is simply not taken. */
-function tryRewrite(s: Scalar, from: TrigAtom, to: TrigAtom): Scalar | null {
+/** A rewrite that hits a limit (too many terms, a huge exponent) is simply not taken. */
+function attempt(f: () => Scalar): Scalar | null {
   try {
-    return rewrite(s, from, to);
+    return f();
   } catch (e) {
     if (e instanceof AlgebraError) return null;
     throw e;
   }
 }
 
+/** Fewer terms, then a lower total power of cos and sin. */
+function shorter(a: Scalar, b: Scalar): boolean {
+  const ta = termCount(a);
+  const tb = termCount(b);
+  return ta < tb || (ta === tb && trigWeight(a) < trigWeight(b));
+}
+
 /** s with sin²u + cos²u = 1 applied where it reduces the number of terms. */
-export function simplifyTrig(s: Scalar): Scalar {
+function pythagorean(s: Scalar): Scalar {
   let best = s;
   for (let pass = 0; pass < 3; pass++) {
     const before = best;
@@ -73,11 +86,20 @@ export function simplifyTrig(s: Scalar): Scalar {
         [sinAtom, cosAtom],
         [cosAtom, sinAtom],
       ] as const) {
-        const candidate = tryRewrite(best, from, to);
+        const candidate = attempt(() => rewrite(best, from, to));
         if (candidate !== null && termCount(candidate) < termCount(best)) best = candidate;
       }
     }
     if (best === before) break;
   }
   return best;
+}
+
+/** s in the trig normal form described above; s itself when no form is shorter. */
+export function simplifyTrig(s: Scalar): Scalar {
+  if (!hasTrigProduct(s)) return s;
+  let best = pythagorean(s);
+  const linear = attempt(() => linearize(s));
+  if (linear !== null && shorter(linear, best)) best = linear;
+  return shorter(best, s) ? best : s;
 }

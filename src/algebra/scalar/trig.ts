@@ -139,11 +139,52 @@ function trig(fn: AngleFunction, angle: Scalar): Scalar {
     }
     return reducedAtom(fn, q);
   }
+  const shifted = shiftedAngle(fn, angle);
+  if (shifted !== null) return shifted;
   if (isNegativeLeading(angle)) {
     const positive = neg(angle);
     return atomScalar(fn, positive, fn !== 'cos'); // cos is even, sin and tan are odd
   }
   return atomScalar(fn, angle, false);
+}
+
+/**
+ * The normal form of an angle x + qπ with a non-constant part x and a rational q ≠ 0: q = r + k/2
+ * with r in (−¼, ¼]; fn(u + kπ/2) for u = x + rπ by cos(u + π/2) = −sin u, sin(u + π/2) = cos u and
+ * tan(u + π/2) = −1/tan u (applied k times), and where r is a multiple of 1/12 (15°) the exact
+ * cos u = cos x cos rπ − sin x sin rπ, sin u = sin x cos rπ + cos x sin rπ. So cos(θ + π) = −cos θ,
+ * sin(π/2 − θ) = cos θ, cos(θ + 95°) = −sin(θ + 5°), cos(θ + 60°) = cos θ/2 − (√3/2) sin θ: one value
+ * has one form, whichever way its angle was reached. Null when there is nothing to rewrite.
+ */
+function shiftedAngle(fn: AngleFunction, angle: Scalar): Scalar | null {
+  if (angle.den.length !== 1) return null;
+  const piTerms = angle.num.filter((t) => asPiMultiple(polynomialScalar([t])) !== null);
+  if (piTerms.length !== 1 || piTerms.length === angle.num.length) return null;
+  const q = piTerms[0]!.coef;
+  const k = -Q.floor(Q.neg(Q.sub(Q.mul(q, TWO), HALF))); // ⌈2q − ½⌉
+  const r = Q.sub(q, Q.mul(Q.rat(k), HALF));
+  const x = sub(angle, piTimes(q));
+  const exactOffset = !Q.isZero(r) && Q.isInteger(Q.mul(r, Q.rat(12)));
+  if (k === 0n && !exactOffset) return null;
+  let c: Scalar;
+  let s: Scalar;
+  if (exactOffset) {
+    const [cr, sr] = [cos(piTimes(r)), sin(piTimes(r))];
+    c = sub(mul(cos(x), cr), mul(sin(x), sr));
+    s = add(mul(sin(x), cr), mul(cos(x), sr));
+  } else [c, s] = [cos(add(x, piTimes(r))), sin(add(x, piTimes(r)))]; // r = 0 or an atom's angle
+  const quarters = Number(((k % 4n) + 4n) % 4n);
+  if (fn === 'tan') {
+    if (quarters % 2 === 1) return neg(div(c, s));
+    return exactOffset ? div(s, c) : tan(add(x, piTimes(r)));
+  }
+  const [cosPart, sinPart] = [
+    [c, s],
+    [neg(s), c],
+    [neg(c), neg(s)],
+    [s, neg(c)],
+  ][quarters]!;
+  return fn === 'cos' ? cosPart! : sinPart!;
 }
 
 /** cos of an angle in radians. */
