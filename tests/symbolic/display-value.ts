@@ -75,7 +75,8 @@ function ev(d: Display, names: ReadonlyMap<string, Value>): Value {
     case 'norm':
       return scalarValue(normValue(ev(d.arg, names), span));
     case 'sqrt':
-      return scalarValue(A.sqrt(scalarOf(ev(d.arg, names))));
+      // √ of equal radicands: cos²2 + sin²2 under a root is 1 (a root is taken of a value)
+      return scalarValue(A.sqrt(A.simplifyTrig(scalarOf(ev(d.arg, names)))));
     case 'call': {
       const args = d.args.map((a) => ev(a, names));
       const x = (): Scalar => scalarOf(args[0]!);

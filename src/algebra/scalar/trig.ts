@@ -33,7 +33,7 @@ import {
   ratio,
   sub,
 } from './scalar';
-import { sqrt, sqrtOf } from './sqrt';
+import { sqrt, sqrtOf, squareRootUpToSign } from './sqrt';
 
 export function isAngleFunction(fn: TrigFunction): fn is AngleFunction {
   return fn === 'cos' || fn === 'sin' || fn === 'tan';
@@ -139,6 +139,8 @@ function trig(fn: AngleFunction, angle: Scalar): Scalar {
     }
     return reducedAtom(fn, q);
   }
+  const unsigned = fn === 'cos' ? rootOfSquareAngle(angle) : null;
+  if (unsigned !== null) return cos(unsigned); // cos(c·√(L²)) = cos(c·|L|) = cos(c·L), cos is even
   const shifted = shiftedAngle(fn, angle);
   if (shifted !== null) return shifted;
   if (isNegativeLeading(angle)) {
@@ -185,6 +187,16 @@ function shiftedAngle(fn: AngleFunction, angle: Scalar): Scalar | null {
     [s, neg(c)],
   ][quarters]!;
   return fn === 'cos' ? cosPart! : sinPart!;
+}
+
+/** c·L for an angle c·√u (one term) whose radicand u is a square L², else null. */
+function rootOfSquareAngle(angle: Scalar): Scalar | null {
+  if (angle.den.length !== 1 || angle.num.length !== 1) return null;
+  const t = angle.num[0]!;
+  const f = t.factors[0];
+  if (t.radical !== 1n || t.factors.length !== 1 || f === undefined || f.atom.kind !== 'sqrt') return null;
+  const root = squareRootUpToSign(polynomialScalar(f.atom.radicand));
+  return root === null ? null : mul(fromRational(t.coef), root);
 }
 
 /** cos of an angle in radians. */

@@ -38,6 +38,11 @@ export type RuleId =
   | 'sign-flip'
   | 'angle'
   | 'weights'
+  | 'parity'
+  | 'angle-sum'
+  | 'trig-identity'
+  | 'de-moivre'
+  | 'power'
   | 'result';
 
 export interface Step {

@@ -9,6 +9,7 @@ import { deriveCompose } from './compose';
 import type { DeriveContext } from './context';
 import { resolve } from './context';
 import { deriveMultiply } from './multiply';
+import { derivePower, powerPattern } from './power';
 import { deriveRotation, rotationPattern } from './rotation';
 import type { DerivationRule } from './rule';
 import { derivationRule } from './rule';
@@ -62,6 +63,7 @@ export const OPERATOR_DERIVATIONS: readonly DerivationRule[] = [
     quaternionProduct,
     deriveMultiply,
   ),
+  derivationRule({ de: 'Potenz einer Quaternion', en: 'Power of a quaternion' }, powerPattern, derivePower),
   derivationRule(
     { de: 'Addition von Quaternionen', en: 'Addition of quaternions' },
     quaternionSum,

@@ -18,6 +18,7 @@ import {
   powValue,
   requireScalar,
   requireVector,
+  inTrigNormalForm,
 } from './value-ops';
 
 import type { Environment } from './environment';
@@ -67,14 +68,14 @@ function evaluateNode(node: Expr, env: Environment): Value {
     case 'binary': {
       const a = evaluate(node.left, env);
       const b = evaluate(node.right, env);
-      if (node.op === '+' || node.op === '-') return addValues(a, b, node.op, node);
-      if (node.op === '*') return mulValues(a, b, node);
-      return divValues(a, b, node.right);
+      if (node.op === '+' || node.op === '-') return inTrigNormalForm(addValues(a, b, node.op, node));
+      if (node.op === '*') return inTrigNormalForm(mulValues(a, b, node));
+      return inTrigNormalForm(divValues(a, b, node.right));
     }
     case 'power': {
       const base = evaluate(node.base, env);
       const n = exponentOf(evaluate(node.exponent, env), node.exponent);
-      return powValue(base, n, node);
+      return inTrigNormalForm(powValue(base, n, node));
     }
     case 'conjugate':
       return conjValue(evaluate(node.arg, env), node);

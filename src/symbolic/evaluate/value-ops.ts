@@ -3,7 +3,21 @@
 // p = [0, (0, 2, 6)], §3.3); matrices only meet scalars, vectors and matrices. Every rule that
 // fails throws an EvalFailure at the span of the node being evaluated.
 import type { Scalar } from '../../algebra';
-import { ONE, ZERO, add, asRational, div, isZero, mul, neg, pow, sqrt, sub, sum } from '../../algebra';
+import {
+  ONE,
+  ZERO,
+  add,
+  asRational,
+  div,
+  isZero,
+  mul,
+  neg,
+  pow,
+  simplifyTrig,
+  sqrt,
+  sub,
+  sum,
+} from '../../algebra';
 import type { Span } from '../parse/ast';
 import { evalFail } from './eval-error';
 import { MAX_POWER } from '../parse/limits';
@@ -84,6 +98,16 @@ function mapValue(v: Value, f: (s: Scalar) => Scalar): Value {
     case 'matrix':
       return matrixValue(v.rows.map((row) => row.map(f)));
   }
+}
+
+/**
+ * Every component in the trig normal form (simplifyTrig): the angles of products of cosines and
+ * sines added up (rot(n, 50°)·rot(n, 40°) = rot(n, 90°), cos²θ − sin²θ = cos 2θ). Applied to the
+ * value of each sum, product, quotient and power, so that results and bindings read as they would
+ * by hand; a component without a product of trig atoms is left as it is at once.
+ */
+export function inTrigNormalForm(v: Value): Value {
+  return mapValue(v, simplifyTrig);
 }
 
 export function negValue(v: Value): Value {

@@ -1,19 +1,13 @@
-// exp(q) = eˢ·(cos|v| + sin|v|·v/|v|): the series of e^q, with v² = −|v|²; e^x for a scalar.
-import { ZERO, cos, div, exp as expOf, isZero, sin, sqrt } from '../../algebra';
-import type { Quat4 } from '../evaluate/quaternion-exact';
-import { fromParts, qScale, quat4, vDot, vScale, vectorPart } from '../evaluate/quaternion-exact';
+// exp(q) = eˢ·(cos|v| + n̂ sin|v|) for a quaternion (evaluate/exp-log.ts), e^x for a scalar.
+import { exp as expOf } from '../../algebra';
+import { quaternionExp } from '../evaluate/exp-log';
 import { scalarValue } from '../evaluate/value';
 import { fromQuat, requireQuat } from '../evaluate/value-ops';
+import { derivationRule } from '../derive/rule';
+import { deriveExp, quaternionArgument } from '../derive/exp';
 import { argSpan, defineFunction } from './define';
 
-export function quaternionExp(q: Quat4): Quat4 {
-  const es = expOf(q.s);
-  const v = vectorPart(q);
-  const vSq = vDot(v, v);
-  if (isZero(vSq)) return quat4(es, ZERO, ZERO, ZERO);
-  const length = sqrt(vSq);
-  return qScale(fromParts(cos(length), vScale(v, div(sin(length), length))), es);
-}
+export { quaternionExp } from '../evaluate/exp-log';
 
 export const exp = defineFunction({
   name: 'exp',
@@ -22,4 +16,9 @@ export const exp = defineFunction({
     v.kind === 'scalar'
       ? scalarValue(expOf(v.value))
       : fromQuat(quaternionExp(requireQuat(v, argSpan(call, 0), 'exp'))),
+  derivation: derivationRule(
+    { de: 'Exponentialfunktion einer Quaternion', en: 'Exponential of a quaternion' },
+    quaternionArgument('exp'),
+    deriveExp,
+  ),
 });

@@ -1,23 +1,14 @@
-// log(q) = ln‖q‖ + arccos(s/‖q‖)·v/|v|, the inverse of exp on angles in [0, π]; ln x for a scalar.
-import { ZERO, isZero, ln } from '../../algebra';
-import type { Span } from '../parse/ast';
-import { evalFail } from '../evaluate/eval-error';
-import type { Quat4 } from '../evaluate/quaternion-exact';
-import { fromParts, qIsZero, quat4, vScale } from '../evaluate/quaternion-exact';
-import { polarParts } from '../evaluate/rotation-formulas';
+// log(q) = ln‖q‖ + arccos(s/‖q‖)·v/|v| for a quaternion (evaluate/exp-log.ts); ln x for a scalar.
+import { ln } from '../../algebra';
+import { quaternionLog } from '../evaluate/exp-log';
 import { scalarValue } from '../evaluate/value';
 import { fromQuat, requireQuat } from '../evaluate/value-ops';
+import { derivationRule } from '../derive/rule';
+import { quaternionArgument } from '../derive/exp';
+import { deriveLog } from '../derive/log';
 import { argSpan, defineFunction } from './define';
 
-export function quaternionLog(q: Quat4, span: Span): Quat4 {
-  if (qIsZero(q)) throw evalFail('log-undefined', span);
-  const { norm, angle, axis } = polarParts(q, span);
-  if (axis === null) {
-    if (!isZero(angle)) throw evalFail('log-undefined', span); // a negative real: the axis is not determined
-    return quat4(ln(norm), ZERO, ZERO, ZERO);
-  }
-  return fromParts(ln(norm), vScale(axis, angle));
-}
+export { quaternionLog } from '../evaluate/exp-log';
 
 export const log = defineFunction({
   name: 'log',
@@ -27,4 +18,9 @@ export const log = defineFunction({
     v.kind === 'scalar'
       ? scalarValue(ln(v.value))
       : fromQuat(quaternionLog(requireQuat(v, argSpan(call, 0), 'log'), call)),
+  derivation: derivationRule(
+    { de: 'Logarithmus einer Quaternion', en: 'Logarithm of a quaternion' },
+    quaternionArgument('log'),
+    deriveLog,
+  ),
 });

@@ -228,6 +228,19 @@ describe('derivation invariants', () => {
     'slerp(rot((0,0,1), 30°), rot((0,0,1), 330°), 1/3)',
     'slerp(1 + i, 2j, 1/3)',
     'slerplong(rot(i, 40°), -rot(j, 100°), 1/2)',
+    'rot((0,0,1), 50°)*rot((0,0,1), 40°)',
+    'rot((1,1,0), 20°)^3',
+    'rot((0,0,1), θ)^2',
+    '(1 + i)^3',
+    '(1 + i)^(-2)',
+    '(1 + 2i + 3j + 4k)^3',
+    '(1 + 2i + 3j + 4k)^9',
+    'exp(a*i)',
+    'exp(θ*(1,1,1)/sqrt(3))',
+    'exp(1 + 2i)',
+    'log(exp(2i))',
+    'log(1 + 2i + 3j + 4k)',
+    'q = rot((0,1,0), θ); q*q',
   ])('%s', (input) => {
     expect(checkInvariants(input)).toBeGreaterThan(0);
   });
