@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Scalar } from '../../src/algebra';
+import { unlessTooLarge } from './arbitraries';
 import {
   ONE,
   PI,
@@ -174,13 +175,15 @@ describe('properties at random angles', () => {
   const values = (t: number, f: number) => ({ θ: t, φ: f, a: 0.7, b: -1.3 });
   const randomAngle = fc.double({ min: -7, max: 7, noNaN: true });
 
-  it('simplifyTrig and linearize keep the value, and simplifyTrig never gets longer', () => {
+  it('simplifyTrig and linearize keep the value, and simplifyTrig never gets longer (unless exact)', () => {
     fc.assert(
       fc.property(trigPolynomial, randomAngle, randomAngle, (x, t, f) => {
         const before = toNumber(x, values(t, f))!;
         const simplified = simplifyTrig(x);
-        const linear = linearize(x);
-        expect(termCount(simplified)).toBeLessThanOrEqual(termCount(x));
+        const linear = unlessTooLarge(() => linearize(x)) ?? x; // over MAX_HARMONICS it is not tried
+        // never longer, except for an exact form (no cos or sin left), which may have up to 2n + 2 terms
+        const exact = !/cos|sin/.test(toInfix(simplified));
+        expect(termCount(simplified)).toBeLessThanOrEqual(exact ? 2 * termCount(x) + 2 : termCount(x));
         const tolerance = 1e-9 * Math.max(1, Math.abs(before)) * 100;
         expect(Math.abs(toNumber(simplified, values(t, f))! - before)).toBeLessThan(tolerance);
         expect(Math.abs(toNumber(linear, values(t, f))! - before)).toBeLessThan(tolerance);

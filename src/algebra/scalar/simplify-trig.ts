@@ -3,8 +3,8 @@
  * product-to-sum form (trig-linear.ts: cos a cos b − sin a sin b = cos(a + b), cos² − sin² = cos 2θ,
  * powers by de Moivre, exact at multiples of 15°) and its Pythagorean rewrites (sin²u + cos²u = 1),
  * the one with the fewest terms is kept, on a tie the one with the lower total power of cos and sin
- * (sin θ cos θ → sin(2θ)/2), and on a further tie the scalar as it was (so the result is never
- * longer than the input). The Pythagorean rewrites: for each angle u that occurs squared, both
+ * (sin θ cos θ → sin(2θ)/2), and on a further tie the scalar as it was; an exact form (no cos or sin
+ * left: 2 cos 7.5° sin 7.5° = (√6 − √2)/4) is taken unless it has more than 2n + 2 terms for n. The Pythagorean rewrites: for each angle u that occurs squared, both
  * sin²ᵏ⁺ʳu → (1 − cos²u)ᵏ·sinʳu and cos²ᵏ⁺ʳu → (1 − sin²u)ᵏ·cosʳu are tried on the whole scalar.
  * Every candidate is an identity, so the value never changes; a candidate that hits a limit (too
  * many terms) is simply not taken.
@@ -95,11 +95,23 @@ function pythagorean(s: Scalar): Scalar {
   return best;
 }
 
-/** s in the trig normal form described above; s itself when no form is shorter. */
+/**
+ * a is the better form: an exact form (no cos or sin left) beats one with trig atoms unless it is
+ * much longer (2 cos 7.5° sin 7.5° = sin 15° = (√6 − √2)/4), otherwise the shorter one wins.
+ */
+function better(a: Scalar, b: Scalar): boolean {
+  const exactA = trigWeight(a) === 0;
+  const exactB = trigWeight(b) === 0;
+  if (exactA && !exactB && termCount(a) <= 2 * termCount(b) + 2) return true;
+  if (exactB && !exactA && termCount(b) <= 2 * termCount(a) + 2) return false;
+  return shorter(a, b);
+}
+
+/** s in the trig normal form described above; s itself when no form is better. */
 export function simplifyTrig(s: Scalar): Scalar {
   if (!hasTrigProduct(s)) return s;
   let best = pythagorean(s);
   const linear = attempt(() => linearize(s));
-  if (linear !== null && shorter(linear, best)) best = linear;
-  return shorter(best, s) ? best : s;
+  if (linear !== null && better(linear, best)) best = linear;
+  return better(best, s) ? best : s;
 }

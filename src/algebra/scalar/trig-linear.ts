@@ -19,6 +19,7 @@ import type { Factor, Polynomial, Scalar, TrigAtom } from './types';
 import type { Rational } from '../number/rational';
 import * as Q from '../number/rational';
 import { makeTerm } from './polynomial';
+import { AlgebraError } from '../number/errors';
 import { polynomialScalar } from './fraction';
 import { ZERO, add, div, isNegativeLeading, isZero, mul, neg, sub } from './scalar';
 import { asPiMultiple, cos, sin } from './trig';
@@ -154,8 +155,27 @@ export function sumOfHarmonics(hs: readonly Harmonic[]): Scalar {
   return total;
 }
 
-/** s in product-to-sum form (numerator and denominator each); may throw a limit's AlgebraError. */
+/**
+ * Most harmonics the product-to-sum form may produce before collecting (a term of total trig power
+ * d gives up to 2^(d−1)): beyond it the form is not tried, which keeps simplifyTrig fast on long
+ * products of many different angles (a matrix power of euler(α, β, γ)), where it would not be
+ * shorter anyway.
+ */
+export const MAX_HARMONICS = 256;
+
+function harmonicEstimate(p: Polynomial): number {
+  let total = 0;
+  for (const t of p) total += 2 ** Math.max(0, Math.min(30, trigDegree(t.factors) - 1));
+  return total;
+}
+
+/**
+ * s in product-to-sum form (numerator and denominator each). Throws AlgebraError 'too-many-terms'
+ * when the form would exceed MAX_HARMONICS or a limit of the arithmetic.
+ */
 export function linearize(s: Scalar): Scalar {
+  if (harmonicEstimate(s.num) + harmonicEstimate(s.den) > MAX_HARMONICS)
+    throw new AlgebraError('too-many-terms', { limit: MAX_HARMONICS });
   const num = sumOfHarmonics(harmonicsOf(s.num));
   if (s.den.length === 1) return num;
   return div(num, sumOfHarmonics(harmonicsOf(s.den)));

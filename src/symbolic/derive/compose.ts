@@ -11,6 +11,7 @@ import { freshName, givenDisplay, operandName, resolve } from './context';
 import { expandProduct, quatDisplay } from './multiply';
 import { angleDisplay, showRotQuaternion } from './rotation';
 import { GIVEN, RESULT } from './generic';
+import { polarForm } from './power';
 import { evaluate } from '../evaluate/evaluate';
 import { unitAxis } from '../evaluate/rotation-formulas';
 import { qNormSq, vDot, vectorPart } from '../evaluate/quaternion-exact';
@@ -49,8 +50,10 @@ export function deriveCompose(node: BinaryNode, ctx: DeriveContext): Value {
   const v = vectorPart(product);
   const unit = isZero(simplifyTrig(sub(qNormSq(product), ONE)));
   if (!isZero(vDot(v, v)) && unit) {
-    const axis = unitAxis(v, node);
-    const angle = mul(int(2), arccos(product.s));
+    // the polar form where its angle is known (cos(α) with α = 10° + θ/2 gives 20° + θ), else arccos
+    const polar = polarForm(product);
+    const axis = polar?.axis ?? unitAxis(v, node);
+    const angle = mul(int(2), polar?.alpha ?? arccos(product.s));
     rec.push('compose', callD('rot', [vecD(axis.map(exact)), angleDisplay(angle)]), AGAIN_ROTATION, {
       lhs: productD([name2, name1]),
     });

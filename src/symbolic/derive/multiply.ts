@@ -7,7 +7,7 @@
 // The paper's own example (1 + 0i + j + k)(1 + i + 0j + 0k) drops j·1 and k·1 in its second line and
 // ends at 1 + i + j; the expansion here keeps all 16 products and ends at 1 + i + 2j.
 import type { Scalar } from '../../algebra';
-import { ZERO, add, int, isZero, mul, neg, termCount, toText } from '../../algebra';
+import { ZERO, add, int, isZero, mul, neg, simplifyTrig, termCount, toText } from '../../algebra';
 import type { Bilingual } from '../../i18n/lang';
 import type { Display } from '../display/display';
 import type { Basis } from '../display/display-build';
@@ -33,6 +33,7 @@ import type { Quat4 } from '../evaluate/quaternion-exact';
 import {
   qComponents,
   qEquals,
+  qMap,
   qMul,
   qSub,
   quat4,
@@ -49,13 +50,14 @@ import { boundName, givenDisplay, isLiteral, operandName, sourceText } from './c
 import { GIVEN, RESULT } from './generic';
 import { evaluate } from '../evaluate/evaluate';
 import { fromQuat, requireQuat } from '../evaluate/value-ops';
+import { showTrigNormalForm } from './angle-sum';
 
 export interface ExpandOptions {
   /** prefix of the mark ids, unique within one derivation */
   readonly prefix: string;
   /** what the first line is the value of (q · p) */
   readonly lhs?: Display;
-  /** applied to every collected coefficient (simplifyTrig for symbolic unit quaternions) */
+  /** applied to the check against the formula (the result is brought into the trig normal form anyway) */
   readonly simplify?: (s: Scalar) => Scalar;
 }
 
@@ -117,7 +119,7 @@ export function expandProduct(a: Quat4, b: Quat4, rec: StepRecorder, options: Ex
   byUnit.forEach((group, n) => {
     const u = BASIS[n]!;
     const total = group.reduce((acc, x) => add(acc, x.coef), ZERO);
-    coefficients.push(options.simplify ? options.simplify(total) : total);
+    coefficients.push(total);
     if (group.length === 0) return;
     const id = `${p}c${n}`;
     if (group.length === 1) {
@@ -145,7 +147,7 @@ export function expandProduct(a: Quat4, b: Quat4, rec: StepRecorder, options: Ex
   const byFormula = qMul(a, b);
   const check = options.simplify ? mapQ(qSub(byFormula, result), options.simplify) : qSub(byFormula, result);
   if (!qComponents(check).every(isZero)) throw new Error('expansion and formula disagree');
-  return result;
+  return showTrigNormalForm(rec, result, p);
 }
 
 function mapQ(q: Quat4, f: (s: Scalar) => Scalar): Quat4 {
@@ -218,7 +220,7 @@ export function productByFormula(a: Quat4, b: Quat4, rec: StepRecorder, lhs: Dis
     INSERT_PARTS,
     { lhs, touched: ['f-dot', 'f-cross'] },
   );
-  const result = qMul(a, b);
+  const result = qMap(qMul(a, b), simplifyTrig);
   rec.push('simplify', quatDisplay(result), SIMPLIFY);
   return result;
 }
@@ -243,7 +245,7 @@ export function deriveProductStages(a: Quat4, b: Quat4, names: MultiplyNames, re
   rec.push('check', rel(quatDisplay(expanded), '=', quatDisplay(byFormula)), SAME_RESULT);
 
   rec.stage(STAGE_ORDER);
-  const reversed = qMul(b, a);
+  const reversed = qMap(qMul(b, a), simplifyTrig);
   const rlhs = productD([names.right, names.left]);
   rec.push('order-matters', quatDisplay(reversed), ORDER_OTHER, { lhs: rlhs });
   const differ = !qEquals(reversed, byFormula);

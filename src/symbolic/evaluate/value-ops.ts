@@ -17,6 +17,7 @@ import {
   sqrt,
   sub,
   sum,
+  termCount,
 } from '../../algebra';
 import type { Span } from '../parse/ast';
 import { evalFail } from './eval-error';
@@ -107,8 +108,15 @@ function mapValue(v: Value, f: (s: Scalar) => Scalar): Value {
  * by hand; a component without a product of trig atoms is left as it is at once.
  */
 export function inTrigNormalForm(v: Value): Value {
-  return mapValue(v, simplifyTrig);
+  return mapValue(v, (x) => (termCount(x) > MAX_NORMALIZED_TERMS ? x : simplifyTrig(x)));
 }
+
+/**
+ * Components longer than this are left as they are by the evaluator: the Pythagorean rewrites cost
+ * a multiplication per squared angle, and a long product of many angles (a power of a symbolic
+ * Euler matrix) is not made shorter by them; this keeps every evaluation fast.
+ */
+const MAX_NORMALIZED_TERMS = 32;
 
 export function negValue(v: Value): Value {
   return mapValue(v, neg);

@@ -37,8 +37,23 @@ describe('looksSame', () => {
 });
 
 describe('no step that repeats the line before', () => {
-  it.each(['exp(i+j)', 'rot((0,0,1), θ)'])('%s has no "Compute <argument>" step', (input) => {
-    expect(steps(input).map((s) => s.explanation.en)).toEqual(['Given', 'Result']);
+  it('rot((0,0,1), θ) has no "Compute <argument>" step', () => {
+    expect(steps('rot((0,0,1), θ)').map((s) => s.explanation.en)).toEqual(['Given', 'Result']);
+  });
+
+  it('exp(i+j) shows its working (|v|, n̂, the formula), but no "Compute i+j" step', () => {
+    const labels = steps('exp(i+j)').map((s) => s.explanation.en);
+    expect(labels).not.toContain('Compute i+j');
+    expect(steps('exp(i+j)').map((s) => s.rule)).toEqual([
+      'given',
+      'substitute',
+      'formula',
+      'norm',
+      'axis-normalize',
+      'formula',
+      'simplify',
+      'result',
+    ]);
   });
 
   it('q = 1+i; p = 2j + 6k: a Given line and no identical Compute line', () => {
