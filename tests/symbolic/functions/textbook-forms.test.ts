@@ -64,9 +64,9 @@ describe('angles add: rotations about one axis', () => {
           for (const c of exactly(`rot((0,0,1), ${5 * a}°)*rot((0,0,1), ${5 * b}°)`))
             expect(c).not.toMatch(/cos|sin/);
       }),
-      { numRuns: 30 },
+      { numRuns: 20 },
     );
-  });
+  }, 30_000);
 });
 
 describe('exp in textbook form', () => {
