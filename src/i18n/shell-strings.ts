@@ -11,6 +11,7 @@ export const viewTitles = {
   'chapter-3': { de: '3 Rotation', en: '3 Rotation' },
   'chapter-4': { de: '4 Gimbal Lock', en: '4 Gimbal lock' },
   'chapter-5': { de: '5 Vor- und Nachteile', en: '5 Advantages and disadvantages' },
+  s3: { de: 'S³', en: 'S³' },
 } satisfies Record<string, Bilingual>;
 
 export const shell = {

@@ -7,8 +7,8 @@
  * within limits the scenes can draw: squaring a coordinate of 1e200 overflows to Infinity, and a
  * point of 1e308 turns into NaN on its way through q·p·q*.
  */
-import { lengthVec3, vec3 } from '../math';
-import type { Vec3 } from '../math';
+import { lengthVec3, quat, vec3 } from '../math';
+import type { Quat, Vec3 } from '../math';
 
 /** The paper's §3.3 example: P(0, 2, 6) turned 60° clockwise about z, i.e. +60° about (0, 0, −1). */
 export const DEFAULT_ROTATION = { axis: vec3(0, 0, -1), angleDeg: 60, point: vec3(0, 2, 6) } as const;
@@ -129,3 +129,36 @@ export function parseKeys(raw: string | null): EulerDegrees[] | null {
 export function formatKeys(keys: readonly EulerDegrees[]): string {
   return keys.map((k) => formatVec3(vec3(k.alpha, k.beta, k.gamma), 2)).join(';');
 }
+
+/**
+ * The unit quaternion along `w,x,y,z` (four finite numbers of any size, not all zero), scaled by its
+ * largest component first so that neither 1e200 nor 1e-200 overflows or underflows; null when
+ * malformed or zero. The S³ view's `a` and `b`.
+ */
+export function parseUnitQuat(raw: string | null): Quat | null {
+  if (raw === null) return null;
+  const parts = raw.split(',').map(decimal);
+  if (parts.length !== 4 || !parts.every(Number.isFinite)) return null;
+  const largest = Math.max(...parts.map(Math.abs));
+  if (largest === 0) return null;
+  const [w, x, y, z] = parts.map((c) => c / largest) as [number, number, number, number];
+  const length = Math.sqrt(w * w + x * x + y * y + z * z);
+  return quat(w / length, x / length, y / length, z / length);
+}
+
+/** `w,x,y,z` for the URL. */
+export function formatQuat(q: Quat, digits = 4): string {
+  return [q.s, q.x, q.y, q.z].map((c) => formatNumber(c, digits)).join(',');
+}
+
+/**
+ * The S³ view's defaults: q = ½(1 + i + j + k), 120° about (1, 1, 1) (chapter 5's example), whose −q
+ * is still in view at −(1, 1, 1); a path from a = 120° about −z to b = 160° about x, away from q and
+ * long enough (85° on S³) for nlerp's uneven speed to show.
+ */
+export const DEFAULT_S3 = {
+  axis: vec3(1, 1, 1),
+  angleDeg: 120,
+  a: quat(0.5, 0, 0, -Math.sqrt(3) / 2),
+  b: quat(Math.cos((80 * Math.PI) / 180), Math.sin((80 * Math.PI) / 180), 0, 0),
+} as const;

@@ -83,7 +83,7 @@ function toggleGroup<T extends string>(
   return h('div', { class: 'share-choice' }, group);
 }
 
-const VIEWS: readonly ViewName[] = ['calc', 'rotation', 'gimbal', 'interpolation', 'hamilton'];
+const VIEWS: readonly ViewName[] = ['calc', 'rotation', 'gimbal', 'interpolation', 'hamilton', 's3'];
 
 /** The controls for every choice; `changed` runs after each change of `choices`. */
 function choiceControls(choices: EmbedChoices, lang: Lang, changed: () => void): HTMLElement[] {

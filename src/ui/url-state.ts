@@ -6,19 +6,22 @@
 //
 // Reading never throws: a missing or malformed value falls back to the default.
 import { isLang, type Lang } from '../i18n/lang';
-import { lengthVec3, radToDeg, type Vec3 } from '../math';
+import { lengthVec3, radToDeg, type Quat, type Vec3 } from '../math';
 import { UNITS, type SignedUnit, type Unit } from '../scene/hamilton-model';
 import {
   DEFAULT_KEYS,
   DEFAULT_ROTATION,
+  DEFAULT_S3,
   decimal,
   formatKeys,
   formatNumber,
+  formatQuat,
   formatVec3,
   parseAxis,
   parseKeys,
   usableAxis,
   parseNumber,
+  parseUnitQuat,
   parseVec3,
   type EulerDegrees,
 } from '../scene/view-params';
@@ -36,6 +39,7 @@ export const VIEWS = [
   'chapter-3',
   'chapter-4',
   'chapter-5',
+  's3',
 ] as const;
 export type ViewName = (typeof VIEWS)[number];
 
@@ -340,6 +344,34 @@ export function hamiltonChanges(h: HamiltonSettings): ParamChanges {
   return { a: formatUnit(h.a), b: formatUnit(h.b) };
 }
 
+export interface S3Settings {
+  /** The turn q about `axis` (never zero) by `angleDeg` degrees, as in the rotation view. */
+  readonly axis: Vec3;
+  readonly angleDeg: number;
+  /** The ends of the interpolation path, unit quaternions. */
+  readonly a: Quat;
+  readonly b: Quat;
+}
+
+/** The S³ view: `axis=1,1,1&angle=120` (q, as the rotation view has it), `a=w,x,y,z&b=w,x,y,z`. */
+export function readS3Params(params: URLSearchParams): S3Settings {
+  return {
+    axis: parseAxis(params.get('axis')) ?? DEFAULT_S3.axis,
+    angleDeg: readRanged(params, 'angle', DEFAULT_S3.angleDeg),
+    a: parseUnitQuat(params.get('a')) ?? DEFAULT_S3.a,
+    b: parseUnitQuat(params.get('b')) ?? DEFAULT_S3.b,
+  };
+}
+
+export function s3Changes(s: S3Settings): ParamChanges {
+  return {
+    axis: formatVec3(s.axis),
+    angle: formatNumber(s.angleDeg),
+    a: formatQuat(s.a),
+    b: formatQuat(s.b),
+  };
+}
+
 // ---- Embeds ----
 
 /** How an embedded calculator shows its input: in full, one compact line, or not at all. */
@@ -372,13 +404,17 @@ const ranged = (...names: (keyof typeof RANGES)[]) =>
   Object.fromEntries(names.map((name) => [name, inRange(name)]));
 const isCamera: ParamCheck = (raw) => parseCamera(raw) !== null;
 
+// an axis replaced by its unit vector (1e200,0,0) was not used as given either
+const isAxis: ParamCheck = (raw) => {
+  const v = parseVec3(raw, Number.MAX_VALUE);
+  return v !== null && usableAxis(v) === v;
+};
+// a quaternion is normalized as the view says; only one that cannot be (malformed, zero) is refused
+const isUnitQuat: ParamCheck = (raw) => parseUnitQuat(raw) !== null;
+
 const PARAM_CHECKS: Partial<Record<ViewName, Record<string, ParamCheck>>> = {
   rotation: {
-    // an axis replaced by its unit vector (1e200,0,0) was not used as given either
-    axis: (raw) => {
-      const v = parseVec3(raw, Number.MAX_VALUE);
-      return v !== null && usableAxis(v) === v;
-    },
+    axis: isAxis,
     ...ranged('angle'),
     point: (raw) => parseVec3(raw) !== null,
     cam: isCamera,
@@ -386,6 +422,7 @@ const PARAM_CHECKS: Partial<Record<ViewName, Record<string, ParamCheck>>> = {
   gimbal: { ...ranged('alpha', 'beta', 'gamma'), cam: isCamera, qcam: isCamera },
   interpolation: { keys: (raw) => parseKeys(raw) !== null, ...ranged('t', 'dur'), cam: isCamera },
   hamilton: { a: (raw) => parseUnit(raw) !== null, b: (raw) => parseUnit(raw) !== null },
+  s3: { axis: isAxis, ...ranged('angle'), a: isUnitQuat, b: isUnitQuat, cam: isCamera, qcam: isCamera },
 };
 
 /**

@@ -18,7 +18,7 @@ import type { MountView, ViewHandle } from '../view-contract';
 import { loadView } from './view-registry';
 
 const LANG_KEY = 'qlab.lang';
-const TOOL_VIEWS: readonly ViewName[] = ['calc', 'rotation', 'gimbal', 'interpolation', 'hamilton'];
+const TOOL_VIEWS: readonly ViewName[] = ['calc', 'rotation', 'gimbal', 'interpolation', 'hamilton', 's3'];
 
 /** URL language, else the one remembered from last time, else the browser's. */
 function resolveLang(state: AppState): Lang {
@@ -55,7 +55,8 @@ export function startApp(root: HTMLElement): void {
 
     current?.dispose();
     current = null;
-    const container = h('div', { class: `view view-${state.view}` });
+    // `data-view` names the view on its container, for styles and tests alike (every view has it).
+    const container = h('div', { class: `view view-${state.view}`, 'data-view': state.view });
     const main = h('main', { id: 'main', tabindex: '-1' }, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
     if (state.embed && !fitting) {

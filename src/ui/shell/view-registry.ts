@@ -15,6 +15,7 @@ const loaders: Record<ViewName, () => Promise<MountView>> = {
   'chapter-3': chapter,
   'chapter-4': chapter,
   'chapter-5': chapter,
+  s3: () => import('../views/s3-view').then((m) => m.mountS3View),
 };
 
 export function loadView(view: ViewName): Promise<MountView> {

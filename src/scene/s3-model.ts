@@ -1,0 +1,241 @@
+/**
+ * What the S³ view shows, computed with src/math only (three.js merely draws it): the unit
+ * quaternions, a 3-sphere in 4D, put into 3D by stereographic projection from −1, as in Ben Eater and
+ * Grant Sanderson's explorable "Visualizing quaternions":
+ *
+ *   w + xi + yj + zk ↦ (x, y, z)/(1 + w).
+ *
+ * 1 goes to the origin, the pure unit quaternions (the half turns) to the unit sphere, −1 to
+ * infinity. A turn by θ ∈ [0°, 360°] about n̂ lands at tan(θ/4)·n̂. The projection maps great
+ * circles to circles or lines (it is conformal and maps spheres to spheres), and −q to the
+ * inversion of q's image in the unit sphere, −p/|p|² (see `stereographic`).
+ *
+ * Far points cannot be drawn: everything is cut (curves) or clamped (points) at {@link VIEW_RADIUS}.
+ */
+import {
+  createQuat,
+  createVec3,
+  fromAxisAngle,
+  lengthVec3,
+  mul,
+  negate,
+  nlerp,
+  nlerpTo,
+  quat,
+  scaleVec3,
+  slerp,
+  slerpTo,
+  vec3,
+} from '../math';
+import type { MutableVec3, Quat, Vec3 } from '../math';
+
+/** Curves and ticks farther from the origin than this are left out (they run off the picture). */
+export const VIEW_RADIUS = 6;
+
+/**
+ * Points farther out than this (−q for a small turn q, a or b near −1) are drawn on this sphere, in
+ * their own direction, and the view says so: at the default camera it is still in the picture.
+ */
+export const POINT_RADIUS = 2.5;
+
+/** Tick marks on the interpolation paths at t = 0, 1/TICKS, …, 1. */
+export const TICKS = 10;
+
+/**
+ * The stereographic image of a UNIT quaternion, written into `out`; false (and `out` untouched) for
+ * −1, whose image is at infinity. For w < 0, (x, y, z)/(1 + w) is computed as (x, y, z)·(1 − w)/|v|²
+ * (equal on the unit sphere, since 1 − w² = |v|²), which avoids the cancellation in 1 + w near −1.
+ */
+export function stereographicTo(out: MutableVec3, q: Quat): boolean {
+  let k: number;
+  if (q.s >= 0) k = 1 / (1 + q.s);
+  else {
+    const v2 = q.x * q.x + q.y * q.y + q.z * q.z;
+    if (v2 === 0) return false;
+    k = (1 - q.s) / v2;
+  }
+  out.x = q.x * k;
+  out.y = q.y * k;
+  out.z = q.z * k;
+  return true;
+}
+
+/** The stereographic image of a unit quaternion (see {@link stereographicTo}), null for −1. */
+export function stereographic(q: Quat): Vec3 | null {
+  const out = createVec3();
+  return stereographicTo(out, q) ? vec3(out.x, out.y, out.z) : null;
+}
+
+/** The unit quaternion whose image is p: [(1 − |p|²), 2p]/(1 + |p|²) (the inverse projection). */
+export function unproject(p: Vec3): Quat {
+  const p2 = p.x * p.x + p.y * p.y + p.z * p.z;
+  const k = 2 / (1 + p2);
+  return quat((1 - p2) / (1 + p2), p.x * k, p.y * k, p.z * k);
+}
+
+/** Images farther out than this are taken for −1's, at infinity: 1 + w < 2e-12 there. */
+export const AT_INFINITY = 1e6;
+
+/** A projected point as drawn: clamped to {@link POINT_RADIUS}, with its true distance. */
+export interface DrawnPoint {
+  /** Where it is drawn; null when the point is at infinity (the image of −1). */
+  readonly at: Vec3 | null;
+  /** Distance of the true image from the origin (Infinity for −1). */
+  readonly distance: number;
+  /** True when it lies beyond the view radius (or at infinity) and `at` is on the boundary. */
+  readonly clamped: boolean;
+}
+
+/** The image of unit q, clamped to the view radius. */
+export function drawnPoint(q: Quat, radius = POINT_RADIUS): DrawnPoint {
+  const p = stereographic(q);
+  const distance = p ? lengthVec3(p) : Infinity;
+  // Beyond this the point is −1 up to rounding (a turn by 360° has sin 180° ≈ 1.2e-16, not 0).
+  if (!p || distance > AT_INFINITY) return { at: null, distance: Infinity, clamped: true };
+  if (distance <= radius) return { at: p, distance, clamped: false };
+  return { at: scaleVec3(p, radius / distance), distance, clamped: true };
+}
+
+/**
+ * `samples + 1` points of the great circle through unit p in the direction of unit u ⟂ p:
+ * cos φ·p + sin φ·u for φ from 0 to 2π.
+ */
+export function greatCircle(p: Quat, u: Quat, samples = 720): Quat[] {
+  const out: Quat[] = [];
+  for (let i = 0; i <= samples; i++) {
+    const phi = (2 * Math.PI * i) / samples;
+    const c = Math.cos(phi),
+      s = Math.sin(phi);
+    out.push(quat(c * p.s + s * u.s, c * p.x + s * u.x, c * p.y + s * u.y, c * p.z + s * u.z));
+  }
+  return out;
+}
+
+/**
+ * The images of a curve of unit quaternions as runs of consecutive points within `radius`: a curve
+ * that leaves the view (towards −1) is cut there and goes on as a new run when it comes back.
+ */
+export function projectCurve(curve: readonly Quat[], radius = VIEW_RADIUS): Vec3[][] {
+  const runs: Vec3[][] = [];
+  let run: Vec3[] = [];
+  for (const q of curve) {
+    const p = stereographic(q);
+    if (p && lengthVec3(p) <= radius) run.push(p);
+    else {
+      if (run.length > 1) runs.push(run);
+      run = [];
+    }
+  }
+  if (run.length > 1) runs.push(run);
+  return runs;
+}
+
+export type BodyAxis = 'x' | 'y' | 'z';
+
+/** A great circle through q and −q: the orientations q·exp(φ·e) turned about the body axis e. */
+export interface BodyCircle {
+  readonly axis: BodyAxis;
+  readonly runs: readonly Vec3[][];
+}
+
+const BODY_UNITS: readonly [BodyAxis, Quat][] = [
+  ['x', quat(0, 1, 0, 0)],
+  ['y', quat(0, 0, 1, 0)],
+  ['z', quat(0, 0, 0, 1)],
+];
+
+/**
+ * The three great circles through q (and −q) that turning about the aeroplane's own x, y, z axes
+ * runs along: q·(cos φ + sin φ·e) = cos φ·q + sin φ·(q·e), where q·e is a unit quaternion
+ * perpendicular to q (its dot product with q is the real part of q̄·q·e = e, which is 0).
+ */
+export function bodyCircles(q: Quat, samples = 720): BodyCircle[] {
+  return BODY_UNITS.map(([axis, e]) => ({ axis, runs: projectCurve(greatCircle(q, mul(q, e), samples)) }));
+}
+
+/** The interpolation from a to b drawn on the projected sphere, with slerp's and nlerp's ticks. */
+export interface S3Path {
+  readonly a: Quat;
+  readonly b: Quat;
+  readonly aPoint: DrawnPoint;
+  readonly bPoint: DrawnPoint;
+  /** The end both methods reach: b, or −b when a·b < 0 (the shorter way to the same rotation). */
+  readonly end: Quat;
+  readonly flipped: boolean;
+  readonly minusBPoint: DrawnPoint;
+  /** The great arc from a to `end` (slerp at fine steps). */
+  readonly runs: readonly Vec3[][];
+  /** The images of slerp(a, b, k/TICKS) and nlerp(a, b, k/TICKS), k = 0 … TICKS; null out of view. */
+  readonly slerpTicks: readonly (Vec3 | null)[];
+  readonly nlerpTicks: readonly (Vec3 | null)[];
+}
+
+/** The path between unit quaternions a and b, with {@link TICKS} + 1 ticks per method. */
+export function interpolationPath(a: Quat, b: Quat, samples = 240): S3Path {
+  const flipped = a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0;
+  const arc: Quat[] = [];
+  for (let i = 0; i <= samples; i++) arc.push(slerp(a, b, i / samples));
+  const inView = (p: Vec3 | null) => (p && lengthVec3(p) <= VIEW_RADIUS ? p : null);
+  const ticks = (f: (a: Quat, b: Quat, t: number) => Quat) =>
+    Array.from({ length: TICKS + 1 }, (_, k) => inView(stereographic(f(a, b, k / TICKS))));
+  return {
+    a,
+    b,
+    aPoint: drawnPoint(a),
+    bPoint: drawnPoint(b),
+    end: flipped ? negate(b) : b,
+    flipped,
+    minusBPoint: drawnPoint(negate(b)),
+    runs: projectCurve(arc),
+    slerpTicks: ticks(slerp),
+    nlerpTicks: ticks(nlerp),
+  };
+}
+
+/** Everything the S³ scene draws for the turn by `angle` (radians) about unit `axis` and the path a → b. */
+export interface S3Model {
+  /** Unit rotation axis n̂: the great circle through ±1 and ±q projects to the line along it. */
+  readonly axis: Vec3;
+  readonly q: Quat;
+  readonly minusQ: Quat;
+  readonly qPoint: DrawnPoint;
+  readonly minusQPoint: DrawnPoint;
+  readonly bodyCircles: readonly BodyCircle[];
+  readonly path: S3Path;
+}
+
+export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat): S3Model {
+  const q = fromAxisAngle(axis, angle);
+  const minusQ = negate(q);
+  return {
+    axis: scaleVec3(axis, 1 / lengthVec3(axis)),
+    q,
+    minusQ,
+    qPoint: drawnPoint(q),
+    minusQPoint: drawnPoint(minusQ),
+    bodyCircles: bodyCircles(q),
+    path: interpolationPath(a, b),
+  };
+}
+
+/** Scratch quaternion for {@link movingPointsTo}. */
+const moving = createQuat();
+
+/**
+ * Where slerp and nlerp are at t (the "Play" animation, every frame): their images written into
+ * `slerpAt` and `nlerpAt`; false for one that is out of view (then it is not drawn).
+ */
+export function movingPointsTo(
+  slerpAt: MutableVec3,
+  nlerpAt: MutableVec3,
+  a: Quat,
+  b: Quat,
+  t: number,
+): { slerp: boolean; nlerp: boolean } {
+  const inView = (out: MutableVec3) =>
+    stereographicTo(out, moving) && out.x * out.x + out.y * out.y + out.z * out.z <= VIEW_RADIUS ** 2;
+  slerpTo(moving, a, b, t);
+  const s = inView(slerpAt);
+  nlerpTo(moving, a, b, t);
+  return { slerp: s, nlerp: inView(nlerpAt) };
+}
