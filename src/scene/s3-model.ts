@@ -13,8 +13,11 @@
  * Far points cannot be drawn: everything is cut (curves) or clamped (points) at {@link VIEW_RADIUS}.
  */
 import {
+  addVec3,
   createQuat,
   createVec3,
+  cross,
+  dotVec3,
   fromAxisAngle,
   lengthVec3,
   mul,
@@ -25,6 +28,7 @@ import {
   scaleVec3,
   slerp,
   slerpTo,
+  subVec3,
   vec3,
 } from '../math';
 import type { MutableVec3, Quat, Vec3 } from '../math';
@@ -168,6 +172,44 @@ export interface S3Path {
   /** The images of slerp(a, b, k/TICKS) and nlerp(a, b, k/TICKS), k = 0 … TICKS; null out of view. */
   readonly slerpTicks: readonly (Vec3 | null)[];
   readonly nlerpTicks: readonly (Vec3 | null)[];
+  /**
+   * At each tick, the unit vector across the path in the plane of its circle (pointing away from
+   * the circle's centre): slerp's ticks are drawn on one side of the path and nlerp's on the other,
+   * like the two scales of a ruler, so that ticks a few degrees apart can be told apart.
+   */
+  readonly slerpSides: readonly (Vec3 | null)[];
+  readonly nlerpSides: readonly (Vec3 | null)[];
+}
+
+/** The unit vector along v, or null for a (nearly) zero v. */
+function unit(v: Vec3): Vec3 | null {
+  const length = lengthVec3(v);
+  return length > 1e-12 ? scaleVec3(v, 1 / length) : null;
+}
+
+/**
+ * The directions across a circle (or line) through the points p0, p1, p2: radially outward from its
+ * centre, or, when the three are collinear (the circle through −1 projects to a line), one fixed
+ * perpendicular of that line.
+ */
+export function acrossCircle(p0: Vec3, p1: Vec3, p2: Vec3): (p: Vec3) => Vec3 | null {
+  const ab = subVec3(p1, p0),
+    ac = subVec3(p2, p0);
+  const normal = cross(ab, ac);
+  const n2 = dotVec3(normal, normal);
+  const scale = Math.max(dotVec3(ab, ab), dotVec3(ac, ac));
+  if (n2 <= 1e-12 * scale * scale) {
+    const along = unit(lengthVec3(ac) > lengthVec3(ab) ? ac : ab);
+    if (!along) return () => null;
+    const helper = Math.abs(along.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0);
+    const side = unit(cross(along, helper));
+    return () => side;
+  }
+  // circumcentre: p0 + (|ac|²·(n × ab) + |ab|²·(ac × n))/(2|n|²)
+  const t1 = scaleVec3(cross(normal, ab), dotVec3(ac, ac) / (2 * n2));
+  const t2 = scaleVec3(cross(ac, normal), dotVec3(ab, ab) / (2 * n2));
+  const centre = addVec3(p0, addVec3(t1, t2));
+  return (p) => unit(subVec3(p, centre));
 }
 
 /** The path between unit quaternions a and b, with {@link TICKS} + 1 ticks per method. */
@@ -178,6 +220,11 @@ export function interpolationPath(a: Quat, b: Quat, samples = 240): S3Path {
   const inView = (p: Vec3 | null) => (p && lengthVec3(p) <= VIEW_RADIUS ? p : null);
   const ticks = (f: (a: Quat, b: Quat, t: number) => Quat) =>
     Array.from({ length: TICKS + 1 }, (_, k) => inView(stereographic(f(a, b, k / TICKS))));
+  const slerpTicks = ticks(slerp);
+  const nlerpTicks = ticks(nlerp);
+  const [p0, p1, p2] = [0, 0.5, 1].map((t) => stereographic(slerp(a, b, t)));
+  const across = p0 && p1 && p2 ? acrossCircle(p0, p1, p2) : () => null;
+  const sides = (points: readonly (Vec3 | null)[]) => points.map((p) => (p ? across(p) : null));
   return {
     a,
     b,
@@ -187,8 +234,10 @@ export function interpolationPath(a: Quat, b: Quat, samples = 240): S3Path {
     flipped,
     minusBPoint: drawnPoint(negate(b)),
     runs: projectCurve(arc),
-    slerpTicks: ticks(slerp),
-    nlerpTicks: ticks(nlerp),
+    slerpTicks,
+    nlerpTicks,
+    slerpSides: sides(slerpTicks),
+    nlerpSides: sides(nlerpTicks),
   };
 }
 

@@ -53,6 +53,8 @@ export interface S3Scene {
 
 const AXIS_LENGTH = 2.4;
 const LABEL_HEIGHT = 0.22;
+/** How far a tick stands off the path. */
+const TICK_LENGTH = 0.1;
 
 /**
  * The page's text colour for the labels (light on dark in the dark theme). A view builds its scenes
@@ -144,18 +146,27 @@ function buildDynamic(m: S3Model, ink: string): THREE.Group {
   );
 
   const path = m.path;
-  for (const run of path.runs) group.add(makeTube(run, S3_COLORS.path, 0.022, 0.8));
-  const tick = (p: Vec3 | null, color: number, shape: THREE.BufferGeometry, size: number) => {
-    if (!p) return;
-    const mesh = new THREE.Mesh(shape, material(color));
-    mesh.scale.setScalar(size);
-    toThreeVector3(p, mesh.position);
-    group.add(mesh);
-  };
+  for (const run of path.runs) group.add(makeTube(run, S3_COLORS.path, 0.012, 0.8));
+  // Ruler ticks: slerp's on the outer side of the path, nlerp's on the inner side.
   const ball = sphereGeometry();
   const octahedron = new THREE.OctahedronGeometry(1);
-  path.slerpTicks.forEach((p) => tick(p, S3_COLORS.slerp, ball, 0.055));
-  path.nlerpTicks.forEach((p) => tick(p, S3_COLORS.nlerp, octahedron, 0.045));
+  const tick = (
+    p: Vec3 | null,
+    side: Vec3 | null,
+    sign: number,
+    color: number,
+    shape: THREE.BufferGeometry,
+  ) => {
+    if (!p || !side) return;
+    const end = addVec3(p, scaleVec3(side, sign * TICK_LENGTH));
+    group.add(makeTube([p, end], color, 0.006));
+    const mesh = new THREE.Mesh(shape, material(color));
+    mesh.scale.setScalar(0.03);
+    toThreeVector3(end, mesh.position);
+    group.add(mesh);
+  };
+  path.slerpTicks.forEach((p, k) => tick(p, path.slerpSides[k]!, 1, S3_COLORS.slerp, ball));
+  path.nlerpTicks.forEach((p, k) => tick(p, path.nlerpSides[k]!, -1, S3_COLORS.nlerp, octahedron));
   group.add(
     ...marker(path.aPoint, S3_COLORS.path, 'a', ink, 0.07),
     ...marker(path.bPoint, S3_COLORS.path, 'b', ink, 0.07),
@@ -168,7 +179,7 @@ export function createS3Scene(container: HTMLElement, model: S3Model, options: S
   const scene = new THREE.Scene();
   addLights(scene);
   const ink = inkOf(container);
-  const camera = makeCamera(options.camera ?? vec3(4.6, 3.4, 2.6));
+  const camera = makeCamera(options.camera ?? vec3(4.4, -3.6, 2));
   const host = createRendererHost(container, scene, camera, {
     label: options.label,
     lostMessage: options.lostMessage,
@@ -229,7 +240,14 @@ export interface DoubleCoverScene {
   dispose(): void;
 }
 
-/** Two aeroplanes side by side, one turned by q and one by −q: they always look the same. */
+/** Half the extent (world units) of one aeroplane with its label, across and along the pair. */
+const PLANE_HALF = 1.45;
+const PLANE_GAP = 1.9;
+
+/**
+ * Two aeroplanes, one turned by q and one by −q: they always look the same. Side by side in a wide
+ * picture, one above the other in a tall one; the field of view is widened until both fit.
+ */
 export function createDoubleCoverScene(
   container: HTMLElement,
   q: Quat,
@@ -239,26 +257,42 @@ export function createDoubleCoverScene(
   addLights(scene);
   const ink = inkOf(container);
   const camera = makeCamera(options.camera ?? vec3(9, 2.2, 3.8));
+  const holders = ['q', '−q'].map((name) => {
+    const holder = new THREE.Group();
+    const plane = makeAirplane(1.1);
+    holder.add(plane, makeAxes(1.25, ink, 0.02));
+    const label = makeLabel(name, ink, 0.45);
+    label.position.set(0, 0, 1.45);
+    holder.add(label);
+    scene.add(holder);
+    return { holder, plane };
+  });
+  const layout = (width: number, height: number) => {
+    const aspect = width / height;
+    const wide = aspect >= 1;
+    holders.forEach(({ holder }, i) => {
+      const offset = (i === 0 ? -1 : 1) * PLANE_GAP;
+      if (wide) holder.position.set(0, offset, 0);
+      else holder.position.set(0, 0, -offset * 0.9);
+    });
+    // extents of the pair: across (screen x) and up (screen y), plus a margin
+    const across = wide ? PLANE_GAP + PLANE_HALF : PLANE_HALF;
+    const up = wide ? PLANE_HALF + 0.35 : PLANE_GAP * 0.9 + PLANE_HALF + 0.35;
+    const distance = camera.position.length();
+    const halfHeight = Math.max(up, across / aspect) * 1.1;
+    camera.fov = THREE.MathUtils.radToDeg(2 * Math.atan(halfHeight / distance));
+    camera.updateProjectionMatrix();
+  };
   const host = createRendererHost(container, scene, camera, {
     label: options.label,
     lostMessage: options.lostMessage,
+    onResize: layout,
   });
   const orbit = attachOrbit(host, camera, options.saveCamera);
-  const planes = [-1.9, 1.9].map((y, i) => {
-    const holder = new THREE.Group();
-    holder.position.set(0, y, 0);
-    const plane = makeAirplane(1.1);
-    holder.add(plane, makeAxes(1.25, ink, 0.02));
-    const label = makeLabel(i === 0 ? 'q' : '−q', ink, 0.5);
-    label.position.set(0, 0, 1.6);
-    holder.add(label);
-    scene.add(holder);
-    return plane;
-  });
   const show = (turn: Quat) => {
-    toThreeQuaternion(turn, planes[0]!.quaternion);
+    toThreeQuaternion(turn, holders[0]!.plane.quaternion);
     // three.js is handed −q as it is: that it draws the same attitude is the double cover at work
-    planes[1]!.quaternion.set(-turn.x, -turn.y, -turn.z, -turn.s);
+    holders[1]!.plane.quaternion.set(-turn.x, -turn.y, -turn.z, -turn.s);
     host.requestRender();
   };
   show(q);

@@ -153,12 +153,13 @@ export function formatQuat(q: Quat, digits = 4): string {
 
 /**
  * The S³ view's defaults: q = ½(1 + i + j + k), 120° about (1, 1, 1) (chapter 5's example), whose −q
- * is still in view at −(1, 1, 1); a path from a = 120° about −z to b = 160° about x, away from q and
- * long enough (85° on S³) for nlerp's uneven speed to show.
+ * is still in view at −(1, 1, 1); a path from a = 170° about x to b = 170° about z. That is nearly the
+ * longest shortest path (89.6° on S³, 90° is the most: beyond it −b is nearer), where nlerp lags
+ * slerp most (by about 4°), and it runs near the unit sphere, where the projection does not shrink it.
  */
 export const DEFAULT_S3 = {
   axis: vec3(1, 1, 1),
   angleDeg: 120,
-  a: quat(0.5, 0, 0, -Math.sqrt(3) / 2),
-  b: quat(Math.cos((80 * Math.PI) / 180), Math.sin((80 * Math.PI) / 180), 0, 0),
+  a: quat(Math.cos((85 * Math.PI) / 180), Math.sin((85 * Math.PI) / 180), 0, 0),
+  b: quat(Math.cos((85 * Math.PI) / 180), 0, 0, Math.sin((85 * Math.PI) / 180)),
 } as const;

@@ -1,6 +1,7 @@
 // The S³ view in real Chromium: it draws, follows q (field → URL → picture → readouts), its links
 // carry q and the path, bad URL values give the notice instead of a crash; and every view's
 // container names its view in `data-view`.
+import { join } from 'node:path';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { VIEWS } from '../../src/ui/url-state';
@@ -84,8 +85,8 @@ describe('S³ view', () => {
     expect(calc.searchParams.get('expr')).toBe('rot((1, 1, 1), 180°)');
     const interpolation = await href(page, 's3-link-interpolation');
     expect(interpolation.searchParams.get('view')).toBe('interpolation');
-    // a = 120° about −z, b = 160° about x: the paper's Euler angles (α about z, γ about x)
-    expect(interpolation.searchParams.get('keys')).toBe('-120,0,0;0,0,160');
+    // a = 170° about x, b = 170° about z: the paper's Euler angles (α about z, γ about x)
+    expect(interpolation.searchParams.get('keys')).toBe('0,0,170;170,0,0');
 
     // the rotation view opened by the link shows the same q
     await page.goto(rotation.href);
@@ -143,30 +144,39 @@ describe('S³ view', () => {
     await expect(text(page, 's3-q')).resolves.toBe('q = [0,5; (0,5; 0,5; 0,5)]');
     expect(errors).toEqual([]);
   });
+});
 
-  it('looks right on a phone and in a small embed, light and dark, German and English', async () => {
-    const shots: [string, string, { width: number; height: number }][] = [
-      ['s3-de-dark-1280', 'view=s3&lang=de&theme=dark', { width: 1280, height: 800 }],
-      ['s3-en-phone', 'view=s3&lang=en', { width: 390, height: 844 }],
-      ['s3-de-dark-phone', 'view=s3&lang=de&theme=dark&angle=40', { width: 390, height: 844 }],
-      ['s3-embed-320-en', 'view=s3&lang=en&embed=1', { width: 320, height: 240 }],
-      ['s3-embed-320-de-dark', 'view=s3&lang=de&embed=1&theme=dark', { width: 320, height: 240 }],
-    ];
-    for (const [name, query, viewport] of shots) {
+// Looked at by us (test-artifacts/): a laptop, a phone, a 320×240 embed, light and dark, de and en.
+const SHOTS: [string, string, { width: number; height: number }][] = [
+  ['s3-de-dark-1280', 'view=s3&lang=de&theme=dark', { width: 1280, height: 800 }],
+  ['s3-en-phone', 'view=s3&lang=en', { width: 390, height: 844 }],
+  ['s3-de-dark-phone', 'view=s3&lang=de&theme=dark&angle=40', { width: 390, height: 844 }],
+  ['s3-embed-320-en', 'view=s3&lang=en&embed=1', { width: 320, height: 240 }],
+  ['s3-embed-320-de-dark', 'view=s3&lang=de&embed=1&theme=dark', { width: 320, height: 240 }],
+];
+
+describe('S³ view on other screens', () => {
+  it.each(SHOTS)(
+    '%s: drawn, no sideways scroll (an embed: no scroll at all)',
+    async (name, query, viewport) => {
       const { page, errors } = await open(query, { viewport });
       await waitForDrawnCanvas(page, S3_CANVAS, { minColors: 20 });
-      // no sideways scroll, and in an embed no scroll at all
       const overflow = await page.evaluate(() => ({
         x: document.documentElement.scrollWidth - document.documentElement.clientWidth,
         y: document.documentElement.scrollHeight - document.documentElement.clientHeight,
       }));
-      expect(overflow.x, name).toBeLessThanOrEqual(0);
-      if (query.includes('embed=1')) expect(overflow.y, name).toBeLessThanOrEqual(0);
+      expect(overflow.x).toBeLessThanOrEqual(0);
+      if (query.includes('embed=1')) expect(overflow.y).toBeLessThanOrEqual(0);
       await saveScreenshot(page, name);
-      expect(errors, name).toEqual([]);
-      await page.context().close();
-    }
-  });
+      // the whole page too, to see the panel and the guide under the picture
+      if (!query.includes('embed=1'))
+        await page.screenshot({
+          path: join(process.cwd(), 'test-artifacts', `${name}-full.png`),
+          fullPage: true,
+        });
+      expect(errors).toEqual([]);
+    },
+  );
 });
 
 describe('every view', () => {

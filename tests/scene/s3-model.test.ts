@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { createVec3, cross, dotVec3, lengthVec3, quat, subVec3, vec3 } from '../../src/math';
 import type { Quat, Vec3 } from '../../src/math';
+import { slerp } from '../../src/math';
 import {
   POINT_RADIUS,
   TICKS,
@@ -251,6 +252,29 @@ describe('slerp and nlerp on the projected sphere', () => {
     expectQuatClose(path.end, b);
     expectVec3Close(path.slerpTicks[TICKS]!, stereographic(b)!);
     expectVec3Close(path.minusBPoint.at!, stereographic(b)!);
+  });
+
+  it('have their sides across the path, in the plane of its circle', () => {
+    const path = interpolationPath(a, b);
+    const image = (t: number) => stereographic(slerp(a, b, t))!;
+    const normal = cross(subVec3(image(0.5), image(0)), subVec3(image(1), image(0)));
+    for (let k = 0; k <= TICKS; k++) {
+      const t = k / TICKS;
+      const tangent = subVec3(image(Math.min(1, t + 1e-6)), image(Math.max(0, t - 1e-6)));
+      const side = path.slerpSides[k]!;
+      expectClose(lengthVec3(side), 1, 1e-12);
+      expect(Math.abs(dotVec3(side, tangent)) / lengthVec3(tangent)).toBeLessThan(1e-5);
+      expect(Math.abs(dotVec3(side, normal)) / lengthVec3(normal)).toBeLessThan(1e-9);
+      expectClose(lengthVec3(path.nlerpSides[k]!), 1, 1e-12);
+    }
+  });
+
+  it('on a line through the origin (a and b turns about one axis) have one fixed side', () => {
+    const path = interpolationPath(turn(vec3(0, 1, 0), 0.4), turn(vec3(0, 1, 0), 2));
+    const side = path.slerpSides[3]!;
+    expect(Math.abs(side.y)).toBeLessThan(1e-9);
+    expectClose(lengthVec3(side), 1, 1e-12);
+    for (const s of path.nlerpSides) expectVec3Close(s!, side);
   });
 
   it('moving points (per frame) agree with the ticks', () => {
