@@ -1,6 +1,7 @@
 // What the app shell gives every view and gets back. A view owns its container's contents; its
 // settings live in the URL (so a reload, a shared link or a slide shows the same thing), which the
-// shell reads into `params` and writes back through `setParams`.
+// shell reads into `params` and writes back through `setParams`. The shell marks the container with
+// `data-view` set to the view's `?view=` name (for styles and tests), so a view need not.
 import type { Lang } from '../i18n/lang';
 import type { ParamChanges } from './url-state';
 

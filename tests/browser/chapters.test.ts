@@ -128,7 +128,9 @@ describe('chapters', () => {
         for (const u of nav) expect(u.searchParams.get('lang')).toBe(lang);
         // Scene links open their view in the same language.
         for (const u of await hrefs(page, '[data-testid="scene-link"]')) {
-          expect(['rotation', 'gimbal', 'interpolation', 'hamilton']).toContain(u.searchParams.get('view'));
+          expect(['rotation', 'gimbal', 'interpolation', 'hamilton', 's3']).toContain(
+            u.searchParams.get('view'),
+          );
           expect(u.searchParams.get('lang')).toBe(lang);
         }
         if (chapter === 3) {

@@ -79,6 +79,7 @@ describe('chapter structure', () => {
       gimbal: ['alpha', 'beta', 'gamma', 'cam'],
       interpolation: ['keys', 't', 'play', 'dur', 'cam'],
       hamilton: ['a', 'b'],
+      s3: ['axis', 'angle', 'a', 'b', 'cam', 'qcam'],
     };
     const scenes = blocks.flatMap((b) => (b.type === 'scene' ? [b] : []));
     expect(scenes.map((s) => s.view)).toEqual(
@@ -89,6 +90,11 @@ describe('chapter structure', () => {
     }
     const p33 = scenes.find((s) => s.params.point === '0,2,6');
     expect(p33?.params).toEqual({ axis: '0,0,-1', angle: '60', point: '0,2,6' });
+    // chapter 5 shows q and −q of its example, 90° about z, on S³
+    expect(scenes.filter((s) => s.view === 's3').map((s) => s.params)).toContainEqual({
+      axis: '0,0,1',
+      angle: '90',
+    });
   });
 });
 

@@ -59,6 +59,14 @@ export const chapter5: Chapter = {
           en: 'Halfway between no rotation and 90° about z: 45° about z.',
         }),
         scene(
+          's3',
+          { a: '1,0,0,0', b: '0.7071,0,0,0.7071' },
+          {
+            de: 'Dasselbe Beispiel auf der 3-Sphäre S³: Slerp und Nlerp von 1 nach 90° um z, auf demselben Großkreis, mit Marken bei t = 0; 0,1; …; 1.',
+            en: 'The same example on the 3-sphere S³: slerp and nlerp from 1 to 90° about z, on the same great circle, with ticks at t = 0, 0.1, …, 1.',
+          },
+        ),
+        scene(
           'interpolation',
           {},
           {
@@ -88,6 +96,18 @@ export const chapter5: Chapter = {
           de: '−q dreht genauso wie q: (0, 2, 6) geht auf (−2, 0, 6).',
           en: '−q turns just like q: (0, 2, 6) goes to (−2, 0, 6).',
         }),
+        paragraph(
+          r`Sehen kann man das auf der 3-Sphäre $S^3$, der Kugel der Einheitsquaternionen im vierdimensionalen Raum. Die stereografische Projektion $w + xi + yj + zk \mapsto (x, y, z)/(1 + w)$ bringt sie in unseren Raum: $1$ liegt im Ursprung, $-1$ im Unendlichen, und $-q$ liegt $q$ gegenüber, durch den Ursprung hindurch. Das Flugzeug daneben drehen beide gleich.`,
+          r`This can be seen on the 3-sphere $S^3$, the sphere of unit quaternions in four-dimensional space. Stereographic projection $w + xi + yj + zk \mapsto (x, y, z)/(1 + w)$ brings it into our space: $1$ lies at the origin, $-1$ at infinity, and $-q$ lies opposite $q$, through the origin. Both turn the aeroplane beside it alike.`,
+        ),
+        scene(
+          's3',
+          { axis: '0,0,1', angle: '90' },
+          {
+            de: 'q = rot((0, 0, 1), 90°) und −q als zwei Punkte von S³, und das Flugzeug, das beide gleich drehen.',
+            en: 'q = rot((0, 0, 1), 90°) and −q as two points of S³, and the aeroplane both turn alike.',
+          },
+        ),
         paragraph(
           r`Grafikhardware rechnet mit Matrizen. Die Grafik-Pipeline fasst Drehung, Verschiebung und Projektion in 4×4-Matrizen zusammen, und um viele Punkte zu drehen, ist eine Matrix auch schneller: 9 Multiplikationen und 6 Additionen pro Punkt, deutlich weniger als $q\,p\,q^*$ als zwei Quaternionenprodukte. Man braucht also Umrechnungen: von der Quaternion zur Matrix mit der Formel aus 3.4, und manchmal zurück.`,
           r`Graphics hardware computes with matrices. The graphics pipeline combines rotation, translation and projection in 4×4 matrices, and for turning many points a matrix is faster too: 9 multiplications and 6 additions per point, far fewer than $q\,p\,q^*$ as two quaternion products. So conversions are needed: from quaternion to matrix with the formula of 3.4, and sometimes back.`,

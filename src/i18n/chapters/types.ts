@@ -8,7 +8,7 @@ import type { Bilingual } from '../lang';
 export type Inline = { readonly text: Bilingual } | { readonly math: string };
 
 /** The scene views a chapter can open, with their URL parameters (src/ui/url-state.ts). */
-export type SceneViewName = 'rotation' | 'gimbal' | 'interpolation' | 'hamilton';
+export type SceneViewName = 'rotation' | 'gimbal' | 'interpolation' | 'hamilton' | 's3';
 
 export interface ParagraphBlock {
   readonly type: 'paragraph';
