@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { vec3 } from '../../src/math';
+import { quat, vec3 } from '../../src/math';
 import { DEFAULT_KEYS } from '../../src/scene/view-params';
 import {
   DEFAULT_STATE,
@@ -19,6 +19,8 @@ import {
   rejectedParams,
   rotationChanges,
   rotationViewParams,
+  readS3Params,
+  s3Changes,
   stateChanges,
   writeState,
   type AppState,
@@ -201,6 +203,8 @@ describe('rejectedParams: what a view could not use as given', () => {
     expect(names('interpolation', 'keys=0,0,0;90,0,0&t=0.5&dur=0.5')).toEqual([]);
     expect(names('hamilton', 'a=-k&b=1')).toEqual([]);
     expect(names('calc', 'expr=1e308')).toEqual([]);
+    // a and b of any finite size are normalised, as the view says: used as given
+    expect(names('s3', 'axis=1,1,1&angle=-720&a=1e200,0,0,1e200&b=0,0,0,-2e-300&cam=1,2,3')).toEqual([]);
   });
 
   it.each([
@@ -212,6 +216,12 @@ describe('rejectedParams: what a view could not use as given', () => {
     ['interpolation', 'keys=0,0,0;1e308,1e308,1e308&t=2&dur=1e308', ['keys', 't', 'dur']],
     ['interpolation', 'keys=0,0,0', ['keys']],
     ['hamilton', 'a=x&b=--i', ['a', 'b']],
+    [
+      's3',
+      'axis=0,0,0&angle=Infinity&a=0,0,0,0&b=1,2,3&cam=0,0,0&qcam=x',
+      ['axis', 'angle', 'a', 'b', 'cam', 'qcam'],
+    ],
+    ['s3', 'a=1,0,0,NaN&b=0x1,0,0,0', ['a', 'b']],
   ] as const)('%s ?%s names %j', (view, query, expected) => {
     expect(names(view, query)).toEqual(expected);
   });
@@ -222,5 +232,29 @@ describe('rejectedParams: what a view could not use as given', () => {
     expect(readInterpolationParams(q('keys=0,0,0;1e308,1e308,1e308&t=-Infinity')).keys).toEqual(DEFAULT_KEYS);
     expect(readCamera(q('cam=1e308,1e308,1e308'))).toBeNull();
     expect(readQuatCamera(q('qcam=0,0,0'))).toBeNull();
+  });
+});
+
+describe('the S³ view', () => {
+  it('reads q as axis and angle and the path ends normalised, w first', () => {
+    const s = readS3Params(q('axis=0,0,2&angle=90&a=2,0,0,0&b=0,3,0,4'));
+    expect(s.axis).toEqual(vec3(0, 0, 2));
+    expect(s.angleDeg).toBe(90);
+    expect(s.a).toEqual(quat(1, 0, 0, 0));
+    // (0, 3, 0, 4)/5, computed by hand
+    expect(s.b.s).toBe(0);
+    expect(s.b.x).toBeCloseTo(0.6, 15);
+    expect(s.b.z).toBeCloseTo(0.8, 15);
+    // 1e200 would overflow when squared: scaled first
+    const big = readS3Params(q('a=1e200,0,0,1e200')).a;
+    expect(big.s).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(big.z).toBeCloseTo(Math.SQRT1_2, 15);
+  });
+
+  it('falls back to the defaults for what it cannot use, and writes what it reads', () => {
+    const fallback = readS3Params(q('axis=0,0,0&angle=abc&a=0,0,0,0&b=1,2,3'));
+    expect(fallback).toEqual(readS3Params(q('')));
+    const changes = s3Changes(readS3Params(q('axis=1,1,1&angle=120&a=1,0,0,0&b=0,0,0,1')));
+    expect(changes).toEqual({ axis: '1,1,1', angle: '120', a: '1,0,0,0', b: '0,0,0,1' });
   });
 });
