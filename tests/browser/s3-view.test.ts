@@ -24,7 +24,9 @@ afterEach(async () => {
 
 async function open(query: string, options: Parameters<typeof openPage>[2] = {}) {
   const opened = await openPage(chromium.browser, `/?${query}`, options);
-  await opened.page.waitForSelector('main .view > *', { state: 'attached' });
+  // generous: seven of us share two cores, and the view's chunk loads three.js first
+  await opened.page.waitForSelector('main .view > *', { state: 'attached', timeout: 30_000 });
+  if (query.includes('view=s3')) await opened.page.waitForSelector(S3_CANVAS, { timeout: 30_000 });
   return opened;
 }
 
@@ -113,9 +115,8 @@ describe('S³ view', () => {
 
   it('a path typed into a and b reaches the URL normalised; a zero b is refused with a message', async () => {
     const { page, errors } = await open('view=s3&lang=en');
-    await page.getByTestId('b-w').fill('0');
-    await page.getByTestId('b-x').fill('0');
     await page.getByTestId('b-y').fill('2');
+    for (const c of ['w', 'x', 'z']) await page.getByTestId(`b-${c}`).fill('0');
     await waitForUrlParam(page, 'b', '0,0,1,0');
     await page.getByTestId('b-y').fill('0');
     await expect(page.locator('.panel .field-error', { hasText: 'zero quaternion' }).count()).resolves.toBe(
