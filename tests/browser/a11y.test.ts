@@ -30,6 +30,7 @@ const VIEWS = [
   ['gimbal', 'beta=90'],
   ['interpolation', ''],
   ['hamilton', ''],
+  ['s3', ''],
   ['chapter-2', ''],
   ['chapter-3', ''],
   ['chapter-4', ''],
