@@ -237,6 +237,7 @@ describe('embedded views at slide sizes', () => {
     ['gimbal', 'view=gimbal', 'canvas'],
     ['interpolation', 'view=interpolation&play=0', 'canvas'],
     ['hamilton', 'view=hamilton&a=i&b=j', '[data-testid="hamilton-product"]:not(:empty)'],
+    ['s3', 'view=s3', 'canvas'],
   ] as const)(
     '%s: the picture first, the controls in reach',
     async (name, query, ready) => {
