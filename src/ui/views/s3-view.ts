@@ -297,7 +297,8 @@ export const mountS3View: MountView = (container, context) => {
         {},
         h('div', { class: 's3-scenes' }, box, scene ? planeBox : null),
         embedded ? null : h('p', { class: 'scene-caption' }, s.planeCaption[lang]),
-        legend(lang),
+        // an embed gives the frame to the pictures: the slide says what the colours mean
+        embedded ? null : legend(lang),
         embedded ? null : guide(lang),
       ),
       panel: [
