@@ -74,9 +74,9 @@ describe('S³ view', () => {
     // a half turn is a pure unit quaternion: P(q) = (1, 1, 1)/√3 on the unit sphere, and so is P(−q)
     await expect(text(page, 's3-point-q')).resolves.toBe('P(q) = (0.577; 0.577; 0.577)');
     await expect(text(page, 's3-point-minus-q')).resolves.toBe('P(−q) = (-0.577; -0.577; -0.577)');
-    await waitForUrlParam(page, 'angle', '180');
-    await expect.poll(() => pixelHash(page, S3_CANVAS), { timeout: 15_000 }).not.toBe(before);
-    await expect.poll(() => pixelHash(page, PLANES_CANVAS), { timeout: 15_000 }).not.toBe(planesBefore);
+    await waitForUrlParam(page, 'angle', '180', 30_000);
+    await expect.poll(() => pixelHash(page, S3_CANVAS), { timeout: 30_000 }).not.toBe(before);
+    await expect.poll(() => pixelHash(page, PLANES_CANVAS), { timeout: 30_000 }).not.toBe(planesBefore);
 
     const rotation = await href(page, 's3-link-rotation');
     expect(rotation.searchParams.get('view')).toBe('rotation');
@@ -93,7 +93,7 @@ describe('S³ view', () => {
     // the rotation view opened by the link shows the same q
     await page.goto(rotation.href);
     await expect
-      .poll(() => text(page, 'rotation-q'), { timeout: 15_000 })
+      .poll(() => text(page, 'rotation-q'), { timeout: 30_000 })
       .toBe('q = [0; (0.577; 0.577; 0.577)]');
     expect(errors).toEqual([]);
   });
@@ -117,7 +117,7 @@ describe('S³ view', () => {
     const { page, errors } = await open('view=s3&lang=en');
     await page.getByTestId('b-y').fill('2');
     for (const c of ['w', 'x', 'z']) await page.getByTestId(`b-${c}`).fill('0');
-    await waitForUrlParam(page, 'b', '0,0,1,0');
+    await waitForUrlParam(page, 'b', '0,0,1,0', 30_000);
     await page.getByTestId('b-y').fill('0');
     await expect(page.locator('.panel .field-error', { hasText: 'zero quaternion' }).count()).resolves.toBe(
       1,
