@@ -12,6 +12,7 @@ export const viewTitles = {
   'chapter-4': { de: '4 Gimbal Lock', en: '4 Gimbal lock' },
   'chapter-5': { de: '5 Vor- und Nachteile', en: '5 Advantages and disadvantages' },
   check: { de: 'Rechnung prüfen', en: 'Check my working' },
+  s3: { de: 'S³', en: 'S³' },
 } satisfies Record<string, Bilingual>;
 
 export const shell = {

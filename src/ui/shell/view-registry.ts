@@ -16,6 +16,7 @@ const loaders: Record<ViewName, () => Promise<MountView>> = {
   'chapter-4': chapter,
   'chapter-5': chapter,
   check: () => import('../check/check-view').then((m) => m.mountCheckView),
+  s3: () => import('../views/s3-view').then((m) => m.mountS3View),
 };
 
 export function loadView(view: ViewName): Promise<MountView> {

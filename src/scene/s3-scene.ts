@@ -1,0 +1,308 @@
+/**
+ * The S³ scenes: the unit quaternions by stereographic projection (q, −q, their great circles, the
+ * unit sphere of the half turns, the path from a to b with slerp's and nlerp's ticks), and beside it
+ * the aeroplane turned by q and by −q. Every position comes from the S³ model (src/math); this file
+ * only draws, on demand (the renderer host draws when asked or while "Play" runs).
+ */
+import * as THREE from 'three';
+import { addVec3, createVec3, scaleVec3, vec3 } from '../math';
+import type { Quat, Vec3 } from '../math';
+import { createRendererHost, type RendererHost } from './renderer-host';
+import { VIEW_RADIUS, movingPointsTo, type DrawnPoint, type S3Model } from './s3-model';
+import {
+  COLORS,
+  addLights,
+  attachOrbit,
+  disposeTree,
+  makeAirplane,
+  makeAxes,
+  makeCamera,
+  makeLabel,
+  makeTube,
+  material,
+  textColor,
+} from './scene-kit';
+import { METHOD_COLORS } from './interpolation-scene';
+import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
+
+/** Colours of the S³ scene, shared with the view's legend. */
+export const S3_COLORS = {
+  q: COLORS.highlight,
+  minusQ: 0xc026d3,
+  axisCircle: 0x0d9488,
+  sphere: 0x60a5fa,
+  path: 0x64748b,
+  slerp: METHOD_COLORS.slerp,
+  nlerp: METHOD_COLORS.nlerp,
+} as const;
+
+export interface S3SceneOptions {
+  readonly label: string;
+  readonly lostMessage: string;
+  readonly camera: Vec3 | null;
+  readonly saveCamera: (cam: string) => void;
+}
+
+export interface S3Scene {
+  readonly host: RendererHost;
+  update(model: S3Model): void;
+  /** Shows slerp's and nlerp's moving points at t ∈ [0, 1] (the "Play" animation); null hides them. */
+  showMoving(t: number | null): void;
+  dispose(): void;
+}
+
+const AXIS_LENGTH = 2.4;
+const LABEL_HEIGHT = 0.22;
+/** How far a tick stands off the path. */
+const TICK_LENGTH = 0.1;
+
+/**
+ * The page's text colour for the labels (light on dark in the dark theme). A view builds its scenes
+ * before it puts them into the page, and a detached element has no computed colour: then the body's.
+ */
+function inkOf(container: HTMLElement): string {
+  return textColor(container.isConnected ? container : document.body);
+}
+const sphereGeometry = () => new THREE.SphereGeometry(1, 24, 16);
+
+/** A point marker with a label; a point beyond the drawn region is a wire ring-like ball. */
+function marker(point: DrawnPoint, color: number, name: string, ink: string, size = 0.09): THREE.Object3D[] {
+  if (!point.at) return [];
+  const mesh = new THREE.Mesh(
+    sphereGeometry(),
+    point.clamped ? new THREE.MeshBasicMaterial({ color, wireframe: true }) : material(color),
+  );
+  mesh.scale.setScalar(point.clamped ? size * 1.6 : size);
+  toThreeVector3(point.at, mesh.position);
+  const label = makeLabel(point.clamped ? `${name} ⋯` : name, ink, LABEL_HEIGHT);
+  toThreeVector3(addVec3(point.at, vec3(0, 0, 0.2)), label.position);
+  return [mesh, label];
+}
+
+/** The unit sphere (translucent) with its three great circles in the coordinate planes. */
+function unitSphere(): THREE.Group {
+  const group = new THREE.Group();
+  const shell = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 48, 32),
+    material(S3_COLORS.sphere, { transparent: true, opacity: 0.12, depthWrite: false }),
+  );
+  group.add(shell);
+  const ring = (f: (c: number, s: number) => Vec3) =>
+    makeTube(
+      Array.from({ length: 97 }, (_, i) => f(Math.cos((i / 48) * Math.PI), Math.sin((i / 48) * Math.PI))),
+      S3_COLORS.sphere,
+      0.006,
+      0.5,
+    );
+  group.add(
+    ring((c, s) => vec3(c, s, 0)),
+    ring((c, s) => vec3(c, 0, s)),
+    ring((c, s) => vec3(0, c, s)),
+  );
+  return group;
+}
+
+/** Labels of the fixed points: 1 at the origin, i, j, k on the unit sphere. */
+function fixedLabels(ink: string): THREE.Object3D[] {
+  const at = (text: string, p: Vec3) => {
+    const label = makeLabel(text, ink, LABEL_HEIGHT * 0.9);
+    toThreeVector3(p, label.position);
+    return label;
+  };
+  const dot = (p: Vec3) => {
+    const mesh = new THREE.Mesh(sphereGeometry(), material(S3_COLORS.sphere));
+    mesh.scale.setScalar(0.04);
+    toThreeVector3(p, mesh.position);
+    return mesh;
+  };
+  const units: [string, Vec3][] = [
+    ['i', vec3(1, 0, 0)],
+    ['j', vec3(0, 1, 0)],
+    ['k', vec3(0, 0, 1)],
+  ];
+  return [
+    at('1', vec3(0.12, 0.12, -0.18)),
+    ...units.flatMap(([name, p]) => [dot(p), at(name, addVec3(p, vec3(0.1, 0.1, 0.15)))]),
+  ];
+}
+
+/** Everything that depends on the model: q, −q, their circles, the path and its ticks. */
+function buildDynamic(m: S3Model, ink: string): THREE.Group {
+  const group = new THREE.Group();
+  // The great circle through 1, q, −1, −q (the turns about n̂) projects to the line along n̂.
+  group.add(
+    makeTube([scaleVec3(m.axis, -VIEW_RADIUS), scaleVec3(m.axis, VIEW_RADIUS)], S3_COLORS.axisCircle, 0.018),
+  );
+  const nLabel = makeLabel('n', ink, LABEL_HEIGHT);
+  toThreeVector3(scaleVec3(m.axis, AXIS_LENGTH * 1.05), nLabel.position);
+  group.add(nLabel);
+  const bodyColor = { x: COLORS.x, y: COLORS.y, z: COLORS.z };
+  for (const circle of m.bodyCircles) {
+    for (const run of circle.runs) group.add(makeTube(run, bodyColor[circle.axis], 0.01, 0.55));
+  }
+  group.add(
+    ...marker(m.qPoint, S3_COLORS.q, 'q', ink, 0.1),
+    ...marker(m.minusQPoint, S3_COLORS.minusQ, '−q', ink, 0.1),
+  );
+
+  const path = m.path;
+  for (const run of path.runs) group.add(makeTube(run, S3_COLORS.path, 0.012, 0.8));
+  // Ruler ticks: slerp's on the outer side of the path, nlerp's on the inner side.
+  const ball = sphereGeometry();
+  const octahedron = new THREE.OctahedronGeometry(1);
+  const tick = (
+    p: Vec3 | null,
+    side: Vec3 | null,
+    sign: number,
+    color: number,
+    shape: THREE.BufferGeometry,
+  ) => {
+    if (!p || !side) return;
+    const end = addVec3(p, scaleVec3(side, sign * TICK_LENGTH));
+    group.add(makeTube([p, end], color, 0.006));
+    const mesh = new THREE.Mesh(shape, material(color));
+    mesh.scale.setScalar(0.03);
+    toThreeVector3(end, mesh.position);
+    group.add(mesh);
+  };
+  path.slerpTicks.forEach((p, k) => tick(p, path.slerpSides[k]!, 1, S3_COLORS.slerp, ball));
+  path.nlerpTicks.forEach((p, k) => tick(p, path.nlerpSides[k]!, -1, S3_COLORS.nlerp, octahedron));
+  group.add(
+    ...marker(path.aPoint, S3_COLORS.path, 'a', ink, 0.07),
+    ...marker(path.bPoint, S3_COLORS.path, 'b', ink, 0.07),
+  );
+  if (path.flipped) group.add(...marker(path.minusBPoint, S3_COLORS.path, '−b', ink, 0.07));
+  return group;
+}
+
+export function createS3Scene(container: HTMLElement, model: S3Model, options: S3SceneOptions): S3Scene {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const ink = inkOf(container);
+  const camera = makeCamera(options.camera ?? vec3(4.4, -3.6, 2));
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera);
+  scene.add(makeAxes(AXIS_LENGTH, ink, 0.018), unitSphere(), ...fixedLabels(ink));
+
+  let dynamic = buildDynamic(model, ink);
+  scene.add(dynamic);
+  let current = model;
+  // The moving points of "Play", positioned every frame from reused vectors (no allocation).
+  const movingSlerp = new THREE.Mesh(sphereGeometry(), material(S3_COLORS.slerp, { emissive: 0x102a66 }));
+  const movingNlerp = new THREE.Mesh(
+    new THREE.OctahedronGeometry(1),
+    material(S3_COLORS.nlerp, { emissive: 0x552a00 }),
+  );
+  movingSlerp.scale.setScalar(0.1);
+  movingNlerp.scale.setScalar(0.09);
+  movingSlerp.visible = movingNlerp.visible = false;
+  scene.add(movingSlerp, movingNlerp);
+  const slerpAt = createVec3();
+  const nlerpAt = createVec3();
+
+  return {
+    host,
+    update(m) {
+      current = m;
+      scene.remove(dynamic);
+      disposeTree(dynamic);
+      dynamic = buildDynamic(m, ink);
+      scene.add(dynamic);
+      host.requestRender();
+    },
+    showMoving(t) {
+      if (t === null) {
+        movingSlerp.visible = movingNlerp.visible = false;
+      } else {
+        const shown = movingPointsTo(slerpAt, nlerpAt, current.path.a, current.path.b, t);
+        movingSlerp.visible = shown.slerp;
+        movingNlerp.visible = shown.nlerp;
+        toThreeVector3(slerpAt, movingSlerp.position);
+        toThreeVector3(nlerpAt, movingNlerp.position);
+      }
+      host.requestRender();
+    },
+    dispose() {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
+    },
+  };
+}
+
+export interface DoubleCoverScene {
+  readonly host: RendererHost;
+  /** Turns the left aeroplane by q and the right one by −q. */
+  update(q: Quat): void;
+  dispose(): void;
+}
+
+/** Half the extent (world units) of one aeroplane with its label, across and along the pair. */
+const PLANE_HALF = 1.45;
+const PLANE_GAP = 1.9;
+
+/**
+ * Two aeroplanes, one turned by q and one by −q: they always look the same. Side by side in a wide
+ * picture, one above the other in a tall one; the field of view is widened until both fit.
+ */
+export function createDoubleCoverScene(
+  container: HTMLElement,
+  q: Quat,
+  options: S3SceneOptions,
+): DoubleCoverScene {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const ink = inkOf(container);
+  const camera = makeCamera(options.camera ?? vec3(9, 2.2, 3.8));
+  const holders = ['q', '−q'].map((name) => {
+    const holder = new THREE.Group();
+    const plane = makeAirplane(1.1);
+    holder.add(plane, makeAxes(1.25, ink, 0.02));
+    const label = makeLabel(name, ink, 0.45);
+    label.position.set(0, 0, 1.45);
+    holder.add(label);
+    scene.add(holder);
+    return { holder, plane };
+  });
+  const layout = (width: number, height: number) => {
+    const aspect = width / height;
+    const wide = aspect >= 1;
+    holders.forEach(({ holder }, i) => {
+      const offset = (i === 0 ? -1 : 1) * PLANE_GAP;
+      if (wide) holder.position.set(0, offset, 0);
+      else holder.position.set(0, 0, -offset * 0.9);
+    });
+    // extents of the pair: across (screen x) and up (screen y), plus a margin
+    const across = wide ? PLANE_GAP + PLANE_HALF : PLANE_HALF;
+    const up = wide ? PLANE_HALF + 0.35 : PLANE_GAP * 0.9 + PLANE_HALF + 0.35;
+    const distance = camera.position.length();
+    const halfHeight = Math.max(up, across / aspect) * 1.1;
+    camera.fov = THREE.MathUtils.radToDeg(2 * Math.atan(halfHeight / distance));
+    camera.updateProjectionMatrix();
+  };
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+    onResize: layout,
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera);
+  const show = (turn: Quat) => {
+    toThreeQuaternion(turn, holders[0]!.plane.quaternion);
+    // three.js is handed −q as it is: that it draws the same attitude is the double cover at work
+    holders[1]!.plane.quaternion.set(-turn.x, -turn.y, -turn.z, -turn.s);
+    host.requestRender();
+  };
+  show(q);
+  return {
+    host,
+    update: show,
+    dispose() {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
+    },
+  };
+}
