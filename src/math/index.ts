@@ -116,5 +116,7 @@ export {
   squadSpline,
 } from './interpolate';
 export type { SquadSpline } from './interpolate';
+export { arcballPoint, arcballRotation, frameTurnToWorld } from './arcball';
+export type { Frame } from './arcball';
 export { randomUnit } from './random';
 export type { RandomSource } from './random';

@@ -10,10 +10,12 @@ import {
   fromAxisAngle,
   lengthVec3,
   normalizeVec3,
+  radToDeg,
   rotateVector,
   scaleVec3,
   slerp,
   subVec3,
+  toAxisAngle,
 } from '../math';
 import type { Quat, Vec3 } from '../math';
 
@@ -70,4 +72,19 @@ export function arcPoints(model: RotationModel, segments = 64, upTo = 1): Vec3[]
     points.push(rotateVector(turnAt(model, (i / segments) * upTo), model.point));
   }
   return points;
+}
+
+/**
+ * The axis and angle (degrees) of the unit quaternion q for the view's fields, with the axis on the
+ * side of `previous`: a drag turns q continuously, and the fields should not flip from (n̂, θ) to
+ * (−n̂, −θ), the same turn, on the way. The identity (and −1, the turn by 360°) keeps `previous`.
+ * The angle lies in [−360°, 360°], and fromAxisAngle(axis, angle) gives back exactly q.
+ */
+export function axisAngleNear(q: Quat, previous: Vec3): { axis: Vec3; angleDeg: number } {
+  const { axis, angle } = toAxisAngle(q);
+  const angleDeg = radToDeg(angle);
+  if (Math.hypot(q.x, q.y, q.z) < 1e-12) return { axis: previous, angleDeg };
+  return dotVec3(axis, previous) < 0
+    ? { axis: scaleVec3(axis, -1), angleDeg: -angleDeg }
+    : { axis, angleDeg };
 }

@@ -18,6 +18,7 @@ import {
 import type { Vec3 } from '../math';
 import { arcPoints, turnAt, type RotationModel } from './rotation-model';
 import { createRendererHost, type RendererHost } from './renderer-host';
+import { attachRotationDrag, type RotationDragCallbacks } from './rotation-drag';
 import {
   COLORS,
   addLights,
@@ -42,6 +43,8 @@ export interface RotationSceneOptions {
   readonly saveCamera: (cam: string) => void;
   /** Formats the angle label, e.g. "60°". */
   readonly formatAngle: (degrees: number) => string;
+  /** Direct manipulation: dragging the arcball, p or the axis' tip reports here (none: no dragging). */
+  readonly drag?: RotationDragCallbacks;
 }
 
 export interface RotationScene {
@@ -54,6 +57,11 @@ export interface RotationScene {
 }
 
 const AXIS_LENGTH = 7;
+
+/** How far the axis line reaches: past the axes and past p. */
+function axisReach(m: RotationModel): number {
+  return Math.max(AXIS_LENGTH, lengthVec3(m.point) * 1.15);
+}
 
 export function createRotationScene(
   container: HTMLElement,
@@ -82,6 +90,12 @@ export function createRotationScene(
   // The arc travelled so far while playing: the whole arc, shown up to t by its draw range.
   let traced = new THREE.Mesh();
   let current = model;
+  const drag = options.drag
+    ? attachRotationDrag(host, camera, options.drag, {
+        model: () => current,
+        reach: () => axisReach(current),
+      })
+    : null;
 
   const point = (p: Vec3, color: number, name: string) => {
     const mesh = new THREE.Mesh(sphere, material(color));
@@ -96,7 +110,7 @@ export function createRotationScene(
     scene.remove(dynamic);
     disposeTree(dynamic);
     dynamic = new THREE.Group();
-    const reach = Math.max(AXIS_LENGTH, lengthVec3(m.point) * 1.15);
+    const reach = axisReach(m);
     // The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand).
     dynamic.add(makeArrow(scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach), COLORS.axis, 0.045));
     const nLabel = makeLabel('n', ink, 0.55);
@@ -127,6 +141,7 @@ export function createRotationScene(
   };
 
   build(model);
+  drag?.update(model);
   const movingAt = createVec3(); // the moving point's position, reused every frame
   return {
     host,
@@ -135,6 +150,7 @@ export function createRotationScene(
       moving.visible = false;
       traced.visible = false;
       build(m);
+      drag?.update(m);
       host.requestRender();
     },
     showTurn(t) {
@@ -147,6 +163,7 @@ export function createRotationScene(
       host.requestRender();
     },
     dispose() {
+      drag?.dispose();
       orbit.dispose();
       host.dispose();
       disposeTree(scene);

@@ -1,8 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { cross, dotVec3, lengthVec3, normalizeVec3, subVec3, vec3 } from '../../src/math';
+import { cross, dotVec3, lengthVec3, normalizeVec3, quat, subVec3, vec3 } from '../../src/math';
 import type { Vec3 } from '../../src/math';
-import { arcPoints, rotationModel, turnAt } from '../../src/scene/rotation-model';
+import { arcPoints, axisAngleNear, rotationModel, turnAt } from '../../src/scene/rotation-model';
 
 const close = (a: number, b: number, eps = 1e-9) => Math.abs(a - b) <= eps * Math.max(1, Math.abs(a));
 const expectVecClose = (a: Vec3, b: Vec3, eps = 1e-9) =>
@@ -73,5 +73,58 @@ describe('rotation model', () => {
     // and turnAt(1) is still the full turn q (up to sign)
     const q = turnAt(m, 1);
     expect(Math.abs(Math.abs(q.s) - Math.abs(m.q.s))).toBeLessThan(1e-12);
+  });
+});
+
+describe('axisAngleNear (the fields after a drag)', () => {
+  const unitQuat = fc
+    .tuple(
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+    )
+    .filter(([s, x, y, z]) => Math.hypot(s, x, y, z) > 0.1 && Math.hypot(x, y, z) > 1e-6)
+    .map(([s, x, y, z]) => {
+      const n = Math.hypot(s, x, y, z);
+      return quat(s / n, x / n, y / n, z / n);
+    });
+  const direction = fc
+    .tuple(
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+    )
+    .filter(([x, y, z]) => Math.hypot(x, y, z) > 0.1)
+    .map(([x, y, z]) => normalizeVec3(vec3(x, y, z)));
+
+  it('gives back exactly q (not −q), with the axis on the side of the previous one', () => {
+    fc.assert(
+      fc.property(unitQuat, direction, (q, previous) => {
+        const { axis, angleDeg } = axisAngleNear(q, previous);
+        expect(dotVec3(axis, previous)).toBeGreaterThanOrEqual(0);
+        expect(Math.abs(angleDeg)).toBeLessThanOrEqual(360);
+        // by hand: [cos(θ/2), sin(θ/2)·n̂]
+        const half = (angleDeg * Math.PI) / 360;
+        expect(close(Math.cos(half), q.s, 1e-9)).toBe(true);
+        expectVecClose(
+          vec3(Math.sin(half) * axis.x, Math.sin(half) * axis.y, Math.sin(half) * axis.z),
+          vec3(q.x, q.y, q.z),
+        );
+      }),
+    );
+  });
+
+  it('keeps the previous axis for the identity and for −1 (0° and 360°)', () => {
+    const previous = normalizeVec3(vec3(1, 2, 2));
+    expect(axisAngleNear(quat(1, 0, 0, 0), previous)).toEqual({ axis: previous, angleDeg: 0 });
+    expect(axisAngleNear(quat(-1, 0, 0, 0), previous)).toEqual({ axis: previous, angleDeg: 360 });
+  });
+
+  it('−60° about −z stays −60° about −z (no flip to 60° about +z)', () => {
+    const m = rotationModel(vec3(0, 0, -1), -60, vec3(0, 2, 6));
+    const { axis, angleDeg } = axisAngleNear(m.q, vec3(0, 0, -1));
+    expectVecClose(axis, vec3(0, 0, -1));
+    expect(close(angleDeg, -60)).toBe(true);
   });
 });

@@ -6,13 +6,16 @@ import { lengthVec3, vec3, type Vec3 } from '../../math';
 import { hardening } from '../../i18n/hardening-strings';
 import type { Lang } from '../../i18n/lang';
 import { rotationStrings as s } from '../../i18n/views-strings';
-import { rotationModel, type RotationModel } from '../../scene/rotation-model';
+import { dragStrings as drag } from '../../i18n/drag-strings';
+import { axisAngleNear, rotationModel, type RotationModel } from '../../scene/rotation-model';
+import type { RotationDragCallbacks } from '../../scene/rotation-drag';
 import { createRotationScene } from '../../scene/rotation-scene';
-import { usableAxis, withinLimit } from '../../scene/view-params';
+import { formatNumber, usableAxis, withinLimit } from '../../scene/view-params';
 import { h } from '../dom';
-import { cameraChange, readCamera, readRotationParams, rotationChanges } from '../url-state';
+import { calculatorQuery, cameraChange, readCamera, readRotationParams, rotationChanges } from '../url-state';
 import type { MountView } from '../view-contract';
 import {
+  batchedParams,
   button,
   formatLocal,
   prefersReducedMotion,
@@ -63,7 +66,10 @@ function createReadouts(lang: Lang) {
   };
 }
 
-/** Axis (with presets), angle and point; `changed` runs after every valid change of `state`. */
+/**
+ * Axis (with presets), angle and point; `changed` runs after every valid change of `state` made in
+ * them, `show` puts a change made elsewhere into them.
+ */
 function createRotationInputs(state: RotationState, lang: Lang, changed: () => void) {
   const message = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
   const accept = (change: () => void) => {
@@ -109,23 +115,92 @@ function createRotationInputs(state: RotationState, lang: Lang, changed: () => v
     },
     'point',
   );
-  return [axisField.element, presets, angleField.element, pointField.element, message];
+  return {
+    elements: [axisField.element, presets, angleField.element, pointField.element, message],
+    /** Shows `state` in the fields after it changed elsewhere (a drag in the scene). */
+    show() {
+      message.textContent = '';
+      axisField.set(state.axis);
+      angleField.set(state.angleDeg);
+      pointField.set(state.point);
+    },
+  };
+}
+
+/** Rounds to `digits` decimals, as the URL keeps it, so that a reload shows what a drag left. */
+const round = (v: number, digits: number) => Number(v.toFixed(digits));
+const roundVec3 = (v: Vec3, digits: number) =>
+  vec3(round(v.x, digits), round(v.y, digits), round(v.z, digits));
+
+/** The calculation q·p·q* of this rotation in the calculator's language (decimal points). */
+export function rotationExpression(state: RotationState): string {
+  const n = (v: number) => formatNumber(v);
+  const { axis, point } = state;
+  const p = `${n(point.x)}i + ${n(point.y)}j + ${n(point.z)}k`.replace(/\+ -/g, '- ');
+  return `q = rot((${n(axis.x)}, ${n(axis.y)}, ${n(axis.z)}), ${n(state.angleDeg)}°); p = ${p}; q · p · q*`;
+}
+
+/** The link that opens this rotation's calculation in the calculator; follows every change. */
+function calculatorLink(lang: Lang) {
+  const link = h('a', { class: 'calc-link', 'data-testid': 'rotation-calc-link' }, drag.calculatorLink[lang]);
+  return {
+    element: h('p', {}, link),
+    show: (state: RotationState) => (link.href = `?${calculatorQuery(rotationExpression(state), lang)}`),
+  };
+}
+
+/** What a drag in the scene does to the state: the fields follow, the URL is written batched. */
+function dragCallbacks(state: RotationState, changed: (fromDrag: boolean) => void): RotationDragCallbacks {
+  return {
+    turn(q) {
+      const { axis, angleDeg } = axisAngleNear(q, state.axis);
+      state.axis = roundVec3(axis, 4);
+      state.angleDeg = round(angleDeg, 2);
+      changed(true);
+    },
+    point(p) {
+      state.point = roundVec3(p, 2);
+      changed(true);
+    },
+    axis(n) {
+      state.axis = roundVec3(n, 4);
+      changed(true);
+    },
+    end: () => changed(false),
+  };
 }
 
 export const mountRotationView: MountView = (container, context) => {
   const { lang } = context;
+  const url = batchedParams(context.setParams, 150);
   const settings = readRotationParams(context.params);
   const state: RotationState = { axis: settings.axis, angleDeg: settings.angleDeg, point: settings.point };
   let model = rotationModel(state.axis, state.angleDeg, state.point);
 
   const box = sceneBox(s.sceneLabel[lang], 'rotation-scene');
   const readouts = createReadouts(lang);
+  const link = calculatorLink(lang);
+  const show = () => {
+    model = rotationModel(state.axis, state.angleDeg, state.point);
+    player.pause();
+    scene?.update(model);
+    readouts.show(model);
+    link.show(state);
+    url.set(rotationChanges(state));
+  };
   const scene = withWebgl(box, lang, () =>
     createRotationScene(box, model, {
       ...sceneOptions(lang, s.sceneLabel[lang], readCamera(context.params), (cam) =>
         context.setParams(cameraChange('cam', cam)),
       ),
       formatAngle: (deg) => `${formatLocal(deg, lang, 1)}°`,
+      // During a drag the URL is written at most every 150 ms, at its end at once.
+      drag: dragCallbacks(state, (fromDrag) => {
+        if (fromDrag) {
+          inputs.show();
+          show();
+        } else url.flush();
+      }),
     }),
   );
 
@@ -148,14 +223,12 @@ export const mountRotationView: MountView = (container, context) => {
   });
 
   const inputs = createRotationInputs(state, lang, () => {
-    model = rotationModel(state.axis, state.angleDeg, state.point);
-    player.pause();
-    scene?.update(model);
-    readouts.show(model);
-    context.setParams(rotationChanges(state));
+    show();
+    url.flush();
   });
 
   readouts.show(model);
+  link.show(state);
   container.replaceChildren(
     viewSection({
       id: 'rotation',
@@ -165,9 +238,11 @@ export const mountRotationView: MountView = (container, context) => {
       lang,
       picture: box,
       panel: [
-        ...inputs,
+        ...inputs.elements,
         h('div', { class: 'play-row' }, player.button, h('span', { class: 'muted' }, s.playHint[lang])),
         readouts.element,
+        link.element,
+        scene ? h('p', { class: 'hint' }, drag.rotationHint[lang]) : null,
         orbitHint(lang, context.embedded),
         rejectedParamsNote('rotation', context.params, lang),
       ],
@@ -177,6 +252,7 @@ export const mountRotationView: MountView = (container, context) => {
 
   return {
     dispose() {
+      url.flush();
       scene?.dispose();
     },
   };

@@ -1,0 +1,159 @@
+// Direct manipulation in Chromium: dragging the rotation view's arcball, p and the axis tip (mouse
+// and touch), a gimbal ring, and the interpolation view's keyframe editor. Where to press comes
+// from the scene itself (the canvas' `data-handles`), never from fixed coordinates.
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { launchChromium, type LaunchedBrowser } from './chromium';
+import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
+
+const CANVAS = '[data-testid="scene"] canvas';
+
+let chromium: LaunchedBrowser;
+beforeAll(async () => {
+  chromium = await launchChromium();
+});
+afterAll(async () => {
+  await chromium?.close();
+});
+afterEach(async () => {
+  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
+});
+
+interface Handle {
+  /** Page coordinates (CSS pixels) of the handle's anchor. */
+  x: number;
+  y: number;
+  /** The arcball's radius on screen. */
+  r?: number;
+}
+
+/** The handles' positions in page coordinates, once the scene has published them. */
+async function handles(page: Page, canvas = CANVAS): Promise<Record<string, Handle>> {
+  const handle = await page.waitForSelector(`${canvas}[data-handles]`, { timeout: 20_000 });
+  return handle.evaluate((el) => {
+    const box = el.getBoundingClientRect();
+    const raw = JSON.parse((el as HTMLElement).dataset.handles!) as Record<string, Handle>;
+    return Object.fromEntries(
+      Object.entries(raw).map(([k, v]) => [k, { ...v, x: v.x + box.left, y: v.y + box.top }]),
+    );
+  });
+}
+
+async function openView(query: string, options = {}) {
+  const opened = await openPage(chromium.browser, `/?${query}`, options);
+  await waitForDrawnCanvas(opened.page, CANVAS, { timeout: 30_000 });
+  return opened;
+}
+
+/** A mouse drag from one page point to another in a few steps. */
+async function mouseDrag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 6; i++) {
+    await page.mouse.move(from.x + ((to.x - from.x) * i) / 6, from.y + ((to.y - from.y) * i) / 6);
+  }
+  await page.mouse.up();
+}
+
+/** A one-finger drag through the DevTools protocol (Chromium turns it into touch pointer events). */
+async function touchDrag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }) {
+  const cdp = await page.context().newCDPSession(page);
+  const at = (x: number, y: number) => [{ x, y, id: 1 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(from.x, from.y) });
+  for (let i = 1; i <= 6; i++) {
+    const x = from.x + ((to.x - from.x) * i) / 6;
+    const y = from.y + ((to.y - from.y) * i) / 6;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(x, y) });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+const param = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
+const text = (page: Page, testId: string) => page.getByTestId(testId).textContent();
+
+describe('rotation view: dragging', () => {
+  it('a mouse drag on the ball turns q; the fields, the URL and the calculator link follow', async () => {
+    const { page, errors } = await openView('view=rotation&lang=en');
+    const q0 = await text(page, 'rotation-q');
+    const link0 = await page.getByTestId('rotation-calc-link').getAttribute('href');
+    const { ball } = await handles(page);
+    expect(ball!.r).toBeGreaterThan(40); // big enough to hit
+    // a horizontal drag through the ball's centre turns about the view's vertical axis
+    await mouseDrag(
+      page,
+      { x: ball!.x - ball!.r! * 0.3, y: ball!.y },
+      { x: ball!.x + ball!.r! * 0.3, y: ball!.y },
+    );
+    await expect.poll(() => text(page, 'rotation-q')).not.toBe(q0);
+    await expect.poll(() => param(page, 'angle')).not.toBe('60');
+    expect(param(page, 'axis')).not.toBe('0,0,-1');
+    expect(await page.getByTestId('angle-number').inputValue()).toBe(String(Number(param(page, 'angle'))));
+    const axis = param(page, 'axis')!.split(',').map(Number);
+    const fields = await Promise.all(['x', 'y', 'z'].map((c) => page.getByTestId(`axis-${c}`).inputValue()));
+    expect(fields.map(Number)).toEqual(axis);
+    expect(await page.getByTestId('rotation-calc-link').getAttribute('href')).not.toBe(link0);
+    // the image of p follows q: p′ = q·p·q* with the new numbers
+    await saveScreenshot(page, 'drag-rotation-ball-1280');
+    expect(await page.locator(CANVAS).getAttribute('data-dragging')).toBeNull();
+    expect(errors).toEqual([]);
+  });
+
+  it('a drag on the background orbits the camera and leaves q alone', async () => {
+    const { page, errors } = await openView('view=rotation&lang=en');
+    const q0 = await text(page, 'rotation-q');
+    const box = (await page.locator(CANVAS).boundingBox())!;
+    const from = { x: box.x + box.width * 0.06, y: box.y + box.height * 0.94 };
+    await mouseDrag(page, from, { x: from.x + 80, y: from.y - 30 });
+    await expect.poll(() => param(page, 'cam'), { timeout: 10_000 }).not.toBeNull();
+    expect(await text(page, 'rotation-q')).toBe(q0);
+    expect(param(page, 'angle')).toBeNull();
+    expect(errors).toEqual([]);
+  });
+
+  it('a touch drag on the ball turns q too', async () => {
+    const { page, errors } = await openView('view=rotation&lang=de', {
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+    });
+    const q0 = await text(page, 'rotation-q');
+    const { ball } = await handles(page);
+    await page.locator(CANVAS).scrollIntoViewIfNeeded();
+    const { ball: seen } = await handles(page);
+    expect(seen!.r).toBeGreaterThan(25);
+    await touchDrag(
+      page,
+      { x: seen!.x, y: seen!.y - seen!.r! * 0.3 },
+      { x: seen!.x, y: seen!.y + seen!.r! * 0.3 },
+    );
+    await expect.poll(() => text(page, 'rotation-q')).not.toBe(q0);
+    await expect.poll(() => param(page, 'axis')).not.toBeNull();
+    expect(ball).toBeDefined();
+    await saveScreenshot(page, 'drag-rotation-touch-390');
+    expect(errors).toEqual([]);
+  });
+
+  it('dragging p moves p and its image p′; q stays', async () => {
+    const { page, errors } = await openView('view=rotation&lang=en');
+    const q0 = await text(page, 'rotation-q');
+    const image0 = await text(page, 'rotation-image');
+    const { p } = await handles(page);
+    await mouseDrag(page, p!, { x: p!.x + 60, y: p!.y + 40 });
+    await expect.poll(() => text(page, 'rotation-image')).not.toBe(image0);
+    await expect.poll(() => param(page, 'point')).not.toBeNull();
+    expect(param(page, 'point')).not.toBe('0,2,6');
+    expect(await text(page, 'rotation-q')).toBe(q0);
+    expect(await page.getByTestId('point-x').inputValue()).toBe(param(page, 'point')!.split(',')[0]);
+    expect(errors).toEqual([]);
+  });
+
+  it('dragging the tip of the axis arrow turns the axis; the angle stays', async () => {
+    const { page, errors } = await openView('view=rotation&lang=en');
+    const { axis } = await handles(page);
+    await mouseDrag(page, axis!, { x: axis!.x + 70, y: axis!.y });
+    await expect.poll(() => param(page, 'axis')).not.toBeNull();
+    expect(param(page, 'axis')).not.toBe('0,0,-1');
+    expect(param(page, 'angle')).toBe('60');
+    expect(errors).toEqual([]);
+  });
+});
