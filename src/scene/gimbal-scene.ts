@@ -9,6 +9,7 @@ import * as THREE from 'three';
 import { vec3 } from '../math';
 import type { Quat, Vec3 } from '../math';
 import type { GimbalModel } from './gimbal-model';
+import { attachGimbalDrag, type GimbalDragCallbacks } from './gimbal-drag';
 import { createRendererHost, type RendererHost } from './renderer-host';
 import {
   COLORS,
@@ -30,6 +31,8 @@ export interface GimbalSceneOptions {
   readonly lostMessage: string;
   readonly camera: Vec3 | null;
   readonly saveCamera: (cam: string) => void;
+  /** The gimbal scene only: dragging a ring reports its new angle here (none: no dragging). */
+  readonly drag?: GimbalDragCallbacks;
 }
 
 export interface GimbalScene {
@@ -99,6 +102,21 @@ export function createGimbalScene(
     scene.add(post);
   }
   scene.add(outer, middle, inner);
+  let current = model;
+  const torusOf = (ring: THREE.Group) => ring.children[0] as THREE.Mesh;
+  const drag = options.drag
+    ? attachGimbalDrag(
+        host,
+        camera,
+        [
+          { angle: 'gamma', torus: torusOf(outer) },
+          { angle: 'beta', torus: torusOf(middle) },
+          { angle: 'alpha', torus: torusOf(inner) },
+        ],
+        () => current,
+        options.drag,
+      )
+    : null;
 
   const axisGroup = new THREE.Group();
   scene.add(axisGroup);
@@ -125,6 +143,7 @@ export function createGimbalScene(
   };
 
   const apply = (m: GimbalModel) => {
+    current = m;
     toThreeQuaternion(m.outer, outer.quaternion);
     toThreeQuaternion(m.middle, middle.quaternion);
     toThreeQuaternion(m.inner, inner.quaternion);
@@ -136,6 +155,7 @@ export function createGimbalScene(
     host,
     update: apply,
     dispose() {
+      drag?.dispose();
       orbit.dispose();
       host.dispose();
       disposeTree(scene);

@@ -25,6 +25,9 @@ interface Handle {
   y: number;
   /** The arcball's radius on screen. */
   r?: number;
+  /** A ring's: the gimbal's centre on screen (page coordinates). */
+  cx?: number;
+  cy?: number;
 }
 
 /** The handles' positions in page coordinates, once the scene has published them. */
@@ -34,7 +37,15 @@ async function handles(page: Page, canvas = CANVAS): Promise<Record<string, Hand
     const box = el.getBoundingClientRect();
     const raw = JSON.parse((el as HTMLElement).dataset.handles!) as Record<string, Handle>;
     return Object.fromEntries(
-      Object.entries(raw).map(([k, v]) => [k, { ...v, x: v.x + box.left, y: v.y + box.top }]),
+      Object.entries(raw).map(([k, v]) => [
+        k,
+        {
+          ...v,
+          x: v.x + box.left,
+          y: v.y + box.top,
+          ...(v.cx === undefined ? {} : { cx: v.cx + box.left, cy: v.cy! + box.top }),
+        },
+      ]),
     );
   });
 }
@@ -154,6 +165,34 @@ describe('rotation view: dragging', () => {
     await expect.poll(() => param(page, 'axis')).not.toBeNull();
     expect(param(page, 'axis')).not.toBe('0,0,-1');
     expect(param(page, 'angle')).toBe('60');
+    expect(errors).toEqual([]);
+  });
+});
+
+describe('gimbal view: dragging a ring', () => {
+  it('turns that ring’s own angle; its slider and the URL follow, the others stay', async () => {
+    const euler = '.gimbal-euler canvas';
+    const { page, errors } = await openPage(
+      chromium.browser,
+      '/?view=gimbal&lang=en&alpha=30&beta=20&gamma=20',
+    );
+    await waitForDrawnCanvas(page, euler, { timeout: 30_000 });
+    const { gamma } = await handles(page, euler);
+    expect(gamma).toBeDefined();
+    // across the line from the centre to the press: the way round the ring
+    const dx = gamma!.x - gamma!.cx!;
+    const dy = gamma!.y - gamma!.cy!;
+    const len = Math.hypot(dx, dy);
+    await mouseDrag(page, gamma!, { x: gamma!.x - (dy / len) * 50, y: gamma!.y + (dx / len) * 50 });
+    await expect.poll(() => param(page, 'gamma'), { timeout: 10_000 }).not.toBeNull();
+    expect(param(page, 'gamma')).not.toBe('20');
+    expect(Number(await page.getByTestId('gamma-number').inputValue())).toBeCloseTo(
+      Number(param(page, 'gamma')),
+      3,
+    );
+    expect(param(page, 'alpha')).toBe('30');
+    expect(param(page, 'beta')).toBe('20');
+    await saveScreenshot(page, 'drag-gimbal-ring-1280');
     expect(errors).toEqual([]);
   });
 });

@@ -5,6 +5,7 @@
 import './views.css';
 import { degToRad, fromPaperEuler, radToDeg, toPaperEuler, vec3, type Quat, type Vec3 } from '../../math';
 import type { Lang } from '../../i18n/lang';
+import { dragStrings as drag } from '../../i18n/drag-strings';
 import { gimbalStrings as s } from '../../i18n/views-strings';
 import { gimbalModel, turnQuaternion, type GimbalModel } from '../../scene/gimbal-model';
 import { createGimbalScene, createQuaternionScene } from '../../scene/gimbal-scene';
@@ -82,7 +83,10 @@ function createQuatReadout(lang: Lang) {
   };
 }
 
-/** The three angle sliders and the button into the lock; `changed` runs after each change. */
+/**
+ * The three angle sliders and the button into the lock; `changed` runs after each change made in
+ * them, `show` puts one made elsewhere into them.
+ */
 function createAngleInputs(state: GimbalState, lang: Lang, changed: () => void) {
   const slider = (name: keyof EulerDegrees, label: string, limit: number) =>
     sliderField(
@@ -102,12 +106,23 @@ function createAngleInputs(state: GimbalState, lang: Lang, changed: () => void) 
     },
     { 'data-testid': 'make-lock' },
   );
-  return [
-    slider('alpha', s.alpha[lang], 180).element,
-    beta.element,
-    slider('gamma', s.gamma[lang], 180).element,
-    h('div', { class: 'button-row' }, lockButton),
-  ];
+  const sliders = {
+    alpha: slider('alpha', s.alpha[lang], 180),
+    beta,
+    gamma: slider('gamma', s.gamma[lang], 180),
+  };
+  return {
+    elements: [
+      sliders.alpha.element,
+      beta.element,
+      sliders.gamma.element,
+      h('div', { class: 'button-row' }, lockButton),
+    ],
+    /** Shows the angles after a change made elsewhere (a ring dragged in the scene). */
+    show() {
+      for (const name of ['alpha', 'beta', 'gamma'] as const) sliders[name].set(state.angles[name]);
+    },
+  };
 }
 
 /** Turns of the quaternion aeroplane by ±15° about x, y, z, in the world or the object frame. */
@@ -161,13 +176,20 @@ export const mountGimbalView: MountView = (container, context) => {
   const eulerBox = sceneBox(s.eulerLabel[lang], 'gimbal-euler');
   const quatBox = sceneBox(s.quatLabel[lang], 'gimbal-quat');
   const eulerScene = withWebgl(eulerBox, lang, () =>
-    createGimbalScene(
-      eulerBox,
-      model,
-      sceneOptions(lang, s.eulerLabel[lang], readCamera(context.params), (cam) =>
+    createGimbalScene(eulerBox, model, {
+      ...sceneOptions(lang, s.eulerLabel[lang], readCamera(context.params), (cam) =>
         url.set(cameraChange('cam', cam)),
       ),
-    ),
+      drag: {
+        angle: (ring) => state.angles[ring],
+        set(ring, degrees) {
+          state.angles = { ...state.angles, [ring]: degrees };
+          angleInputs.show();
+          anglesChanged();
+        },
+        end: () => url.flush(),
+      },
+    }),
   );
   const quatScene = eulerScene
     ? withWebgl(quatBox, lang, () =>
@@ -187,14 +209,15 @@ export const mountGimbalView: MountView = (container, context) => {
     readout.show(state.q);
     quatScene?.update(state.q);
   };
-  const angleInputs = createAngleInputs(state, lang, () => {
+  const anglesChanged = () => {
     model = gimbalModel(state.angles.alpha, state.angles.beta, state.angles.gamma);
     state.q = eulerQuat(state.angles);
     eulerScene?.update(model);
     status.show(model);
     showQuat();
     url.set(gimbalChanges(state.angles));
-  });
+  };
+  const angleInputs = createAngleInputs(state, lang, anglesChanged);
   const turnInputs = createTurnInputs(state, lang, showQuat);
 
   status.show(model);
@@ -213,9 +236,10 @@ export const mountGimbalView: MountView = (container, context) => {
         context.embedded ? null : h('p', { class: 'scene-caption' }, s.quatIntro[lang]),
       ),
       panel: [
-        ...angleInputs,
+        ...angleInputs.elements,
         status.element,
         h('p', { class: 'hint' }, s.lockHow[lang]),
+        eulerScene ? h('p', { class: 'hint' }, drag.gimbalHint[lang]) : null,
         ...turnInputs,
         readout.element,
         rejectedParamsNote('gimbal', context.params, lang),
