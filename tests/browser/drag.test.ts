@@ -79,6 +79,8 @@ async function touchDrag(page: Page, from: { x: number; y: number }, to: { x: nu
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
 }
 
+/** Polls a condition for up to 15 s (software WebGL and batched URL writes are slow here). */
+const poll = <T>(read: () => T | Promise<T>) => expect.poll(read, { timeout: 15_000, interval: 100 });
 const param = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);
 const text = (page: Page, testId: string) => page.getByTestId(testId).textContent();
 
@@ -95,8 +97,8 @@ describe('rotation view: dragging', () => {
       { x: ball!.x - ball!.r! * 0.3, y: ball!.y },
       { x: ball!.x + ball!.r! * 0.3, y: ball!.y },
     );
-    await expect.poll(() => text(page, 'rotation-q')).not.toBe(q0);
-    await expect.poll(() => param(page, 'angle')).not.toBe('60');
+    await poll(() => text(page, 'rotation-q')).not.toBe(q0);
+    await poll(() => param(page, 'angle')).not.toBe('60');
     expect(param(page, 'axis')).not.toBe('0,0,-1');
     expect(await page.getByTestId('angle-number').inputValue()).toBe(String(Number(param(page, 'angle'))));
     const axis = param(page, 'axis')!.split(',').map(Number);
@@ -115,7 +117,7 @@ describe('rotation view: dragging', () => {
     const box = (await page.locator(CANVAS).boundingBox())!;
     const from = { x: box.x + box.width * 0.06, y: box.y + box.height * 0.94 };
     await mouseDrag(page, from, { x: from.x + 80, y: from.y - 30 });
-    await expect.poll(() => param(page, 'cam'), { timeout: 10_000 }).not.toBeNull();
+    await poll(() => param(page, 'cam')).not.toBeNull();
     expect(await text(page, 'rotation-q')).toBe(q0);
     expect(param(page, 'angle')).toBeNull();
     expect(errors).toEqual([]);
@@ -137,8 +139,8 @@ describe('rotation view: dragging', () => {
       { x: seen!.x, y: seen!.y - seen!.r! * 0.3 },
       { x: seen!.x, y: seen!.y + seen!.r! * 0.3 },
     );
-    await expect.poll(() => text(page, 'rotation-q')).not.toBe(q0);
-    await expect.poll(() => param(page, 'axis')).not.toBeNull();
+    await poll(() => text(page, 'rotation-q')).not.toBe(q0);
+    await poll(() => param(page, 'axis')).not.toBeNull();
     expect(ball).toBeDefined();
     await saveScreenshot(page, 'drag-rotation-touch-390');
     expect(errors).toEqual([]);
@@ -150,8 +152,8 @@ describe('rotation view: dragging', () => {
     const image0 = await text(page, 'rotation-image');
     const { p } = await handles(page);
     await mouseDrag(page, p!, { x: p!.x + 60, y: p!.y + 40 });
-    await expect.poll(() => text(page, 'rotation-image')).not.toBe(image0);
-    await expect.poll(() => param(page, 'point')).not.toBeNull();
+    await poll(() => text(page, 'rotation-image')).not.toBe(image0);
+    await poll(() => param(page, 'point')).not.toBeNull();
     expect(param(page, 'point')).not.toBe('0,2,6');
     expect(await text(page, 'rotation-q')).toBe(q0);
     expect(await page.getByTestId('point-x').inputValue()).toBe(param(page, 'point')!.split(',')[0]);
@@ -162,7 +164,7 @@ describe('rotation view: dragging', () => {
     const { page, errors } = await openView('view=rotation&lang=en');
     const { axis } = await handles(page);
     await mouseDrag(page, axis!, { x: axis!.x + 70, y: axis!.y });
-    await expect.poll(() => param(page, 'axis')).not.toBeNull();
+    await poll(() => param(page, 'axis')).not.toBeNull();
     expect(param(page, 'axis')).not.toBe('0,0,-1');
     expect(param(page, 'angle')).toBe('60');
     expect(errors).toEqual([]);
@@ -184,7 +186,7 @@ describe('gimbal view: dragging a ring', () => {
     const dy = gamma!.y - gamma!.cy!;
     const len = Math.hypot(dx, dy);
     await mouseDrag(page, gamma!, { x: gamma!.x - (dy / len) * 50, y: gamma!.y + (dx / len) * 50 });
-    await expect.poll(() => param(page, 'gamma'), { timeout: 10_000 }).not.toBeNull();
+    await poll(() => param(page, 'gamma')).not.toBeNull();
     expect(param(page, 'gamma')).not.toBe('20');
     expect(Number(await page.getByTestId('gamma-number').inputValue())).toBeCloseTo(
       Number(param(page, 'gamma')),
@@ -193,6 +195,89 @@ describe('gimbal view: dragging a ring', () => {
     expect(param(page, 'alpha')).toBe('30');
     expect(param(page, 'beta')).toBe('20');
     await saveScreenshot(page, 'drag-gimbal-ring-1280');
+    expect(errors).toEqual([]);
+  });
+});
+
+describe('interpolation view: the keyframe editor', () => {
+  const keysParam = (page: Page) => param(page, 'keys');
+  const rows = (page: Page) => page.getByTestId('keyframe');
+  const angles = (page: Page, row: number) =>
+    Promise.all(
+      ['alpha', 'beta', 'gamma'].map((a) => rows(page).nth(row).getByTestId(`keyframe-${a}`).inputValue()),
+    );
+
+  it('add, edit, reorder and remove round-trip through the URL and the text field; a reload restores them', async () => {
+    const { page, errors } = await openPage(
+      chromium.browser,
+      '/?view=interpolation&lang=en&play=0&keys=0,0,0;90,0,0;0,45,0',
+    );
+    await rows(page).first().waitFor({ timeout: 30_000 });
+    await poll(() => rows(page).count()).toBe(3);
+    expect(await angles(page, 1)).toEqual(['90', '0', '0']);
+
+    // add after the first: halfway to the second
+    await rows(page).nth(0).getByRole('button', { name: 'Keyframe 1: Add after' }).click();
+    await poll(() => keysParam(page)).toBe('0,0,0;45,0,0;90,0,0;0,45,0');
+    expect(await page.getByTestId('keys').inputValue()).toBe('0,0,0;45,0,0;90,0,0;0,45,0');
+
+    // edit an angle
+    await rows(page).nth(1).getByTestId('keyframe-gamma').fill('12.5');
+    await poll(() => keysParam(page)).toBe('0,0,0;45,0,12.5;90,0,0;0,45,0');
+    expect(await page.getByTestId('keys').inputValue()).toBe('0,0,0;45,0,12.5;90,0,0;0,45,0');
+    // a bad angle is refused with a message; what was typed stays
+    await rows(page).nth(1).getByTestId('keyframe-beta').fill('9999');
+    await expect
+      .poll(() => page.locator('.keyframe-editor .field-error').first().textContent())
+      .toContain('β');
+    expect(await rows(page).nth(1).getByTestId('keyframe-beta').inputValue()).toBe('9999');
+    expect(keysParam(page)).toBe('0,0,0;45,0,12.5;90,0,0;0,45,0');
+
+    // move the last one up, then the first one down
+    await rows(page).nth(3).getByTestId('keyframe-up').click();
+    await poll(() => keysParam(page)).toBe('0,0,0;45,0,12.5;0,45,0;90,0,0');
+    // the keyboard stays on the moved keyframe's button
+    expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label'))).toBe(
+      'Keyframe 3: Move up',
+    );
+    await rows(page).nth(0).getByTestId('keyframe-down').click();
+    await poll(() => keysParam(page)).toBe('45,0,12.5;0,0,0;0,45,0;90,0,0');
+
+    // remove down to two; the last remove is refused with a message
+    await rows(page).nth(0).getByTestId('keyframe-remove').click();
+    await rows(page).nth(0).getByTestId('keyframe-remove').click();
+    await poll(() => keysParam(page)).toBe('0,45,0;90,0,0');
+    // aria-disabled: still focusable and pressable (Playwright counts it as disabled, hence force)
+    await rows(page).nth(0).getByTestId('keyframe-remove').click({ force: true });
+    await poll(() => rows(page).count()).toBe(2);
+    await expect
+      .poll(() => page.locator('.keyframe-editor .field-error').first().textContent())
+      .toBe('At least two keyframes remain.');
+
+    // the text field imports: the list follows
+    await page.getByTestId('keys').fill('10,20,30;40,50,60;70,80,90');
+    await page.getByTestId('keys').press('Enter');
+    await poll(() => rows(page).count()).toBe(3);
+    expect(await angles(page, 2)).toEqual(['70', '80', '90']);
+    await poll(() => keysParam(page)).toBe('10,20,30;40,50,60;70,80,90');
+    await saveScreenshot(page, 'drag-keyframes-1280');
+
+    await page.reload();
+    await poll(() => rows(page).count()).toBe(3);
+    expect(await angles(page, 1)).toEqual(['40', '50', '60']);
+    expect(await page.getByTestId('keys').inputValue()).toBe('10,20,30;40,50,60;70,80,90');
+    expect(errors).toEqual([]);
+  }, 150_000);
+
+  it('is labelled in German', async () => {
+    const { page, errors } = await openPage(chromium.browser, '/?view=interpolation&lang=de&play=0', {
+      viewport: { width: 390, height: 844 },
+    });
+    await poll(() => rows(page).count()).toBe(3);
+    await expect(page.getByRole('button', { name: 'Schlüsselbild 2: Nach oben' }).count()).resolves.toBe(1);
+    await rows(page).nth(2).scrollIntoViewIfNeeded();
+    await saveScreenshot(page, 'drag-keyframes-de-390');
+    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
     expect(errors).toEqual([]);
   });
 });

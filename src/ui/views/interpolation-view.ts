@@ -6,20 +6,18 @@ import type { Lang } from '../../i18n/lang';
 import { interpolationStrings as s } from '../../i18n/views-strings';
 import { INTERPOLATION_METHODS, keyframes, type InterpolationMethod } from '../../scene/interpolation-model';
 import { METHOD_COLORS, createInterpolationScene } from '../../scene/interpolation-scene';
-import { formatKeys, parseKeys, type EulerDegrees } from '../../scene/view-params';
-import { hardening } from '../../i18n/hardening-strings';
 import { h } from '../dom';
 import { cameraChange, interpolationChanges, readCamera, readInterpolationParams } from '../url-state';
 import type { MountView } from '../view-contract';
 import {
   batchedParams,
-  nextId,
   prefersReducedMotion,
   rejectedParamsNote,
   sceneBox,
   sliderField,
   withWebgl,
 } from './controls';
+import { keyframeEditor } from './keyframe-editor';
 import { orbitHint, playToggle, sceneOptions, viewSection } from './view-parts';
 
 /** The four methods' colours beside their names. */
@@ -38,32 +36,6 @@ function legend(names: Record<InterpolationMethod, string>, lang: Lang): HTMLEle
         names[m],
       ),
     ),
-  );
-}
-
-/** The keyframes as text; `changed` gets them when the text is valid, else a message shows. */
-function keysField(keys: readonly EulerDegrees[], lang: Lang, changed: (keys: EulerDegrees[]) => void) {
-  const id = nextId('keys');
-  const input = h('input', {
-    id,
-    type: 'text',
-    value: formatKeys(keys),
-    spellcheck: 'false',
-    'data-testid': 'keys',
-    class: 'keys-input mono-field',
-  });
-  const error = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
-  input.addEventListener('change', () => {
-    const parsed = parseKeys(input.value);
-    error.textContent = parsed ? '' : hardening.badKeys[lang];
-    if (parsed) changed(parsed);
-  });
-  return h(
-    'div',
-    { class: 'field' },
-    h('label', { for: id, class: 'field-label' }, s.keys[lang]),
-    input,
-    error,
   );
 }
 
@@ -116,9 +88,9 @@ export const mountInterpolationView: MountView = (container, context) => {
     },
     't',
   );
-  const keys = keysField(settings.keys, lang, (parsed) => {
-    scene?.setKeys(keyframes(parsed));
-    url.set(interpolationChanges({ keys: parsed }));
+  const keys = keyframeEditor(settings.keys, lang, (next) => {
+    scene?.setKeys(keyframes(next));
+    url.set(interpolationChanges({ keys: next }));
   });
 
   container.replaceChildren(
@@ -132,7 +104,7 @@ export const mountInterpolationView: MountView = (container, context) => {
       panel: [
         tField.element,
         h('div', { class: 'play-row' }, player.button),
-        keys,
+        keys.element,
         h('p', { class: 'hint' }, s.whatToSee[lang]),
         orbitHint(lang, context.embedded),
         rejectedParamsNote('interpolation', context.params, lang),
