@@ -16,6 +16,7 @@ export const dragStrings = {
 
 export const keyframeStrings = {
   editor: { de: 'Schlüsselbilder', en: 'Keyframes' },
+  heading: { de: 'Schlüsselbilder (α, β, γ in Grad)', en: 'Keyframes (α, β, γ in degrees)' },
   keyframe: { de: 'Schlüsselbild', en: 'Keyframe' },
   add: { de: 'Dahinter einfügen', en: 'Add after' },
   remove: { de: 'Entfernen', en: 'Remove' },

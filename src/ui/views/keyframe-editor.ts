@@ -6,7 +6,6 @@ import './keyframes.css';
 import type { Lang } from '../../i18n/lang';
 import { keyframeStrings as k } from '../../i18n/drag-strings';
 import { hardening } from '../../i18n/hardening-strings';
-import { interpolationStrings as s } from '../../i18n/views-strings';
 import { KEY_ANGLE_LIMIT, formatKeys, parseKeys, type EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
 import { button, nextId } from './controls';
@@ -184,6 +183,7 @@ export function keyframeEditor(
     const parsed = parseKeys(text.value);
     textError.textContent = parsed ? '' : hardening.badKeys[lang];
     if (!parsed) return;
+    message.textContent = '';
     keys = parsed;
     render();
     changed(keys);
@@ -194,7 +194,7 @@ export function keyframeEditor(
     element: h(
       'div',
       { class: 'keyframe-editor' },
-      h('h3', { class: 'field-label' }, k.editor[lang], ` (${s.keys[lang]})`),
+      h('h3', { class: 'field-label' }, k.heading[lang]),
       list,
       message,
       h(
