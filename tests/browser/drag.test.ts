@@ -160,7 +160,7 @@ describe('rotation view: dragging', () => {
     expect(errors).toEqual([]);
   });
 
-  it('dragging the tip of the axis arrow turns the axis; the angle stays', async () => {
+  it('dragging the knob on the axis turns the axis; the angle stays', async () => {
     const { page, errors } = await openView('view=rotation&lang=en');
     const { axis } = await handles(page);
     await mouseDrag(page, axis!, { x: axis!.x + 70, y: axis!.y });
