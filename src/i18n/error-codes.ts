@@ -87,6 +87,11 @@ export type EvalErrorCode =
   | 'zero-axis'
   /** q^n with |n| > MAX_POWER; params: exponent, limit */
   | 'power-too-large'
+  /**
+   * q^n whose expansion, estimated before it is done, would be too large to compute and show;
+   * params: terms (upper bound), digits (of a coefficient, upper bound), kilobytes (of text), limit (kilobytes)
+   */
+  | 'expansion-too-large'
   /** q^x for a non-integer or symbolic x; params: {} */
   | 'power-not-integer'
   /** log of 0 or of a negative real number; params: {} */

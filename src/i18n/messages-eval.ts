@@ -61,6 +61,16 @@ export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
     de: (p) => `der Exponent ${str(p, 'exponent')} ist zu groß (höchstens ${str(p, 'limit')})`,
     en: (p) => `the exponent ${str(p, 'exponent')} is too large (at most ${str(p, 'limit')})`,
   },
+  'expansion-too-large': {
+    de: (p) =>
+      `diese Potenz ergäbe bis zu ${str(p, 'terms')} Terme mit bis zu ${str(p, 'digits')} Stellen, etwa ${str(p, 'kilobytes')} KB Text (höchstens ${str(p, 'limit')} KB werden ausgerechnet)`,
+    en: (p) =>
+      `this power would expand to up to ${str(p, 'terms')} terms with up to ${str(p, 'digits')} digits, about ${str(p, 'kilobytes')} KB of text (at most ${str(p, 'limit')} KB are worked out)`,
+    hint: {
+      de: () => 'einen kleineren Exponenten oder weniger Summanden verwenden',
+      en: () => 'use a smaller exponent or fewer summands',
+    },
+  },
   'power-not-integer': {
     de: () => 'der Exponent muss eine ganze Zahl sein',
     en: () => 'the exponent must be a whole number',

@@ -236,15 +236,33 @@ describe('the real command', () => {
   }, 60_000);
 
   it('stops quietly with status 0 when the reader closes the pipe early (head -c 100)', () => {
-    // (a+b+c)^40 prints about 140 kB, more than a pipe holds, so the writer meets the closed end.
-    const piped = spawnSync(
-      'bash',
-      ['-c', "set -o pipefail; npm run --silent calc -- --json '(a+b+c)^40' | head -c 100"],
-      { encoding: 'utf8' },
-    );
-    expect(piped.stderr).toBe('');
+    // Four times (a+b+c)^20 print about 110 kB, more than a pipe holds, so the writer meets the
+    // closed end. (A single larger expansion is refused before it is worked out.)
+    const piped = spawnSync('bash', [
+      '-c',
+      `set -o pipefail; npm run --silent calc -- --json ${"'(a+b+c)^20' ".repeat(4)}| head -c 100`,
+    ]);
+    // bytes, not text: the 100th byte may cut a character such as ² in two
+    expect(piped.stderr.toString()).toBe('');
     expect(piped.status).toBe(0);
-    expect(Buffer.byteLength(piped.stdout)).toBe(100);
-    expect(piped.stdout.startsWith('{"input":"(a+b+c)^40","result":{"kind":"scalar"')).toBe(true);
+    expect(piped.stdout.length).toBe(100);
+    expect(piped.stdout.toString().startsWith('{"input":"(a+b+c)^20","result":{"kind":"scalar"')).toBe(true);
   }, 60_000);
+});
+
+describe('no expression under the input limits keeps the CLI for long or prints megabytes', () => {
+  // Each took 2 to 7 s or printed hundreds of kilobytes before the size of a power was estimated
+  // first. The issue's limit: at most 2 s each (in-process, so node's start-up is not counted).
+  it.each([
+    '(1234567a+7654321b+999c)^40',
+    '(a+b+c+d)^20',
+    'inv(1234567+7654321i+999j+12345k)^20',
+    'inv(sqrt(2)+sqrt(3)i+sqrt(5)j+sqrt(7)k)^20',
+    'inv(123456789+987654321i+sqrt(7)j+sqrt(11)k)^64',
+  ])('%s: within 2 s and 200 kB', async (input) => {
+    const start = performance.now();
+    const { out, err } = await run(['--json', input]);
+    expect(performance.now() - start).toBeLessThan(2000);
+    expect(out.length + err.length).toBeLessThan(200_000);
+  });
 });

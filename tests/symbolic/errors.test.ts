@@ -89,7 +89,8 @@ describe('limits', () => {
     const t = performance.now();
     const c = calculate('(a + bi + cj + dk)^64 * (e + fi + gj + hk)^64');
     expect(c.ok).toBe(false);
-    if (!c.ok) expect(c.error.code).toBe('too-many-terms');
+    // refused by the estimate of its size, before any of the expansion is done
+    if (!c.ok) expect(c.error.code).toBe('expansion-too-large');
     expect(performance.now() - t).toBeLessThan(5000);
   });
 });

@@ -6,7 +6,8 @@ import type { Scalar } from '../../algebra';
 import { ONE, ZERO, add, asRational, div, isZero, mul, neg, pow, sqrt, sub, sum } from '../../algebra';
 import type { Span } from '../parse/ast';
 import { evalFail } from './eval-error';
-import { MAX_POWER } from '../parse/limits';
+import { MAX_EXPANSION_CHARS, MAX_EXPANSION_TERMS, MAX_POWER } from '../parse/limits';
+import { estimatePower } from './expansion-estimate';
 import type { Quat4 } from './quaternion-exact';
 import {
   Q_ONE,
@@ -218,9 +219,25 @@ function asRationalInteger(s: Scalar): bigint | null {
 }
 
 /** vⁿ for an integer n (|n| ≤ MAX_POWER); a negative power of a quaternion is a power of its inverse. */
+/**
+ * Refuses vⁿ before expanding it when the estimate says it would be too large to compute and show
+ * (the engine would work for seconds on hundreds of terms with hundreds of digits each).
+ */
+function checkExpansion(components: readonly Scalar[], n: number, span: Span): void {
+  const estimate = estimatePower(components, Math.abs(n));
+  if (estimate.terms <= MAX_EXPANSION_TERMS && estimate.chars <= MAX_EXPANSION_CHARS) return;
+  throw evalFail('expansion-too-large', span, {
+    terms: estimate.terms,
+    digits: estimate.digits,
+    kilobytes: Math.ceil(estimate.chars / 1000),
+    limit: MAX_EXPANSION_CHARS / 1000,
+  });
+}
+
 export function powValue(v: Value, n: number, span: Span): Value {
   if (v.kind === 'scalar') {
     if (n < 0 && isZero(v.value)) throw evalFail('inverse-of-zero', span);
+    checkExpansion([v.value], n, span);
     return scalarValue(pow(v.value, n));
   }
   if (v.kind === 'matrix') {
@@ -235,6 +252,7 @@ export function powValue(v: Value, n: number, span: Span): Value {
     if (qIsZero(base)) throw evalFail('inverse-of-zero', span);
     base = qInverse(base);
   }
+  checkExpansion([base.s, base.x, base.y, base.z], n, span);
   // binary exponentiation: powers of one quaternion commute, so the order of the factors is free
   let result = Q_ONE;
   let e = Math.abs(n);

@@ -23,3 +23,16 @@ export const MAX_TERMS = 2000;
 
 /** Largest absolute integer exponent of q^n (enforced by the evaluator). */
 export const MAX_POWER = 64;
+
+/**
+ * Most terms a power qⁿ may be expected to have, estimated before it is expanded (enforced by the
+ * evaluator, 'expansion-too-large'): beyond this the expansion costs the engine seconds.
+ */
+export const MAX_EXPANSION_TERMS = 1000;
+
+/**
+ * Most characters of text a power's expansion may be expected to print, estimated before it is
+ * expanded: twice the longest line the page typesets (MAX_TYPESET_LATEX in src/render), so that an
+ * expansion whose working would be collapsed anyway is refused instead of computed for seconds.
+ */
+export const MAX_EXPANSION_CHARS = 32_000;

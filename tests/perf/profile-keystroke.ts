@@ -1,0 +1,60 @@
+// Where a keystroke's time goes: serves the bench's build, types KEYS coefficients into §3.3 and
+// prints Chromium's Performance.getMetrics deltas and the JavaScript self time by function.
+// A diagnostic for speed work (`npx tsx tests/perf/profile-keystroke.ts [dist-dir] [expr-kind]`).
+import { preview } from 'vite';
+import { launchChromium } from '../browser/chromium';
+
+const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
+const kind = process.argv[3] ?? 'rotation';
+const EXPR = (k: number) =>
+  kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
+
+const server = await preview({ logLevel: 'error', build: { outDir: dir }, preview: { port: 0, host: '127.0.0.1' } });
+const base = server.resolvedUrls!.local[0]!;
+const chromium = await launchChromium();
+const page = await chromium.browser.newPage();
+if (process.env.STILL) await page.emulateMedia({ reducedMotion: 'reduce' });
+await page.goto(`${base}?view=calc&lang=de&expr=${encodeURIComponent(EXPR(6))}`);
+await page.waitForSelector('[data-testid="result"][data-components]');
+await page.waitForTimeout(1500);
+const cdp = await page.context().newCDPSession(page);
+await cdp.send('Performance.enable');
+await cdp.send('Profiler.enable');
+await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
+const metrics = async () =>
+  Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+const before = await metrics();
+await cdp.send('Profiler.start');
+const times = await page.evaluate<number[]>(`(async () => {
+  const input = document.querySelector('[data-testid="expr-input"]');
+  const result = document.querySelector('[data-testid="result"]');
+  const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
+  const out = [];
+  for (const expr of ${JSON.stringify(Array.from({ length: 20 }, (_, i) => EXPR(7 + i)))}) {
+    const before = result.dataset.components;
+    const start = performance.now();
+    input.value = expr;
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    while (result.dataset.components === before) await painted();
+    await painted();
+    out.push(performance.now() - start);
+  }
+  return out;
+})()`);
+const { profile } = await cdp.send('Profiler.stop');
+const after = await metrics();
+console.log('keystroke ms', times.map((t) => t.toFixed(0)).join(' '));
+for (const key of ['TaskDuration', 'ScriptDuration', 'LayoutDuration', 'RecalcStyleDuration', 'LayoutCount', 'RecalcStyleCount', 'Nodes'])
+  console.log(key, ((after[key]! - before[key]!) / 20).toFixed(4), '(per key)');
+const self = new Map<string, number>();
+const byId = new Map(profile.nodes.map((n) => [n.id, n]));
+const dt = profile.timeDeltas!;
+profile.samples!.forEach((id, i) => {
+  const n = byId.get(id)!;
+  const f = n.callFrame;
+  const key = `${f.functionName || '(anon)'} ${f.url.split('/').pop()}:${f.lineNumber}`;
+  self.set(key, (self.get(key) ?? 0) + (dt[i] ?? 0) / 1000);
+});
+[...self.entries()].sort((a, b) => b[1] - a[1]).slice(0, 30).forEach(([k, v]) => console.log((v / 20).toFixed(2), k));
+await chromium.close();
+server.httpServer.close();
