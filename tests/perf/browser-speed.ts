@@ -20,7 +20,8 @@ const RUNS = 5;
 const KEYS = 20;
 /** Longer than this counts as frozen (the page is given up on). */
 const FREEZE_CAP_MS = 20_000;
-const OUT_DIR = 'node_modules/.cache/qlab-bench-dist';
+/** Where the build goes (QLAB_BENCH_OUT: another folder, so that two checkouts can measure at once). */
+const OUT_DIR = process.env.QLAB_BENCH_OUT ?? 'node_modules/.cache/qlab-bench-dist';
 const OFFLINE_FILE = 'quaternion-lab.html';
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
@@ -63,24 +64,30 @@ async function firstDerivationTime(page: Page): Promise<number> {
 }
 
 /**
- * Keystroke → painted: the input event is dispatched, then we wait until the result shows the
- * new value and the frame with it has been painted. Median over KEYS keystrokes.
+ * Keystroke → painted: the input event is dispatched; when the result shows the new value (a
+ * mutation observer sees it at once, not at the next poll), the next animation frame is awaited and
+ * a task queued from it, which runs once that frame was painted. Median over KEYS keystrokes.
  */
 async function keystrokeTimes(page: Page, expressions: string[]): Promise<number> {
   // A string for the same reason as above.
   const times = await page.evaluate<number[]>(`(async () => {
     const input = document.querySelector('[data-testid="expr-input"]');
     const result = document.querySelector('[data-testid="result"]');
-    const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
+    const settle = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)));
     const out = [];
     for (const expr of ${JSON.stringify(expressions)}) {
-      const before = result.dataset.components;
+      await settle();
+      const painted = new Promise((done) => {
+        const observer = new MutationObserver(() => {
+          observer.disconnect();
+          requestAnimationFrame(() => setTimeout(() => done(performance.now())));
+        });
+        observer.observe(result, { attributes: true, attributeFilter: ['data-components'] });
+      });
       const start = performance.now();
       input.value = expr;
       input.dispatchEvent(new Event('input', { bubbles: true }));
-      while (result.dataset.components === before) await painted();
-      await painted();
-      out.push(performance.now() - start);
+      out.push((await painted) - start);
     }
     return out;
   })()`);

@@ -9,7 +9,11 @@ const kind = process.argv[3] ?? 'rotation';
 const EXPR = (k: number) =>
   kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
 
-const server = await preview({ logLevel: 'error', build: { outDir: dir }, preview: { port: 0, host: '127.0.0.1' } });
+const server = await preview({
+  logLevel: 'error',
+  build: { outDir: dir },
+  preview: { port: 0, host: '127.0.0.1' },
+});
 const base = server.resolvedUrls!.local[0]!;
 const chromium = await launchChromium();
 const page = await chromium.browser.newPage();
@@ -44,7 +48,15 @@ const times = await page.evaluate<number[]>(`(async () => {
 const { profile } = await cdp.send('Profiler.stop');
 const after = await metrics();
 console.log('keystroke ms', times.map((t) => t.toFixed(0)).join(' '));
-for (const key of ['TaskDuration', 'ScriptDuration', 'LayoutDuration', 'RecalcStyleDuration', 'LayoutCount', 'RecalcStyleCount', 'Nodes'])
+for (const key of [
+  'TaskDuration',
+  'ScriptDuration',
+  'LayoutDuration',
+  'RecalcStyleDuration',
+  'LayoutCount',
+  'RecalcStyleCount',
+  'Nodes',
+])
   console.log(key, ((after[key]! - before[key]!) / 20).toFixed(4), '(per key)');
 const self = new Map<string, number>();
 const byId = new Map(profile.nodes.map((n) => [n.id, n]));
@@ -55,6 +67,9 @@ profile.samples!.forEach((id, i) => {
   const key = `${f.functionName || '(anon)'} ${f.url.split('/').pop()}:${f.lineNumber}`;
   self.set(key, (self.get(key) ?? 0) + (dt[i] ?? 0) / 1000);
 });
-[...self.entries()].sort((a, b) => b[1] - a[1]).slice(0, 30).forEach(([k, v]) => console.log((v / 20).toFixed(2), k));
+[...self.entries()]
+  .sort((a, b) => b[1] - a[1])
+  .slice(0, 30)
+  .forEach(([k, v]) => console.log((v / 20).toFixed(2), k));
 await chromium.close();
 server.httpServer.close();

@@ -23,6 +23,8 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
 /**
  * Typeset lines by their LaTeX. While a student types, most lines of working stay the same (the
  * given values, the stages before the changed factor); KaTeX then runs only for the new ones.
+ * The cache holds the typeset node itself (nothing changes a formula once typeset): it is cloned
+ * only when a second line asks for it, not on every rendering.
  */
 const typeset = new Map<string, Node>();
 const TYPESET_CACHE_LIMIT = 400;
@@ -30,13 +32,13 @@ const TYPESET_CACHE_LIMIT = 400;
 function renderLine(math: HTMLElement, latex: string, lang: Lang): void {
   const cached = typeset.get(latex);
   if (cached) {
-    math.append(cached.cloneNode(true));
+    math.append(cached.isConnected ? cached.cloneNode(true) : cached);
     return;
   }
   if (!renderLimitedMath(math, latex, lang)) return; // collapsed or shown as source: not worth keeping
   if (typeset.size >= TYPESET_CACHE_LIMIT) typeset.clear();
   const first = math.firstChild;
-  if (first) typeset.set(latex, first.cloneNode(true));
+  if (first) typeset.set(latex, first);
 }
 
 /**
@@ -54,16 +56,25 @@ function reconcile(list: HTMLElement, items: readonly HTMLElement[]): void {
   while (list.children.length > items.length) list.lastElementChild!.remove();
 }
 
-/** Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current. */
-export function renderDerivationList(list: HTMLElement, derivation: Derivation, options: ListOptions): void {
+/**
+ * Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current.
+ * Returns the items that are new in this rendering (the others were kept from the last one).
+ */
+export function renderDerivationList(
+  list: HTMLElement,
+  derivation: Derivation,
+  options: ListOptions,
+): HTMLElement[] {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);
   const items: HTMLElement[] = [];
   const previous = previousItems.get(list) ?? new Map<string, HTMLElement>();
   const kept = new Map<string, HTMLElement>();
+  const made: HTMLElement[] = [];
   /** The previous rendering's element for `key`, or a new one from `make`. */
   const item = (key: string, make: () => HTMLElement) => {
-    const element = previous.get(key) ?? make();
+    let element = previous.get(key);
+    if (!element) made.push((element = make()));
     previous.delete(key);
     kept.set(key, element);
     items.push(element);
@@ -105,4 +116,5 @@ export function renderDerivationList(list: HTMLElement, derivation: Derivation, 
   });
   previousItems.set(list, kept);
   reconcile(list, items);
+  return made;
 }

@@ -25,14 +25,22 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   const overflow = watchOverflow(steps, '.step-math', calc.wideLine[lang]);
   const player = createStepPlayer(lang, move);
   let check = 0;
+  /** Lines put in since the last overflow check. */
+  const fresh: HTMLElement[] = [];
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
-      renderDerivationList(steps, derivation, { ...render, shown, context });
+      const made = renderDerivationList(steps, derivation, { ...render, shown, context });
+      fresh.push(...made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]));
       // Once the new lines are painted: measured now, right after the change, their widths
-      // would force the browser to lay the page out before it can paint.
+      // would force the browser to lay the page out before it can paint. Only the new lines:
+      // the kept ones have not changed their width.
       cancelAnimationFrame(check);
-      check = requestAnimationFrame(() => setTimeout(() => overflow.update()));
+      check = requestAnimationFrame(() =>
+        setTimeout(() => {
+          overflow.update(fresh.splice(0));
+        }),
+      );
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
