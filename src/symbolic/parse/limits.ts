@@ -1,6 +1,6 @@
 // Explicit limits of the quaternion language, so that no input can hang the page or exhaust the
 // stack. The parser enforces the first four and reports them as ParseErrors; the evaluator enforces
-// MAX_TERMS and MAX_POWER.
+// MAX_TERMS, MAX_POWER and the expansion estimate (MAX_EXPANSION_TERMS, MAX_EXPANSION_CHARS).
 
 /** Longest input the parser reads, in UTF-16 code units ('too-long'). */
 export const MAX_INPUT_LENGTH = 2000;
