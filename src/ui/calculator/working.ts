@@ -19,12 +19,19 @@ export interface WorkingView {
   dispose(): void;
 }
 
+/** Runs `task` when the page is idle, within 300 ms (Safari has no requestIdleCallback: a timeout). */
+const idleApi = typeof requestIdleCallback === 'function';
+const whenIdle = (task: () => void): number =>
+  idleApi ? requestIdleCallback(task, { timeout: 300 }) : window.setTimeout(task, 50);
+const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
+
 /** `scroll`: keep the current step in sight (a slide's frame has no page of its own to scroll). */
 export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove) => void): WorkingView {
   const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
   const overflow = watchOverflow(steps, '.step-math', calc.wideLine[lang]);
   const player = createStepPlayer(lang, move);
   let check = 0;
+  let idle = 0;
   /** Lines put in since the last overflow check. */
   const fresh: HTMLElement[] = [];
   return {
@@ -32,21 +39,21 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
     show(derivation, render, { shown, context }) {
       const made = renderDerivationList(steps, derivation, { ...render, shown, context });
       fresh.push(...made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]));
-      // Once the new lines are painted: measured now, right after the change, their widths
-      // would force the browser to lay the page out before it can paint. Only the new lines:
-      // the kept ones have not changed their width.
+      // Once the new lines are painted and the page is idle: measured now, right after the change,
+      // their widths would force the browser to lay the page out before it can paint, and a key
+      // typed meanwhile goes first. Only the new lines: the kept ones have not changed their width.
       cancelAnimationFrame(check);
-      check = requestAnimationFrame(() =>
-        setTimeout(() => {
-          overflow.update(fresh.splice(0));
-        }),
-      );
+      cancelIdle(idle);
+      check = requestAnimationFrame(() => {
+        idle = whenIdle(() => overflow.update(fresh.splice(0)));
+      });
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },
     dispose() {
       cancelAnimationFrame(check);
+      cancelIdle(idle);
       overflow.dispose();
     },
   };
