@@ -1,6 +1,6 @@
 // Explicit limits of the quaternion language, so that no input can hang the page or exhaust the
 // stack. The parser enforces the first four and reports them as ParseErrors; the evaluator enforces
-// MAX_TERMS and MAX_POWER.
+// MAX_TERMS, MAX_POWER and the expansion estimate (MAX_EXPANSION_TERMS, MAX_EXPANSION_CHARS).
 
 /** Longest input the parser reads, in UTF-16 code units ('too-long'). */
 export const MAX_INPUT_LENGTH = 2000;
@@ -23,3 +23,16 @@ export const MAX_TERMS = 2000;
 
 /** Largest absolute integer exponent of q^n (enforced by the evaluator). */
 export const MAX_POWER = 64;
+
+/**
+ * Most terms a power qⁿ may be expected to have, estimated before it is expanded (enforced by the
+ * evaluator, 'expansion-too-large'): beyond this the expansion costs the engine seconds.
+ */
+export const MAX_EXPANSION_TERMS = 1000;
+
+/**
+ * Most characters of text a power's expansion may be expected to print, estimated before it is
+ * expanded: twice the longest line the page typesets (MAX_TYPESET_LATEX in src/render), so that an
+ * expansion whose working would be collapsed anyway is refused instead of computed for seconds.
+ */
+export const MAX_EXPANSION_CHARS = 32_000;
