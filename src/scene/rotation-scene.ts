@@ -23,9 +23,9 @@ import {
   addLights,
   attachOrbit,
   disposeTree,
-  makeArrow,
   makeAxes,
   makeCamera,
+  makeDashedArrow,
   makeLabel,
   makeTube,
   material,
@@ -96,9 +96,10 @@ export function createRotationScene(
     scene.remove(dynamic);
     disposeTree(dynamic);
     dynamic = new THREE.Group();
-    const reach = Math.max(AXIS_LENGTH, lengthVec3(m.point) * 1.15);
-    // The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand).
-    dynamic.add(makeArrow(scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach), COLORS.axis, 0.045));
+    const reach = Math.max(AXIS_LENGTH * 1.15, lengthVec3(m.point) * 1.15);
+    // The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand): dashed,
+    // thinner than the coordinate axes and longer, so a coordinate arrow along it stays in sight.
+    dynamic.add(makeDashedArrow(scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach), COLORS.axis));
     const nLabel = makeLabel('n', ink, 0.55);
     toThreeVector3(scaleVec3(m.axis, reach * 1.07), nLabel.position);
     dynamic.add(nLabel);

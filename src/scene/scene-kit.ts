@@ -78,6 +78,39 @@ export function makeTube(points: readonly Vec3[], color: number, radius = 0.03, 
 }
 
 /**
+ * A dashed arrow from `from` to `to`: short cylinders with gaps and a cone head. For a line that runs
+ * along another (the rotation axis along a coordinate axis): thinner than that one and with gaps, so
+ * the solid arrow under it stays visible.
+ */
+export function makeDashedArrow(
+  from: Vec3,
+  to: Vec3,
+  color: number,
+  { radius = 0.02, dash = 0.32, gap = 0.22 } = {},
+): THREE.Group {
+  const group = new THREE.Group();
+  const d = vec3(to.x - from.x, to.y - from.y, to.z - from.z);
+  const length = lengthVec3(d);
+  if (length === 0) return group;
+  const head = Math.min(length * 0.35, radius * 12);
+  const mat = material(color);
+  const piece = new THREE.CylinderGeometry(radius, radius, 1, 8);
+  for (let start = 0; start < length - head; start += dash + gap) {
+    const size = Math.min(dash, length - head - start);
+    const shaft = new THREE.Mesh(piece, mat);
+    shaft.scale.y = size;
+    shaft.position.y = start + size / 2;
+    group.add(shaft);
+  }
+  const cone = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.5, head, 16), mat);
+  cone.position.y = length - head / 2;
+  group.add(cone);
+  toThreeQuaternion(fromUnitVectors(UP, normalizeVec3(d)), group.quaternion);
+  toThreeVector3(from, group.position);
+  return group;
+}
+
+/**
  * Shows only the first `fraction` ∈ [0, 1] of a tube built by {@link makeTube}, by its draw range:
  * TubeGeometry stores its segments in order along the curve, 6 indices per radial face each, so no
  * geometry is rebuilt while an animation runs.
@@ -116,9 +149,17 @@ export function makeLabel(text: string, color: string, height = 0.5): THREE.Spri
   return sprite;
 }
 
-/** Text colour of the page (light or dark theme), for labels drawn into the scene. */
+/**
+ * Text colour of the page (light or dark theme), for labels drawn into the scene. Views build their
+ * scene before its box is in the document, where a detached element has no computed style: then the
+ * page's own text colour (the body's, which follows `?theme=`) is the one the box will get. The colour
+ * is noted on the element as `data-label-ink`, so tests and tools can check its contrast.
+ */
 export function textColor(element: HTMLElement): string {
-  return getComputedStyle(element).color || '#1d232b';
+  const styled = element.isConnected ? element : document.body;
+  const color = (styled && getComputedStyle(styled).color) || '#1d232b';
+  element.dataset.labelInk = color;
+  return color;
 }
 
 /**
