@@ -14,4 +14,4 @@ export {
 } from './math-image';
 export type { SnapshotCamera, SnapshotRenderer, SnapshotSource } from './scene-png';
 export { exportCanvasPng, isExportSize, MAX_EXPORT_SIZE } from './scene-png';
-export { downloadBlob, fileNameFor } from './download';
+export { downloadBlob, fileNameFor, SHORT_NAME_LENGTH, shortFileName } from './download';

@@ -37,7 +37,11 @@ export interface OrientationPreview {
 }
 
 export function createOrientationPreview(lang: Lang): OrientationPreview {
-  const box = h('div', { class: 'scene preview-scene', 'data-testid': 'scene' });
+  const box = h('div', {
+    class: 'scene preview-scene',
+    'data-testid': 'scene',
+    'data-export-name': 'calc-preview',
+  });
   const readout = h('output', { class: 'readout', 'data-testid': 'orientation' });
   const element = h(
     'figure',

@@ -16,6 +16,12 @@ export interface ActionSource {
   render(): RenderOptions;
 }
 
+/** The statement whose derivation is shown (the last of `a; b; c`), for a short file name. */
+export function lastStatement(expression: string): string {
+  const statements = expression.split(/[;\n]/).filter((part) => part.trim() !== '');
+  return statements.at(-1) ?? '';
+}
+
 /** The row of buttons under the working. `presenting`: the link leads out of present mode instead. */
 export function createOutputActions(lang: Lang, presenting: boolean, source: ActionSource): HTMLElement {
   const status = h('span', { class: 'copy-status', role: 'status' });
@@ -36,7 +42,10 @@ export function createOutputActions(lang: Lang, presenting: boolean, source: Act
         const image = await (kind === 'svg'
           ? exporter.derivationToSvg(derivation, render)
           : exporter.derivationToPng(derivation, render));
-        exporter.downloadBlob(image, exporter.fileNameFor(source.expression(), kind));
+        exporter.downloadBlob(
+          image,
+          exporter.shortFileName(['calc', lastStatement(source.expression())], kind),
+        );
       })
       .catch(() => (status.textContent = calc.exportFailed[lang]));
   };

@@ -126,13 +126,17 @@ export function button(
   return b;
 }
 
-/** The scene container every WebGL view draws into (`data-testid="scene"`). */
+/**
+ * The scene container every WebGL view draws into (`data-testid="scene"`). Its exported PNG is named
+ * after `extraClass` without "-scene" (`rotation-scene` → `qlab-rotation-1080p.png`).
+ */
 export function sceneBox(label: string, extraClass = ''): HTMLElement {
   return h('div', {
     class: `scene view-scene ${extraClass}`.trim(),
     'data-testid': 'scene',
     'aria-label': label,
     role: 'group',
+    'data-export-name': extraClass.replace(/-scene$/, '') || 'scene',
   });
 }
 

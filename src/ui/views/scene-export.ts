@@ -1,20 +1,24 @@
 // "PNG" on every 3D view: the picture rendered once more at a slide's or poster's resolution.
-import { downloadBlob, exportCanvasPng, fileNameFor } from '../../export';
+import { downloadBlob, exportCanvasPng, shortFileName } from '../../export';
 import type { Lang } from '../../i18n/lang';
 import { common } from '../../i18n/views-strings';
 import { hostOf } from '../../scene/renderer-host';
 import { h } from '../dom';
 
+/** Width, height and the short name the file gets for it. */
 const SIZES = [
-  [1280, 720],
-  [1920, 1080],
-  [3840, 2160],
+  [1280, 720, '720p'],
+  [1920, 1080, '1080p'],
+  [3840, 2160, '4k'],
 ] as const;
 
-/** A small menu in the corner of `box` that saves its scene as PNG at a chosen size. */
+/**
+ * A small menu in the corner of `box` that saves its scene as PNG at a chosen size, named after the
+ * box's `data-export-name` and the size (`qlab-rotation-1080p.png`).
+ */
 export function addScenePngExport(box: HTMLElement, lang: Lang): void {
   const status = h('span', { class: 'scene-export-status', role: 'status' });
-  const buttons = SIZES.map(([width, height]) => {
+  const buttons = SIZES.map(([width, height, sizeName]) => {
     const b = h(
       'button',
       { type: 'button', class: 'btn', 'data-size': `${width}x${height}` },
@@ -25,11 +29,7 @@ export function addScenePngExport(box: HTMLElement, lang: Lang): void {
       if (!host) return;
       status.textContent = '';
       exportCanvasPng(host, width, height).then(
-        (blob) =>
-          downloadBlob(
-            blob,
-            fileNameFor(box.getAttribute('aria-label') ?? 'scene', `${width}x${height}.png`),
-          ),
+        (blob) => downloadBlob(blob, shortFileName([box.dataset.exportName ?? 'scene', sizeName], 'png')),
         () => (status.textContent = common.exportFailed[lang]),
       );
     });
