@@ -20,10 +20,11 @@ export interface OrientationOptions {
   readonly label: string;
   readonly lostMessage: string;
   /**
-   * Called with the orientation drawn in each frame (for a readout next to the picture). During the
-   * turn the same object is passed every frame with new values: read it at once, do not keep it.
+   * Called with the orientation drawn in each frame. During the turn the same object is passed every
+   * frame with new values: read it at once, do not keep it. (A readout of the numbers should show
+   * the target's, which stay still, not these.)
    */
-  readonly onFrame: (q: Quat) => void;
+  readonly onFrame?: (q: Quat) => void;
   /** No animation: the final orientation at once (prefers-reduced-motion). */
   readonly still: boolean;
 }
@@ -34,7 +35,8 @@ const ease = (t: number) => t * t * (3 - 2 * t);
 export function mountOrientationView(container: HTMLElement, options: OrientationOptions): OrientationView {
   const scene = new THREE.Scene();
   addLights(scene);
-  scene.add(makeAxes(1.6, textColor(container)));
+  // Larger labels than the default (a twelfth of an axis): in the small preview that is a speck.
+  scene.add(makeAxes(1.6, textColor(container), 0.035, 0.3));
   const plane = makeAirplane();
   scene.add(plane);
   const camera = makeCamera(vec3(3.4, 2.6, 2.2));
@@ -48,7 +50,7 @@ export function mountOrientationView(container: HTMLElement, options: Orientatio
   const turned = createQuat(); // the animation's orientation, reused every frame
   const show = (q: Quat) => {
     toThreeQuaternion(q, plane.quaternion);
-    options.onFrame(q);
+    options.onFrame?.(q);
   };
   const animate = (deltaMs: number) => {
     elapsed = (elapsed + deltaMs) % (TURN_MS + HOLD_MS);

@@ -164,9 +164,15 @@ export function textColor(element: HTMLElement): string {
 
 /**
  * Right-handed coordinate axes x, y, z (red, green, blue) of length `length`, labelled at their
- * tips, with thin lines for the negative half axes (the paper's figure 3).
+ * tips (`labelHeight` high, in world units), with thin lines for the negative half axes (the paper's
+ * figure 3).
  */
-export function makeAxes(length: number, labelColor: string, radius = 0.035): THREE.Group {
+export function makeAxes(
+  length: number,
+  labelColor: string,
+  radius = 0.035,
+  labelHeight = length * 0.08,
+): THREE.Group {
   const group = new THREE.Group();
   const axes: [string, Vec3, number][] = [
     ['x', vec3(1, 0, 0), COLORS.x],
@@ -184,7 +190,7 @@ export function makeAxes(length: number, labelColor: string, radius = 0.035): TH
     );
     negative.children.pop(); // no head on the negative half
     group.add(negative);
-    const label = makeLabel(name, labelColor, length * 0.08);
+    const label = makeLabel(name, labelColor, labelHeight);
     toThreeVector3(vec3(tip.x * 1.08, tip.y * 1.08, tip.z * 1.08), label.position);
     group.add(label);
   }

@@ -25,12 +25,17 @@ describe('first page', () => {
     expect(stats.opaque).toBeGreaterThan(stats.width * stats.height * 0.01);
     expect(stats.distinctColors).toBeGreaterThan(20);
 
-    // The orientation readout comes from src/math and changes as the slerp loop runs.
-    const first = await page.locator('[data-testid="orientation"]').textContent();
-    await page.waitForFunction(
-      (before) => document.querySelector('[data-testid="orientation"]')?.textContent !== before,
-      first,
-    );
+    // The readout shows the target, the result (1 + j + k)(1 + i) = 1 + i + 2j over its norm √6,
+    // and stays put while the aeroplane turns (numbers from mid-turn are no answer).
+    const r = 1 / Math.sqrt(6);
+    const expected = `[${r.toFixed(3)}, (${r.toFixed(3)}, ${(2 * r).toFixed(3)}, 0.000)]`;
+    const readout = () => page.locator('[data-testid="orientation"]').textContent();
+    await expect.poll(readout).toBe(expected);
+    const picture = () =>
+      page.$eval('[data-testid="scene"] canvas', (c) => (c as HTMLCanvasElement).toDataURL());
+    const before = await picture();
+    await expect.poll(picture, { timeout: 10_000 }).not.toBe(before);
+    expect(await readout()).toBe(expected);
     await saveScreenshot(page, 'home-en');
     expect(errors).toEqual([]);
   });

@@ -1,8 +1,10 @@
-// Beside the result: the result read as a rotation (q/‖q‖) on a small aeroplane, with a live
-// readout. three.js is loaded only after the first derivation is on screen.
+// Beside the result: a rotation on a small aeroplane, with its numbers. For a rotation q·p·q* that
+// is q (the result is the turned point, no rotation); for any other quaternion result the result
+// read as a rotation (q/‖q‖). three.js is loaded only after the first derivation is on screen.
 import type { Quat } from '../../math';
-import { quat } from '../../math';
+import { normalize, quat } from '../../math';
 import { calc } from '../../i18n/calc-strings';
+import { preview } from '../../i18n/phone-strings';
 import type { Lang } from '../../i18n/lang';
 import { toNumber } from '../../algebra';
 import type { Value } from '../../symbolic';
@@ -32,7 +34,11 @@ function afterPaint(task: () => void): void {
 
 export interface OrientationPreview {
   readonly element: HTMLElement;
-  show(value: Value | null): void;
+  /**
+   * Shows `value` read as a rotation; with `rotation` (the q of a calculated q·p·q*) that q instead,
+   * or nothing when q has no numbers.
+   */
+  show(value: Value | null, rotation?: Value | null): void;
   dispose(): void;
 }
 
@@ -42,12 +48,14 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
     'data-testid': 'scene',
     'data-export-name': 'calc-preview',
   });
+  const caption = h('span', { class: 'preview-caption' }, calc.asRotation[lang]);
+  // The target's numbers, not the animation's: they stay put while the aeroplane turns.
   const readout = h('output', { class: 'readout', 'data-testid': 'orientation' });
   const element = h(
     'figure',
     { class: 'preview', hidden: true },
     box,
-    h('figcaption', {}, calc.asRotation[lang], ' ', readout),
+    h('figcaption', {}, caption, ' ', readout),
   );
   let view: OrientationView | null = null;
   let loading: Promise<void> | null = null;
@@ -61,10 +69,9 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
         if (disposed) return;
         view = withWebgl(box, lang, () =>
           mountOrientationView(box, {
-            label: calc.asRotationLabel[lang],
+            label: box.dataset.label ?? calc.asRotationLabel[lang],
             lostMessage: calc.webglLost[lang],
             still: prefersReducedMotion(),
-            onFrame: (q) => (readout.textContent = `q/‖q‖ → ${formatQuat(q, lang)}`),
           }),
         );
         view?.setTarget(latest);
@@ -76,10 +83,15 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
 
   return {
     element,
-    show(value) {
-      latest = value ? asRotation(value) : null;
+    show(value, rotation) {
+      const ofRotation = rotation !== undefined && rotation !== null;
+      latest = ofRotation ? asRotation(rotation) : value ? asRotation(value) : null;
       element.hidden = latest === null;
+      element.dataset.reads = ofRotation ? 'rotation' : 'result';
       if (latest === null) return;
+      caption.textContent = ofRotation ? preview.rotationQ[lang] : calc.asRotation[lang];
+      box.dataset.label = ofRotation ? preview.rotationQLabel[lang] : calc.asRotationLabel[lang];
+      readout.textContent = formatQuat(normalize(latest), lang);
       if (view) view.setTarget(latest);
       // three.js waits until the derivation is on screen and the browser is idle.
       else if (!loading) afterPaint(() => void load());

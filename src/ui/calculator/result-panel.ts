@@ -56,7 +56,8 @@ export function createResultPanel(
       renderLimitedMath(result, displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }), lang, {
         displayMode: true,
       });
-      preview?.show(value);
+      // A rotation q·p·q* previews its q: the result is the turned point, not a rotation.
+      preview?.show(value, good.rotation?.q ?? null);
       const rotation = rotationViewQuery(good, lang);
       sceneLink.hidden = rotation === null || !options.linkToScene;
       if (rotation) sceneLink.href = `?${rotation}`;

@@ -1,9 +1,11 @@
 // The app shell: header with navigation and language switch, and one view at a time, chosen by the
 // URL (`?view=`). Views are loaded on demand, so three.js never delays the calculator.
 import { isLang, langFromNavigator, type Lang } from '../../i18n/lang';
+import { phone } from '../../i18n/phone-strings';
 import { shell, viewTitles } from '../../i18n/shell-strings';
 import { h } from '../dom';
 import '../embed.css';
+import '../responsive.css';
 import { attachEmbedFit } from '../embed-fit';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import {
@@ -15,6 +17,7 @@ import {
   type ViewName,
 } from '../url-state';
 import type { MountView, ViewHandle } from '../view-contract';
+import { createMenuButton } from './header-menu';
 import { loadView } from './view-registry';
 
 const LANG_KEY = 'qlab.lang';
@@ -55,7 +58,13 @@ export function startApp(root: HTMLElement): void {
 
     current?.dispose();
     current = null;
-    const container = h('div', { class: `view view-${state.view}` });
+    // A sign of life while the view's chunk loads (shown after a moment, responsive.css): the view's
+    // mount replaces it.
+    const container = h(
+      'div',
+      { class: `view view-${state.view}` },
+      h('p', { class: 'view-loading', role: 'status', 'data-testid': 'view-loading' }, phone.loading[lang]),
+    );
     const main = h('main', { id: 'main', tabindex: '-1' }, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
     if (state.embed && !fitting) {
@@ -67,6 +76,7 @@ export function startApp(root: HTMLElement): void {
     loadView(state.view)
       .then((mount: MountView) => {
         if (mine !== generation) return; // the user navigated on while the view loaded
+        container.replaceChildren(); // the loading note
         current = mount(container, {
           lang,
           params: new URLSearchParams(location.search),
@@ -106,14 +116,14 @@ export function startApp(root: HTMLElement): void {
       button.addEventListener('click', () => navigate(urlFor({ lang: code })));
       return button;
     };
-    const nav = h('nav', { class: 'nav', 'aria-label': shell.navigation[lang] }, ...links);
+    const nav = h('nav', { class: 'nav', id: 'site-nav', 'aria-label': shell.navigation[lang] }, ...links);
     nav.addEventListener('click', (event) => {
       const anchor = (event.target as Element).closest('a');
       if (!anchor || event.ctrlKey || event.metaKey || event.shiftKey) return;
       event.preventDefault();
       navigate(anchor.getAttribute('href') ?? '');
     });
-    return h(
+    const header = h(
       'header',
       { class: 'top' },
       h('a', { class: 'skip', href: '#main' }, shell.skipToContent[lang]),
@@ -126,6 +136,9 @@ export function startApp(root: HTMLElement): void {
         langButton('en'),
       ),
     );
+    // On narrow screens the links fold behind a menu button placed before them (responsive.css).
+    nav.before(createMenuButton(nav, header, phone.menu[lang]));
+    return header;
   }
 
   window.addEventListener('popstate', render);

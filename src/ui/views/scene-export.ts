@@ -4,6 +4,7 @@ import type { Lang } from '../../i18n/lang';
 import { common } from '../../i18n/views-strings';
 import { hostOf } from '../../scene/renderer-host';
 import { h } from '../dom';
+import './scene-export.css';
 
 /** Width, height and the short name the file gets for it. */
 const SIZES = [
