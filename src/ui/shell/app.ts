@@ -58,14 +58,15 @@ export function startApp(root: HTMLElement): void {
 
     current?.dispose();
     current = null;
-    // A sign of life while the view's chunk loads (shown after a moment, responsive.css): the view's
-    // mount replaces it.
-    const container = h(
-      'div',
-      { class: `view view-${state.view}` },
-      h('p', { class: 'view-loading', role: 'status', 'data-testid': 'view-loading' }, phone.loading[lang]),
+    const container = h('div', { class: `view view-${state.view}` });
+    // A sign of life while the view's chunk loads (shown after a moment, responsive.css), beside the
+    // view's container and not in it: a child in `.view` means the view has mounted.
+    const loading = h(
+      'p',
+      { class: 'view-loading', role: 'status', 'data-testid': 'view-loading' },
+      phone.loading[lang],
     );
-    const main = h('main', { id: 'main', tabindex: '-1' }, container);
+    const main = h('main', { id: 'main', tabindex: '-1' }, loading, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
     if (state.embed && !fitting) {
       attachEmbedFit(root); // lives as long as the page: an embed stays an embed
@@ -76,7 +77,7 @@ export function startApp(root: HTMLElement): void {
     loadView(state.view)
       .then((mount: MountView) => {
         if (mine !== generation) return; // the user navigated on while the view loaded
-        container.replaceChildren(); // the loading note
+        loading.remove();
         current = mount(container, {
           lang,
           params: new URLSearchParams(location.search),
@@ -89,6 +90,7 @@ export function startApp(root: HTMLElement): void {
       })
       .catch(() => {
         if (mine !== generation) return;
+        loading.remove();
         container.replaceChildren(h('p', { class: 'load-error', role: 'alert' }, shell.loadFailed[lang]));
       });
   };
