@@ -1,10 +1,13 @@
 // Every view on a phone (390×844): no sideways page scroll, a compact header whose menu works by
 // click, tap and keyboard, touch-sized controls; scene labels readable in the dark theme; the
 // calculator's 3D preview; the loading notes; short export file names.
+import { createRequire } from 'node:module';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
+
+const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 let chromium: LaunchedBrowser;
 beforeAll(async () => {
@@ -127,6 +130,23 @@ describe('the header menu', () => {
     await expect(page.getByTestId('menu-button').getAttribute('aria-expanded')).resolves.toBe('false');
     expect(new URL(page.url()).searchParams.get('view')).toBe('gimbal');
     expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('open on a phone, in German and dark, has no serious axe violation', async () => {
+    const { page } = await openPage(chromium.browser, '/?view=calc&lang=de&theme=dark', PHONE);
+    await settled(page);
+    await page.getByTestId('menu-button').click();
+    await page.locator('#site-nav').waitFor({ state: 'visible' });
+    await page.addScriptTag({ path: axePath });
+    const serious = await page.evaluate(async () => {
+      type Result = { violations: { id: string; impact: string | null }[] };
+      const axe = (window as unknown as { axe: { run(ctx: Document): Promise<Result> } }).axe;
+      return (await axe.run(document)).violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v) => v.id);
+    });
+    expect(serious).toEqual([]);
     await page.context().close();
   });
 
