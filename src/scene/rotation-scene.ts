@@ -24,9 +24,9 @@ import {
   addLights,
   attachOrbit,
   disposeTree,
-  makeArrow,
   makeAxes,
   makeCamera,
+  makeDashedArrow,
   makeLabel,
   makeTube,
   material,
@@ -58,9 +58,9 @@ export interface RotationScene {
 
 const AXIS_LENGTH = 7;
 
-/** How far the axis line reaches: past the axes and past p. */
+/** How far the axis line reaches: past the coordinate arrows (so their tips stay in sight) and past p. */
 function axisReach(m: RotationModel): number {
-  return Math.max(AXIS_LENGTH, lengthVec3(m.point) * 1.15);
+  return Math.max(AXIS_LENGTH * 1.15, lengthVec3(m.point) * 1.15);
 }
 
 export function createRotationScene(
@@ -111,8 +111,9 @@ export function createRotationScene(
     disposeTree(dynamic);
     dynamic = new THREE.Group();
     const reach = axisReach(m);
-    // The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand).
-    dynamic.add(makeArrow(scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach), COLORS.axis, 0.045));
+    // The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand): dashed,
+    // thinner than the coordinate axes and longer, so a coordinate arrow along it stays in sight.
+    dynamic.add(makeDashedArrow(scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach), COLORS.axis));
     const nLabel = makeLabel('n', ink, 0.55);
     toThreeVector3(scaleVec3(m.axis, reach * 1.07), nLabel.position);
     dynamic.add(nLabel);

@@ -1,9 +1,11 @@
 // The app shell: header with navigation and language switch, and one view at a time, chosen by the
 // URL (`?view=`). Views are loaded on demand, so three.js never delays the calculator.
 import { isLang, langFromNavigator, type Lang } from '../../i18n/lang';
+import { phone } from '../../i18n/phone-strings';
 import { shell, viewTitles } from '../../i18n/shell-strings';
 import { h } from '../dom';
 import '../embed.css';
+import '../responsive.css';
 import { attachEmbedFit } from '../embed-fit';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import {
@@ -15,6 +17,7 @@ import {
   type ViewName,
 } from '../url-state';
 import type { MountView, ViewHandle } from '../view-contract';
+import { createMenuButton } from './header-menu';
 import { loadView } from './view-registry';
 
 const LANG_KEY = 'qlab.lang';
@@ -57,7 +60,14 @@ export function startApp(root: HTMLElement): void {
     current = null;
     // `data-view` names the view on its container, for styles and tests alike (every view has it).
     const container = h('div', { class: `view view-${state.view}`, 'data-view': state.view });
-    const main = h('main', { id: 'main', tabindex: '-1' }, container);
+    // A sign of life while the view's chunk loads (shown after a moment, responsive.css), beside the
+    // view's container and not in it: a child in `.view` means the view has mounted.
+    const loading = h(
+      'p',
+      { class: 'view-loading', role: 'status', 'data-testid': 'view-loading' },
+      phone.loading[lang],
+    );
+    const main = h('main', { id: 'main', tabindex: '-1' }, loading, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
     if (state.embed && !fitting) {
       attachEmbedFit(root); // lives as long as the page: an embed stays an embed
@@ -68,6 +78,7 @@ export function startApp(root: HTMLElement): void {
     loadView(state.view)
       .then((mount: MountView) => {
         if (mine !== generation) return; // the user navigated on while the view loaded
+        loading.remove();
         current = mount(container, {
           lang,
           params: new URLSearchParams(location.search),
@@ -80,6 +91,7 @@ export function startApp(root: HTMLElement): void {
       })
       .catch(() => {
         if (mine !== generation) return;
+        loading.remove();
         container.replaceChildren(h('p', { class: 'load-error', role: 'alert' }, shell.loadFailed[lang]));
       });
   };
@@ -107,14 +119,14 @@ export function startApp(root: HTMLElement): void {
       button.addEventListener('click', () => navigate(urlFor({ lang: code })));
       return button;
     };
-    const nav = h('nav', { class: 'nav', 'aria-label': shell.navigation[lang] }, ...links);
+    const nav = h('nav', { class: 'nav', id: 'site-nav', 'aria-label': shell.navigation[lang] }, ...links);
     nav.addEventListener('click', (event) => {
       const anchor = (event.target as Element).closest('a');
       if (!anchor || event.ctrlKey || event.metaKey || event.shiftKey) return;
       event.preventDefault();
       navigate(anchor.getAttribute('href') ?? '');
     });
-    return h(
+    const header = h(
       'header',
       { class: 'top' },
       h('a', { class: 'skip', href: '#main' }, shell.skipToContent[lang]),
@@ -127,6 +139,9 @@ export function startApp(root: HTMLElement): void {
         langButton('en'),
       ),
     );
+    // On narrow screens the links fold behind a menu button placed before them (responsive.css).
+    nav.before(createMenuButton(nav, header, phone.menu[lang]));
+    return header;
   }
 
   window.addEventListener('popstate', render);
