@@ -182,7 +182,8 @@ export class DisplayPrinter {
     const info = exactInfo(value);
     const printed = s.exact(value, this.o);
     const negative = printed.startsWith(s.unaryMinus);
-    const extra: Partial<Piece> = { openRight: info.openRight };
+    const slashed = info.shape === 'over' && s.shapePrec('over') === Prec.product;
+    const extra: Partial<Piece> = { openRight: info.openRight, ...(slashed ? { slashed } : {}) };
     const p = info.symbolName === null ? null : s.name(info.symbolName);
     return {
       body: negative ? printed.slice(s.unaryMinus.length) : printed,
@@ -213,9 +214,13 @@ export class DisplayPrinter {
     if (factors.length === 1) return this.piece(factors[0]!);
     const pieces = factors.map((f, i) => {
       const p = this.piece(f);
-      const needsParens =
-        p.prec < Prec.product || (i > 0 && p.sign) || (i < factors.length - 1 && p.openRight);
-      return needsParens ? this.parenPiece(p) : p;
+      const last = i === factors.length - 1;
+      const needsParens = p.prec < Prec.product || (i > 0 && p.sign) || (!last && p.openRight);
+      if (needsParens) return this.parenPiece(p);
+      // (b/(a² + b²))·i, never b/(a² + b²)i: the sign of a first factor stays in front, −(1/3)·i
+      return p.slashed === true && !last
+        ? { ...piece(s.paren(p.body), Prec.atom), sign: p.sign, slashed: true }
+        : p;
     });
     const first = pieces[0]!;
     let body = first.body;

@@ -33,6 +33,11 @@ export interface Piece {
   readonly prec: Prec;
   /** ends in a function argument without parentheses (cos θ): a factor after it needs them */
   readonly openRight?: boolean;
+  /**
+   * text only: written with a slash at the top level (a/b, √3/2): a factor after it would be read as
+   * part of the denominator (`b/(a² + b²)i`), so a product puts it in parentheses, `(b/(a² + b²))·i`
+   */
+  readonly slashed?: boolean;
   /** LaTeX only: a symbol like x' or q_1 that needs braces before a superscript, {x'}^{*} */
   readonly braceBeforeScript?: boolean;
 }

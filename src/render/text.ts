@@ -58,6 +58,8 @@ export const TEXT_STYLE: Style = {
   unit: (u: Unit) => u,
   paren,
   juxtapose(left: Piece, right: Piece) {
+    // (2/5)·i: a parenthesized fraction keeps its dot, so it reads as the coefficient it is
+    if (left.slashed === true) return '·';
     if (/^[0-9]/.test(right.body)) return '·';
     if (/^[0-9]+$/.test(left.body) && /^[\p{L}√(π]/u.test(right.body)) return '';
     if (left.body.endsWith(')') && right.body.startsWith('(')) return '';
@@ -68,7 +70,7 @@ export const TEXT_STYLE: Style = {
   fraction(num, den) {
     const top = num.prec < Prec.product ? piece(paren(fullText(num, TEXT_STYLE)), Prec.atom) : num;
     const bottom = den.sign || den.prec <= Prec.product ? paren(fullText(den, TEXT_STYLE)) : den.body;
-    return { body: `${top.body}/${bottom}`, sign: top.sign, prec: Prec.product };
+    return { body: `${top.body}/${bottom}`, sign: top.sign, prec: Prec.product, slashed: true };
   },
   power(base, exponent, e) {
     const n = integerExponent(exponent);

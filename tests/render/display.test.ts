@@ -110,7 +110,7 @@ const CASES: readonly Case[] = [
   ['R_x(γ)', call('R_x', n('γ')), 'R_{x}(\\gamma)', 'R_x(γ)'],
   // quaternions, sum notation
   ['√3/2 + i − k', quat(sqrt3over2, e(1), e(0), e(-1)), '\\frac{\\sqrt{3}}{2} + i - k', '√3/2 + i − k'],
-  ['coefficient before unit', quat(e(0), sqrt3over2, e(0), e(0)), '\\frac{\\sqrt{3}}{2} i', '√3/2·i'],
+  ['coefficient before unit', quat(e(0), sqrt3over2, e(0), e(0)), '\\frac{\\sqrt{3}}{2} i', '(√3/2)·i'],
   ['zeros left out', quat(e(1), e(0), e(1), e(1)), '1 + j + k', '1 + j + k'],
   [
     'zeros shown (write-as-sum)',
@@ -128,7 +128,7 @@ const CASES: readonly Case[] = [
     's + xi + yj + zk',
   ],
   ['sum coefficient', quat(e(0), e(sub(symbol('a'), symbol('b'))), e(0), e(0)), '(a - b) i', '(a − b)i'],
-  ['negative fraction coefficient', quat(e(1), half(-1), e(0), e(0)), '1 - \\frac{1}{2} i', '1 − 1/2·i'],
+  ['negative fraction coefficient', quat(e(1), half(-1), e(0), e(0)), '1 - \\frac{1}{2} i', '1 − (1/2)·i'],
   ['−2k', quat(e(0), e(0), e(0), e(-2)), '-2k', '−2k'],
   ['quaternion as a factor', prod(quat(e(1), e(1), e(0), e(0)), u('j')), '(1 + i) j', '(1 + i)j'],
   // quaternions, bracket notation; vectors and matrices

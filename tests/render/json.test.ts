@@ -11,7 +11,7 @@ describe('valueToJson', () => {
     const v = quaternionValue(int(1), div(sqrtOf(3), int(2)), symbol('a'), int(0));
     expect(valueToJson(v)).toEqual({
       kind: 'quaternion',
-      text: '1 + √3/2·i + aj',
+      text: '1 + (√3/2)·i + aj',
       latex: '1 + \\frac{\\sqrt{3}}{2} i + a j',
       components: ['1', 'sqrt(3)/2', 'a', '0'],
       numeric: null,
