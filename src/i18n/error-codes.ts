@@ -95,6 +95,13 @@ export type EvalErrorCode =
   | 'slerp-opposite'
   /** matrices of different sizes; params: op */
   | 'matrix-size'
+  /**
+   * quat(M) of a matrix that is no rotation; params: reason 'size' (rows, cols), 'orthonormal'
+   * (row, other, value: row·other of M, 1-based), 'determinant' (value, reflection: 1 for det M = −1)
+   */
+  | 'not-a-rotation-matrix'
+  /** quat(M), angles(q) with free symbols: the case or the sign cannot be decided; params: op */
+  | 'needs-numbers'
   /** kept for the contract: the language treats unknown names as free symbols, so it is not raised */
   | 'unknown-variable'
   /** AlgebraError codes (division-by-zero, too-many-terms, sqrt-of-negative, tan-undefined, ...) */

@@ -30,6 +30,32 @@ const KIND_EN: Readonly<Record<string, string>> = {
 const kindDe = (p: Params, key: string): string => KIND_DE[str(p, key)] ?? str(p, key);
 const kindEn = (p: Params, key: string): string => KIND_EN[str(p, key)] ?? str(p, key);
 
+function notRotationDe(p: Params): string {
+  switch (str(p, 'reason')) {
+    case 'size':
+      return `die Matrix hat ${str(p, 'rows')} Zeilen und ${str(p, 'cols')} Spalten statt 3 × 3`;
+    case 'orthonormal':
+      return str(p, 'row') === str(p, 'other')
+        ? `Zeile ${str(p, 'row')} hat nicht die Länge 1 (ihr Betragsquadrat ist ${str(p, 'value')})`
+        : `die Zeilen ${str(p, 'row')} und ${str(p, 'other')} stehen nicht senkrecht (Skalarprodukt ${str(p, 'value')})`;
+    default:
+      return `det M = ${str(p, 'value')}, nicht 1${p.reflection === 1 ? ' (eine Spiegelung)' : ''}`;
+  }
+}
+
+function notRotationEn(p: Params): string {
+  switch (str(p, 'reason')) {
+    case 'size':
+      return `the matrix has ${str(p, 'rows')} rows and ${str(p, 'cols')} columns instead of 3 × 3`;
+    case 'orthonormal':
+      return str(p, 'row') === str(p, 'other')
+        ? `row ${str(p, 'row')} does not have length 1 (its squared length is ${str(p, 'value')})`
+        : `rows ${str(p, 'row')} and ${str(p, 'other')} are not perpendicular (dot product ${str(p, 'value')})`;
+    default:
+      return `det M = ${str(p, 'value')}, not 1${p.reflection === 1 ? ' (a reflection)' : ''}`;
+  }
+}
+
 export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
   'type-mismatch': {
     de: (p) => `${str(p, 'op')} erwartet hier ${kindDe(p, 'expected')}, bekommt aber ${kindDe(p, 'got')}`,
@@ -73,6 +99,25 @@ export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
   'slerp-opposite': {
     de: () => 'slerp zwischen entgegengesetzten Quaternionen ist nicht eindeutig',
     en: () => 'slerp between opposite quaternions is not unique',
+  },
+  'not-a-rotation-matrix': {
+    de: (p) => `quat erwartet eine Drehmatrix: ${notRotationDe(p)}`,
+    en: (p) => `quat expects a rotation matrix: ${notRotationEn(p)}`,
+    hint: {
+      de: () =>
+        'eine Drehmatrix ist 3×3, orthonormal (M·Mᵀ = I) und hat det M = 1, z. B. matrix(q) oder euler(α, β, γ)',
+      en: () =>
+        'a rotation matrix is 3×3, orthonormal (M·Mᵀ = I) and has det M = 1, e.g. matrix(q) or euler(α, β, γ)',
+    },
+  },
+  'needs-numbers': {
+    de: (p) =>
+      `${str(p, 'op')} braucht Zahlen: mit Variablen lassen sich Vorzeichen und Fall nicht entscheiden`,
+    en: (p) => `${str(p, 'op')} needs numbers: with variables the signs and the case cannot be decided`,
+    hint: {
+      de: () => 'zum Beispiel angles(rot((0, 0, 1), 30°)) oder quat(euler(30°, 45°, 0))',
+      en: () => 'for example angles(rot((0, 0, 1), 30°)) or quat(euler(30°, 45°, 0))',
+    },
   },
   'matrix-size': {
     de: (p) => `die Matrizen passen für ${str(p, 'op')} nicht zusammen`,

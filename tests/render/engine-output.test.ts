@@ -22,6 +22,10 @@ const MORE = [
   '-(1 + i) - (-j)',
   'cos(22.5°) + sin(pi/8)k',
   'q1 = rot((1, 0, 0), 90°); q2 = rot((0, 1, 0), 90°); q2*q1',
+  'quat(((1, 0, 0), (0, 0, -1), (0, 1, 0)))',
+  'quat(matrix(rot((1, 0, 0), 210°)))',
+  'angles(rot((0, 1, 0), 60°)·rot((0, 0, 1), 30°))',
+  'angles(quat(euler(30°, -90°, 15°)))',
 ];
 
 const OPTION_SETS: readonly Partial<RenderOptions>[] = [

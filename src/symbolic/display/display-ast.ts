@@ -1,7 +1,7 @@
 // The expression as the user typed it, as a Display (the 'given' step): bound names stay names,
 // numbers become exact values, the user's grouping and notation are kept.
 import { fromDecimalString, fromRational, symbol } from '../../algebra';
-import type { Expr } from '../parse/ast';
+import type { Expr, VectorNode } from '../parse/ast';
 import type { Display } from './display';
 import type { Environment } from '../evaluate/evaluate';
 import {
@@ -19,6 +19,7 @@ import {
   sumD,
   unit,
   vecD,
+  matD,
 } from './display-build';
 
 /** Flattens a chain of + and − into signed terms. */
@@ -115,8 +116,14 @@ function plainDisplay(node: Expr, env: Environment, replace: Replace | undefined
       // [s, v] with v a name: shown as the pair it is
       return { type: 'pair', scalar: s, vector: astToDisplay(v, env, replace) };
     }
-    case 'vector':
+    case 'vector': {
+      // three tuples in a tuple: the rows of a matrix literal, shown as the matrix
+      if (node.items.every((item) => item.type === 'vector'))
+        return matD(
+          node.items.map((row) => (row as VectorNode).items.map((a) => astToDisplay(a, env, replace))),
+        );
       return vecD(node.items.map((item) => astToDisplay(item, env, replace)));
+    }
     case 'group':
       return groupD(astToDisplay(node.arg, env, replace));
   }

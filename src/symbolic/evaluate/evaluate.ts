@@ -6,7 +6,7 @@ import { PI, fromDecimalString, fromDegrees, fromRational, symbol, ONE, ZERO } f
 import type { Expr } from '../parse/ast';
 import { EvalFailure, evalFail, fromAlgebraError } from './eval-error';
 import type { Value } from './value';
-import { quaternionValue, scalarValue, vectorValue } from './value';
+import { matrixValue, quaternionValue, scalarValue, vectorValue } from './value';
 import {
   addValues,
   conjValue,
@@ -93,11 +93,20 @@ function evaluateNode(node: Expr, env: Environment): Value {
       const [x, y, z] = requireVector(evaluate(node.vector, env), node.vector, '[s, v]');
       return quaternionValue(s, x, y, z);
     }
-    case 'vector': {
-      const [x, y, z] = node.items.map((item) => scalarOf(item, env, '(x, y, z)'));
-      return vectorValue(x!, y!, z!);
-    }
+    case 'vector':
+      return tupleValue(node.items, env);
     case 'group':
       return evaluate(node.arg, env);
   }
+}
+
+/**
+ * (x, y, z) is a vector; three vectors in a tuple, ((1, 0, 0), (0, 0, −1), (0, 1, 0)), are the rows of
+ * a 3×3 matrix, the one matrix literal of the language (for quat(M)).
+ */
+function tupleValue(items: readonly [Expr, Expr, Expr], env: Environment): Value {
+  const values = items.map((item) => evaluate(item, env));
+  if (values.every((v) => v.kind === 'vector')) return matrixValue(values.map((v) => v.items));
+  const [x, y, z] = values.map((v, n) => requireScalar(v, items[n]!, '(x, y, z)'));
+  return vectorValue(x!, y!, z!);
 }

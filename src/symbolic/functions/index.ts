@@ -6,6 +6,7 @@ import type { DerivationRule } from '../derive/rule';
 import { OPERATOR_DERIVATIONS } from '../derive/operators';
 import type { FunctionDefinition } from './define';
 import { angle } from './angle';
+import { angles } from './angles';
 import { axis } from './axis';
 import { conj } from './conj';
 import { cross } from './cross';
@@ -19,6 +20,7 @@ import { matrix } from './matrix';
 import { norm } from './norm';
 import { normalize } from './normalize';
 import { polar } from './polar';
+import { quat } from './quat';
 import { rot } from './rot';
 import { slerp, slerplong } from './slerp';
 
@@ -41,6 +43,8 @@ export const FUNCTIONS: readonly FunctionDefinition[] = [
   matrix,
   polar,
   euler,
+  quat,
+  angles,
   dot,
   cross,
   axis,
