@@ -11,6 +11,7 @@ import { h } from '../dom';
 import { renderLimitedMath } from './limited-math';
 import { createOrientationPreview } from './orientation-preview';
 import { rotationViewQuery } from './rotation-link';
+import { createResultWarnings } from './result-warnings';
 
 export type Good = Extract<Calculation, { ok: true }>;
 
@@ -39,9 +40,15 @@ export function createResultPanel(
     calc.showInScene[lang],
   );
   const preview = options.preview ? createOrientationPreview(lang) : null;
+  const warnings = createResultWarnings(lang);
   const elements = [
     h('h3', { class: 'result-heading' }, calc.result[lang]),
-    h('div', { class: 'result-row' }, h('div', { class: 'result-col' }, result, sceneLink), preview?.element),
+    h(
+      'div',
+      { class: 'result-row' },
+      h('div', { class: 'result-col' }, result, warnings.element, sceneLink),
+      preview?.element,
+    ),
   ];
   return {
     elements,
@@ -56,6 +63,7 @@ export function createResultPanel(
       renderLimitedMath(result, displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }), lang, {
         displayMode: true,
       });
+      warnings.show(good.warnings);
       preview?.show(value);
       const rotation = rotationViewQuery(good, lang);
       sceneLink.hidden = rotation === null || !options.linkToScene;
