@@ -30,7 +30,7 @@ export function describeError(error: EngineErrorLike, lang: Lang): { message: st
 /**
  * One line for a person: the message, then the hint: after ". " when the hint is a sentence of its
  * own (capitalised, as the parse hints are), else after "; " (the evaluation hints start in lower case).
- * @example formatError(calc.error, 'de') // "durch ein Quaternion kann man nicht einfach teilen; schreibe inv(p)·q …"
+ * @example formatError(calc.error, 'de') // "durch eine Quaternion kann man nicht einfach teilen; schreibe inv(p)·q …"
  */
 export function formatError(error: EngineErrorLike, lang: Lang): string {
   const { message, hint } = describeError(error, lang);

@@ -14,10 +14,10 @@ interface EvalMessage {
 
 const str = (p: Params, key: string): string => String(p[key] ?? '?');
 
-// accusative: "erwartet einen Vektor, bekommt ein Quaternion"
+// accusative: "erwartet einen Vektor, bekommt eine Quaternion"
 const KIND_DE: Readonly<Record<string, string>> = {
   scalar: 'einen Skalar',
-  quaternion: 'ein Quaternion',
+  quaternion: 'eine Quaternion',
   vector: 'einen Vektor',
   matrix: 'eine Matrix',
 };
@@ -62,7 +62,7 @@ export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
     en: (p) => `${str(p, 'op')} expects ${kindEn(p, 'expected')} here but got ${kindEn(p, 'got')}`,
   },
   'divide-by-quaternion': {
-    de: () => 'durch ein Quaternion kann man nicht einfach teilen',
+    de: () => 'durch eine Quaternion kann man nicht einfach teilen',
     en: () => 'cannot divide by a quaternion',
     hint: {
       de: () => 'schreibe inv(p)·q oder q·inv(p): das ist nicht dasselbe, da Quaternionen nicht kommutieren',
@@ -70,12 +70,12 @@ export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
     },
   },
   'inverse-of-zero': {
-    de: () => 'das Quaternion 0 hat kein Inverses',
+    de: () => 'die Quaternion 0 hat kein Inverses',
     en: () => 'the quaternion 0 has no inverse',
     hint: { de: () => 'q⁻¹ = q*/‖q‖² braucht ‖q‖ ≠ 0', en: () => 'q⁻¹ = q*/‖q‖² needs ‖q‖ ≠ 0' },
   },
   'zero-quaternion': {
-    de: (p) => `${str(p, 'op')} ist für das Quaternion 0 nicht definiert`,
+    de: (p) => `${str(p, 'op')} ist für die Quaternion 0 nicht definiert`,
     en: (p) => `${str(p, 'op')} is not defined for the quaternion 0`,
   },
   'zero-axis': {

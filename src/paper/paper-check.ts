@@ -208,7 +208,7 @@ const CLAIMS: readonly ClaimSource[] = [
   () =>
     matrixClaim(
       '3.4',
-      { de: 'Rotationsmatrix eines Quaternions', en: 'Rotation matrix of a quaternion' },
+      { de: 'Rotationsmatrix einer Quaternion', en: 'Rotation matrix of a quaternion' },
       '(1 - 2(y² + z²), 2(xy - sz), s(xz - sy); 2(xy + sz), 1 - 2(x² + z²), 2(yz - sx); 2(xz - sy), 2(yz + sx), 1 - 2(x² + y²))',
       PRINTED_ROTATION_MATRIX,
       TEST_Q_BINDINGS,

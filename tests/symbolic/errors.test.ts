@@ -59,7 +59,7 @@ describe('evaluation errors point at their node', () => {
       'rot expects a vector here but got a quaternion',
     );
     expect(describeError(error('rot(1 + i, 30°)'), 'de').message).toBe(
-      'rot erwartet hier einen Vektor, bekommt aber ein Quaternion',
+      'rot erwartet hier einen Vektor, bekommt aber eine Quaternion',
     );
     // parse errors go through the parser's messages
     expect(formatError(error('(1 + i'), 'en')).toMatch(/\)/);

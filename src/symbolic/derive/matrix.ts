@@ -24,11 +24,13 @@ import type { Display } from '../display/display';
 import {
   conjD,
   exact,
+  fracD,
   groupD,
   mark,
   matD,
   nameD,
   negD,
+  normD,
   powD,
   productD,
   sumD,
@@ -98,7 +100,7 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
       ]),
       conjD(general),
     ]),
-    FORMULA,
+    unitness(q) === 'unit' ? FORMULA : FORMULA_SCALED,
     {
       lhs: productD([name, p, conjD(name)]),
     },
@@ -152,7 +154,17 @@ export function deriveMatrix(node: Expr, ctx: DeriveContext): Value {
       row.map((e, c) => mark(`m${r}${c}`, r === c ? unitDiagonal(...others[r]!) : twice(e))),
     ),
   );
-  rec.push('pythagoras', paperForm, PYTHAGORAS, { touched: ['m00', 'm11', 'm22', 'm02'] });
+  const unit = unitness(q);
+  if (unit !== 'unit') {
+    // q·p·q* is ‖q‖² times the rotation: divide before any unit form is used
+    const normSquared = powD(normD(name), 2);
+    const divided = productD([fracD(exact(ONE), normSquared), matD(entries.map((row) => row.map(exact)))]);
+    rec.push('inverse', divided, DIVIDE[unit], { lhs: nameD(freshName(ctx.env, 'R')) });
+  }
+  if (unit !== 'not-unit')
+    rec.push('pythagoras', paperForm, unit === 'unit' ? PYTHAGORAS : PYTHAGORAS_IF_UNIT, {
+      touched: ['m00', 'm11', 'm22', 'm02'],
+    });
 
   const m = rotationMatrix(q);
   rec.push('substitute', matD(m.map((row) => row.map(exact))), INSERT[unitness(q)], {
@@ -173,6 +185,24 @@ const FORMULA = {
   de: 'Die Matrix der Drehung p ↦ q·p·q*: q = [s, (x, y, z)] und einen allgemeinen Punkt p = ui + vj + wk einsetzen',
   en: 'The matrix of the rotation p ↦ q·p·q*: insert q = [s, (x, y, z)] and a general point p = ui + vj + wk',
 };
+const FORMULA_SCALED = {
+  de: 'Die Matrix von p ↦ q·p·q*: für ‖q‖ ≠ 1 ist das die Drehung, gestreckt um den Faktor ‖q‖²; die Drehung selbst ist p ↦ q·p·q⁻¹ = q·p·q*/‖q‖². q = [s, (x, y, z)] und einen allgemeinen Punkt p = ui + vj + wk einsetzen',
+  en: 'The matrix of p ↦ q·p·q*: for ‖q‖ ≠ 1 this is the rotation scaled by ‖q‖²; the rotation itself is p ↦ q·p·q⁻¹ = q·p·q*/‖q‖². Insert q = [s, (x, y, z)] and a general point p = ui + vj + wk',
+};
+const DIVIDE = {
+  'not-unit': {
+    de: 'q ist keine Einheitsquaternion: die Drehung p ↦ q·p·q⁻¹ mit q⁻¹ = q*/‖q‖² hat diese Matrix, geteilt durch ‖q‖² = s² + x² + y² + z² (die Form 1 − 2(y² + z²) des Papiers gilt erst für ‖q‖ = 1; das Papier druckt außerdem Zeile 1, Spalte 3 als s(xz − sy), richtig ist 2(xz + sy))',
+    en: "q is not a unit quaternion: the rotation p ↦ q·p·q⁻¹ with q⁻¹ = q*/‖q‖² has this matrix divided by ‖q‖² = s² + x² + y² + z² (the paper's form 1 − 2(y² + z²) holds only for ‖q‖ = 1; the paper also prints row 1, column 3 as s(xz − sy), right is 2(xz + sy))",
+  },
+  unknown: {
+    de: 'Die Drehung p ↦ q·p·q⁻¹ mit q⁻¹ = q*/‖q‖² hat diese Matrix, geteilt durch ‖q‖² = s² + x² + y² + z²',
+    en: 'The rotation p ↦ q·p·q⁻¹ with q⁻¹ = q*/‖q‖² has this matrix divided by ‖q‖² = s² + x² + y² + z²',
+  },
+} as const;
+const PYTHAGORAS_IF_UNIT = {
+  de: 'Ist q eine Einheitsquaternion (‖q‖² = s² + x² + y² + z² = 1), so fällt die Division weg und s² + x² − y² − z² wird 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge: die Form des Papiers. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
+  en: "If q is a unit quaternion (‖q‖² = s² + x² + y² + z² = 1), the division goes away and s² + x² − y² − z² becomes 1 − 2(y² + z²), likewise the other diagonal entries: the paper's form. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)",
+};
 const COLLECT = {
   de: 'Ausmultiplizieren (wie bei q·p·q*) und jede Komponente nach u, v, w ordnen; der Realteil ist 0',
   en: 'Expand (as for q·p·q*) and order each component by u, v, w; the real part is 0',
@@ -182,7 +212,7 @@ const ENTRIES = {
   en: 'The coefficients of u, v, w in row r are the entries (r, 1), (r, 2), (r, 3): p′ = R·(u, v, w)',
 };
 const PYTHAGORAS = {
-  de: 'Die Form des Papiers für ein Einheitsquaternion: ist s² + x² + y² + z² = 1, so wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
+  de: 'Die Form des Papiers für eine Einheitsquaternion: ist s² + x² + y² + z² = 1, so wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
   en: "The paper's form for a unit quaternion: if s² + x² + y² + z² = 1, then s² + x² − y² − z² becomes 1 − 2(y² + z²), and likewise the other diagonal entries. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)",
 };
 const INSERT = {
@@ -191,11 +221,11 @@ const INSERT = {
     en: 'Insert q; ‖q‖ = 1, so the unit form holds',
   },
   'not-unit': {
-    de: 'q einsetzen; q ist kein Einheitsquaternion, daher die Matrix von q·p·q* durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
+    de: 'q einsetzen; q ist keine Einheitsquaternion, daher die Matrix von q·p·q* durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
     en: 'Insert q; q is not a unit quaternion, so divide the matrix of q·p·q* by ‖q‖² (q⁻¹ = q*/‖q‖²)',
   },
   unknown: {
-    de: 'q einsetzen; q muss kein Einheitsquaternion sein, daher die Matrix von q·p·q* durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
+    de: 'q einsetzen; q muss keine Einheitsquaternion sein, daher die Matrix von q·p·q* durch ‖q‖² teilen (q⁻¹ = q*/‖q‖²)',
     en: 'Insert q; q need not be a unit quaternion, so divide the matrix of q·p·q* by ‖q‖² (q⁻¹ = q*/‖q‖²)',
   },
 } as const;

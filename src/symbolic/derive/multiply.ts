@@ -298,7 +298,7 @@ const INSERT_PARTS: Bilingual = {
   en: 'Insert the dot and the cross product',
 };
 const SAME_RESULT: Bilingual = {
-  de: 'Beide Wege ergeben dasselbe Quaternion',
+  de: 'Beide Wege ergeben dieselbe Quaternion',
   en: 'Both ways give the same quaternion',
 };
 const ORDER_OTHER: Bilingual = {

@@ -79,7 +79,7 @@ const SQUARES = { de: 'Quadrate addieren', en: 'Add the squares' };
 export const PYTHAGOREAN = { de: 'sin²u + cos²u = 1', en: 'sin²u + cos²u = 1' };
 const ROOT = { de: 'Wurzel vereinfachen', en: 'Simplify the root' };
 const IS_UNIT = { de: 'Einheitsquaternion: ‖q‖ = 1', en: 'A unit quaternion: ‖q‖ = 1' };
-const NOT_UNIT = { de: 'Kein Einheitsquaternion: ‖q‖ ≠ 1', en: 'Not a unit quaternion: ‖q‖ ≠ 1' };
+const NOT_UNIT = { de: 'Keine Einheitsquaternion: ‖q‖ ≠ 1', en: 'Not a unit quaternion: ‖q‖ ≠ 1' };
 const CONDITION = {
   de: 'Einheitsquaternion genau dann, wenn ‖q‖² = 1 ist',
   en: 'A unit quaternion exactly when ‖q‖² = 1',

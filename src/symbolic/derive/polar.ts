@@ -2,7 +2,7 @@
 // θ = arccos(s/‖q‖) ∈ [0, π] and the unit axis n̂ = v/|v|. The paper prints
 // ‖q‖(cos θ + i sin θ + j sin θ + k sin θ), which drops n̂ (it would need n̂ = (1, 1, 1), not a unit
 // vector); its second, unit form [cos θ, n̂ sin θ] is right.
-import { ZERO, cos, sin, sqrt } from '../../algebra';
+import { ONE, ZERO, cos, sin, sqrt } from '../../algebra';
 import type { Expr } from '../parse/ast';
 import { callD, exact, fracD, nameD, normD, productD, rel, sqrtD, vecD } from '../display/display-build';
 import type { DeriveContext } from './context';
@@ -41,16 +41,10 @@ export function derivePolar(node: Expr, ctx: DeriveContext): Value {
       },
     );
   } else {
-    rec.push(
-      'axis-normalize',
-      rel(vecD(v.map(exact)), '=', vecD([exact(ZERO), exact(ZERO), exact(ZERO)])),
-      NO_AXIS,
-      {
-        lhs: nameD('v'),
-      },
-    );
+    // a real q: sin θ = 0, so every unit vector gives q; one is chosen and said to be a choice
+    rec.push('axis-normalize', vecD(REAL_AXIS.map(exact)), NO_AXIS, { lhs: nameD('n̂') });
   }
-  const n = axis ?? [ZERO, ZERO, ZERO];
+  const n = axis ?? REAL_AXIS;
   const form = productD([
     exact(norm),
     {
@@ -74,9 +68,11 @@ const ANGLE = {
   en: 'The angle θ = arccos(s/‖q‖), between 0° and 180°',
 };
 const AXIS = { de: 'Achse n̂ = v/|v|, ein Einheitsvektor', en: 'The axis n̂ = v/|v|, a unit vector' };
+/** The axis written for a real quaternion, where any unit vector would do. */
+const REAL_AXIS = [ZERO, ZERO, ONE] as const;
 const NO_AXIS = {
-  de: 'Der Vektorteil ist 0: jede Achse passt (θ = 0° oder 180°)',
-  en: 'The vector part is 0: any axis will do (θ = 0° or 180°)',
+  de: 'Der Vektorteil ist 0, q ist reell: sin θ = 0 (θ = 0° oder 180°), also ist die Achse beliebig; jeder Einheitsvektor n̂ gibt q. Gewählt wird n̂ = (0, 0, 1)',
+  en: 'The vector part is 0, q is real: sin θ = 0 (θ = 0° or 180°), so the axis is arbitrary; every unit vector n̂ gives q. Chosen here: n̂ = (0, 0, 1)',
 };
 const POLAR = {
   de: 'Polarform q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). Das Papier (§3.1) schreibt ‖q‖(cos θ + i sin θ + j sin θ + k sin θ): dort fehlt der Einheitsvektor n̂; seine zweite Form [cos θ, n̂ sin θ] für Einheitsquaternionen ist richtig',

@@ -225,7 +225,7 @@ export function rotationChecks(p: Quat4, rotated: Quat4, axis: Vec3 | null, rec:
   const lb = simplifyTrig(b.value);
   const ok = same(la, lb);
   rec.push('rotation-check', rel(a.shown, ok ? '=' : '≠', b.shown), {
-    de: `Die Länge bleibt: |p|² = x² + y² + z² = ${toText(la)} und |p′|² = ${toText(lb)}${ok ? '' : ' (q ist kein Einheitsquaternion)'}`,
+    de: `Die Länge bleibt: |p|² = x² + y² + z² = ${toText(la)} und |p′|² = ${toText(lb)}${ok ? '' : ' (q ist keine Einheitsquaternion)'}`,
     en: `The length stays: |p|² = x² + y² + z² = ${toText(la)} and |p′|² = ${toText(lb)}${ok ? '' : ' (q is not a unit quaternion)'}`,
   });
 }

@@ -26,25 +26,43 @@ describe('matrix(q): the unit condition', () => {
       const { en, de } = insertStep(input);
       expect(en).not.toMatch(/not a unit|need not/);
       expect(en).toContain('‖q‖ = 1');
-      expect(de).not.toContain('kein Einheitsquaternion');
+      expect(de).not.toContain('keine Einheitsquaternion');
     },
   );
 
   it('1 + i is not a unit quaternion (‖q‖² = 2)', () => {
     expect(insertStep('matrix(1 + i)').en).toContain('q is not a unit quaternion');
-    expect(insertStep('matrix(1 + i)').de).toContain('q ist kein Einheitsquaternion');
+    expect(insertStep('matrix(1 + i)').de).toContain('q ist keine Einheitsquaternion');
+    // the division by ‖q‖² comes before the unit form, which is not used for this q at all, and
+    // p ↦ q·p·q* is not called the rotation
+    const steps = ok('matrix(1 + i)').derivation.steps;
+    const divide = steps.findIndex((s) => s.rule === 'inverse');
+    expect(divide).toBeGreaterThan(0);
+    expect(steps[divide]!.explanation.en).toContain('divided by ‖q‖²');
+    expect(steps.some((s) => s.rule === 'pythagoras')).toBe(false);
+    expect(steps.find((s) => s.rule === 'formula')!.explanation.en).toContain('the rotation scaled by ‖q‖²');
+    expect(steps.map((s) => s.explanation.en).join('\n')).not.toContain(
+      'The matrix of the rotation p ↦ q·p·q*',
+    );
   });
 
   it('s + ix + jy + kz need not be a unit quaternion', () => {
     const { en, de } = insertStep('matrix(s + ix + jy + kz)');
     expect(en).toContain('q need not be a unit quaternion');
-    expect(de).toContain('q muss kein Einheitsquaternion sein');
+    expect(de).toContain('q muss keine Einheitsquaternion sein');
   });
 
-  it("the paper's step is labelled as the unit form", () => {
-    const step = ok('matrix(s + ix + jy + kz)').derivation.steps.find((s) => s.rule === 'pythagoras');
-    expect(step?.explanation.en).toMatch(/^The paper's form for a unit quaternion: if/);
-    expect(step?.explanation.de).toMatch(/^Die Form des Papiers für ein Einheitsquaternion: ist/);
+  it("the paper's step is labelled as the unit form, after the division by ‖q‖²", () => {
+    const steps = ok('matrix(s + ix + jy + kz)').derivation.steps;
+    const paper = steps.findIndex((s) => s.rule === 'pythagoras');
+    expect(steps.findIndex((s) => s.rule === 'inverse')).toBeLessThan(paper);
+    expect(steps[paper]?.explanation.en).toMatch(
+      /^If q is a unit quaternion \(‖q‖² = s² \+ x² \+ y² \+ z² = 1\), the division goes away/,
+    );
+    expect(steps[paper]?.explanation.de).toMatch(/^Ist q eine Einheitsquaternion/);
+    const unit = ok('matrix(rot((0, 0, 1), 60°))').derivation.steps.find((s) => s.rule === 'pythagoras');
+    expect(unit?.explanation.en).toMatch(/^The paper's form for a unit quaternion: if/);
+    expect(unit?.explanation.de).toMatch(/^Die Form des Papiers für eine Einheitsquaternion: ist/);
   });
 
   it('the entry (3, 3) of the rotation about z is cos²(θ/2) + sin²(θ/2) = 1', () => {
