@@ -1,7 +1,9 @@
 // How a claim of the paper is judged: the printed value is parsed by our own parser and evaluated,
 // the engine's value comes from calculate(), and `ok` is exact equality of the two values (component
 // by component, with sin²u + cos²u = 1 applied).
-import { isZero, simplifyTrig, sub, toDecimal, toText } from '../algebra';
+import type { Scalar } from '../algebra';
+import { freeSymbols, isZero, simplifyTrig, sub, toDecimal, toNumber, toText } from '../algebra';
+import { exactDifference } from '../symbolic';
 import type { Bilingual } from '../i18n/lang';
 import type { Value } from '../symbolic';
 import { calculate, exactlyEqual, valueFrame, valueToText } from '../symbolic';
@@ -14,8 +16,62 @@ export interface PaperClaim {
   readonly printed: string;
   /** the engine's result, as plain text, computed when the claims are built */
   readonly computed: string;
+  /** verdict === 'right' (kept for the JSON contract) */
   readonly ok: boolean;
+  /**
+   * right: proved equal exactly; wrong: they differ (exactly, or at a numeric point); undecided: the
+   * exact algebra could not prove equality, but they agree numerically at `numericPoints` random
+   * points (it leans to right)
+   */
+  readonly verdict: Verdict;
+  /** for 'undecided': at how many random points of the symbols the two agreed numerically */
+  readonly numericPoints?: number;
   readonly note: Bilingual;
+}
+
+export type Verdict = 'right' | 'wrong' | 'undecided';
+
+/** Random points checked when the exact comparison cannot decide. */
+export const NUMERIC_POINTS = 20;
+
+/** A deterministic spread of values in ±[0.3, 1.7] for the symbols, so a check repeats exactly. */
+function samplePoints(names: readonly string[]): Map<string, number>[] {
+  let seed = 20261215;
+  const next = (): number => {
+    seed = (seed * 1103515245 + 12345) % 2147483648;
+    return seed / 2147483648;
+  };
+  return Array.from(
+    { length: NUMERIC_POINTS },
+    () => new Map(names.map((n) => [n, (next() < 0.5 ? -1 : 1) * (0.3 + 1.4 * next())])),
+  );
+}
+
+/** The verdict on differences a − b already simplified: exactly 0, numerically 0, or not. */
+export function verdictOfDifferences(diff: readonly Scalar[]): { verdict: Verdict; numericPoints?: number } {
+  if (diff.every(isZero)) return { verdict: 'right' };
+  const names = [...new Set(diff.flatMap((d) => [...freeSymbols(d)]))];
+  const vanishes = samplePoints(names).every((values) =>
+    diff.every((d) => {
+      const x = toNumber(d, values);
+      return x !== null && Math.abs(x) < 1e-9;
+    }),
+  );
+  return vanishes ? { verdict: 'undecided', numericPoints: NUMERIC_POINTS } : { verdict: 'wrong' };
+}
+
+/** The verdict on two values (null: one of them did not evaluate, which is wrong). */
+export function judge(a: Value | null, b: Value | null): { verdict: Verdict; numericPoints?: number } {
+  const diff = a === null || b === null ? null : exactDifference(a, b);
+  return diff === null ? { verdict: 'wrong' } : verdictOfDifferences(diff);
+}
+
+/** How an undecided verdict is reported, after the note. */
+export function undecidedNote(note: Bilingual, points: number): Bilingual {
+  return {
+    de: `Unentschieden (exakt nicht bewiesen; numerisch gleich an ${points} zufälligen Stellen). ${note.de}`,
+    en: `Undecided (not proved exactly; numerically equal at ${points} random points). ${note.en}`,
+  };
 }
 
 /** The value of an input, or null when it does not evaluate (which makes a claim fail visibly). */
@@ -55,14 +111,17 @@ export interface Comparison {
 export function compare(c: Comparison): PaperClaim {
   const engine = valueOf(c.engineInput);
   const printed = valueOf(c.printedInput);
-  const ok = sameValue(engine, printed);
+  const judged = judge(engine, printed);
+  const ok = judged.verdict === 'right';
+  const note = c.note(ok, engine, printed);
   return {
     section: c.section,
     claim: c.claim,
     printed: c.printed,
     computed: text(engine),
     ok,
-    note: c.note(ok, engine, printed),
+    ...judged,
+    note: judged.numericPoints === undefined ? note : undecidedNote(note, judged.numericPoints),
   };
 }
 
@@ -88,18 +147,31 @@ export function matrixClaim(
 ): PaperClaim {
   const engine = valueOf(engineInput);
   const bad: string[] = [];
+  const differences: Scalar[] = [];
   entries.forEach((row, r) =>
     row.forEach((entry, c) => {
       const printedValue = valueOf(bindings === '' ? entry : `${bindings}; ${entry}`);
       const exact = engine?.kind === 'matrix' ? engine.rows[r]?.[c] : undefined;
-      const same =
-        printedValue !== null &&
-        exact !== undefined &&
-        printedValue.kind === 'scalar' &&
-        isZero(simplifyTrig(sub(printedValue.value, exact)));
-      if (!same) bad.push(`(${r + 1}, ${c + 1})`);
+      const difference =
+        printedValue !== null && exact !== undefined && printedValue.kind === 'scalar'
+          ? simplifyTrig(sub(printedValue.value, exact))
+          : null;
+      if (difference === null || verdictOfDifferences([difference]).verdict === 'wrong')
+        bad.push(`(${r + 1}, ${c + 1})`);
+      else differences.push(difference);
     }),
   );
-  const ok = engine !== null && bad.length === 0;
-  return { section, claim, printed, computed: text(engine), ok, note: note(ok, bad) };
+  const judged =
+    engine === null || bad.length > 0 ? { verdict: 'wrong' as const } : verdictOfDifferences(differences);
+  const ok = judged.verdict === 'right';
+  const shown = note(ok, bad);
+  return {
+    section,
+    claim,
+    printed,
+    computed: text(engine),
+    ok,
+    ...judged,
+    note: judged.numericPoints === undefined ? shown : undecidedNote(shown, judged.numericPoints),
+  };
 }

@@ -3,7 +3,7 @@
 import { ZERO, toDegreesIfNice, toNumber, toText, rational } from '../algebra';
 import { polarParts, toQuat, valueFrame } from '../symbolic';
 import type { PaperClaim } from './compare';
-import { RIGHT, agreesWhenRounded, compare, right, sameValue, text, valueOf } from './compare';
+import { RIGHT, agreesWhenRounded, compare, judge, right, sameValue, text, valueOf } from './compare';
 
 /** The paper's worked rotation (§3.3) in the calculator's language. */
 export const ROTATION = 'q = cos(30°) - 0,5k; p = 2j + 6k; q*p*conj(q)';
@@ -20,7 +20,8 @@ export function polarClaim(): PaperClaim {
   const printedForm = valueOf(
     `${norm.replace('√', 'sqrt')}*(cos(${theta}) + i sin(${theta}) + j sin(${theta}) + k sin(${theta}))`,
   );
-  const ok = sameValue(q, printedForm);
+  const judged = judge(q, printedForm);
+  const ok = judged.verdict === 'right';
   return {
     section: '3.1',
     claim: {
@@ -30,6 +31,7 @@ export function polarClaim(): PaperClaim {
     printed: 'q = ‖q‖ · (cos(θ) + i · sin(θ) + j · sin(θ) + k · sin(θ))',
     computed: `q = ${text(q)}: ‖q‖ = ${parts === null ? '—' : toText(parts.norm)}, θ = ${theta}, n̂ = ${parts?.axis ? `(${parts.axis.map((c) => toText(c)).join(', ')})` : '—'}; ‖q‖(cos θ + i sin θ + j sin θ + k sin θ) = ${text(printedForm)}`,
     ok,
+    ...judged,
     note: ok
       ? RIGHT
       : {
@@ -56,6 +58,9 @@ export function inverseClaim(): PaperClaim {
     ...symbolic,
     computed: `${symbolic.computed}; q·q⁻¹ = ${text(product)}`,
     ok: symbolic.ok && checked,
+    // the defining check is exact or nothing: a numeric lean of the first part does not carry over
+    verdict:
+      symbolic.ok && checked ? 'right' : symbolic.verdict === 'undecided' && checked ? 'undecided' : 'wrong',
     note:
       symbolic.ok && checked
         ? {
@@ -69,7 +74,8 @@ export function inverseClaim(): PaperClaim {
 export function roundedResultClaim(): PaperClaim {
   const engine = valueOf(ROTATION);
   const printed = valueOf('(1.73, 1, 6)');
-  const ok = sameValue(engine, printed);
+  const judged = judge(engine, printed);
+  const ok = judged.verdict === 'right';
   const rounded = agreesWhenRounded(engine, printed, 2);
   const x = engine === null ? null : (valueFrame(engine)[1] ?? ZERO);
   const decimal = x === null ? '—' : (toNumber(x) ?? NaN).toFixed(7);
@@ -79,6 +85,7 @@ export function roundedResultClaim(): PaperClaim {
     printed: 'p_neu = (1,73; 1; 6)',
     computed: text(engine),
     ok,
+    ...judged,
     note: {
       de: `Gerundet: exakt ist x = 2 cos 30° = √3 ≈ ${decimal.replace('.', ',')}; 1,73 ${rounded ? 'stimmt auf zwei Stellen' : 'stimmt nicht einmal gerundet'}. Als exakter Wert nicht richtig (Regel dieser Prüfung: nur exakte Gleichheit zählt).`,
       en: `Rounded: exactly x = 2 cos 30° = √3 ≈ ${decimal}; 1.73 ${rounded ? 'agrees to two decimals' : 'does not agree even when rounded'}. Not right as an exact value (the rule of this check: only exact equality counts).`,
@@ -92,7 +99,8 @@ export function compositionClaim(): PaperClaim {
   const quaternion = valueOf(`${setup}; matrix(q_2*q_1)`);
   const paperOrder = valueOf(`${setup}; matrix(q_1)*matrix(q_2)`);
   const columnOrder = valueOf(`${setup}; matrix(q_2)*matrix(q_1)`);
-  const ok = sameValue(quaternion, paperOrder);
+  const judged = judge(quaternion, paperOrder);
+  const ok = judged.verdict === 'right';
   const columns = sameValue(quaternion, columnOrder);
   return {
     section: '3.4',
@@ -103,6 +111,7 @@ export function compositionClaim(): PaperClaim {
     printed: 'q = q2 · q1 repräsentiert die Rotation R = R1 · R2',
     computed: `matrix(q₂·q₁) = ${text(quaternion)}; R₁·R₂ = ${text(paperOrder)}; R₂·R₁ = ${text(columnOrder)}`,
     ok,
+    ...judged,
     note: {
       de: `Mit Spaltenvektoren (v′ = R v, wie hier) ist matrix(q₂·q₁) = R₂·R₁ ${columns ? '(nachgerechnet)' : '(nicht bestätigt)'}: erst R₁, dann R₂. Die Aussage R = R₁·R₂ des Papiers gilt für Zeilenvektoren (v′ = v R). q₂·q₁ wendet q₁ zuerst an. Nachgerechnet mit q₁ = rot(i, 90°), q₂ = rot(k, 90°).`,
       en: `With column vectors (v′ = R v, as here) matrix(q₂·q₁) = R₂·R₁ ${columns ? '(recomputed)' : '(not confirmed)'}: first R₁, then R₂. The paper's R = R₁·R₂ holds for row vectors (v′ = v R). q₂·q₁ applies q₁ first. Recomputed with q₁ = rot(i, 90°), q₂ = rot(k, 90°).`,

@@ -20,7 +20,7 @@ export type { ParseError, ParseErrorCode, ParseResult } from './parse/parse-erro
 export type { Expr, Program, Statement } from './parse/ast';
 export type { Token } from './parse/lexer';
 export { FUNCTIONS, GRAMMAR } from './functions';
-export { exactlyEqual, frame as valueFrame } from './check/compare';
+export { exactDifference, exactlyEqual, frame as valueFrame } from './check/compare';
 export { checkWorking, type CheckedLine, type CheckedWorking, type Verdict } from './check/working';
 
 /**

@@ -92,9 +92,12 @@ describe('--json', () => {
     const claims = JSON.parse(out) as Record<string, unknown>[];
     expect(claims.length).toBeGreaterThan(5);
     for (const c of claims) {
-      expect(Object.keys(c).sort()).toEqual(['claim', 'computed', 'note', 'ok', 'printed', 'section']);
+      const keys = Object.keys(c).filter((k) => k !== 'numericPoints');
+      expect(keys.sort()).toEqual(['claim', 'computed', 'note', 'ok', 'printed', 'section', 'verdict']);
       expect(c.note).toMatchObject({ de: expect.any(String), en: expect.any(String) });
       expect(typeof c.ok).toBe('boolean');
+      expect(['right', 'wrong', 'undecided']).toContain(c.verdict);
+      expect(c.ok).toBe(c.verdict === 'right');
     }
   });
 });
