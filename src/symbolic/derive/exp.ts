@@ -121,7 +121,7 @@ const AXIS_BY_ANGLE: Bilingual = {
   en: 'The axis n̂ = v/|v|, here v divided by the same angle as in the sine (sin(x)/x is even)',
 };
 const INSERT: Bilingual = {
-  de: 'Eingesetzt: e^q = eˢ(cos θ + n̂ sin θ), die Form eines Einheitsquaternions mal eˢ',
+  de: 'Eingesetzt: e^q = eˢ(cos θ + n̂ sin θ), eine Einheitsquaternion mal eˢ',
   en: 'Inserted: e^q = eˢ(cos θ + n̂ sin θ), a unit quaternion times eˢ',
 };
 const WORKED_OUT: Bilingual = { de: 'Ausgerechnet', en: 'Worked out' };

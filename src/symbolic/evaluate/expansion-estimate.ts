@@ -39,7 +39,11 @@ function monomials(polys: readonly Polynomial[]): { count: number; atoms: number
   return { count: seen.size, atoms: atoms.size };
 }
 
-/** log10 of the largest coefficient of (Σ cᵢ)ⁿ: n·log10(Σ|numerators|·√radicals) + n·log10(max denominator). */
+/**
+ * Decimal digits of the largest coefficient of (Σ cᵢ)ⁿ, from the bound
+ * n·log10(Σ|numerators|·√radicals) + n·log10(max denominator): a number below 10^x has at most
+ * ⌊x⌋ + 1 digits (10 itself has two), with a little slack for rounding in the logarithms.
+ */
 function coefficientDigits(polys: readonly Polynomial[], n: number): number {
   let sum = 0;
   let den = 0;
@@ -48,7 +52,7 @@ function coefficientDigits(polys: readonly Polynomial[], n: number): number {
       sum += 10 ** Math.min(300, log10(coef.num)) * Math.sqrt(Number(radical));
       den = Math.max(den, log10(coef.den));
     }
-  return Math.max(1, Math.ceil(n * (Math.log10(Math.max(1, sum)) + den)));
+  return Math.floor(n * (Math.log10(Math.max(1, sum)) + den) + 1e-9) + 1;
 }
 
 function estimatePart(polys: readonly Polynomial[], n: number): ExpansionEstimate {
