@@ -33,13 +33,14 @@ export function createMenuButton(nav: HTMLElement, header: HTMLElement, label: s
     setOpen(false);
     button.focus();
   });
-  // A tap elsewhere or the focus leaving the header closes the menu, as a menu does.
+  // A tap elsewhere or the focus leaving the header closes the menu, as a menu does. The capture
+  // phase sees the tap first, also on a 3D view whose drag handles stop it from bubbling.
   const closeOutside = (event: Event) => {
     // The header is replaced on every navigation; its listener goes with the next tap.
-    if (!header.isConnected) return document.removeEventListener('pointerdown', closeOutside);
+    if (!header.isConnected) return document.removeEventListener('pointerdown', closeOutside, true);
     if (isOpen() && !header.contains(event.target as Node)) setOpen(false);
   };
-  document.addEventListener('pointerdown', closeOutside);
+  document.addEventListener('pointerdown', closeOutside, true);
   header.addEventListener('focusout', (event) => {
     const next = event.relatedTarget as Node | null;
     if (isOpen() && next && !header.contains(next)) setOpen(false);
