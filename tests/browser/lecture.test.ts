@@ -194,7 +194,8 @@ describe('lecture: presenting, sharing, exporting', () => {
       scene.page.locator('.scene-export [data-size="1920x1080"]').click(),
     ]);
     expect(pngSize(readFileSync((await sceneDownload.path())!))).toEqual({ width: 1920, height: 1080 });
-    expect(sceneDownload.suggestedFilename()).toMatch(/1920x1080\.png$/);
+    // short names (issue 13): the view and the size, at most 32 safe characters
+    expect(sceneDownload.suggestedFilename()).toBe('qlab-rotation-1080p.png');
     expect([...errors, ...scene.errors]).toEqual([]);
   });
 });
