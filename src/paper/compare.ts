@@ -7,8 +7,14 @@ import { exactDifference } from '../symbolic';
 import type { Bilingual } from '../i18n/lang';
 import type { Value } from '../symbolic';
 import { calculate, exactlyEqual, valueFrame, valueToText } from '../symbolic';
+import type { CheckOptions } from './mutate';
+import { printedValueOf } from './mutate';
+import type { ClaimNotes } from './notes';
+import { noteFor } from './notes';
 
 export interface PaperClaim {
+  /** a stable name of the claim (derivation texts and the chapters refer to it) */
+  readonly id: string;
   readonly section: string;
   /** what the paper claims */
   readonly claim: Bilingual;
@@ -16,6 +22,8 @@ export interface PaperClaim {
   readonly printed: string;
   /** the engine's result, as plain text, computed when the claims are built */
   readonly computed: string;
+  /** the transcription of the printed value as our parser reads it, evaluated (plain text) */
+  readonly printedValue: string;
   /** verdict === 'right' (kept for the JSON contract) */
   readonly ok: boolean;
   /**
@@ -26,6 +34,7 @@ export interface PaperClaim {
   readonly verdict: Verdict;
   /** for 'undecided': at how many random points of the symbols the two agreed numerically */
   readonly numericPoints?: number;
+  /** chosen by the verdict (./notes.ts), so it can never contradict it */
   readonly note: Bilingual;
 }
 
@@ -66,14 +75,6 @@ export function judge(a: Value | null, b: Value | null): { verdict: Verdict; num
   return diff === null ? { verdict: 'wrong' } : verdictOfDifferences(diff);
 }
 
-/** How an undecided verdict is reported, after the note. */
-export function undecidedNote(note: Bilingual, points: number): Bilingual {
-  return {
-    de: `Unentschieden (exakt nicht bewiesen; numerisch gleich an ${points} zufälligen Stellen). ${note.de}`,
-    en: `Undecided (not proved exactly; numerically equal at ${points} random points). ${note.en}`,
-  };
-}
-
 /** The value of an input, or null when it does not evaluate (which makes a claim fail visibly). */
 export function valueOf(input: string): Value | null {
   const c = calculate(input);
@@ -98,6 +99,7 @@ export function agreesWhenRounded(exact: Value | null, printed: Value | null, di
 }
 
 export interface Comparison {
+  readonly id: string;
   readonly section: string;
   readonly claim: Bilingual;
   readonly printed: string;
@@ -105,73 +107,91 @@ export interface Comparison {
   readonly printedInput: string;
   /** what the engine computes for the same thing */
   readonly engineInput: string;
-  readonly note: (ok: boolean, engine: Value | null, printed: Value | null) => Bilingual;
+  /** the note for each verdict (./notes.ts) */
+  readonly notes?: ClaimNotes;
 }
 
-export function compare(c: Comparison): PaperClaim {
+export function compare(c: Comparison, options: CheckOptions = {}): PaperClaim {
   const engine = valueOf(c.engineInput);
-  const printed = valueOf(c.printedInput);
+  const printed = printedValueOf(c.printedInput, options);
   const judged = judge(engine, printed);
-  const ok = judged.verdict === 'right';
-  const note = c.note(ok, engine, printed);
   return {
+    id: c.id,
     section: c.section,
     claim: c.claim,
     printed: c.printed,
     computed: text(engine),
-    ok,
+    printedValue: text(printed),
+    ok: judged.verdict === 'right',
     ...judged,
-    note: judged.numericPoints === undefined ? note : undecidedNote(note, judged.numericPoints),
+    note: noteFor(judged, { engine: text(engine), printed: text(printed) }, c.notes),
   };
 }
 
-export const RIGHT: Bilingual = { de: 'Nachgerechnet: stimmt.', en: 'Recomputed: right.' };
-export const right =
-  (extra?: Bilingual) =>
-  (ok: boolean): Bilingual =>
-    ok ? (extra ?? RIGHT) : { de: 'Nachgerechnet: weicht ab.', en: 'Recomputed: differs.' };
-export const wrong =
-  (why: Bilingual) =>
-  (ok: boolean): Bilingual =>
-    ok ? { de: `Entgegen der Erwartung stimmt es. ${why.de}`, en: `Unexpectedly right. ${why.en}` } : why;
+/** One entry of a matrix claim: its position, the printed formula and the two values. */
+export interface MatrixEntry {
+  readonly position: string;
+  readonly printed: string;
+  readonly printedValue: string;
+  readonly computed: string;
+}
+
+export interface MatrixClaim {
+  readonly id: string;
+  readonly section: string;
+  readonly claim: Bilingual;
+  readonly printed: string;
+  readonly entries: readonly (readonly string[])[];
+  /** definitions the entries need (the test quaternion's s, x, y, z), or '' */
+  readonly bindings: string;
+  readonly engineInput: string;
+  readonly rightNote?: Bilingual;
+  /** the note when entries differ (given those entries) */
+  readonly wrongNote: (bad: readonly MatrixEntry[]) => Bilingual;
+}
+
+/** The difference of one printed entry from the engine's, or null when either is missing. */
+function entryDifference(printedValue: Value | null, exact: Scalar | undefined): Scalar | null {
+  return printedValue !== null && exact !== undefined && printedValue.kind === 'scalar'
+    ? simplifyTrig(sub(printedValue.value, exact))
+    : null;
+}
 
 /** A claim about a whole matrix, judged entry by entry (the note names the entries that differ). */
-export function matrixClaim(
-  section: string,
-  claim: Bilingual,
-  printed: string,
-  entries: readonly (readonly string[])[],
-  bindings: string,
-  engineInput: string,
-  note: (ok: boolean, bad: string[]) => Bilingual,
-): PaperClaim {
-  const engine = valueOf(engineInput);
-  const bad: string[] = [];
+export function matrixClaim(m: MatrixClaim, options: CheckOptions = {}): PaperClaim {
+  const engine = valueOf(m.engineInput);
+  const bad: MatrixEntry[] = [];
   const differences: Scalar[] = [];
-  entries.forEach((row, r) =>
+  const printedRows: Scalar[][] = [];
+  m.entries.forEach((row, r) => {
+    printedRows.push([]);
     row.forEach((entry, c) => {
-      const printedValue = valueOf(bindings === '' ? entry : `${bindings}; ${entry}`);
+      const printedValue = printedValueOf(m.bindings === '' ? entry : `${m.bindings}; ${entry}`, options);
+      if (printedValue?.kind === 'scalar') printedRows[r]!.push(printedValue.value);
       const exact = engine?.kind === 'matrix' ? engine.rows[r]?.[c] : undefined;
-      const difference =
-        printedValue !== null && exact !== undefined && printedValue.kind === 'scalar'
-          ? simplifyTrig(sub(printedValue.value, exact))
-          : null;
+      const difference = entryDifference(printedValue, exact);
       if (difference === null || verdictOfDifferences([difference]).verdict === 'wrong')
-        bad.push(`(${r + 1}, ${c + 1})`);
+        bad.push({
+          position: `(${r + 1}, ${c + 1})`,
+          printed: entry,
+          printedValue: text(printedValue),
+          computed: exact === undefined ? '—' : toText(exact),
+        });
       else differences.push(difference);
-    }),
-  );
+    });
+  });
   const judged =
     engine === null || bad.length > 0 ? { verdict: 'wrong' as const } : verdictOfDifferences(differences);
-  const ok = judged.verdict === 'right';
-  const shown = note(ok, bad);
+  const values = { engine: text(engine), printed: text({ kind: 'matrix', rows: printedRows }) };
   return {
-    section,
-    claim,
-    printed,
-    computed: text(engine),
-    ok,
+    id: m.id,
+    section: m.section,
+    claim: m.claim,
+    printed: m.printed,
+    computed: values.engine,
+    printedValue: values.printed,
+    ok: judged.verdict === 'right',
     ...judged,
-    note: judged.numericPoints === undefined ? shown : undecidedNote(shown, judged.numericPoints),
+    note: noteFor(judged, values, { right: m.rightNote, wrong: () => m.wrongNote(bad) }),
   };
 }

@@ -93,7 +93,17 @@ describe('--json', () => {
     expect(claims.length).toBeGreaterThan(5);
     for (const c of claims) {
       const keys = Object.keys(c).filter((k) => k !== 'numericPoints');
-      expect(keys.sort()).toEqual(['claim', 'computed', 'note', 'ok', 'printed', 'section', 'verdict']);
+      expect(keys.sort()).toEqual([
+        'claim',
+        'computed',
+        'id',
+        'note',
+        'ok',
+        'printed',
+        'printedValue',
+        'section',
+        'verdict',
+      ]);
       expect(c.note).toMatchObject({ de: expect.any(String), en: expect.any(String) });
       expect(typeof c.ok).toBe('boolean');
       expect(['right', 'wrong', 'undecided']).toContain(c.verdict);
