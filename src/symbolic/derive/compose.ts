@@ -1,7 +1,7 @@
 // Two rotations in a row (paper §3.4): q₂·(q₁·p·q₁*)·q₂* = (q₂·q₁)·p·(q₂·q₁)*, because
 // (q₂·q₁)* = q₁*·q₂*. So q = q₂·q₁ applies the right factor q₁ first. With column vectors
-// (v' = R v, the convention of this engine and of the matrices in §3.4) that is the matrix R₂·R₁;
-// the paper's "R = R₁·R₂" holds for row vectors (v' = v R).
+// (v' = R v, the convention of this engine and of the matrices in §3.4) that is the matrix R₂·R₁.
+// The paper's order is judged in src/paper (claim 'composition-order'); the text names the claim.
 import { ONE, arccos, int, isZero, mul, simplifyTrig, sub } from '../../algebra';
 import type { BinaryNode } from '../parse/ast';
 import type { Display } from '../display/display';
@@ -63,8 +63,8 @@ export function deriveCompose(node: BinaryNode, ctx: DeriveContext): Value {
 }
 
 const COMPOSE = {
-  de: 'Erst q₁, dann q₂: q₂(q₁ p q₁*)q₂* = (q₂q₁) p (q₂q₁)*, denn (q₂q₁)* = q₁*q₂*. Das Produkt q₂·q₁ wendet den rechten Faktor zuerst an; mit Spaltenvektoren (v′ = R v) ist das R₂·R₁ (die Aussage R = R₁·R₂ des Papiers gilt für Zeilenvektoren)',
-  en: "First q₁, then q₂: q₂(q₁ p q₁*)q₂* = (q₂q₁) p (q₂q₁)*, since (q₂q₁)* = q₁*q₂*. The product q₂·q₁ applies the right factor first; with column vectors (v′ = R v) that is R₂·R₁ (the paper's R = R₁·R₂ holds for row vectors)",
+  de: 'Erst q₁, dann q₂: q₂(q₁ p q₁*)q₂* = (q₂q₁) p (q₂q₁)*, denn (q₂q₁)* = q₁*q₂*. Das Produkt q₂·q₁ wendet den rechten Faktor zuerst an; mit Spaltenvektoren (v′ = R v) ist das R₂·R₁ (die Reihenfolge R = R₁·R₂ im Papier beurteilt die Papierprüfung: Aussage „composition-order“)',
+  en: 'First q₁, then q₂: q₂(q₁ p q₁*)q₂* = (q₂q₁) p (q₂q₁)*, since (q₂q₁)* = q₁*q₂*. The product q₂·q₁ applies the right factor first; with column vectors (v′ = R v) that is R₂·R₁ (the order R = R₁·R₂ in the paper is judged by the paper check: claim “composition-order”)',
 };
 const EXACT = { de: 'Exakt ausgerechnet', en: 'Worked out exactly' };
 const AGAIN_ROTATION = {

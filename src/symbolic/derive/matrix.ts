@@ -1,7 +1,8 @@
 // The rotation matrix (paper §3.4), derived from q·p·q* with q = [s, (x, y, z)] and a general point
 // p = ui + vj + wk (u, v, w so as not to clash with q's x, y, z): the coefficient of u, v, w in each
 // component of p' is an entry; the unit condition s² + x² + y² + z² = 1 turns the diagonal into
-// 1 − 2(y² + z²) etc. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy).
+// 1 − 2(y² + z²) etc. How the paper prints it is judged in src/paper (claim 'rotation-matrix'), not
+// here: this layer may not import the paper check, so its texts refer to the claim by id.
 // Then the user's q is put in: the matrix of q·p·q* divided by ‖q‖² (q⁻¹ = q*/‖q‖²), which is the
 // unit form when ‖q‖² = 1 (decided with sin²u + cos²u = 1; with free symbols it cannot be decided).
 import type { Scalar } from '../../algebra';
@@ -191,8 +192,8 @@ const FORMULA_SCALED = {
 };
 const DIVIDE = {
   'not-unit': {
-    de: 'q ist keine Einheitsquaternion: die Drehung p ↦ q·p·q⁻¹ mit q⁻¹ = q*/‖q‖² hat diese Matrix, geteilt durch ‖q‖² = s² + x² + y² + z² (die Form 1 − 2(y² + z²) des Papiers gilt erst für ‖q‖ = 1; das Papier druckt außerdem Zeile 1, Spalte 3 als s(xz − sy), richtig ist 2(xz + sy))',
-    en: "q is not a unit quaternion: the rotation p ↦ q·p·q⁻¹ with q⁻¹ = q*/‖q‖² has this matrix divided by ‖q‖² = s² + x² + y² + z² (the paper's form 1 − 2(y² + z²) holds only for ‖q‖ = 1; the paper also prints row 1, column 3 as s(xz − sy), right is 2(xz + sy))",
+    de: 'q ist keine Einheitsquaternion: die Drehung p ↦ q·p·q⁻¹ mit q⁻¹ = q*/‖q‖² hat diese Matrix, geteilt durch ‖q‖² = s² + x² + y² + z² (die Form 1 − 2(y² + z²) des Papiers gilt erst für ‖q‖ = 1; wie das Papier die Matrix druckt, beurteilt die Papierprüfung: Aussage „rotation-matrix“)',
+    en: "q is not a unit quaternion: the rotation p ↦ q·p·q⁻¹ with q⁻¹ = q*/‖q‖² has this matrix divided by ‖q‖² = s² + x² + y² + z² (the paper's form 1 − 2(y² + z²) holds only for ‖q‖ = 1; how the paper prints the matrix is judged by the paper check: claim “rotation-matrix”)",
   },
   unknown: {
     de: 'Die Drehung p ↦ q·p·q⁻¹ mit q⁻¹ = q*/‖q‖² hat diese Matrix, geteilt durch ‖q‖² = s² + x² + y² + z²',
@@ -200,8 +201,8 @@ const DIVIDE = {
   },
 } as const;
 const PYTHAGORAS_IF_UNIT = {
-  de: 'Ist q eine Einheitsquaternion (‖q‖² = s² + x² + y² + z² = 1), so fällt die Division weg und s² + x² − y² − z² wird 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge: die Form des Papiers. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
-  en: "If q is a unit quaternion (‖q‖² = s² + x² + y² + z² = 1), the division goes away and s² + x² − y² − z² becomes 1 − 2(y² + z²), likewise the other diagonal entries: the paper's form. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)",
+  de: 'Ist q eine Einheitsquaternion (‖q‖² = s² + x² + y² + z² = 1), so fällt die Division weg und s² + x² − y² − z² wird 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge: die Form des Papiers. Wie das Papier die Einträge druckt, beurteilt die Papierprüfung: Aussage „rotation-matrix“',
+  en: "If q is a unit quaternion (‖q‖² = s² + x² + y² + z² = 1), the division goes away and s² + x² − y² − z² becomes 1 − 2(y² + z²), likewise the other diagonal entries: the paper's form. How the paper prints the entries is judged by the paper check: claim “rotation-matrix”",
 };
 const COLLECT = {
   de: 'Ausmultiplizieren (wie bei q·p·q*) und jede Komponente nach u, v, w ordnen; der Realteil ist 0',
@@ -212,8 +213,8 @@ const ENTRIES = {
   en: 'The coefficients of u, v, w in row r are the entries (r, 1), (r, 2), (r, 3): p′ = R·(u, v, w)',
 };
 const PYTHAGORAS = {
-  de: 'Die Form des Papiers für eine Einheitsquaternion: ist s² + x² + y² + z² = 1, so wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Das Papier druckt Zeile 1, Spalte 3 als s(xz − sy); richtig ist 2(xz + sy)',
-  en: "The paper's form for a unit quaternion: if s² + x² + y² + z² = 1, then s² + x² − y² − z² becomes 1 − 2(y² + z²), and likewise the other diagonal entries. The paper prints row 1, column 3 as s(xz − sy); right is 2(xz + sy)",
+  de: 'Die Form des Papiers für eine Einheitsquaternion: ist s² + x² + y² + z² = 1, so wird s² + x² − y² − z² = 1 − 2(y² + z²), ebenso die anderen Diagonaleinträge. Wie das Papier die Einträge druckt, beurteilt die Papierprüfung: Aussage „rotation-matrix“',
+  en: "The paper's form for a unit quaternion: if s² + x² + y² + z² = 1, then s² + x² − y² − z² becomes 1 − 2(y² + z²), and likewise the other diagonal entries. How the paper prints the entries is judged by the paper check: claim “rotation-matrix”",
 };
 const INSERT = {
   unit: {

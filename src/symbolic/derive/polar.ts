@@ -1,7 +1,6 @@
 // The polar form (paper §3.1): q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ) with
-// θ = arccos(s/‖q‖) ∈ [0, π] and the unit axis n̂ = v/|v|. The paper prints
-// ‖q‖(cos θ + i sin θ + j sin θ + k sin θ), which drops n̂ (it would need n̂ = (1, 1, 1), not a unit
-// vector); its second, unit form [cos θ, n̂ sin θ] is right.
+// θ = arccos(s/‖q‖) ∈ [0, π] and the unit axis n̂ = v/|v|. The paper's printed forms are judged in
+// src/paper (claims 'polar-form', 'unit-form'); this layer may not import it, so the text names them.
 import { ONE, ZERO, cos, sin, sqrt } from '../../algebra';
 import type { Expr } from '../parse/ast';
 import { callD, exact, fracD, nameD, normD, productD, rel, sqrtD, vecD } from '../display/display-build';
@@ -75,7 +74,7 @@ const NO_AXIS = {
   en: 'The vector part is 0, q is real: sin θ = 0 (θ = 0° or 180°), so the axis is arbitrary; every unit vector n̂ gives q. Chosen here: n̂ = (0, 0, 1)',
 };
 const POLAR = {
-  de: 'Polarform q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). Das Papier (§3.1) schreibt ‖q‖(cos θ + i sin θ + j sin θ + k sin θ): dort fehlt der Einheitsvektor n̂; seine zweite Form [cos θ, n̂ sin θ] für Einheitsquaternionen ist richtig',
-  en: 'Polar form q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). The paper (§3.1) writes ‖q‖(cos θ + i sin θ + j sin θ + k sin θ), which lacks the unit vector n̂; its second form [cos θ, n̂ sin θ] for unit quaternions is right',
+  de: 'Polarform q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). Die beiden Formen des Papiers (§3.1) beurteilt die Papierprüfung: Aussagen „polar-form“ und „unit-form“',
+  en: "Polar form q = ‖q‖·[cos θ, n̂ sin θ] = ‖q‖(cos θ + n̂ sin θ). The paper's two forms (§3.1) are judged by the paper check: claims “polar-form” and “unit-form”",
 };
 const CHECK = { de: 'Probe: die Polarform ergibt wieder q', en: 'Check: the polar form gives q back' };
