@@ -126,6 +126,11 @@ export function compositionClaim(options: CheckOptions): PaperClaim {
   const judged = judge(quaternion, paperOrder);
   const values = { engine: text(quaternion), printed: text(paperOrder) };
   const columns = sameValue(quaternion, columnOrder);
+  // for row vectors (v′ = v Rᵀ) a rotation's matrix is Rᵀ = R⁻¹ = matrix(q*): does R₁ᵀ·R₂ᵀ fit?
+  const rows = sameValue(
+    valueOf(`${setup}; matrix(conj(q_2*q_1))`),
+    valueOf(`${setup}; matrix(conj(q_1))*matrix(conj(q_2))`),
+  );
   return {
     id: 'composition-order',
     section: '3.4',
@@ -139,15 +144,21 @@ export function compositionClaim(options: CheckOptions): PaperClaim {
     ok: judged.verdict === 'right',
     ...judged,
     note: noteFor(judged, values, {
-      wrong: columnsNote(columns),
+      wrong: columnsNote(columns, rows),
     }),
   };
 }
 
-/** Why R₁·R₂ is the wrong order here, with the column-vector order confirmed or not. */
-function columnsNote(columns: boolean): Bilingual {
+/** Why R₁·R₂ is the wrong order here, with the column- and row-vector orders confirmed or not. */
+function columnsNote(columns: boolean, rows: boolean): Bilingual {
+  const rowsDe = rows
+    ? 'Die Aussage R = R₁·R₂ des Papiers gilt für Zeilenvektoren (v′ = v R; nachgerechnet mit den transponierten Matrizen Rᵀ = matrix(q*)).'
+    : 'Auch für Zeilenvektoren (v′ = v R) bestätigt die Rechnung R = R₁·R₂ nicht.';
+  const rowsEn = rows
+    ? "The paper's R = R₁·R₂ holds for row vectors (v′ = v R; recomputed with the transposed matrices Rᵀ = matrix(q*))."
+    : 'For row vectors (v′ = v R) the computation does not confirm R = R₁·R₂ either.';
   return {
-    de: `Mit Spaltenvektoren (v′ = R v, wie hier) ist matrix(q₂·q₁) = R₂·R₁ ${columns ? '(nachgerechnet)' : '(nicht bestätigt)'}: erst R₁, dann R₂. Die Aussage R = R₁·R₂ des Papiers gilt für Zeilenvektoren (v′ = v R). q₂·q₁ wendet q₁ zuerst an. Nachgerechnet mit q₁ = rot(i, 90°), q₂ = rot(k, 90°).`,
-    en: `With column vectors (v′ = R v, as here) matrix(q₂·q₁) = R₂·R₁ ${columns ? '(recomputed)' : '(not confirmed)'}: first R₁, then R₂. The paper's R = R₁·R₂ holds for row vectors (v′ = v R). q₂·q₁ applies q₁ first. Recomputed with q₁ = rot(i, 90°), q₂ = rot(k, 90°).`,
+    de: `Mit Spaltenvektoren (v′ = R v, wie hier) ist matrix(q₂·q₁) = R₂·R₁ ${columns ? '(nachgerechnet)' : '(nicht bestätigt)'}: erst R₁, dann R₂. ${rowsDe} q₂·q₁ wendet q₁ zuerst an. Nachgerechnet mit q₁ = rot(i, 90°), q₂ = rot(k, 90°).`,
+    en: `With column vectors (v′ = R v, as here) matrix(q₂·q₁) = R₂·R₁ ${columns ? '(recomputed)' : '(not confirmed)'}: first R₁, then R₂. ${rowsEn} q₂·q₁ applies q₁ first. Recomputed with q₁ = rot(i, 90°), q₂ = rot(k, 90°).`,
   };
 }
