@@ -2,6 +2,7 @@
 // slip appears only when the comparison finds it, and a broken right claim gets the general
 // "differs" note with both computed values.
 import { describe, expect, it } from 'vitest';
+import { compare } from '../../src/paper/compare';
 import { addOne } from '../../src/paper/mutate';
 import { RIGHT, differs, noteFor, undecided } from '../../src/paper/notes';
 import { computePaperCheck, paperCheck } from '../../src/paper/paper-check';
@@ -59,5 +60,23 @@ describe('paper check notes', () => {
       expect(c.note.en.length, c.id).toBeGreaterThan(0);
       expect(c.note.de, c.id).not.toBe(c.note.en);
     }
+  });
+
+  it('a claim that only agrees numerically gets the undecided note, not its right or wrong text', () => {
+    // √(2 + √3) = (√6 + √2)/2: ((√6 + √2)/2)² = (8 + 2√12)/4 = 2 + √3, beyond the exact comparison
+    const claim = compare({
+      id: 'nested-root',
+      section: '0',
+      claim: { de: 'Test', en: 'Test' },
+      printed: '(√6 + √2)/2',
+      printedInput: '(sqrt(6) + sqrt(2))/2',
+      engineInput: 'sqrt(2 + sqrt(3))',
+      notes: { right: FINE, wrong: SLIP },
+    });
+    expect(claim.verdict).toBe('undecided');
+    expect(claim.ok).toBe(false);
+    expect(claim.note.en).toMatch(/^Undecided: not proved exactly, numerically equal at 20 random points/);
+    expect(claim.note.de).toMatch(/^Unentschieden: /);
+    expect(claim.note.en).not.toContain(SLIP.en);
   });
 });
