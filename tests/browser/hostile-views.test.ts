@@ -121,7 +121,7 @@ describe('typed values', () => {
     await keys.fill('0,0,0;1e308,1e308,1e308');
     await keys.press('Enter');
     await keys.blur();
-    await expect(page.locator('.field-error').first().textContent()).resolves.toContain('720');
+    await expect(page.getByTestId('keys-error').textContent()).resolves.toContain('720');
     expect(new URLSearchParams(new URL(page.url()).search).get('keys')).toBeNull();
     expect(before).not.toBe('');
     expect(opened.errors).toEqual([]);

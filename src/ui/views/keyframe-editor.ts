@@ -139,7 +139,12 @@ export function keyframeEditor(
 ): KeyframeEditor {
   let keys = [...initial];
   const list = h('ol', { class: 'keyframes', 'aria-label': k.editor[lang] });
-  const message = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
+  const message = h('p', {
+    class: 'field-error',
+    role: 'status',
+    'aria-live': 'polite',
+    'data-testid': 'keyframe-message',
+  });
   const textId = nextId('keys');
   const text = h('input', {
     id: textId,
@@ -178,7 +183,12 @@ export function keyframeEditor(
     (target ?? item?.querySelector<HTMLButtonElement>('button:not(:disabled)'))?.focus();
   }
 
-  const textError = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
+  const textError = h('p', {
+    class: 'field-error',
+    role: 'status',
+    'aria-live': 'polite',
+    'data-testid': 'keys-error',
+  });
   text.addEventListener('change', () => {
     const parsed = parseKeys(text.value);
     textError.textContent = parsed ? '' : hardening.badKeys[lang];
