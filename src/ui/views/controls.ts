@@ -5,6 +5,7 @@ import { common } from '../../i18n/views-strings';
 import { hardening, rejectedParamsMessage } from '../../i18n/hardening-strings';
 import { WebglUnavailableError, webgl2Available } from '../../scene/renderer-host';
 import { vec3, type Vec3 } from '../../math';
+import { usableAxis } from '../../scene/view-params';
 import { h } from '../dom';
 import { rejectedParams, type ParamChanges, type ViewName } from '../url-state';
 import { addScenePngExport } from './scene-export';
@@ -113,6 +114,30 @@ export function vec3Field(
       inputs[2]!.value = String(v.z);
     },
   };
+}
+
+/**
+ * The rotation-axis field of the axis–angle views: any finite direction will do (1e200 or 1e-200
+ * become the unit vector along them); a malformed or zero one is refused with its text in `message`.
+ */
+export function axisField(
+  legend: string,
+  value: Vec3,
+  refusals: { readonly badNumber: string; readonly zeroAxis: string },
+  message: HTMLElement,
+  accept: (axis: Vec3) => void,
+): Vec3Field {
+  return vec3Field(
+    legend,
+    value,
+    (v) => {
+      if (!v) return void (message.textContent = refusals.badNumber);
+      const axis = usableAxis(v);
+      if (!axis) return void (message.textContent = refusals.zeroAxis);
+      accept(axis);
+    },
+    'axis',
+  );
 }
 
 /** A button with text content. */

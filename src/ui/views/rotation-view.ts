@@ -10,11 +10,12 @@ import { dragStrings as drag } from '../../i18n/drag-strings';
 import { axisAngleNear, rotationModel, type RotationModel } from '../../scene/rotation-model';
 import type { RotationDragCallbacks } from '../../scene/rotation-drag';
 import { createRotationScene } from '../../scene/rotation-scene';
-import { formatNumber, usableAxis, withinLimit } from '../../scene/view-params';
+import { formatNumber, withinLimit } from '../../scene/view-params';
 import { h } from '../dom';
 import { calculatorQuery, cameraChange, readCamera, readRotationParams, rotationChanges } from '../url-state';
 import type { MountView } from '../view-contract';
 import {
+  axisField,
   batchedParams,
   button,
   formatLocal,
@@ -77,23 +78,15 @@ function createRotationInputs(state: RotationState, lang: Lang, changed: () => v
     change();
     changed();
   };
-  const axisField = vec3Field(
-    s.axis[lang],
-    state.axis,
-    (v) => {
-      if (!v) return void (message.textContent = s.badNumber[lang]);
-      // Any finite direction will do: 1e200 or 1e-200 become the unit vector along them.
-      const axis = usableAxis(v);
-      if (!axis) return void (message.textContent = s.zeroAxis[lang]);
-      accept(() => (state.axis = axis));
-    },
-    'axis',
+  const refusals = { badNumber: s.badNumber[lang], zeroAxis: s.zeroAxis[lang] };
+  const axisInput = axisField(s.axis[lang], state.axis, refusals, message, (axis) =>
+    accept(() => (state.axis = axis)),
   );
   const presets = h(
     'div',
     { class: 'presets', role: 'group', 'aria-label': s.presets[lang] },
     ...AXIS_PRESETS.map(([name, v]) =>
-      button(name, () => accept(() => ((state.axis = v), axisField.set(v))), {
+      button(name, () => accept(() => ((state.axis = v), axisInput.set(v))), {
         'aria-label': `${s.axis[lang]} ${name}`,
       }),
     ),
@@ -116,11 +109,11 @@ function createRotationInputs(state: RotationState, lang: Lang, changed: () => v
     'point',
   );
   return {
-    elements: [axisField.element, presets, angleField.element, pointField.element, message],
+    elements: [axisInput.element, presets, angleField.element, pointField.element, message],
     /** Shows `state` in the fields after it changed elsewhere (a drag in the scene). */
     show() {
       message.textContent = '';
-      axisField.set(state.axis);
+      axisInput.set(state.axis);
       angleField.set(state.angleDeg);
       pointField.set(state.point);
     },

@@ -9,7 +9,7 @@ import type { Lang } from '../../i18n/lang';
 import { farPointNote, s3Strings as s } from '../../i18n/s3-strings';
 import { POINT_RADIUS, s3Model, stereographic, type DrawnPoint, type S3Model } from '../../scene/s3-model';
 import { S3_COLORS, createDoubleCoverScene, createS3Scene } from '../../scene/s3-scene';
-import { DEFAULT_ROTATION, formatKeys, formatNumber, usableAxis } from '../../scene/view-params';
+import { DEFAULT_ROTATION, formatKeys, formatNumber } from '../../scene/view-params';
 import { h } from '../dom';
 import {
   calculatorQuery,
@@ -23,13 +23,13 @@ import {
 } from '../url-state';
 import type { MountView } from '../view-contract';
 import {
+  axisField,
   batchedParams,
   button,
   formatLocal,
   rejectedParamsNote,
   sceneBox,
   sliderField,
-  vec3Field,
   withWebgl,
 } from './controls';
 import { quatField } from './quat-field';
@@ -60,16 +60,9 @@ function createQInputs(state: S3State, lang: Lang, changed: () => void): HTMLEle
     change();
     changed();
   };
-  const axisField = vec3Field(
-    s.axis[lang],
-    state.axis,
-    (v) => {
-      if (!v) return void (message.textContent = s.badNumber[lang]);
-      const axis = usableAxis(v);
-      if (!axis) return void (message.textContent = s.zeroAxis[lang]);
-      accept(() => (state.axis = axis));
-    },
-    'axis',
+  const refusals = { badNumber: s.badNumber[lang], zeroAxis: s.zeroAxis[lang] };
+  const axisInput = axisField(s.axis[lang], state.axis, refusals, message, (axis) =>
+    accept(() => (state.axis = axis)),
   );
   const angleField = sliderField(
     s.angle[lang],
@@ -88,14 +81,14 @@ function createQInputs(state: S3State, lang: Lang, changed: () => void): HTMLEle
           accept(() => {
             state.axis = axis;
             state.angleDeg = angle;
-            axisField.set(axis);
+            axisInput.set(axis);
             angleField.set(angle);
           }),
         { 'data-testid': `q-preset-${name}` },
       ),
     ),
   );
-  return [axisField.element, angleField.element, presets, message];
+  return [axisInput.element, angleField.element, presets, message];
 }
 
 /** The fields for a and b; a zero or non-numeric entry keeps the last valid value, with a message. */
