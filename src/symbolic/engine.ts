@@ -15,6 +15,7 @@ import type { EngineError } from './evaluate/eval-error';
 import { EvalFailure, fromAlgebraError } from './evaluate/eval-error';
 import { Bindings } from './evaluate/environment';
 import { evaluate } from './evaluate/evaluate';
+import { runStatements } from './evaluate/statements';
 import type { Value } from './evaluate/value';
 import { valueToDisplay } from './display/display-value';
 import { looksSame } from './display/step-key';
@@ -41,14 +42,19 @@ function failure(input: string, error: EngineError): Calculation {
   return { ok: false, input, error };
 }
 
-/** The steps of an assignment q = …: the expression as given, then its value. */
-function recordAssignment(
-  name: string,
-  valueExpr: Statement['value'],
-  value: Value,
-  ctx: DeriveContext,
-): void {
-  const given = astToDisplay(valueExpr, ctx.env);
+/**
+ * The steps of a statement before the last: an assignment q = … shows the expression as given,
+ * then its value; any other statement is a side calculation.
+ */
+function recordStatement(statement: Statement, value: Value, ctx: DeriveContext): void {
+  if (statement.type !== 'assign') {
+    ctx.rec.push('evaluate', valueToDisplay(value), SIDE_CALCULATION, {
+      lhs: astToDisplay(statement.value, ctx.env),
+    });
+    return;
+  }
+  const { name } = statement;
+  const given = astToDisplay(statement.value, ctx.env);
   ctx.rec.push('given', given, { de: `Gegeben: ${name}`, en: `Given: ${name}` }, { lhs: nameD(name) });
   const shown = valueToDisplay(value);
   if (!looksSame(given, shown))
@@ -60,10 +66,14 @@ function recordAssignment(
     );
 }
 
-/** Derives the last statement; a derivation that fails after the value is known falls back to the generic one. */
-function deriveLast(statement: Statement, ctx: DeriveContext, env: Bindings): Derived {
+const SIDE_CALCULATION = { de: 'Nebenrechnung', en: 'Side calculation' };
+
+/**
+ * Derives the last statement, whose `value` is known (its errors were raised at their node while
+ * computing it); a derivation that fails after that falls back to the generic one.
+ */
+function deriveLast(statement: Statement, value: Value, ctx: DeriveContext): Derived {
   const lhs = statement.type === 'assign' ? nameD(statement.name) : undefined;
-  const value = evaluate(statement.value, ctx.env); // errors of the expression itself, at their node
   const fresh = (): DeriveContext => ({ ...ctx, rec: new StepRecorder() });
   let attempt = fresh();
   let derived: Derived;
@@ -87,7 +97,6 @@ function deriveLast(statement: Statement, ctx: DeriveContext, env: Bindings): De
     }
   }
   ctx.rec.append(attempt.rec.steps);
-  if (statement.type === 'assign') env.set(statement.name, { value, expr: statement.value });
   return derived;
 }
 
@@ -118,25 +127,14 @@ export function calculate(input: string): Calculation {
       for (const w of undefinedSymbolWarnings(statement.value, env))
         if (!warnings.has(w.name)) warnings.set(w.name, w);
     };
-    for (const statement of statements.slice(0, -1)) {
+    // `as`: the visitor sets it, which the compiler's narrowing of `null` does not see
+    let derived = null as Derived | null;
+    runStatements(statements, env, (statement, value) => {
       warn(statement);
-      const value = evaluate(statement.value, env);
-      if (statement.type === 'assign') {
-        recordAssignment(statement.name, statement.value, value, ctx);
-        env.set(statement.name, { value, expr: statement.value });
-      } else {
-        rec.push(
-          'evaluate',
-          valueToDisplay(value),
-          { de: 'Nebenrechnung', en: 'Side calculation' },
-          {
-            lhs: astToDisplay(statement.value, env),
-          },
-        );
-      }
-    }
-    warn(last);
-    const { value, title, rotation } = deriveLast(last, ctx, env);
+      if (statement === last) derived = deriveLast(statement, value, ctx);
+      else recordStatement(statement, value, ctx);
+    });
+    const { value, title, rotation } = derived!;
     const bindings = env.values();
     const derivation = { title, steps: rec.steps };
     return { ok: true, input, value, derivation, bindings, rotation, warnings: [...warnings.values()] };

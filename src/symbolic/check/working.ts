@@ -10,6 +10,7 @@ import { Bindings } from '../evaluate/environment';
 import type { EngineError } from '../evaluate/eval-error';
 import { EvalFailure, fromAlgebraError } from '../evaluate/eval-error';
 import { evaluate } from '../evaluate/evaluate';
+import { runStatements } from '../evaluate/statements';
 import type { Value } from '../evaluate/value';
 import { quaternionValue } from '../evaluate/value';
 import { stripGroups } from '../derive/context';
@@ -53,12 +54,7 @@ function evaluateSource(source: string, env: Bindings, offset = 0): Evaluated {
   if (statements.length === 0)
     return { ok: false, error: shift({ code: 'empty-input', start: 0, end: source.length, params: {} }) };
   try {
-    let value: Value | null = null;
-    for (const statement of statements) {
-      value = evaluate(statement.value, env);
-      if (statement.type === 'assign') env.set(statement.name, { value, expr: statement.value });
-    }
-    return { ok: true, value: value!, statements };
+    return { ok: true, value: runStatements(statements, env)!, statements };
   } catch (e) {
     const failure = e instanceof EvalFailure ? e : fromAlgebraError(e, { start: 0, end: source.length });
     if (failure === null) throw e;
