@@ -2,8 +2,10 @@
 // line of working per further non-empty line), each line checked against the task.
 import { formatError } from '../i18n/errors';
 import type { Lang } from '../i18n/lang';
+import { check } from '../i18n/check-strings';
 import { valueToJson } from '../render/json';
-import { checkWorking, type CheckedLine } from '../symbolic';
+import { displayToText } from '../render/text';
+import { checkWorking, valueToDisplay, type CheckedLine } from '../symbolic';
 
 const MARK: Record<CheckedLine['verdict'], string> = { right: '✓', wrong: '✗', error: '!' };
 
@@ -25,7 +27,12 @@ function lineText(l: CheckedLine, lang: Lang): string {
   const pointer = l.error
     ? `\n      ${' '.repeat(l.error.start)}${'^'.repeat(Math.max(1, l.error.end - l.error.start))}`
     : '';
-  return `${head}${pointer}\n      ${l.message[lang]}`;
+  // the page typesets the difference under the message; a terminal has only this line for it
+  const difference =
+    l.difference === null
+      ? ''
+      : `\n      ${check.difference[lang]}: ${displayToText(valueToDisplay(l.difference), { lang })}`;
+  return `${head}${pointer}\n      ${l.message[lang]}${difference}`;
 }
 
 /** Prints the check of `input` and returns the exit status: 0 when every line is right, else 1. */

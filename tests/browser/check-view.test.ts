@@ -50,9 +50,11 @@ describe('check my working', () => {
         .toContain('Right');
       expect(await rows.nth(1).locator('[data-testid="check-verdict"]').textContent()).toContain('Wrong');
       expect(await rows.nth(1).locator('.check-difference .katex').count()).toBe(1);
-      expect(
-        (await rows.nth(1).locator('[data-testid="check-message"]').textContent())?.length,
-      ).toBeGreaterThan(10);
+      // the difference √3 j − √3/2 once, typeset: the words above it do not repeat it
+      const words = await rows.nth(1).locator('[data-testid="check-message"] > p').first().textContent();
+      expect(words?.length).toBeGreaterThan(10);
+      expect(words).not.toMatch(/√3|task − line/);
+      expect(await rows.nth(1).locator('.check-difference annotation').textContent()).toContain('\\sqrt{3}');
       expect(await rows.nth(2).locator('.check-error-place mark').count()).toBe(1);
       // every line is typeset as typed
       expect(await rows.nth(0).locator('.check-line-math .katex').count()).toBe(1);

@@ -52,6 +52,16 @@ describe('--check', () => {
     expect(out).toContain('  2 ✗ = 1 + i + j·i + k·i');
     expect(out).toContain('Die erste falsche Zeile ist Zeile 2.');
   });
+
+  it('the text report prints the difference of a wrong line, which the message does not repeat', async () => {
+    // (1 + i)(1 + j) = 1 + i + j + k; minus the line 2 + 2i: −1 − i + j + k
+    const { out } = await run(['--check'], '(1 + i)(1 + j)\n= 2 + 2i\n');
+    const lines = out.split('\n');
+    const at = lines.findIndex((l) => l.includes('2 ✗ = 2 + 2i'));
+    expect(lines[at + 1]).toContain('Differs from the task');
+    expect(lines[at + 2]).toBe('      Difference task − line: −1 − i + j + k');
+    expect(out.match(/−1 − i \+ j \+ k/g)).toHaveLength(1);
+  });
 });
 
 describe('warnings', () => {

@@ -1,7 +1,7 @@
 // What a wrong line of working most likely got wrong, in the slips of quaternion arithmetic: a
 // product in the other order, a Hamilton rule with the wrong sign, a dropped product of two terms,
 // one part with the wrong sign, a missing factor 2. Each guess is recomputed and compared exactly;
-// when none matches, the message says what the difference is.
+// when none matches, the message says only that the line differs (its difference is shown beside it).
 import type { Scalar } from '../../algebra';
 import { ZERO, int, isZero, mul, neg, simplifyTrig, sub, toText } from '../../algebra';
 import type { Bilingual } from '../../i18n/lang';
@@ -11,7 +11,6 @@ import { unitProduct } from '../evaluate/hamilton';
 import type { Quat4 } from '../evaluate/quaternion-exact';
 import { qMul, qScale, qSub, quat4 } from '../evaluate/quaternion-exact';
 import type { Value } from '../evaluate/value';
-import { quaternionValue, valueToText } from '../evaluate/value';
 import { fromQuat, toQuat } from '../evaluate/value-ops';
 import { exactlyEqual, frame } from './compare';
 
@@ -135,24 +134,26 @@ function signOrFactor(task: TaskShape, line: Value): Bilingual | null {
   };
 }
 
-/** The most likely slip of a wrong line, or what the difference is. */
-export function describeSlip(task: TaskShape, line: Value, difference: readonly Scalar[] | null): Bilingual {
+/**
+ * The most likely slip of a wrong line; when none explains it, only that it differs: the difference
+ * itself is the checked line's `difference`, shown beside the message (typeset on the page, as text
+ * by the CLI), not repeated in it. `sameShape`: whether the line's value has the task's shape.
+ */
+export function describeSlip(task: TaskShape, line: Value, sameShape: boolean): Bilingual {
   const slip = otherOrder(task, line) ?? productSlip(task, line) ?? signOrFactor(task, line);
   if (slip !== null) return slip;
-  if (difference === null)
+  if (!sameShape)
     return {
       de: `Das ist ${kindDe(line)}, gesucht ist ${kindDe(task.value)}.`,
       en: `That is ${kindEn(line)}, but the task's value is ${kindEn(task.value)}.`,
     };
-  const text =
-    difference.length === 4
-      ? valueToText(quaternionValue(difference[0]!, difference[1]!, difference[2]!, difference[3]!), toText)
-      : difference.map((d) => toText(d)).join(', ');
-  return {
-    de: `Weicht ab: Aufgabe − Zeile = ${text}.`,
-    en: `Differs: task − line = ${text}.`,
-  };
+  return DIFFERS;
 }
+
+const DIFFERS: Bilingual = {
+  de: 'Weicht von der Aufgabe ab (keiner der üblichen Fehler erklärt es).',
+  en: 'Differs from the task (none of the usual slips explains it).',
+};
 
 const KIND_DE: Record<Value['kind'], string> = {
   scalar: 'ein Skalar',

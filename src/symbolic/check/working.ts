@@ -2,6 +2,7 @@
 // `q = …; p = …; q·p·q*` binds q and p for the lines below) and the student's lines, each a claimed
 // equal expression with or without a leading `=`. Every line is compared with the task's value: right,
 // wrong (with the difference and the likely slip) or an error (with its position in the line).
+import type { Scalar } from '../../algebra';
 import { formatError } from '../../i18n/errors';
 import type { Bilingual } from '../../i18n/lang';
 import type { Expr, Statement } from '../parse/ast';
@@ -12,7 +13,7 @@ import { EvalFailure, fromAlgebraError } from '../evaluate/eval-error';
 import { evaluate } from '../evaluate/evaluate';
 import { runStatements } from '../evaluate/statements';
 import type { Value } from '../evaluate/value';
-import { quaternionValue } from '../evaluate/value';
+import { matrixValue, quaternionValue } from '../evaluate/value';
 import { stripGroups } from '../derive/context';
 import { FUNCTION_TABLE, GRAMMAR } from '../functions';
 import { compareValues, type Decision } from './compare';
@@ -25,7 +26,10 @@ export interface CheckedLine {
   readonly line: number;
   readonly text: string;
   readonly verdict: Verdict;
-  /** task value − line value in the common frame (s, x, y, z for quaternions), for a wrong line */
+  /**
+   * task value − line value, for a wrong line of the task's shape: a quaternion (scalars and vectors
+   * in the frame s, x, y, z) or a matrix. Shown beside the message, which does not repeat it.
+   */
   readonly difference: Value | null;
   readonly message: Bilingual;
   /** how the verdict was reached: exactly, or at random values of the symbols */
@@ -105,18 +109,22 @@ function checkLine(line: number, text: string, task: TaskShape, env: Bindings): 
       message: decidedBy === 'exact' ? RIGHT : RIGHT_NUMERIC,
       decidedBy,
     };
-  const diffValue: Value | null =
-    difference !== null && difference.length === 4
-      ? quaternionValue(difference[0]!, difference[1]!, difference[2]!, difference[3]!)
-      : null;
   return {
     line,
     text,
     verdict: 'wrong',
-    difference: diffValue,
-    message: describeSlip(task, result.value, difference),
+    difference: difference === null ? null : differenceValue(task.value, difference),
+    message: describeSlip(task, result.value, difference !== null),
     decidedBy,
   };
+}
+
+/** The difference in the common frame as a value: a quaternion, or a matrix of the task's shape. */
+function differenceValue(task: Value, difference: readonly Scalar[]): Value {
+  if (task.kind !== 'matrix')
+    return quaternionValue(difference[0]!, difference[1]!, difference[2]!, difference[3]!);
+  const width = task.rows[0]?.length ?? 1;
+  return matrixValue(task.rows.map((_, r) => difference.slice(r * width, (r + 1) * width)));
 }
 
 /**

@@ -63,8 +63,37 @@ describe('slips are named', () => {
     expect(message('2(1 + i)', '1 + i').en).toContain('factor 2');
   });
 
-  it('otherwise the difference', () => {
-    expect(message('(1 + i)(1 + j)', '2 + 2i').en).toBe('Differs: task − line = [−1, (−1, 1, 1)].');
+  it('otherwise only that it differs: the difference is the line’s difference, not repeated in the words', () => {
+    // (1 + i)(1 + j) = 1 + i + j + k; minus 2 + 2i: −1 − i + j + k
+    expect(difference('(1 + i)(1 + j)', '2 + 2i')).toEqual(['−1', '−1', '1', '1']);
+    const words = message('(1 + i)(1 + j)', '2 + 2i');
+    expect(words.en).toContain('Differs from the task');
+    expect(words.de).toContain('Weicht von der Aufgabe ab');
+    for (const text of [words.de, words.en]) expect(text).not.toMatch(/[−-]1|task − line|Aufgabe − Zeile/);
+  });
+
+  it('a wrong matrix has its difference as a matrix of the same shape', () => {
+    // Rz(90°) = ((0, −1, 0), (1, 0, 0), (0, 0, 1)), Rz(−90°) = ((0, 1, 0), (−1, 0, 0), (0, 0, 1))
+    const line = checkWorking('matrix(rot((0,0,1), 90°))', ['matrix(rot((0,0,1), -90°))']).lines[0]!;
+    expect(line.verdict).toBe('wrong');
+    expect(line.difference?.kind).toBe('matrix');
+    expect(valueComponents(line.difference!).map((x) => toText(x))).toEqual([
+      '0',
+      '−2',
+      '0',
+      '2',
+      '0',
+      '0',
+      '0',
+      '0',
+      '0',
+    ]);
+  });
+
+  it('a line of another shape says so, and has no difference', () => {
+    const line = checkWorking('(1 + i)(1 + j)', ['matrix(i)']).lines[0]!;
+    expect(line.message.en).toBe("That is a matrix, but the task's value is a quaternion.");
+    expect(line.difference).toBeNull();
   });
 });
 
