@@ -6,21 +6,6 @@ import { defineConfig, mergeConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config.ts';
 
-/**
- * KaTeX's stylesheet offers every font as woff2, woff and ttf. Every browser that runs the app reads
- * woff2, so the other two are dropped before the fonts are inlined (they would triple the file).
- */
-export function katexWoff2Only(): Plugin {
-  return {
-    name: 'qlab:katex-woff2-only',
-    enforce: 'pre',
-    transform(code, id) {
-      if (!/katex(\.min)?\.css($|\?)/.test(id)) return null;
-      return code.replace(/,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\(["'](?:woff|truetype)["']\)/g, '');
-    },
-  };
-}
-
 /** Where the single file goes; the offline browser test builds into a temporary folder instead. */
 export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
 
@@ -43,7 +28,7 @@ export default mergeConfig(
   base,
   defineConfig({
     publicDir: false,
-    plugins: [katexWoff2Only(), inlineEngineWorker(), viteSingleFile({ outputFileName: OFFLINE_FILE_NAME })],
+    plugins: [inlineEngineWorker(), viteSingleFile({ outputFileName: OFFLINE_FILE_NAME })],
     build: {
       // The normal build's dist/ is already there: add the one file beside it.
       emptyOutDir: false,
