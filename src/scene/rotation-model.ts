@@ -5,6 +5,7 @@
  */
 import {
   IDENTITY,
+  createQuat,
   degToRad,
   dotVec3,
   fromAxisAngle,
@@ -13,11 +14,11 @@ import {
   radToDeg,
   rotateVector,
   scaleVec3,
-  slerp,
+  slerpTo,
   subVec3,
   toAxisAngle,
 } from '../math';
-import type { Quat, Vec3 } from '../math';
+import type { MutableQuat, Quat, Vec3 } from '../math';
 
 export interface RotationModel {
   /** Unit rotation axis n̂. */
@@ -57,9 +58,20 @@ export function rotationModel(axis: Vec3, angleDeg: number, point: Vec3): Rotati
  * angle directly, which keeps the animation going the long way round as asked.
  */
 export function turnAt(model: RotationModel, t: number): Quat {
-  return Math.abs(model.angle) <= Math.PI
-    ? slerp(IDENTITY, model.q, t)
-    : fromAxisAngle(model.axis, t * model.angle);
+  return turnAtTo(createQuat(), model, t);
+}
+
+/** {@link turnAt} written into `out` (returned): the animation's per-frame form, which allocates nothing. */
+export function turnAtTo(out: MutableQuat, model: RotationModel, t: number): MutableQuat {
+  if (Math.abs(model.angle) <= Math.PI) return slerpTo(out, IDENTITY, model.q, t);
+  // fromAxisAngle(n̂, t·θ) = [cos(tθ/2), sin(tθ/2)·n̂], written in place (n̂ is unit already)
+  const half = (t * model.angle) / 2;
+  const k = Math.sin(half);
+  out.s = Math.cos(half);
+  out.x = model.axis.x * k;
+  out.y = model.axis.y * k;
+  out.z = model.axis.z * k;
+  return out;
 }
 
 /**

@@ -6,6 +6,7 @@
 import * as THREE from 'three';
 import {
   addVec3,
+  createQuat,
   createVec3,
   lengthVec3,
   normalizeVec3,
@@ -16,7 +17,7 @@ import {
   vec3,
 } from '../math';
 import type { Vec3 } from '../math';
-import { arcPoints, turnAt, type RotationModel } from './rotation-model';
+import { arcPoints, turnAt, turnAtTo, type RotationModel } from './rotation-model';
 import { createRendererHost, type RendererHost } from './renderer-host';
 import { attachRotationDrag, type RotationDragCallbacks } from './rotation-drag';
 import {
@@ -144,6 +145,7 @@ export function createRotationScene(
   build(model);
   drag?.update(model);
   const movingAt = createVec3(); // the moving point's position, reused every frame
+  const turning = createQuat(); // the turn so far, reused every frame
   return {
     host,
     update(m) {
@@ -159,7 +161,10 @@ export function createRotationScene(
       moving.visible = !done;
       traced.visible = !done && t > 0 && current.radius > 1e-9;
       // turnAt is a unit quaternion, so the cheaper rotation formula applies
-      toThreeVector3(rotateVectorFastTo(movingAt, turnAt(current, t), current.point), moving.position);
+      toThreeVector3(
+        rotateVectorFastTo(movingAt, turnAtTo(turning, current, t), current.point),
+        moving.position,
+      );
       if (traced.visible) showTubePrefix(traced, t);
       host.requestRender();
     },

@@ -5,7 +5,7 @@
  * three.js object take an optional target, so a 60 fps loop can reuse its objects.
  */
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
-import { fromEuler, fromMat3, quat, toEuler, toMat4, vec3 } from '../math';
+import { createMat4, fromEuler, fromMat3, quat, toEuler, toMat4To, vec3 } from '../math';
 import type { FromMatrixResult, Mat3, Quat, TaitBryanSequence, Vec3 } from '../math';
 
 /** three.js Euler orders; all six are intrinsic Tait–Bryan sequences (three's setFromEuler builds q₁·q₂·q₃). */
@@ -31,13 +31,15 @@ export function fromThreeVector3(t: Vector3): Vec3 {
   return vec3(t.x, t.y, t.z);
 }
 
+/** toThreeMatrix4's row-major matrix, reused so that a per-frame call allocates nothing of ours. */
+const matrixScratch = createMat4();
+
 /**
  * The 4×4 rotation matrix of q into a three.js Matrix4. Our Mat4 is row-major, which is the
  * argument order of `Matrix4.set` (three stores it column-major in `elements`).
  */
 export function toThreeMatrix4(q: Quat, target: Matrix4 = new Matrix4()): Matrix4 {
-  const m = toMat4(q);
-  return target.set(...m);
+  return target.set(...toMat4To(matrixScratch, q));
 }
 
 /**

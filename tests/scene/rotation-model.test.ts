@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { cross, dotVec3, lengthVec3, normalizeVec3, quat, subVec3, vec3 } from '../../src/math';
 import type { Vec3 } from '../../src/math';
-import { arcPoints, axisAngleNear, rotationModel, turnAt } from '../../src/scene/rotation-model';
+import { arcPoints, axisAngleNear, rotationModel, turnAt, turnAtTo } from '../../src/scene/rotation-model';
 
 const close = (a: number, b: number, eps = 1e-9) => Math.abs(a - b) <= eps * Math.max(1, Math.abs(a));
 const expectVecClose = (a: Vec3, b: Vec3, eps = 1e-9) =>
@@ -73,6 +73,37 @@ describe('rotation model', () => {
     // and turnAt(1) is still the full turn q (up to sign)
     const q = turnAt(m, 1);
     expect(Math.abs(Math.abs(q.s) - Math.abs(m.q.s))).toBeLessThan(1e-12);
+  });
+
+  it('turnAtTo writes the turn by t·θ, [cos(tθ/2), sin(tθ/2)·n̂], into its out, for any angle', () => {
+    const out = quat(7, -3, 5, 11); // stale contents must not leak into the result
+    fc.assert(
+      fc.property(
+        fc
+          .tuple(
+            fc.double({ min: -1, max: 1, noNaN: true }),
+            fc.double({ min: -1, max: 1, noNaN: true }),
+            fc.double({ min: -1, max: 1, noNaN: true }),
+          )
+          .filter(([x, y, z]) => Math.hypot(x, y, z) > 0.1),
+        fc.double({ min: -360, max: 360, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        ([x, y, z], angleDeg, t) => {
+          const m = rotationModel(vec3(x, y, z), angleDeg, vec3(1, 2, 3));
+          const half = (t * angleDeg * Math.PI) / 360;
+          const len = Math.hypot(x, y, z);
+          const k = Math.sin(half) / len;
+          const written = turnAtTo(out, m, t);
+          expect(written).toBe(out);
+          const expected = [Math.cos(half), x * k, y * k, z * k];
+          const got = [out.s, out.x, out.y, out.z];
+          got.forEach((c, i) => expect(Math.abs(c - expected[i]!)).toBeLessThan(1e-9));
+          // and the immutable turnAt is the same quaternion
+          const q = turnAt(m, t);
+          expect([q.s, q.x, q.y, q.z]).toEqual(got);
+        },
+      ),
+    );
   });
 });
 
