@@ -1,5 +1,6 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { deckFontsAsFiles } from './vite-deck-fonts.ts';
 import { katexWoff2Only } from './vite-katex-fonts.ts';
 
 const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
@@ -8,8 +9,8 @@ const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 // Two pages: the app, and the demo lecture deck (src/deck/) that embeds it.
 export default defineConfig({
   base: './',
-  // KaTeX's fonts as woff2 only (the single-file build inherits this).
-  plugins: [katexWoff2Only()],
+  // KaTeX's fonts as woff2 only (the single-file build inherits this); the deck's fonts as files.
+  plugins: [katexWoff2Only(), deckFontsAsFiles()],
   // Pre-bundled at start: discovered later (when a 3D view first loads OrbitControls), the dev
   // server would re-optimize and reload the page under a running test.
   optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex'] },
