@@ -55,6 +55,9 @@ export const LAYERS = {
   cli: ['symbolic', 'render', 'paper', 'i18n'],
   // the UI's shared parts at its root, the views above them, the shell (which view a URL opens) on top
   ui: ['math', 'algebra', 'i18n', 'i18n/chapters', 'symbolic', 'paper', 'render', 'scene', 'embed', 'export'],
+  // the engine worker and the jobs it runs (calculate, check), with its latest-wins client: pure
+  // work below the views that use it
+  'ui/engine': ['symbolic', 'render', 'algebra', 'i18n'],
   'ui/views': [
     'ui',
     'math',
@@ -70,6 +73,7 @@ export const LAYERS = {
   ],
   'ui/calculator': [
     'ui',
+    'ui/engine',
     'ui/views',
     'math',
     'algebra',
@@ -99,6 +103,7 @@ export const LAYERS = {
   // "Check my working": the calculator's typesetting limits below it, opened by links only
   'ui/check': [
     'ui',
+    'ui/engine',
     'ui/calculator',
     'math',
     'algebra',
@@ -113,6 +118,7 @@ export const LAYERS = {
   ],
   'ui/shell': [
     'ui',
+    'ui/engine',
     'ui/views',
     'ui/calculator',
     'ui/chapters',

@@ -25,15 +25,16 @@ export function katexWoff2Only(): Plugin {
 export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
 
 /**
- * A page opened from file:// may not start a worker from another file: the calculator's engine
- * worker and the check view's worker are inlined (started from a blob URL) in the single file only.
+ * A page opened from file:// may not start a worker from another file: the engine worker (the
+ * calculator's and the check view's, src/ui/engine) is inlined, started from a blob URL, in the
+ * single file only.
  */
 export function inlineEngineWorker(): Plugin {
   return {
     name: 'qlab:inline-engine-worker',
     enforce: 'pre',
     async resolveId(source, importer, options) {
-      if (!/\/(engine|check)-worker-factory$/.test(source) || !importer) return null;
+      if (!/\/engine-worker-factory$/.test(source) || !importer) return null;
       return this.resolve(`${source}.inline`, importer, { ...options, skipSelf: true });
     },
   };

@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { allExercises, CHAPTERS } from '../../src/i18n/chapters';
 import { katexOptions } from '../../src/render/katex-settings';
 import { calculate, checkWorking } from '../../src/symbolic';
-import { createCheckJob } from '../../src/ui/check/check-job';
+import { createCheckJob } from '../../src/ui/engine/check-job';
 
 const exercises = allExercises();
 
@@ -45,10 +45,10 @@ describe('chapter exercises', () => {
     (_, exercise) => {
       const run = createCheckJob();
       const finalLine = exercise.solution.at(-1)!;
-      const whole = run({ id: 1, task: exercise.task, lines: exercise.solution, lang: 'en', finalLine });
+      const whole = run({ task: exercise.task, lines: exercise.solution, lang: 'en', finalLine });
       expect(whole.finished).toBe(true);
       const short = exercise.solution.slice(0, -1);
-      const part = run({ id: 2, task: exercise.task, lines: short, lang: 'en', finalLine });
+      const part = run({ task: exercise.task, lines: short, lang: 'en', finalLine });
       expect(part.finished).toBe(false);
     },
   );

@@ -3,8 +3,8 @@
 import { describe, expect, it } from 'vitest';
 import { displayToText } from '../../src/render';
 import { calculate } from '../../src/symbolic';
-import { createCheckJob } from '../../src/ui/check/check-job';
-import { isFinished, nextStepIndex, printedLine } from '../../src/ui/check/next-step';
+import { createCheckJob } from '../../src/ui/engine/check-job';
+import { isFinished, nextStepIndex, printedLine } from '../../src/ui/engine/next-step';
 
 const TASK = '(1 + 2i)(3 - j)';
 const derivation = (() => {
@@ -71,31 +71,29 @@ describe('the check job', () => {
   it('leaves empty lines without a verdict and numbers lines as the CLI does', () => {
     // (1 + 2i)(3 − j) = 3 + 6i − j − 2k (i·j = k); the paper-style slip writes +2k (j·i order)
     const report = run({
-      id: 7,
       task: TASK,
       lines: ['= 3 - j + 6i - 2ij', '', '= 3 + 6i - j + 2k'],
       lang: 'en',
       finalLine: null,
     });
-    expect(report.id).toBe(7);
     expect(report.lines.map((l) => l.verdict)).toEqual(['right', 'empty', 'wrong']);
     expect(report.firstWrong).toBe(4);
     expect(report.lines[2]!.differenceLatex).toBe('-4k');
     expect(report.finished).toBe(false);
   });
   it('gives an error its range in the line, and a task error no verdicts', () => {
-    const report = run({ id: 8, task: TASK, lines: ['= 3 + * j'], lang: 'de', finalLine: null });
+    const report = run({ task: TASK, lines: ['= 3 + * j'], lang: 'de', finalLine: null });
     expect(report.lines[0]!.verdict).toBe('error');
     expect(report.lines[0]!.error!.start).toBeGreaterThan(0);
-    const bad = run({ id: 9, task: '(1 + ', lines: ['= 1'], lang: 'en', finalLine: null });
+    const bad = run({ task: '(1 + ', lines: ['= 1'], lang: 'en', finalLine: null });
     expect(bad.taskError).not.toBeNull();
     expect(bad.hint.kind).toBe('task-error');
     expect(bad.lines[0]!.verdict).toBe('empty');
   });
   it('hints the step after the last right line and none after the result', () => {
-    const start = run({ id: 10, task: TASK, lines: [''], lang: 'en', finalLine: null });
+    const start = run({ task: TASK, lines: [''], lang: 'en', finalLine: null });
     expect(start.hint.kind).toBe('step');
-    const done = run({ id: 11, task: TASK, lines: ['= 3 + 6i - j - 2k'], lang: 'en', finalLine: null });
+    const done = run({ task: TASK, lines: ['= 3 + 6i - j - 2k'], lang: 'en', finalLine: null });
     expect(done.finished).toBe(true);
     expect(done.hint.kind).toBe('done');
   });

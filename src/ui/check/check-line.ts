@@ -7,7 +7,7 @@ import { displayToLatex } from '../../render';
 import { lineToDisplay, MAX_INPUT_LENGTH } from '../../symbolic';
 import { renderLimitedMath } from '../calculator/limited-math';
 import { h } from '../dom';
-import type { LineReport } from './check-job';
+import type { LineReport } from '../engine/check-job';
 
 export interface LineRow {
   readonly element: HTMLLIElement;

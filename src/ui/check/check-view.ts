@@ -11,11 +11,13 @@ import { displayToLatex } from '../../render';
 import { lineToDisplay, MAX_INPUT_LENGTH } from '../../symbolic';
 import { renderLimitedMath } from '../calculator/limited-math';
 import { h } from '../dom';
+import { createCheckJob, type CheckReport } from '../engine/check-job';
+import type { EngineJob } from '../engine/engine-worker';
+import { createEngineWorker } from '../engine/engine-worker-factory';
+import { createLatestWinsClient, type LatestWinsAnswer } from '../engine/latest-wins-worker';
 import { isExerciseSolved, markExerciseSolved } from '../exercise-progress';
 import { calculatorQuery, readCheckParams, readState, stateChanges, workChange } from '../url-state';
 import type { MountView } from '../view-contract';
-import { createCheckClient, type CheckAnswer } from './check-client';
-import type { CheckReport } from './check-job';
 import { createLineList } from './line-list';
 
 /** A pause in typing this long starts a check: each key does not start one. */
@@ -23,6 +25,9 @@ const DEBOUNCE_MS = 200;
 /** A check (with the task's derivation) taking longer is stopped. */
 const CHECK_BUDGET_MS = 4000;
 const DEFAULT_TASK = '(1 + j + k)(1 + i)';
+
+type CheckJob = Extract<EngineJob, { kind: 'check' }>;
+type CheckAnswer = LatestWinsAnswer<CheckReport>;
 
 function createTaskInput(initial: string, lang: Lang) {
   const input = h('input', {
@@ -70,7 +75,7 @@ function renderHint(panel: HTMLElement, answer: CheckAnswer, afterLine: number, 
     panel.replaceChildren(h('p', {}, check.hintTooLong[lang]));
     return;
   }
-  const { hint } = answer.report;
+  const { hint } = answer.result;
   if (hint.kind !== 'step') {
     panel.replaceChildren(
       h('p', {}, hint.kind === 'done' ? check.hintDone[lang] : check.hintTaskError[lang]),
@@ -89,7 +94,7 @@ function renderHint(panel: HTMLElement, answer: CheckAnswer, afterLine: number, 
 /** The line under the working: the first wrong line, or how far the working is. */
 function summaryText(answer: CheckAnswer, lines: readonly string[], lang: Lang): string {
   if (answer.kind === 'too-long') return speed.tooLong[lang];
-  const { report } = answer;
+  const { result: report } = answer;
   if (report.taskError !== null || lines.every((l) => l.trim() === '')) return '';
   if (report.firstWrong !== null) return firstWrongLine(report.firstWrong)[lang];
   if (report.finished) return check.solved[lang];
@@ -140,6 +145,16 @@ function createActions(lang: Lang, embedded: boolean) {
   };
 }
 
+/** The check runs in the engine worker, the newest working winning (latest-wins-worker.ts). */
+function createCheckClient() {
+  const checkHere = createCheckJob();
+  return createLatestWinsClient<CheckJob, CheckReport>({
+    startWorker: createEngineWorker,
+    runOnThread: (job) => checkHere(job.check),
+    budgetMs: CHECK_BUDGET_MS,
+  });
+}
+
 export const mountCheckView: MountView = (container, context) => {
   const { lang, embedded } = context;
   const app = readState(context.params);
@@ -156,7 +171,7 @@ export const mountCheckView: MountView = (container, context) => {
   const actions = createActions(lang, embedded);
   const list = createLineList(settings.lines, lang, () => changed());
   const { rows } = list;
-  const client = createCheckClient(CHECK_BUDGET_MS);
+  const client = createCheckClient();
   let version = 0;
   let latest: CheckAnswer | null = null;
   let hintWanted = false;
@@ -166,13 +181,13 @@ export const mountCheckView: MountView = (container, context) => {
   const lines = () => list.lines();
   const lastRightLine = (answer: CheckAnswer): number => {
     if (answer.kind !== 'done') return 1;
-    const right = answer.report.lines.map((l, n) => (l.verdict === 'right' ? n + 2 : 1));
+    const right = answer.result.lines.map((l, n) => (l.verdict === 'right' ? n + 2 : 1));
     return Math.max(1, ...right);
   };
 
   function showAnswer(answer: CheckAnswer): void {
     latest = answer;
-    const report = answer.kind === 'done' ? answer.report : null;
+    const report = answer.kind === 'done' ? answer.result : null;
     rows.forEach((row, n) => {
       row.showReport(report?.lines[n] ?? null);
       row.setPending(false);
@@ -192,13 +207,11 @@ export const mountCheckView: MountView = (container, context) => {
     clearTimeout(timer);
     const mine = version;
     const ex = exercise();
-    client.request(
-      { task: task.input.value, lines: lines(), lang, finalLine: ex?.solution.at(-1) ?? null },
-      (answer) => {
-        // an answer for what the student has since changed would overwrite newer typing: dropped
-        if (mine === version) showAnswer(answer);
-      },
-    );
+    const working = { task: task.input.value, lines: lines(), lang, finalLine: ex?.solution.at(-1) ?? null };
+    client.request({ kind: 'check', check: working }, (answer) => {
+      // an answer for what the student has since changed would overwrite newer typing: dropped
+      if (mine === version) showAnswer(answer);
+    });
   }
 
   /** Something was typed: the URL follows at once, the check after a pause. */

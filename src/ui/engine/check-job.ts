@@ -1,7 +1,7 @@
 // One check of a student's working, as plain data for the page: verdicts and messages per line,
 // the difference typeset, whether the working is finished, and the calculator's next step. Runs in
-// the check worker (check-worker.ts), or on the page's thread where no worker can start. The task's
-// derivation is kept between checks, since only the lines change while the student types.
+// the engine worker (engine-worker.ts), or on the page's thread where no worker can start. The
+// task's derivation is kept between checks, since only the lines change while the student types.
 import type { Bilingual } from '../../i18n/lang';
 import { displayToLatex, displayToText } from '../../render';
 import { derivationStepLines } from '../../render/latex';
@@ -9,7 +9,6 @@ import { calculate, checkWorking, valueToDisplay, type Calculation, type Checked
 import { isFinished, nextStepIndex } from './next-step';
 
 export interface CheckRequest {
-  readonly id: number;
   readonly task: string;
   readonly lines: readonly string[];
   readonly lang: 'de' | 'en';
@@ -32,7 +31,6 @@ export type HintReport =
   | { readonly kind: 'task-error' };
 
 export interface CheckReport {
-  readonly id: number;
   /** The task's own error (message and range), or null when it calculates. */
   readonly taskError: { readonly message: Bilingual; readonly start: number; readonly end: number } | null;
   readonly lines: readonly LineReport[];
@@ -82,7 +80,6 @@ export function createCheckJob(): (request: CheckRequest) => CheckReport {
     if (checked.firstWrong === 1 && taskLine?.line === 1) {
       const range = taskLine.error ?? { start: 0, end: task.length };
       return {
-        id: request.id,
         taskError: { message: taskLine.message, start: range.start, end: range.end },
         lines: reports,
         firstWrong: 1,
@@ -97,7 +94,6 @@ export function createCheckJob(): (request: CheckRequest) => CheckReport {
     const result = calculation.ok ? displayToText(valueToDisplay(calculation.value)) : '';
     const allRight = wrongAt < 0 && typed.length === lines.length;
     return {
-      id: request.id,
       taskError: null,
       lines: reports,
       firstWrong: wrongAt < 0 ? null : wrongAt + 2,
