@@ -60,6 +60,40 @@ async function openOffline(query: string): Promise<Offline> {
   return { page, context, errors, network };
 }
 
+/**
+ * The engine worker answers: a check of a working (1 + 2i)(3 − j) = 3 + 6i − j − 2k (i·j = k; the
+ * second line has the j·i slip +2k) and a typed expression, (1 + j + k)(1 + i) = 1 + i + 2j. Returns
+ * the URLs of the workers the page started.
+ */
+async function expectEngineWorker(page: Page, appUrl: string): Promise<string[]> {
+  const workers: string[] = [];
+  page.on('worker', (worker) => workers.push(worker.url()));
+  const work = ['= 3 + 6i - j - 2k', '= 3 + 6i - j + 2k'].join('\n');
+  await page.goto(
+    `${appUrl}?${new URLSearchParams({ view: 'check', lang: 'en', expr: '(1 + 2i)(3 - j)', work })}`,
+  );
+  await expect
+    .poll(
+      () =>
+        page.$$eval('[data-testid="check-line"]', (rows) =>
+          rows.map((r) => (r as HTMLElement).dataset.verdict),
+        ),
+      { timeout: 20_000 },
+    )
+    .toEqual(['right', 'wrong']);
+  await page.goto(`${appUrl}?view=calc&lang=en`);
+  await page.locator('[data-testid="expr-input"]').fill('(1 + j + k)(1 + i)');
+  await page.waitForFunction(
+    () =>
+      document.querySelector('[data-testid="result"]')?.getAttribute('data-components') ===
+      '["1","1","2","0"]',
+    undefined,
+    { timeout: 20_000 },
+  );
+  await expect.poll(() => workers.length).toBeGreaterThanOrEqual(1);
+  return workers;
+}
+
 describe('single-file offline build', () => {
   it('is one file, with everything inside', () => {
     const size = statSync(join(outDir, OFFLINE_FILE_NAME)).size;
@@ -131,6 +165,15 @@ describe('single-file offline build', () => {
       expect(await page.locator('.load-error').count()).toBe(0);
     }
     await saveScreenshot(page, 'offline-chapter-5');
+    expect(network).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('checks and calculates in the engine worker, inlined in the file', async () => {
+    const { page, context, errors, network } = await openOffline('view=calc&lang=en');
+    const workers = await expectEngineWorker(page, fileUrl);
+    for (const url of workers) expect(url).toMatch(/^blob:/);
     expect(network).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();
@@ -225,6 +268,20 @@ describe('dist/ from a static host at a sub-path', () => {
     );
     await saveScreenshot(page, 'dist-subpath-deck');
     expect(failed).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('checks and calculates in the engine worker, served from the sub-path', async () => {
+    const context = await chromium.browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('console', (message) => {
+      if (message.type() === 'error') errors.push(message.text());
+    });
+    page.on('pageerror', (error) => errors.push(String(error)));
+    const workers = await expectEngineWorker(page, `${origin}${SUB}`);
+    for (const url of workers) expect(url).toMatch(new RegExp(`^${origin}${SUB}assets/engine-worker-`));
     expect(errors).toEqual([]);
     await context.close();
   });
