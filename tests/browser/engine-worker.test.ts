@@ -26,7 +26,10 @@ const checkUrl = `/?${new URLSearchParams({ view: 'check', lang: 'en', expr: TAS
 
 /** Types an expression into the calculator (through the engine, not the first paint) and waits for it. */
 async function typeIntoCalculator(page: Page): Promise<void> {
-  await page.locator('[data-testid="expr-input"]').fill(TYPED);
+  // (a cold dev server on a loaded machine may take long to compile the calculator)
+  const input = page.locator('[data-testid="expr-input"]');
+  await input.waitFor({ timeout: 45_000 });
+  await input.fill(TYPED);
   await page.waitForFunction(
     () =>
       document.querySelector('[data-testid="result"]')?.getAttribute('data-components') ===
@@ -80,9 +83,9 @@ describe('the engine worker', () => {
   it('takes over on the page thread when the worker script cannot load', async () => {
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en');
     const blocked: string[] = [];
-    // the worker's own script (dev server: `engine-worker.ts?worker_file`, build: a hashed file),
-    // not the page's modules beside it
-    await page.route(/engine-worker(\.ts\?worker_file|-[\w-]+\.js$)/, (route) => {
+    // the worker's own script (dev server: `engine-worker.ts`, build: a hashed file), not the
+    // page's modules beside it
+    await page.route(/\/engine-worker(\.ts|-[\w-]+\.js)$/, (route) => {
       blocked.push(route.request().url());
       return route.abort();
     });
