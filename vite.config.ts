@@ -2,6 +2,7 @@ import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 import { deckFontsAsFiles } from './vite-deck-fonts.ts';
 import { katexWoff2Only } from './vite-katex-fonts.ts';
+import { moduleWorkerWithSharedChunks } from './vite-module-worker.ts';
 
 const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 
@@ -9,8 +10,9 @@ const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 // Two pages: the app, and the demo lecture deck (src/deck/) that embeds it.
 export default defineConfig({
   base: './',
-  // KaTeX's fonts as woff2 only (the single-file build inherits this); the deck's fonts as files.
-  plugins: [katexWoff2Only(), deckFontsAsFiles()],
+  // KaTeX's fonts as woff2 only (the single-file build inherits this); the deck's fonts as files;
+  // the engine worker sharing the page's chunks.
+  plugins: [katexWoff2Only(), deckFontsAsFiles(), moduleWorkerWithSharedChunks()],
   // Pre-bundled at start: discovered later (when a 3D view first loads OrbitControls), the dev
   // server would re-optimize and reload the page under a running test.
   optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex'] },
