@@ -5,9 +5,9 @@ import './lazy-steps.css';
 import type { Lang } from '../../i18n/lang';
 import { derivationStepLines } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
-import { renderLimitedMath } from './limited-math';
 import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
+import { typesetLine, type LineTypesetter } from './derivation-typeset';
 
 export interface ListOptions extends Omit<RenderOptions, 'marks'> {
   readonly lang: Lang;
@@ -18,27 +18,6 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
    * room for the whole working); all shown steps when undefined.
    */
   readonly context?: number;
-}
-
-/**
- * Typeset lines by their LaTeX. While a student types, most lines of working stay the same (the
- * given values, the stages before the changed factor); KaTeX then runs only for the new ones.
- * The cache holds the typeset node itself (nothing changes a formula once typeset): it is cloned
- * only when a second line asks for it, not on every rendering.
- */
-const typeset = new Map<string, Node>();
-const TYPESET_CACHE_LIMIT = 400;
-
-function renderLine(math: HTMLElement, latex: string, lang: Lang): void {
-  const cached = typeset.get(latex);
-  if (cached) {
-    math.append(cached.isConnected ? cached.cloneNode(true) : cached);
-    return;
-  }
-  if (!renderLimitedMath(math, latex, lang)) return; // collapsed or shown as source: not worth keeping
-  if (typeset.size >= TYPESET_CACHE_LIMIT) typeset.clear();
-  const first = math.firstChild;
-  if (first) typeset.set(latex, first);
 }
 
 /**
@@ -59,11 +38,14 @@ function reconcile(list: HTMLElement, items: readonly HTMLElement[]): void {
 /**
  * Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current.
  * Returns the items that are new in this rendering (the others were kept from the last one).
+ * With `typesetter`, new lines other than the current one wait for it (call its `flush` once the
+ * list is in the document); without, every line is typeset before this returns.
  */
 export function renderDerivationList(
   list: HTMLElement,
   derivation: Derivation,
   options: ListOptions,
+  typesetter?: LineTypesetter,
 ): HTMLElement[] {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);
@@ -100,7 +82,8 @@ export function renderDerivationList(
     const current = options.shown !== undefined && index === shown - 1;
     item(`${current} ${step.rule} ${explanation} ${latex}`, () => {
       const math = h('div', { class: 'step-math' });
-      renderLine(math, latex, options.lang);
+      if (typesetter) typesetter.line(math, latex, options.lang, current);
+      else typesetLine(math, latex, options.lang);
       return h(
         'li',
         {

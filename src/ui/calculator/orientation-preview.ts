@@ -2,7 +2,7 @@
 // is q (the result is the turned point, no rotation); for any other quaternion result the result
 // read as a rotation (q/‖q‖). three.js is loaded only after the first derivation is on screen.
 import type { Quat } from '../../math';
-import { normalize, quat } from '../../math';
+import { exactEquals, normalize, quat } from '../../math';
 import { calc } from '../../i18n/calc-strings';
 import { preview } from '../../i18n/phone-strings';
 import type { Lang } from '../../i18n/lang';
@@ -85,6 +85,7 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
     element,
     show(value, rotation) {
       const ofRotation = rotation !== undefined && rotation !== null;
+      const before = latest;
       latest = ofRotation ? asRotation(rotation) : value ? asRotation(value) : null;
       element.hidden = latest === null;
       element.dataset.reads = ofRotation ? 'rotation' : 'result';
@@ -92,7 +93,11 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
       caption.textContent = ofRotation ? preview.rotationQ[lang] : calc.asRotation[lang];
       box.dataset.label = ofRotation ? preview.rotationQLabel[lang] : calc.asRotationLabel[lang];
       readout.textContent = formatQuat(normalize(latest), lang);
-      if (view) view.setTarget(latest);
+      // The same target (a keystroke in p of q·p·q*): no new turn, whose frames would cost the
+      // keystroke's frame time.
+      if (view) {
+        if (!before || !exactEquals(before, latest)) view.setTarget(latest);
+      }
       // three.js waits until the derivation is on screen and the browser is idle.
       else if (!loading) afterPaint(() => void load());
     },

@@ -6,6 +6,7 @@ import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
 import { renderDerivationList } from './derivation-list';
+import { createLineTypesetter } from './derivation-typeset';
 import { createStepPlayer, type StepMove } from './step-player';
 
 export interface WorkingView {
@@ -32,26 +33,34 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   const player = createStepPlayer(lang, move);
   let check = 0;
   let idle = 0;
-  /** Lines put in since the last overflow check. */
+  /** Lines typeset since the last overflow check. */
   const fresh: HTMLElement[] = [];
+  // Once the new lines are painted and the page is idle: measured now, right after the change,
+  // their widths would force the browser to lay the page out before it can paint, and a key typed
+  // meanwhile goes first. Only the new lines: the kept ones have not changed their width.
+  const checkLater = (boxes: HTMLElement[]) => {
+    fresh.push(...boxes);
+    cancelAnimationFrame(check);
+    cancelIdle(idle);
+    check = requestAnimationFrame(() => {
+      idle = whenIdle(() => overflow.update(fresh.splice(0)));
+    });
+  };
+  const typesetter = createLineTypesetter(checkLater);
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
-      const made = renderDerivationList(steps, derivation, { ...render, shown, context });
-      fresh.push(...made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]));
-      // Once the new lines are painted and the page is idle: measured now, right after the change,
-      // their widths would force the browser to lay the page out before it can paint, and a key
-      // typed meanwhile goes first. Only the new lines: the kept ones have not changed their width.
-      cancelAnimationFrame(check);
-      cancelIdle(idle);
-      check = requestAnimationFrame(() => {
-        idle = whenIdle(() => overflow.update(fresh.splice(0)));
-      });
+      const made = renderDerivationList(steps, derivation, { ...render, shown, context }, typesetter);
+      const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
+      // (A line still waiting is checked once the typesetter has put it in.)
+      checkLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
+      typesetter.flush();
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },
     dispose() {
+      typesetter.dispose();
       cancelAnimationFrame(check);
       cancelIdle(idle);
       overflow.dispose();
