@@ -55,7 +55,8 @@ describe('calculator: working and stepping', () => {
     await expect(page.locator('[data-testid="step"]').count()).resolves.toBe(
       expectedSteps.derivation.steps.length,
     );
-    // Every step is typeset (KaTeX) and explained.
+    // Every step is typeset (KaTeX) and explained; the lines out of sight follow in idle time.
+    await page.waitForFunction(() => !document.querySelector('.steps [aria-busy]'));
     const rules = await page
       .locator('[data-testid="step"]')
       .evaluateAll((steps) =>

@@ -79,6 +79,8 @@ describe('single-file offline build', () => {
     );
     const components = await page.locator('[data-testid="result"]').getAttribute('data-components');
     expect(JSON.parse(components ?? 'null')).toEqual(['0', 'sqrt(3)', '1', '6']);
+    // (The lines out of sight are typeset once the page is idle.)
+    await page.waitForFunction(() => !document.querySelector('.steps [aria-busy]'));
     expect(await page.locator('[data-testid="step"] .katex').count()).toBeGreaterThan(3);
     const fonts = await page.evaluate(async () => {
       const main = await document.fonts.load('1em KaTeX_Main');

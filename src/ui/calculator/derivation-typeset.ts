@@ -112,6 +112,9 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     while (next < order.length && (deadline?.timeRemaining() ?? 0) > IDLE_SLACK_MS);
     if (waiting.size) idle = whenIdle(idleWork);
   };
+  // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.
+  const all = () => run([...waiting.keys()].filter((box) => box.isConnected));
+  addEventListener('beforeprint', all);
   return {
     line(math, latex, lang, now) {
       if (now || isTypeset(latex)) {
@@ -131,6 +134,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       idle = whenIdle(idleWork);
     },
     dispose() {
+      removeEventListener('beforeprint', all);
       cancelIdle(idle);
       observer?.disconnect();
       waiting.clear();
