@@ -84,6 +84,23 @@ describe('calculator: working and stepping', () => {
     expect(errors).toEqual([]);
   });
 
+  it('typesets a line that repeats an earlier one in both places', async () => {
+    // The composition re-derives q, so one LaTeX line appears twice in one rendering: the typeset
+    // cache must copy it, not move it out of the first row (it once left "Compute q" empty).
+    const expr = 'q = rot((0,0,1), 50°); q*rot((0,0,1),40°)';
+    const { page, errors } = await openPage(
+      chromium.browser,
+      `/?view=calc&lang=en&expr=${encodeURIComponent(expr)}`,
+    );
+    await page.waitForSelector('[data-testid="result"][data-components]');
+    await page.waitForFunction(() => !document.querySelector('.steps [aria-busy]'));
+    const untypeset = await page
+      .locator('[data-testid="step"] .step-math')
+      .evaluateAll((all) => all.filter((m) => !m.querySelector('.katex')).length);
+    expect(untypeset).toBe(0);
+    expect(errors).toEqual([]);
+  });
+
   it('steps through the derivation with the keyboard and keeps the step in the URL', async () => {
     const { page, errors } = await openPage(
       chromium.browser,

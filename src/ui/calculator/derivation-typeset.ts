@@ -8,8 +8,9 @@ import { renderLimitedMath } from './limited-math';
 /**
  * Typeset lines by their LaTeX. Some lines stay the same while a student types (the given values,
  * the stages before the changed factor); KaTeX then runs only for the new ones. The cache holds
- * the typeset node itself (nothing changes a formula once typeset): it is cloned only when a
- * second line asks for it, not on every rendering.
+ * the typeset node itself (nothing changes a formula once typeset): it is moved into a new line
+ * while no line holds it, and cloned when one does (even a line not yet in the page: the same
+ * LaTeX can come twice in one rendering).
  */
 const typeset = new Map<string, Node>();
 const TYPESET_CACHE_LIMIT = 400;
@@ -18,7 +19,7 @@ const TYPESET_CACHE_LIMIT = 400;
 export function typesetLine(math: HTMLElement, latex: string, lang: Lang): void {
   const cached = typeset.get(latex);
   if (cached) {
-    math.append(cached.isConnected ? cached.cloneNode(true) : cached);
+    math.append(cached.parentNode ? cached.cloneNode(true) : cached);
     return;
   }
   if (!renderLimitedMath(math, latex, lang)) return; // collapsed or shown as source: not worth keeping
