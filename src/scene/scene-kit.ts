@@ -18,7 +18,7 @@ import {
 } from '../math';
 import type { Vec3 } from '../math';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
-import type { RendererHost } from './renderer-host';
+import { hostOf, type RendererHost } from './renderer-host';
 import { formatVec3 } from './view-params';
 
 /** Red, green, blue for x, y, z, as in every 3D tool; calm accents for the rest. */
@@ -125,6 +125,12 @@ export function showTubePrefix(tube: THREE.Mesh, fraction: number): void {
 /**
  * A text label as a sprite (always faces the camera, drawn over the scene): `height` is its height
  * in world units. Drawn on a 2D canvas at 4× resolution so it stays sharp.
+ *
+ * Labels are written in the page's ink, `color` at first (see {@link textColor}). They keep
+ * following it: before a label is drawn after the theme changed (the system's light/dark setting or
+ * the app's `data-theme`), it reads the text colour of the canvas it is drawn on and repaints itself
+ * if that differs. So every scene's labels recolour live, also those a scene rebuilds later from the
+ * colour it noted at its start.
  */
 export function makeLabel(text: string, color: string, height = 0.5): THREE.Sprite {
   const font = 64;
@@ -136,24 +142,82 @@ export function makeLabel(text: string, color: string, height = 0.5): THREE.Spri
   const width = Math.ceil(ctx.measureText(text).width) + 24;
   canvas.width = width;
   canvas.height = font + 24;
-  ctx.font = `600 ${font}px system-ui, sans-serif`;
-  ctx.textBaseline = 'middle';
-  ctx.textAlign = 'center';
-  ctx.fillStyle = color;
-  ctx.fillText(text, width / 2, canvas.height / 2 + 2);
+  const paint = (ink: string) => {
+    ctx.clearRect(0, 0, width, canvas.height);
+    ctx.font = `600 ${font}px system-ui, sans-serif`;
+    ctx.textBaseline = 'middle';
+    ctx.textAlign = 'center';
+    ctx.fillStyle = ink;
+    ctx.fillText(text, width / 2, canvas.height / 2 + 2);
+  };
+  paint(color);
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
   sprite.material = new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true });
   sprite.scale.set((height * width) / canvas.height, height, 1);
   sprite.renderOrder = 10;
+  followInk(sprite, color, (ink) => {
+    paint(ink);
+    texture.needsUpdate = true;
+  });
   return sprite;
+}
+
+/** Bumped whenever the theme may have changed; a label compares it with the one it last checked. */
+let inkGeneration = 0;
+let watchingTheme = false;
+
+/**
+ * Lets `sprite` repaint itself in its canvas' text colour once per theme change. three calls a
+ * sprite's onBeforeRender just before it draws it (after frustum culling, before its texture is
+ * bound), with the renderer whose canvas is in the page: its computed colour is the container's.
+ */
+function followInk(sprite: THREE.Sprite, drawn: string, repaint: (ink: string) => void): void {
+  watchTheme();
+  let checked = -1; // the first draw checks too: a scene may have been built off the page
+  let ink = drawn;
+  sprite.onBeforeRender = (renderer) => {
+    if (checked === inkGeneration) return;
+    checked = inkGeneration;
+    const canvas = renderer.domElement;
+    const now = canvas.isConnected ? getComputedStyle(canvas).color : '';
+    if (!now) return;
+    if (canvas.parentElement) canvas.parentElement.dataset.labelInk = now;
+    if (now === ink) return;
+    ink = now;
+    repaint(now);
+  };
+}
+
+/**
+ * Watches, once per page, what changes the page's text colour: the system's colour scheme
+ * (`prefers-color-scheme`, which the styles follow through `light-dark()`) and the `data-theme`
+ * (`?theme=`) and classes of the root element. On a change every scene on the page draws once more,
+ * and its labels repaint (see {@link followInk}).
+ */
+function watchTheme(): void {
+  if (watchingTheme || typeof window === 'undefined' || !window.matchMedia) return;
+  watchingTheme = true;
+  const changed = () => {
+    inkGeneration++;
+    for (const canvas of document.querySelectorAll('canvas')) {
+      const container = canvas.parentElement;
+      if (container) hostOf(container)?.requestRender();
+    }
+  };
+  window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', changed);
+  new MutationObserver(changed).observe(document.documentElement, {
+    attributes: true,
+    attributeFilter: ['data-theme', 'class', 'style'],
+  });
 }
 
 /**
  * Text colour of the page (light or dark theme), for labels drawn into the scene. Views build their
  * scene before its box is in the document, where a detached element has no computed style: then the
  * page's own text colour (the body's, which follows `?theme=`) is the one the box will get. The colour
- * is noted on the element as `data-label-ink`, so tests and tools can check its contrast.
+ * is noted on the element as `data-label-ink`, so tests and tools can check its contrast; once the
+ * labels are drawn, the container of their canvas notes the colour they were drawn in.
  */
 export function textColor(element: HTMLElement): string {
   const styled = element.isConnected ? element : document.body;
