@@ -32,9 +32,14 @@ export interface Keyframes {
   readonly spline: SquadSpline;
 }
 
+/** The orientation of one keyframe: q = fromPaperEuler(α, β, γ), the angles in degrees. */
+export function keyOrientation(k: EulerDegrees): Quat {
+  return fromPaperEuler(degToRad(k.alpha), degToRad(k.beta), degToRad(k.gamma));
+}
+
 /** Prepares two or more keyframes given as the paper's Euler angles in degrees. */
 export function keyframes(keys: readonly EulerDegrees[]): Keyframes {
-  const quats = keys.map((k) => fromPaperEuler(degToRad(k.alpha), degToRad(k.beta), degToRad(k.gamma)));
+  const quats = keys.map(keyOrientation);
   return { euler: keys, quats, spline: squadSpline(quats) };
 }
 

@@ -11,7 +11,8 @@
  * At gimbal lock (β = ±90°, paper §4) only α + γ (β = 90°) or α − γ (β = −90°) is determined: then γ
  * keeps its previous value and α carries the rest.
  */
-import { radToDeg, toPaperEuler, type Quat } from '../math';
+import { radToDeg, sameRotation, toPaperEuler, type Quat } from '../math';
+import { keyOrientation } from './interpolation-model';
 import { KEY_ANGLE_LIMIT, type EulerDegrees } from './view-params';
 
 /** Decimals of an angle in a keyframe: what the URL's `keys` keeps (view-params.ts formatKeys). */
@@ -34,10 +35,10 @@ const distance = (a: EulerDegrees, b: EulerDegrees) =>
   (a.alpha - b.alpha) ** 2 + (a.beta - b.beta) ** 2 + (a.gamma - b.gamma) ** 2;
 
 /**
- * The keyframe angles of the rotation `q` (any non-zero quaternion) nearest to `near`, rounded to
- * {@link KEY_DIGITS} decimals. `locked` is true at gimbal lock.
+ * The keyframe angles `key` of the rotation `q` (any non-zero quaternion) nearest to `near`, rounded
+ * to {@link KEY_DIGITS} decimals. `locked` is true at gimbal lock.
  */
-export function keyframeFromPose(q: Quat, near: EulerDegrees): EulerDegrees & { locked: boolean } {
+export function keyframeFromPose(q: Quat, near: EulerDegrees): { key: EulerDegrees; locked: boolean } {
   const e = toPaperEuler(q);
   const a = radToDeg(e.alpha);
   const b = radToDeg(e.beta);
@@ -46,7 +47,8 @@ export function keyframeFromPose(q: Quat, near: EulerDegrees): EulerDegrees & { 
     // β = +90°: M = Ry(90°)·Rz(α + γ); β = −90°: M = Ry(−90°)·Rz(α − γ). Here γ = 0, so a is that sum or difference.
     const gamma = near.gamma;
     const alpha = nearestTurn(b > 0 ? a - gamma : a + gamma, near.alpha);
-    return { alpha: round(alpha), beta: round(nearestTurn(b, near.beta)), gamma: round(gamma), locked: true };
+    const beta = nearestTurn(b, near.beta);
+    return { key: { alpha: round(alpha), beta: round(beta), gamma: round(gamma) }, locked: true };
   }
   const candidates = [
     { alpha: a, beta: b, gamma: g },
@@ -58,5 +60,35 @@ export function keyframeFromPose(q: Quat, near: EulerDegrees): EulerDegrees & { 
   }));
   const best =
     distance(candidates[0]!, near) <= distance(candidates[1]!, near) ? candidates[0]! : candidates[1]!;
-  return { alpha: round(best.alpha), beta: round(best.beta), gamma: round(best.gamma), locked: false };
+  return {
+    key: { alpha: round(best.alpha), beta: round(best.beta), gamma: round(best.gamma) },
+    locked: false,
+  };
+}
+
+/**
+ * What the drags of a posed keyframe do to its angles: each new orientation gives the angles nearest
+ * to the previous move's (so the fields change smoothly), except that a drag that comes back to
+ * where it started gives the keyframe back exactly as it was: the arcball's own promise, kept in the
+ * fields too, also at gimbal lock, where the angles would otherwise depend on the way taken.
+ * `posed` reads the posed keyframe (null: none), `set` gets its new angles, `ended` each drag's end.
+ */
+export function poseFollower(
+  posed: () => EulerDegrees | null,
+  set: (key: EulerDegrees) => void,
+  ended: () => void,
+): { turn(q: Quat): void; end(): void } {
+  let before: { key: EulerDegrees; q: Quat } | null = null;
+  return {
+    turn(q) {
+      const key = posed();
+      if (!key) return;
+      before ??= { key, q: keyOrientation(key) };
+      set(sameRotation(q, before.q, 1e-12) ? before.key : keyframeFromPose(q, key).key);
+    },
+    end() {
+      before = null;
+      ended();
+    },
+  };
 }

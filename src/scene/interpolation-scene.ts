@@ -5,7 +5,8 @@
  */
 import * as THREE from 'three';
 import { addVec3, createQuat, rotateVector, vec3 } from '../math';
-import type { Vec3 } from '../math';
+import type { Quat, Vec3 } from '../math';
+import { attachPoseDrag, type PoseDragCallbacks } from './interpolation-drag';
 import {
   INTERPOLATION_METHODS,
   orientationAtTo,
@@ -49,12 +50,19 @@ export interface InterpolationSceneOptions {
   readonly camera: Vec3 | null;
   readonly saveCamera: (cam: string) => void;
   readonly names: Readonly<Record<InterpolationMethod, string>>;
+  /** Posing a keyframe by dragging an aeroplane reports here (none: no posing). */
+  readonly pose?: PoseDragCallbacks;
 }
 
 export interface InterpolationScene {
   readonly host: RendererHost;
   setKeys(frames: Keyframes): void;
   show(t: number): void;
+  /**
+   * Starts posing a keyframe of orientation `q` (the aeroplanes become arcballs; the view shows that
+   * keyframe's t), follows it after a change, or ends posing (null).
+   */
+  pose(q: Quat | null): void;
   dispose(): void;
 }
 
@@ -62,9 +70,32 @@ interface Lane {
   readonly method: InterpolationMethod;
   readonly centre: Vec3;
   readonly plane: THREE.Group;
+  readonly sphere: THREE.Mesh;
   traced: THREE.Mesh;
   path: Vec3[];
   statics: THREE.Group;
+}
+
+/**
+ * Notes the orientation each aeroplane shows on the container as `data-orientations`, JSON
+ * `{"euler":[w,x,y,z],…}` (rounded to 6 decimals), a moment after it changed and at most ten times a
+ * second while it plays: tests compare poses as quaternions, not as pixels.
+ */
+function orientationsPublisher(container: HTMLElement, lanes: readonly Lane[]) {
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  const now = () => {
+    timer = null;
+    const r = (v: number) => Math.round(v * 1e6) / 1e6;
+    const shown = Object.fromEntries(
+      lanes.map(({ method, plane: { quaternion: q } }) => [method, [r(q.w), r(q.x), r(q.y), r(q.z)]]),
+    );
+    container.dataset.orientations = JSON.stringify(shown);
+  };
+  const publish = () => void (timer ??= setTimeout(now, 100));
+  publish.dispose = () => {
+    if (timer) clearTimeout(timer);
+  };
+  return publish;
 }
 
 export function createInterpolationScene(
@@ -100,7 +131,7 @@ export function createInterpolationScene(
     const label = makeLabel(options.names[method], ink, 0.36);
     toThreeVector3(addVec3(centre, vec3(0, 0, -1.6)), label.position);
     scene.add(sphere, plane, label);
-    return { method, centre, plane, traced: new THREE.Mesh(), path: [], statics: new THREE.Group() };
+    return { method, centre, plane, sphere, traced: new THREE.Mesh(), path: [], statics: new THREE.Group() };
   });
 
   const buildPaths = () => {
@@ -132,14 +163,24 @@ export function createInterpolationScene(
 
   let shownT = 0;
   const orientation = createQuat(); // reused every frame
+  const publish = orientationsPublisher(container, lanes);
   const show = (t: number) => {
     shownT = t;
     for (const lane of lanes) {
       toThreeQuaternion(orientationAtTo(orientation, current, lane.method, t), lane.plane.quaternion);
       showTubePrefix(lane.traced, t);
     }
+    publish();
     host.requestRender();
   };
+  const posing = options.pose
+    ? attachPoseDrag(
+        host,
+        lanes.map((lane) => ({ ...lane, color: METHOD_COLORS[lane.method] })),
+        NOSE.x,
+        options.pose,
+      )
+    : null;
 
   buildPaths();
   show(0);
@@ -151,7 +192,15 @@ export function createInterpolationScene(
       show(shownT);
     },
     show,
+    pose(q) {
+      posing?.pose(q);
+      // the spheres are the balls to grab: a little more visible while they can be
+      for (const lane of lanes) (lane.sphere.material as THREE.MeshStandardMaterial).opacity = q ? 0.2 : 0.12;
+      host.requestRender();
+    },
     dispose() {
+      posing?.dispose();
+      publish.dispose();
       orbit.dispose();
       host.dispose();
       disposeTree(scene);

@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { fromAxisAngle, mul, rotateVector, vec3 } from '../../src/math';
 import type { Quat, Vec3 } from '../../src/math';
-import { keyframeFromPose, nearestTurn } from '../../src/scene/interpolation-pose';
+import { keyframeFromPose, nearestTurn, poseFollower } from '../../src/scene/interpolation-pose';
 import { KEY_ANGLE_LIMIT, type EulerDegrees } from '../../src/scene/view-params';
 import { arbUnitQuat } from '../math/helpers';
 
@@ -44,7 +44,7 @@ describe('keyframeFromPose', () => {
   it('gives angles of the dragged rotation, within ±720°, to 0.01°', () => {
     fc.assert(
       fc.property(arbUnitQuat(), arbKey, (q, near) => {
-        const k = keyframeFromPose(q, near);
+        const { key: k } = keyframeFromPose(q, near);
         expect(poseError(q, k)).toBeLessThan(ROUNDING);
         for (const v of [k.alpha, k.beta, k.gamma]) {
           expect(Math.abs(v)).toBeLessThanOrEqual(KEY_ANGLE_LIMIT);
@@ -63,8 +63,8 @@ describe('keyframeFromPose', () => {
           fromAxisAngle(vec3(1, 0, 0), rad(near.gamma)),
           mul(fromAxisAngle(vec3(0, 1, 0), rad(near.beta)), fromAxisAngle(vec3(0, 0, 1), rad(near.alpha))),
         );
-        const { alpha, beta, gamma, locked } = keyframeFromPose(q, near);
-        expect({ alpha, beta, gamma }).toEqual(near);
+        const { key, locked } = keyframeFromPose(q, near);
+        expect(key).toEqual(near);
         expect(locked).toBe(false);
       }),
     );
@@ -82,8 +82,8 @@ describe('keyframeFromPose', () => {
           fromAxisAngle(vec3(1, 0, 0), rad(pose.gamma)),
           mul(fromAxisAngle(vec3(0, 1, 0), rad(pose.beta)), fromAxisAngle(vec3(0, 0, 1), rad(pose.alpha))),
         );
-        const k = keyframeFromPose(q, near);
-        expect(k.locked).toBe(true);
+        const { key: k, locked } = keyframeFromPose(q, near);
+        expect(locked).toBe(true);
         expect(Math.abs(Math.cos(rad(k.beta)))).toBeLessThan(1e-9);
         expect(k.gamma).toBe(near.gamma);
         expect(poseError(q, k)).toBeLessThan(ROUNDING);
@@ -97,12 +97,10 @@ describe('keyframeFromPose', () => {
       fromAxisAngle(vec3(1, 0, 0), rad(50)),
       mul(fromAxisAngle(vec3(0, 1, 0), rad(90)), fromAxisAngle(vec3(0, 0, 1), rad(30))),
     );
-    expect(keyframeFromPose(q, near)).toEqual({ ...near, locked: true });
+    expect(keyframeFromPose(q, near)).toEqual({ key: near, locked: true });
     // the same pose from γ = 0: α takes α + γ (β = 90°: M = Ry(90°)·Rz(α + γ))
     expect(keyframeFromPose(q, { alpha: 0, beta: 90, gamma: 0 })).toEqual({
-      alpha: 80,
-      beta: 90,
-      gamma: 0,
+      key: { alpha: 80, beta: 90, gamma: 0 },
       locked: true,
     });
   });
@@ -113,10 +111,10 @@ describe('keyframeFromPose', () => {
       fromAxisAngle(vec3(1, 0, 0), rad(-20)),
       mul(fromAxisAngle(vec3(0, 1, 0), rad(120)), fromAxisAngle(vec3(0, 0, 1), rad(10))),
     );
-    const k = keyframeFromPose(q, near);
+    const { key: k } = keyframeFromPose(q, near);
     expect([k.alpha, k.beta, k.gamma]).toEqual([10, 120, -20]);
     // from angles near the engine's own (β ∈ [−90°, 90°]) the other branch: α and γ half a turn away
-    const other = keyframeFromPose(q, { alpha: -150, beta: 50, gamma: 150 });
+    const { key: other } = keyframeFromPose(q, { alpha: -150, beta: 50, gamma: 150 });
     expect([other.alpha, other.beta, other.gamma]).toEqual([-170, 60, 160]);
   });
 });
@@ -127,5 +125,58 @@ describe('nearestTurn', () => {
     expect(nearestTurn(170, 719)).toBe(530); // 890 would be nearer, but beyond the limit
     expect(nearestTurn(-170, -719)).toBe(-530);
     expect(nearestTurn(45, 0)).toBe(45);
+  });
+});
+
+describe('poseFollower', () => {
+  const qOf = (k: EulerDegrees) =>
+    mul(
+      fromAxisAngle(vec3(1, 0, 0), rad(k.gamma)),
+      mul(fromAxisAngle(vec3(0, 1, 0), rad(k.beta)), fromAxisAngle(vec3(0, 0, 1), rad(k.alpha))),
+    );
+  /** A follower over one keyframe, as the view wires it. */
+  const follow = (start: EulerDegrees) => {
+    let key: EulerDegrees | null = start;
+    let ends = 0;
+    const follower = poseFollower(
+      () => key,
+      (next) => void (key = next),
+      () => void ends++,
+    );
+    return { follower, key: () => key!, ends: () => ends };
+  };
+
+  it('at gimbal lock, a drag away and back gives the typed angles back, not another split', () => {
+    const start = { alpha: 30, beta: 90, gamma: 50 };
+    const f = follow(start);
+    f.follower.turn(qOf({ alpha: 10, beta: 60, gamma: 80 })); // away from the lock
+    expect(f.key()).toEqual({ alpha: 10, beta: 60, gamma: 80 });
+    f.follower.turn(qOf(start)); // and back: α + γ = 80 with γ kept would give (0, 90, 80)
+    expect(f.key()).toEqual(start);
+    f.follower.end();
+    expect(f.ends()).toBe(1);
+  });
+
+  it('each move keeps to the previous move’s angles; after the end the next drag starts afresh', () => {
+    const f = follow({ alpha: 170, beta: 0, gamma: 0 });
+    f.follower.turn(qOf({ alpha: 185, beta: 0, gamma: 0 }));
+    expect(f.key().alpha).toBe(185); // not −175
+    f.follower.turn(qOf({ alpha: 200, beta: 0, gamma: 0 }));
+    expect(f.key().alpha).toBe(200);
+    f.follower.end();
+    // a new drag's start is 200°: turning to it again changes nothing
+    f.follower.turn(qOf({ alpha: 200, beta: 0, gamma: 0 }));
+    expect(f.key()).toEqual({ alpha: 200, beta: 0, gamma: 0 });
+  });
+
+  it('does nothing while no keyframe is posed', () => {
+    let set = 0;
+    const follower = poseFollower(
+      () => null,
+      () => void set++,
+      () => {},
+    );
+    follower.turn(qOf({ alpha: 1, beta: 2, gamma: 3 }));
+    expect(set).toBe(0);
   });
 });

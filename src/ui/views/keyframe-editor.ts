@@ -1,11 +1,14 @@
 // The interpolation view's keyframe editor: one row per keyframe with its Euler angles α, β, γ as
 // number fields and buttons to add one after it, remove it (never below two), and move it up or
 // down. Beside it stays the text form `a,b,g;a,b,g;…` (`data-testid="keys"`), the import/export
-// field: every change in the list rewrites the text, valid text rebuilds the list.
+// field: every change in the list rewrites the text, valid text rebuilds the list. With posing on,
+// each row also has a "Pose" toggle (`keyframe-pose`, aria-pressed): the view shows that keyframe
+// and lets the student drag the aeroplane into it; the row's fields follow (`setPosed`).
 import './keyframes.css';
 import type { Lang } from '../../i18n/lang';
 import { keyframeStrings as k } from '../../i18n/drag-strings';
 import { hardening } from '../../i18n/hardening-strings';
+import { poseStrings as ps } from '../../i18n/pose-strings';
 import { KEY_ANGLE_LIMIT, formatKeys, parseKeys, type EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
 import { button, nextId } from './controls';
@@ -50,7 +53,7 @@ export const keyframeEdits = {
   },
 };
 
-type Control = 'add' | 'remove' | 'up' | 'down';
+type Control = 'add' | 'remove' | 'up' | 'down' | 'pose';
 
 /** What a row's fields and buttons do to the editor. */
 interface RowEdits {
@@ -58,6 +61,23 @@ interface RowEdits {
   setAngle(i: number, angle: keyof EulerDegrees, degrees: number): void;
   commit(next: EulerDegrees[], focus: { index: number; control: Control }): void;
   say(message: string): void;
+  /** The keyframe being posed, null for none; absent: the editor has no posing. */
+  posed?: () => number | null;
+  togglePose?: (i: number) => void;
+}
+
+/** The row's "Pose" toggle, pressed while its keyframe is being posed. */
+function poseToggle(i: number, name: string, lang: Lang, edit: RowEdits): HTMLButtonElement | null {
+  if (!edit.togglePose || !edit.posed) return null;
+  const toggle = edit.togglePose;
+  return button(ps.pose[lang], () => toggle(i), {
+    'aria-label': `${name}: ${ps.poseLabel[lang]}`,
+    'aria-pressed': String(edit.posed() === i),
+    title: ps.poseLabel[lang],
+    'data-testid': 'keyframe-pose',
+    'data-control': 'pose',
+    class: 'btn keyframe-pose',
+  });
 }
 
 function keyframeRow(key: EulerDegrees, i: number, lang: Lang, edit: RowEdits): HTMLElement {
@@ -118,17 +138,68 @@ function keyframeRow(key: EulerDegrees, i: number, lang: Lang, edit: RowEdits): 
   if (count <= MIN_KEYS) remove!.setAttribute('aria-disabled', 'true');
   up!.disabled = i === 0;
   down!.disabled = i === count - 1;
+  const posing = edit.posed?.() === i;
   return h(
     'li',
-    { class: 'keyframe', 'data-testid': 'keyframe', 'aria-label': name },
+    { class: posing ? 'keyframe posing' : 'keyframe', 'data-testid': 'keyframe', 'aria-label': name },
     h('span', { class: 'keyframe-name' }, String(i + 1)),
     h('div', { class: 'keyframe-angles' }, ...fields),
-    h('div', { class: 'keyframe-controls' }, ...controls),
+    h('div', { class: 'keyframe-controls' }, ...controls, poseToggle(i, name, lang, edit)),
   );
 }
 
 export interface KeyframeEditor {
   readonly element: HTMLElement;
+  /** The index of the keyframe being posed, or null. */
+  readonly posed: number | null;
+  /** Starts posing keyframe `index`, or ends posing (null). */
+  pose(index: number | null): void;
+  /** New angles for the posed keyframe (from a drag): its fields and the text follow, `changed` runs. */
+  setPosed(key: EulerDegrees): void;
+}
+
+/**
+ * Posing: `posed` hears which keyframe is posed whenever that or its index changes (also when a
+ * reorder moves it), null when posing ends.
+ */
+export interface KeyframePosing {
+  posed(index: number | null): void;
+}
+
+/** The text form `a,b,g;…` with its label and error line; `imported` gets each valid text's keyframes. */
+function keysTextForm(value: string, lang: Lang, imported: (keys: EulerDegrees[]) => void) {
+  const textId = nextId('keys');
+  const input = h('input', {
+    id: textId,
+    type: 'text',
+    value,
+    spellcheck: 'false',
+    'data-testid': 'keys',
+    class: 'keys-input mono-field',
+  });
+  const error = h('p', {
+    class: 'field-error',
+    role: 'status',
+    'aria-live': 'polite',
+    'data-testid': 'keys-error',
+  });
+  input.addEventListener('change', () => {
+    const parsed = parseKeys(input.value);
+    error.textContent = parsed ? '' : hardening.badKeys[lang];
+    if (parsed) imported(parsed);
+  });
+  return {
+    element: h(
+      'div',
+      { class: 'field' },
+      h('label', { for: textId, class: 'field-label' }, k.textForm[lang]),
+      input,
+      error,
+    ),
+    set value(text: string) {
+      input.value = text;
+    },
+  };
 }
 
 /** The list and the text form; `changed` gets every new valid list of keyframes. */
@@ -136,8 +207,23 @@ export function keyframeEditor(
   initial: readonly EulerDegrees[],
   lang: Lang,
   changed: (keys: EulerDegrees[]) => void,
+  posing?: KeyframePosing,
 ): KeyframeEditor {
   let keys = [...initial];
+  /** The posed keyframe itself: its index follows it through adds, removes and moves. */
+  let posedKey: EulerDegrees | null = null;
+  const posedIndex = () => {
+    const i = posedKey ? keys.indexOf(posedKey) : -1;
+    return i < 0 ? null : i;
+  };
+  let reported: number | null = null;
+  /** Tells the view where the posed keyframe is now (after every change of the list). */
+  const report = () => {
+    const now = posedIndex();
+    if (now === null) posedKey = null;
+    if (now !== reported || now !== null) posing?.posed(now);
+    reported = now;
+  };
   const list = h('ol', { class: 'keyframes', 'aria-label': k.editor[lang] });
   const message = h('p', {
     class: 'field-error',
@@ -145,14 +231,12 @@ export function keyframeEditor(
     'aria-live': 'polite',
     'data-testid': 'keyframe-message',
   });
-  const textId = nextId('keys');
-  const text = h('input', {
-    id: textId,
-    type: 'text',
-    value: formatKeys(keys),
-    spellcheck: 'false',
-    'data-testid': 'keys',
-    class: 'keys-input mono-field',
+  const text = keysTextForm(formatKeys(keys), lang, (parsed) => {
+    message.textContent = '';
+    keys = parsed;
+    render();
+    changed(keys);
+    report();
   });
 
   const commit = (next: EulerDegrees[], focus?: { index: number; control: Control }) => {
@@ -161,19 +245,32 @@ export function keyframeEditor(
     message.textContent = '';
     render(focus);
     changed(keys);
+    report();
   };
 
   const edits: RowEdits = {
     keys: () => keys,
     setAngle(i, angle, degrees) {
+      const posedAt = posedIndex();
       keys = keys.map((old, j) => (j === i ? { ...old, [angle]: degrees } : old));
+      if (posedAt !== null) posedKey = keys[posedAt]!;
       text.value = formatKeys(keys);
       message.textContent = '';
       changed(keys);
     },
     commit,
     say: (said) => void (message.textContent = said),
+    ...(posing && {
+      posed: posedIndex,
+      togglePose: (i: number) => pose(posedIndex() === i ? null : i, i),
+    }),
   };
+  /** Starts or ends posing; with `focusRow`, the keyboard goes to (stays on) that row's toggle. */
+  function pose(index: number | null, focusRow?: number | null) {
+    posedKey = index === null ? null : (keys[index] ?? null);
+    render(focusRow === undefined || focusRow === null ? undefined : { index: focusRow, control: 'pose' });
+    report();
+  }
   function render(focus?: { index: number; control: Control }) {
     list.replaceChildren(...keys.map((key, i) => keyframeRow(key, i, lang, edits)));
     if (!focus) return;
@@ -183,37 +280,41 @@ export function keyframeEditor(
     (target ?? item?.querySelector<HTMLButtonElement>('button:not(:disabled)'))?.focus();
   }
 
-  const textError = h('p', {
-    class: 'field-error',
-    role: 'status',
-    'aria-live': 'polite',
-    'data-testid': 'keys-error',
-  });
-  text.addEventListener('change', () => {
-    const parsed = parseKeys(text.value);
-    textError.textContent = parsed ? '' : hardening.badKeys[lang];
-    if (!parsed) return;
-    message.textContent = '';
-    keys = parsed;
-    render();
-    changed(keys);
-  });
   render();
 
+  /** The posed keyframe's fields show `key` (a drag), the rest of the row stays as it is. */
+  const setPosed = (key: EulerDegrees) => {
+    const i = posedIndex();
+    if (i === null) return;
+    posedKey = key;
+    keys = keys.map((old, j) => (j === i ? key : old));
+    for (const [angle] of ANGLES) {
+      const input = list.children[i]?.querySelector<HTMLInputElement>(`[data-testid="keyframe-${angle}"]`);
+      if (input) input.value = String(key[angle]);
+    }
+    text.value = formatKeys(keys);
+    message.textContent = '';
+    changed(keys);
+  };
+
+  const element = h(
+    'div',
+    { class: 'keyframe-editor' },
+    h('h3', { class: 'field-label' }, k.heading[lang]),
+    list,
+    message,
+    text.element,
+  );
+  // Esc in the editor ends posing (the fields stay where the drag left them)
+  element.addEventListener('keydown', (event) => {
+    if (event.key === 'Escape' && posedIndex() !== null) pose(null, posedIndex());
+  });
   return {
-    element: h(
-      'div',
-      { class: 'keyframe-editor' },
-      h('h3', { class: 'field-label' }, k.heading[lang]),
-      list,
-      message,
-      h(
-        'div',
-        { class: 'field' },
-        h('label', { for: textId, class: 'field-label' }, k.textForm[lang]),
-        text,
-        textError,
-      ),
-    ),
+    element,
+    get posed() {
+      return posedIndex();
+    },
+    pose: (index) => pose(index),
+    setPosed,
   };
 }
