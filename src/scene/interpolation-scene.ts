@@ -43,6 +43,8 @@ const SPACING = 3.6;
 const SAMPLES = 240;
 /** Dots on the full path at equal steps of t, so uneven speed shows as uneven spacing. */
 const TICKS = 24;
+/** The shortest time between two rebuilds of the paths while the keys keep changing (a drag). */
+const PATH_REBUILD_MS = 100;
 
 export interface InterpolationSceneOptions {
   readonly label: string;
@@ -96,6 +98,26 @@ function orientationsPublisher(container: HTMLElement, lanes: readonly Lane[]) {
     if (timer) clearTimeout(timer);
   };
   return publish;
+}
+
+/** Asks for `run` soon: at most once every `ms` milliseconds however often asked, always after the last ask. */
+function throttle(run: () => void, ms: number) {
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let last = -Infinity;
+  const ask = () => {
+    timer ??= setTimeout(
+      () => {
+        timer = null;
+        last = performance.now();
+        run();
+      },
+      Math.max(0, last + ms - performance.now()),
+    );
+  };
+  ask.cancel = () => {
+    if (timer) clearTimeout(timer);
+  };
+  return ask;
 }
 
 export function createInterpolationScene(
@@ -182,14 +204,21 @@ export function createInterpolationScene(
       )
     : null;
 
+  // The paths (8 tubes) take milliseconds to build, a drag changes the keys on every move: the
+  // aeroplanes follow at once, the paths at most every PATH_REBUILD_MS and after the last change.
+  const rebuildPaths = throttle(() => {
+    buildPaths();
+    show(shownT);
+  }, PATH_REBUILD_MS);
+
   buildPaths();
   show(0);
   return {
     host,
     setKeys(next) {
       current = next;
-      buildPaths();
       show(shownT);
+      rebuildPaths();
     },
     show,
     pose(q) {
@@ -199,6 +228,7 @@ export function createInterpolationScene(
       host.requestRender();
     },
     dispose() {
+      rebuildPaths.cancel();
       posing?.dispose();
       publish.dispose();
       orbit.dispose();
