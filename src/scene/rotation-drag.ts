@@ -6,21 +6,11 @@
  * reports each new value; the view decides what to keep (fields, URL) and calls `update`.
  */
 import * as THREE from 'three';
-import {
-  arcballRotation,
-  frameTurnToWorld,
-  lengthVec3,
-  mul,
-  normalize,
-  normalizeVec3,
-  scaleVec3,
-  vec3,
-  type Quat,
-  type Vec3,
-} from '../math';
+import { lengthVec3, normalizeVec3, scaleVec3, vec3, type Quat, type Vec3 } from '../math';
 import type { RotationModel } from './rotation-model';
 import type { RendererHost } from './renderer-host';
-import { arcballOnScreen, attachSceneDrag, onViewPlane, type DragHandle } from './scene-drag';
+import { arcballHandle } from './arcball-handle';
+import { attachSceneDrag, onViewPlane, type DragHandle } from './scene-drag';
 import { COLORS, disposeTree } from './scene-kit';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
 
@@ -127,26 +117,17 @@ export function attachRotationDrag(
   const axisHandle = planeDrag('axis', [knob, tipTarget], knobAt, (at) => {
     if (lengthVec3(at) > 1e-6) report.axis(normalizeVec3(at));
   });
-  const ballHandle: DragHandle = {
+  const ballHandle = arcballHandle({
     name: 'ball',
+    camera,
+    canvas: host.canvas,
     targets: () => [shell],
-    anchor: () => vec3(0, 0, 0),
-    extra: () => ({
-      r: Math.round(arcballOnScreen(camera, host.canvas, vec3(0, 0, 0), BALL_RADIUS).r * 10) / 10,
-    }),
-    begin(_hit, pointer) {
-      const arcball = arcballOnScreen(camera, host.canvas, vec3(0, 0, 0), BALL_RADIUS);
-      const from = arcball.pointAt(pointer);
-      const start = state.model().q;
-      return {
-        move(next) {
-          const turn = frameTurnToWorld(arcballRotation(from, arcball.pointAt(next)), arcball.frame);
-          report.turn(normalize(mul(turn, start)));
-        },
-        end: () => report.end(),
-      };
-    },
-  };
+    centre: vec3(0, 0, 0),
+    radius: BALL_RADIUS,
+    start: () => state.model().q,
+    turn: (q) => report.turn(q),
+    end: () => report.end(),
+  });
   // p and the tip first: they lie inside or in front of the ball and must stay reachable.
   const drag = attachSceneDrag(host, camera, [pointHandle, axisHandle, ballHandle]);
 

@@ -4,6 +4,7 @@
 import { createRequire } from 'node:module';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { contrastRatio } from './contrast';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
 
@@ -39,24 +40,6 @@ async function settled(page: Page): Promise<void> {
     await document.fonts.ready;
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   });
-}
-
-/** WCAG contrast ratio of two CSS colours (rgb()/rgba() as getComputedStyle gives them). */
-async function contrast(page: Page, a: string, b: string): Promise<number> {
-  return page.evaluate(
-    ([x, y]) => {
-      const luminance = (css: string) => {
-        const [r, g, b] = (css.match(/[\d.]+/g) ?? []).slice(0, 3).map((v) => {
-          const c = Number(v) / 255;
-          return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
-        });
-        return 0.2126 * r! + 0.7152 * g! + 0.0722 * b!;
-      };
-      const [hi, lo] = [luminance(x!), luminance(y!)].sort((m, n) => n - m);
-      return (hi! + 0.05) / (lo! + 0.05);
-    },
-    [a, b] as const,
-  );
 }
 
 describe('phone layout (390×844)', () => {
@@ -200,7 +183,7 @@ describe('scene labels follow the theme', () => {
     expect(boxes.length).toBeGreaterThan(0);
     for (const { ink, back } of boxes) {
       expect(ink).toMatch(/^rgb/);
-      expect(await contrast(page, ink, back)).toBeGreaterThanOrEqual(4.5);
+      expect(contrastRatio(ink, back)).toBeGreaterThanOrEqual(4.5);
     }
     await page.context().close();
   });
