@@ -1,5 +1,6 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { bootPreload } from './vite.boot-preload.ts';
 
 const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 
@@ -7,6 +8,7 @@ const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 // Two pages: the app, and the demo lecture deck (src/deck/) that embeds it.
 export default defineConfig({
   base: './',
+  plugins: [bootPreload()],
   // Pre-bundled at start: discovered later (when a 3D view first loads OrbitControls), the dev
   // server would re-optimize and reload the page under a running test.
   optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex'] },

@@ -1,0 +1,221 @@
+// Where the first derivation's time goes: serves a build (the bench's by default), opens §3.3 with
+// a warm cache RUNS times and prints the median navigation → derivation painted, the scripts and
+// styles with their request/response times, and the long tasks (> 50 ms) before the paint.
+// A diagnostic for boot work (`npx tsx tests/perf/profile-boot.ts [dist-dir,…] [runs]`); PROFILE=1
+// adds the last run's JavaScript self time, TRACE=1 its main-thread tasks.
+import { preview } from 'vite';
+import { launchChromium } from '../browser/chromium';
+
+/** One or more builds, comma-separated: their runs alternate, so that a busy machine hurts all alike. */
+const dirs = (process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist').split(',');
+const runs = Number(process.argv[3] ?? 5);
+const EXPR = 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*';
+
+/** As in browser-speed.ts: the paint after the result appears; and the long tasks until then. */
+const RECORD = `
+  window.__long = [];
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) window.__long.push([Math.round(e.startTime), Math.round(e.duration)]);
+  }).observe({ type: 'longtask', buffered: true });
+  new MutationObserver(() => {
+    if (window.__shown !== undefined || !document.querySelector('[data-testid="result"][data-components]')) return;
+    window.__shown = -1;
+    window.__inserted = performance.now();
+    requestAnimationFrame(() => setTimeout(() => { window.__shown = performance.now(); performance.mark('qlab-shown'); }));
+  }).observe(document, { subtree: true, childList: true, attributes: true });
+`;
+
+interface Profile {
+  nodes: { id: number; callFrame: { functionName: string; url: string; lineNumber: number } }[];
+  samples?: number[];
+  timeDeltas?: number[];
+}
+
+/** JavaScript self time by function (top 25) and by script. */
+function printProfile(profile: Profile): void {
+  const self = new Map<string, number>();
+  const byScript = new Map<string, number>();
+  const byId = new Map(profile.nodes.map((n) => [n.id, n]));
+  profile.samples!.forEach((id, i) => {
+    const f = byId.get(id)!.callFrame;
+    const script = f.url.split('/').pop() || f.functionName;
+    const key = `${f.functionName || '(anon)'} ${script}:${f.lineNumber}`;
+    const ms = (profile.timeDeltas![i] ?? 0) / 1000;
+    self.set(key, (self.get(key) ?? 0) + ms);
+    byScript.set(script, (byScript.get(script) ?? 0) + ms);
+  });
+  const top = (map: Map<string, number>, n: number) =>
+    [...map.entries()]
+      .sort((a, b) => b[1] - a[1])
+      .slice(0, n)
+      .forEach(([k, v]) => console.log(v.toFixed(1).padStart(7), k));
+  // Who forces layout: the callers of the layout-reading getters.
+  const parent = new Map<number, number>();
+  for (const n of profile.nodes as (Profile['nodes'][number] & { children?: number[] })[])
+    for (const c of n.children ?? []) parent.set(c, n.id);
+  const callers = new Map<string, number>();
+  profile.samples!.forEach((id, i) => {
+    const name = byId.get(id)!.callFrame.functionName;
+    if (!/scroll|client|offset|getComputedStyle|getBoundingClientRect/.test(name)) return;
+    const chain: string[] = [name];
+    for (let p = parent.get(id); p !== undefined && chain.length < 7; p = parent.get(p)) {
+      const f = byId.get(p)!.callFrame;
+      chain.push(`${f.functionName || '(anon)'}@${f.url.split('/').pop()}:${f.lineNumber}`);
+    }
+    const key = chain.join(' < ');
+    callers.set(key, (callers.get(key) ?? 0) + (profile.timeDeltas![i] ?? 0) / 1000);
+  });
+  top(callers, 6);
+  top(byScript, 15);
+  top(self, 25);
+}
+
+interface TraceEvent {
+  name: string;
+  ph: string;
+  ts: number;
+  dur?: number;
+  tid: number;
+  pid: number;
+  args?: {
+    data?: { url?: string; stackTrace?: { url: string; functionName: string; lineNumber: number }[] };
+  };
+}
+
+/** The CPU time (ms) of the tasks on the page's main thread (the one that parsed the HTML). */
+function mainThreadCpu(events: TraceEvent[]): number {
+  const main = events.find((e) => e.name === 'ParseHTML');
+  const shown = events.find((e) => e.name === 'qlab-shown');
+  if (!main || !shown) return NaN;
+  return events
+    .filter(
+      (e) =>
+        e.tid === main.tid &&
+        e.pid === main.pid &&
+        e.name === 'ThreadControllerImpl::RunTask' &&
+        e.ph === 'X' &&
+        e.ts < shown.ts,
+    )
+    .reduce((sum, e) => sum + ((e as TraceEvent & { tdur?: number }).tdur ?? 0) / 1000, 0);
+}
+
+/**
+ * The main thread's CPU time before the paint by kind of work (thread time, robust on a busy
+ * machine; kinds nest: a FunctionCall includes the layouts it forced).
+ */
+function printTrace(events: TraceEvent[]): void {
+  const main = events.find((e) => e.name === 'ParseHTML');
+  const shown = events.find((e) => e.name === 'qlab-shown');
+  if (!main || !shown) return;
+  const kinds =
+    /^(v8\.compileModule|v8\.evaluateModule|v8\.compile|FunctionCall|Layout|UpdateLayoutTree|Paint|ParseHTML|ParseAuthorStyleSheet|PrePaint|Layerize|RunMicrotasks|MajorGC|MinorGC)$/;
+  const sum = new Map<string, number>();
+  for (const e of events) {
+    if (e.tid !== main.tid || e.pid !== main.pid || e.ph !== 'X' || e.ts > shown.ts || !kinds.test(e.name))
+      continue;
+    const url = e.name.startsWith('v8.') ? ` ${(e.args?.data?.url ?? '').split('/').pop()}` : '';
+    const key = e.name + url;
+    sum.set(key, (sum.get(key) ?? 0) + ((e as TraceEvent & { tdur?: number }).tdur ?? 0) / 1000);
+  }
+  for (const [key, ms] of [...sum.entries()].sort((x, y) => y[1] - x[1]).slice(0, 20))
+    console.log(ms.toFixed(1).padStart(7), key);
+}
+
+const chromium = await launchChromium();
+const servers = await Promise.all(
+  dirs.map((dir) =>
+    preview({ logLevel: 'error', build: { outDir: dir }, preview: { port: 0, host: '127.0.0.1' } }),
+  ),
+);
+
+/** Wall time to the paint, and the main thread's CPU time until then (robust on a busy machine). */
+async function visit(base: string, detail: boolean): Promise<[number, number]> {
+  const url = `${base}?view=calc&lang=de&expr=${encodeURIComponent(EXPR)}`;
+  const context = await chromium.browser.newContext();
+  await context.addInitScript({ content: RECORD });
+  const page = await context.newPage();
+  page.on('pageerror', (error) => console.log('page error', error.message));
+  await page.goto(url);
+  await page.waitForFunction('window.__shown > 0');
+  const cdp = await context.newCDPSession(page);
+  const profiling = detail && process.env.PROFILE;
+  const tracing = true;
+  const events: TraceEvent[] = [];
+  if (tracing) {
+    cdp.on('Tracing.dataCollected', ({ value }) => events.push(...(value as unknown as TraceEvent[])));
+    await cdp.send('Tracing.start', {
+      categories: process.env.TRACE
+        ? 'devtools.timeline,disabled-by-default-devtools.timeline,v8.execute,blink.user_timing'
+        : 'devtools.timeline,toplevel,blink.user_timing',
+      transferMode: 'ReportEvents',
+    });
+  }
+  if (profiling) {
+    await cdp.send('Profiler.enable');
+    await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
+    await cdp.send('Profiler.start');
+  }
+  await page.goto(url);
+  await page.waitForFunction('window.__shown > 0');
+  if (tracing) {
+    const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+    await cdp.send('Tracing.end');
+    await done;
+    if (detail && process.env.TRACE) printTrace(events);
+  }
+  const cpu = mainThreadCpu(events);
+  if (profiling) printProfile((await cdp.send('Profiler.stop')).profile);
+  const report = await page.evaluate<{
+    shown: number;
+    inserted: number;
+    long: number[][];
+    nav: number[];
+    resources: string[];
+  }>(`({
+    shown: window.__shown,
+    inserted: window.__inserted,
+    long: window.__long.filter(([start]) => start < window.__shown + 2000),
+    nav: (({ responseEnd, domInteractive, domContentLoadedEventEnd }) => [responseEnd, domInteractive, domContentLoadedEventEnd].map(Math.round))(performance.getEntriesByType('navigation')[0]),
+    resources: performance.getEntriesByType('resource')
+      .filter((e) => e.startTime < window.__shown)
+      .map((e) => e.startTime.toFixed(0).padStart(5) + ' → ' + e.responseEnd.toFixed(0).padStart(5) + '  ' + new URL(e.name).pathname.split('/').pop()),
+  })`);
+  if (detail) {
+    console.log(report.resources.join('\n'));
+    console.log('navigation responseEnd, domInteractive, DOMContentLoaded:', report.nav.join(' '));
+    console.log('long tasks [start, ms] until 2 s after the paint:', JSON.stringify(report.long));
+    console.log(`inserted ${report.inserted.toFixed(0)} ms, painted ${report.shown.toFixed(0)} ms`);
+  }
+  await context.close();
+  return [report.shown, cpu];
+}
+
+const shown: number[][] = dirs.map(() => []);
+const cpu: number[][] = dirs.map(() => []);
+for (let run = 0; run < runs; run++) {
+  for (const [i, server] of servers.entries()) {
+    const last = run === runs - 1;
+    if (last) console.log(`\n== ${dirs[i]}`);
+    const [wall, thread] = await visit(server.resolvedUrls!.local[0]!, last);
+    shown[i]!.push(wall);
+    cpu[i]!.push(thread);
+  }
+}
+for (const [i, times] of shown.entries()) {
+  times.sort((a, b) => a - b);
+  console.log(
+    `${dirs[i]}: navigation → painted, ms:`,
+    times.map((t) => t.toFixed(0)).join(' '),
+    'median',
+    times[runs >> 1]!.toFixed(0),
+  );
+  const threads = cpu[i]!.sort((a, b) => a - b);
+  console.log(
+    `${dirs[i]}: main-thread CPU until then, ms:`,
+    threads.map((t) => t.toFixed(0)).join(' '),
+    'median',
+    threads[runs >> 1]!.toFixed(0),
+  );
+}
+await chromium.close();
+for (const server of servers) server.httpServer.close();
