@@ -5,10 +5,10 @@
 // Measuring a box reads its scrollWidth, which lays the page out if anything changed since the last
 // frame, and lays out a box that `content-visibility: auto` is skipping (a step out of sight): on a
 // long derivation that was hundreds of milliseconds before the first paint. So all boxes are read
-// before any is marked (one layout, not one per box), a skipped box is measured when it comes into
-// sight, or else one at a time when the page is idle; a keystroke measures only the boxes it put in,
-// and all boxes are measured again only when the column's width changes (a resized window, a font
-// that arrived), not when new lines make it taller.
+// before any is marked (one layout, not one per box); a skipped box is a tab stop until it is
+// measured, when it comes into sight or else one at a time when the page is idle. A keystroke
+// measures only the boxes it put in, and all boxes are measured again only when the column's width
+// changes (a resized window, a font that arrived), not when new lines make it taller.
 
 export interface OverflowWatch {
   /** Rechecks `boxes` (the ones just put in), or every box when none are given. */
@@ -69,6 +69,9 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
       else now.push(box);
     }
     measure(now);
+    // Until measured, a skipped box counts as wide: a tab stop too many is harmless, a scrolling
+    // box out of the keyboard's reach is not (and axe, which lays it out, would find it).
+    for (const box of later) mark(box, true, label);
     if (later.size > 0 && idle === 0) idle = whenIdle(drain);
   };
   // A skipped step scrolled into sight is laid out anyway: its boxes are measured then, at no cost.
