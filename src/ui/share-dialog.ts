@@ -15,16 +15,11 @@ import {
   type EmbedChoices,
   type FramePreset,
 } from './share-snippet';
-import { applyChanges, type ParamChanges, type ViewName } from './url-state';
+import { currentUrl } from './current-url';
+import type { ViewName } from './url-state';
 
 export { iframeSnippet } from './share-snippet';
-
-/** The page's address with `changes` applied (null removes a parameter). */
-export function currentUrl(changes: ParamChanges = {}): string {
-  const url = new URL(location.href);
-  applyChanges(url.searchParams, changes);
-  return url.href;
-}
+export { currentUrl } from './current-url';
 
 interface CopyField {
   readonly element: HTMLElement;

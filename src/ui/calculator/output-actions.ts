@@ -4,10 +4,11 @@ import { calc } from '../../i18n/calc-strings';
 import { check } from '../../i18n/check-strings';
 import type { Lang } from '../../i18n/lang';
 import { share } from '../../i18n/share-strings';
+import { shell } from '../../i18n/shell-strings';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
-import { currentUrl, openShareDialog } from '../share-dialog';
+import { currentUrl } from '../current-url';
 import { checkQuery, stateChanges } from '../url-state';
 
 export interface ActionSource {
@@ -68,9 +69,12 @@ export function createOutputActions(lang: Lang, presenting: boolean, source: Act
     { type: 'button', class: 'copy', 'data-testid': 'share' },
     share.button[lang],
   );
-  shareButton.addEventListener('click', () =>
-    openShareDialog(lang, `Quaternion Lab: ${source.expression()}`),
-  );
+  // The dialog's code is loaded on the first click, not before the first derivation.
+  shareButton.addEventListener('click', () => {
+    import('../share-dialog')
+      .then((dialog) => dialog.openShareDialog(lang, `Quaternion Lab: ${source.expression()}`))
+      .catch(() => (status.textContent = shell.loadFailed[lang]));
+  });
   const presentLink = h(
     'a',
     {
