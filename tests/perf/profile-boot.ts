@@ -21,7 +21,16 @@ const RECORD = `
     if (window.__shown !== undefined || !document.querySelector('[data-testid="result"][data-components]')) return;
     window.__shown = -1;
     window.__inserted = performance.now();
-    requestAnimationFrame(() => setTimeout(() => { window.__shown = performance.now(); performance.mark('qlab-shown'); }));
+    const painted = (then) => requestAnimationFrame(() => setTimeout(then));
+    painted(() => {
+      window.__shown = performance.now();
+      performance.mark('qlab-shown');
+      // KaTeX's fonts are font-display: block: the text is visible once they are in and painted.
+      document.fonts.ready.then(() => painted(() => {
+        window.__visible = performance.now();
+        performance.mark('qlab-visible');
+      }));
+    });
   }).observe(document, { subtree: true, childList: true, attributes: true });
 `;
 
@@ -85,7 +94,7 @@ interface TraceEvent {
 /** The CPU time (ms) of the tasks on the page's main thread (the one that parsed the HTML). */
 function mainThreadCpu(events: TraceEvent[]): number {
   const main = events.find((e) => e.name === 'ParseHTML');
-  const shown = events.find((e) => e.name === 'qlab-shown');
+  const shown = events.find((e) => e.name === 'qlab-visible');
   if (!main || !shown) return NaN;
   return events
     .filter(
@@ -105,7 +114,7 @@ function mainThreadCpu(events: TraceEvent[]): number {
  */
 function printTrace(events: TraceEvent[]): void {
   const main = events.find((e) => e.name === 'ParseHTML');
-  const shown = events.find((e) => e.name === 'qlab-shown');
+  const shown = events.find((e) => e.name === 'qlab-visible');
   if (!main || !shown) return;
   const kinds =
     /^(v8\.compileModule|v8\.evaluateModule|v8\.compile|FunctionCall|Layout|UpdateLayoutTree|Paint|ParseHTML|ParseAuthorStyleSheet|PrePaint|Layerize|RunMicrotasks|MajorGC|MinorGC)$/;
@@ -128,15 +137,18 @@ const servers = await Promise.all(
   ),
 );
 
-/** Wall time to the paint, and the main thread's CPU time until then (robust on a busy machine). */
-async function visit(base: string, detail: boolean): Promise<[number, number]> {
+/**
+ * Wall time to the paint, to the paint with KaTeX's fonts, and the main thread's CPU time until the
+ * latter (robust on a busy machine).
+ */
+async function visit(base: string, detail: boolean): Promise<[number, number, number]> {
   const url = `${base}?view=calc&lang=de&expr=${encodeURIComponent(EXPR)}`;
   const context = await chromium.browser.newContext();
   await context.addInitScript({ content: RECORD });
   const page = await context.newPage();
   page.on('pageerror', (error) => console.log('page error', error.message));
   await page.goto(url);
-  await page.waitForFunction('window.__shown > 0');
+  await page.waitForFunction('window.__visible > 0');
   const cdp = await context.newCDPSession(page);
   const profiling = detail && process.env.PROFILE;
   const tracing = true;
@@ -156,7 +168,7 @@ async function visit(base: string, detail: boolean): Promise<[number, number]> {
     await cdp.send('Profiler.start');
   }
   await page.goto(url);
-  await page.waitForFunction('window.__shown > 0');
+  await page.waitForFunction('window.__visible > 0');
   if (tracing) {
     const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
     await cdp.send('Tracing.end');
@@ -167,12 +179,14 @@ async function visit(base: string, detail: boolean): Promise<[number, number]> {
   if (profiling) printProfile((await cdp.send('Profiler.stop')).profile);
   const report = await page.evaluate<{
     shown: number;
+    visible: number;
     inserted: number;
     long: number[][];
     nav: number[];
     resources: string[];
   }>(`({
     shown: window.__shown,
+    visible: window.__visible,
     inserted: window.__inserted,
     long: window.__long.filter(([start]) => start < window.__shown + 2000),
     nav: (({ responseEnd, domInteractive, domContentLoadedEventEnd }) => [responseEnd, domInteractive, domContentLoadedEventEnd].map(Math.round))(performance.getEntriesByType('navigation')[0]),
@@ -187,17 +201,19 @@ async function visit(base: string, detail: boolean): Promise<[number, number]> {
     console.log(`inserted ${report.inserted.toFixed(0)} ms, painted ${report.shown.toFixed(0)} ms`);
   }
   await context.close();
-  return [report.shown, cpu];
+  return [report.shown, report.visible, cpu];
 }
 
 const shown: number[][] = dirs.map(() => []);
 const cpu: number[][] = dirs.map(() => []);
+const visible: number[][] = dirs.map(() => []);
 for (let run = 0; run < runs; run++) {
   for (const [i, server] of servers.entries()) {
     const last = run === runs - 1;
     if (last) console.log(`\n== ${dirs[i]}`);
-    const [wall, thread] = await visit(server.resolvedUrls!.local[0]!, last);
+    const [wall, seen, thread] = await visit(server.resolvedUrls!.local[0]!, last);
     shown[i]!.push(wall);
+    visible[i]!.push(seen);
     cpu[i]!.push(thread);
   }
 }
@@ -209,9 +225,16 @@ for (const [i, times] of shown.entries()) {
     'median',
     times[runs >> 1]!.toFixed(0),
   );
+  const seen = visible[i]!.sort((a, b) => a - b);
+  console.log(
+    `${dirs[i]}: … and its fonts painted, ms:`,
+    seen.map((t) => t.toFixed(0)).join(' '),
+    'median',
+    seen[runs >> 1]!.toFixed(0),
+  );
   const threads = cpu[i]!.sort((a, b) => a - b);
   console.log(
-    `${dirs[i]}: main-thread CPU until then, ms:`,
+    `${dirs[i]}: main-thread CPU until fonts painted, ms:`,
     threads.map((t) => t.toFixed(0)).join(' '),
     'median',
     threads[runs >> 1]!.toFixed(0),
