@@ -12,6 +12,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, Page } from 'playwright-core';
 import { build, preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
+import { keystrokeScript } from './keystroke-script';
 
 const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
 const PRODUCT = (k: number) => `(1 + j + ${k}k)(1 + i)`;
@@ -63,35 +64,9 @@ async function firstDerivationTime(page: Page): Promise<number> {
   return page.evaluate(() => (window as unknown as { __shown: number }).__shown);
 }
 
-/**
- * Keystroke → painted: the input event is dispatched; when the result shows the new value (a
- * mutation observer sees it at once, not at the next poll), the next animation frame is awaited and
- * a task queued from it, which runs once that frame was painted. Median over KEYS keystrokes.
- */
+/** Keystroke → painted (keystroke-script.ts), the median over KEYS keystrokes. */
 async function keystrokeTimes(page: Page, expressions: string[]): Promise<number> {
-  // A string for the same reason as above.
-  const times = await page.evaluate<number[]>(`(async () => {
-    const input = document.querySelector('[data-testid="expr-input"]');
-    const result = document.querySelector('[data-testid="result"]');
-    const settle = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)));
-    const out = [];
-    for (const expr of ${JSON.stringify(expressions)}) {
-      await settle();
-      const painted = new Promise((done) => {
-        const observer = new MutationObserver(() => {
-          observer.disconnect();
-          requestAnimationFrame(() => setTimeout(() => done(performance.now())));
-        });
-        observer.observe(result, { attributes: true, attributeFilter: ['data-components'] });
-      });
-      const start = performance.now();
-      input.value = expr;
-      input.dispatchEvent(new Event('input', { bubbles: true }));
-      out.push((await painted) - start);
-    }
-    return out;
-  })()`);
-  return times.sort((a, b) => a - b)[Math.floor(times.length / 2)]!;
+  return median(await page.evaluate<number[]>(keystrokeScript(expressions)));
 }
 
 interface FreezeFigures {

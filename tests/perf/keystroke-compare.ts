@@ -5,6 +5,7 @@
 import { preview } from 'vite';
 import type { Browser } from 'playwright-core';
 import { launchChromium } from '../browser/chromium';
+import { keystrokeScript } from './keystroke-script';
 
 const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
 const PRODUCT = (k: number) => `(1 + j + ${k}k)(1 + i)`;
@@ -13,31 +14,6 @@ const ROUNDS = Number(process.env.ROUNDS ?? 5);
 const dirs = process.argv.slice(2);
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
-
-/** The bench's measurement: input event → the frame after the result changed, painted. */
-const KEYSTROKES = (expressions: string[]) => `(async () => {
-  const input = document.querySelector('[data-testid="expr-input"]');
-  const result = document.querySelector('[data-testid="result"]');
-  const settle = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)));
-  const out = [];
-  for (const expr of ${JSON.stringify(expressions)}) {
-    await settle();
-    const painted = new Promise((done) => {
-      const observer = new MutationObserver(() => {
-        observer.disconnect();
-        requestAnimationFrame(() => setTimeout(() => done(performance.now())));
-      });
-      observer.observe(result, { attributes: true, attributeFilter: ['data-components'] });
-    });
-    performance.mark('qlab-key-start');
-    const start = performance.now();
-    input.value = expr;
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-    out.push((await painted) - start);
-    performance.mark('qlab-key-end');
-  }
-  return out;
-})()`;
 
 /** A mark in the trace: `ts` wall time, `tts` the thread's CPU time (µs). */
 interface TraceEvent {
@@ -76,7 +52,7 @@ async function round(browser: Browser, base: string): Promise<Figures> {
       transferMode: 'ReportEvents',
       traceConfig: { includedCategories: ['blink.user_timing'] },
     });
-    const wall = median(await page.evaluate<number[]>(KEYSTROKES(expressions)));
+    const wall = median(await page.evaluate<number[]>(keystrokeScript(expressions)));
     await cdp.send('Tracing.end');
     await complete;
     cdp.off('Tracing.dataCollected', collect);
