@@ -59,6 +59,39 @@ const RECORD_FIRST_DERIVATION = `
   }).observe(document, { subtree: true, childList: true, attributes: true });
 `;
 
+/**
+ * Installed before any page script: the durations the browser's Event Timing reports for clicks
+ * (from the input event to the paint after its handlers, the measure behind INP). Entries under
+ * the API's 16 ms threshold are not reported.
+ */
+const RECORD_CLICKS = `
+  window.__clicks = [];
+  new PerformanceObserver((list) => {
+    for (const entry of list.getEntries()) if (entry.name === 'click') window.__clicks.push(entry.duration);
+  }).observe({ type: 'event', durationThreshold: 16, buffered: true });
+`;
+
+/**
+ * A click on the input → the page painted its answer, from Event Timing (16 ms when it was quicker
+ * than the API reports). Not Playwright's locator.click, which also waits until the element has
+ * kept its place for two frames and so counted the tool's waits (60–100 ms even on a quiet page).
+ */
+async function clickLatency(page: Page): Promise<number> {
+  const box = await page.locator('[data-testid="expr-input"]').boundingBox({ timeout: FREEZE_CAP_MS });
+  if (!box) return FREEZE_CAP_MS;
+  await page.mouse.click(box.x + box.width / 2, box.y + Math.min(box.height / 2, 20));
+  // The entry is queued after the frame that follows the click: wait for it, or for a quiet 500 ms.
+  return page.evaluate(`new Promise((done) => {
+    const start = performance.now();
+    const poll = () => {
+      if (window.__clicks.length > 0) done(Math.max(...window.__clicks));
+      else if (performance.now() - start > 500) done(16);
+      else setTimeout(poll, 20);
+    };
+    poll();
+  })`);
+}
+
 async function firstDerivationTime(page: Page): Promise<number> {
   await page.waitForFunction(() => ((window as unknown as { __shown?: number }).__shown ?? -1) > 0);
   return page.evaluate(() => (window as unknown as { __shown: number }).__shown);
@@ -83,6 +116,7 @@ async function freezeCase(
 ): Promise<{ first: FreezeFigures; again: FreezeFigures }> {
   const context = await browser.newContext();
   await context.addInitScript({ content: RECORD_FIRST_DERIVATION });
+  await context.addInitScript({ content: RECORD_CLICKS });
   const capped = <T>(promise: Promise<T>, fallback: T) =>
     Promise.race([promise, new Promise<T>((done) => setTimeout(() => done(fallback), FREEZE_CAP_MS))]);
   const visit = async (url: string): Promise<FreezeFigures> => {
@@ -93,15 +127,7 @@ async function freezeCase(
       firstDerivationTime(page).catch(() => FREEZE_CAP_MS),
       FREEZE_CAP_MS,
     );
-    const clickStart = Date.now();
-    const click = await capped(
-      page
-        .locator('[data-testid="expr-input"]')
-        .click({ timeout: FREEZE_CAP_MS })
-        .then(() => page.evaluate('new Promise((done) => requestAnimationFrame(() => setTimeout(done)))'))
-        .then(() => Date.now() - clickStart),
-      FREEZE_CAP_MS,
-    );
+    const click = await capped(clickLatency(page), FREEZE_CAP_MS);
     await capped(
       page.close().catch(() => {}),
       undefined,
