@@ -26,7 +26,7 @@ import {
   vec3Field,
   withWebgl,
 } from './controls';
-import { orbitHint, playToggle, quatText, sceneOptions, viewSection } from './view-parts';
+import { orbitHint, playOnce, quatText, sceneOptions, viewSection } from './view-parts';
 
 const PLAY_MS = 2000;
 
@@ -198,22 +198,13 @@ export const mountRotationView: MountView = (container, context) => {
   );
 
   // Play: the turn from 0 to θ, slerp(1, q, t), drawn frame by frame by the renderer host.
-  const player = playToggle(lang, scene !== null, {
-    start() {
-      let elapsed = 0;
-      scene?.host.setAnimation((delta) => {
-        elapsed += delta;
-        const t = Math.min(1, elapsed / PLAY_MS);
-        scene.showTurn(t);
-        if (t >= 1) player.ended();
-        return t < 1;
-      });
-    },
-    stop() {
-      scene?.host.setAnimation(null);
-      scene?.showTurn(1);
-    },
-  });
+  const player = playOnce(
+    lang,
+    scene?.host,
+    PLAY_MS,
+    (t) => scene?.showTurn(t),
+    () => scene?.showTurn(1),
+  );
 
   const inputs = createRotationInputs(state, lang, () => {
     show();

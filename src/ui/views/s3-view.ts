@@ -33,7 +33,7 @@ import {
   withWebgl,
 } from './controls';
 import { quatField } from './quat-field';
-import { orbitHint, playToggle, quatText, sceneOptions, viewSection } from './view-parts';
+import { orbitHint, playOnce, quatText, sceneOptions, viewSection } from './view-parts';
 
 const PLAY_MS = 3000;
 
@@ -247,22 +247,13 @@ export const mountS3View: MountView = (container, context) => {
       )
     : (planeBox.remove(), null);
 
-  const player = playToggle(lang, scene !== null, {
-    start() {
-      let elapsed = 0;
-      scene?.host.setAnimation((delta) => {
-        elapsed += delta;
-        const t = Math.min(1, elapsed / PLAY_MS);
-        scene.showMoving(t);
-        if (t >= 1) player.ended();
-        return t < 1;
-      });
-    },
-    stop() {
-      scene?.host.setAnimation(null);
-      scene?.showMoving(null);
-    },
-  });
+  const player = playOnce(
+    lang,
+    scene?.host,
+    PLAY_MS,
+    (t) => scene?.showMoving(t),
+    () => scene?.showMoving(null),
+  );
 
   const readouts = createReadouts(lang);
   const links = createLinks(lang, embedded);

@@ -138,3 +138,38 @@ export function playToggle(
     ended: () => setPlaying(false),
   };
 }
+
+/** What draws a view's frames (the scene's renderer host): one step per frame until it says stop. */
+interface AnimationHost {
+  setAnimation(step: ((deltaMs: number) => boolean) | null): void;
+}
+
+/**
+ * A Play button for an animation that runs once, t from 0 to 1 in `durationMs`, drawn frame by
+ * frame by `host`: `show(t)` draws the frame, `rest()` what stays when it is stopped.
+ */
+export function playOnce(
+  lang: Lang,
+  host: AnimationHost | undefined,
+  durationMs: number,
+  show: (t: number) => void,
+  rest: () => void,
+): PlayToggle {
+  const player = playToggle(lang, host !== undefined, {
+    start() {
+      let elapsed = 0;
+      host?.setAnimation((delta) => {
+        elapsed += delta;
+        const t = Math.min(1, elapsed / durationMs);
+        show(t);
+        if (t >= 1) player.ended();
+        return t < 1;
+      });
+    },
+    stop() {
+      host?.setAnimation(null);
+      rest();
+    },
+  });
+  return player;
+}
