@@ -36,14 +36,6 @@ export const s3Strings = {
     de: 'a und b werden auf Länge 1 gebracht (durch ihren Betrag geteilt).',
     en: 'a and b are brought to length 1 (divided by their norm).',
   },
-  badNumber: {
-    de: 'Bitte Zahlen eingeben; gezeigt wird der letzte gültige Wert.',
-    en: 'Please enter numbers; the last valid value is shown.',
-  },
-  zeroAxis: {
-    de: 'Die Achse darf nicht der Nullvektor sein; gezeigt wird die letzte gültige Achse.',
-    en: 'The axis must not be the zero vector; the last valid axis is shown.',
-  },
   zeroQuat: {
     de: 'Die Nullquaternion lässt sich nicht normieren; gezeigt wird der letzte gültige Wert.',
     en: 'The zero quaternion cannot be normalised; the last valid value is shown.',

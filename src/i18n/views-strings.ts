@@ -2,6 +2,15 @@ import type { Bilingual } from './lang';
 
 /** Strings of the scene views and the Hamilton triangle (German and English, our own words). */
 export const common = {
+  // The refusals of the views' number fields (the last valid value stays).
+  badNumber: {
+    de: 'Bitte Zahlen eingeben; gezeigt wird der letzte gültige Wert.',
+    en: 'Please enter numbers; the last valid value is shown.',
+  },
+  zeroAxis: {
+    de: 'Die Achse darf nicht der Nullvektor sein; gezeigt wird die letzte gültige Achse.',
+    en: 'The axis must not be the zero vector; the last valid axis is shown.',
+  },
   exportPng: { de: 'Bild als PNG speichern', en: 'Save the picture as PNG' },
   exportFailed: { de: 'Das Bild konnte nicht erzeugt werden.', en: 'Could not make the picture.' },
   noWebgl: {
@@ -41,14 +50,6 @@ export const rotationStrings = {
   presets: { de: 'Achse wählen', en: 'Choose axis' },
   angle: { de: 'Winkel θ (Grad)', en: 'Angle θ (degrees)' },
   point: { de: 'Punkt p', en: 'Point p' },
-  zeroAxis: {
-    de: 'Die Achse darf nicht der Nullvektor sein; gezeigt wird die letzte gültige Achse.',
-    en: 'The axis must not be the zero vector; the last valid axis is shown.',
-  },
-  badNumber: {
-    de: 'Bitte Zahlen eingeben; gezeigt wird der letzte gültige Wert.',
-    en: 'Please enter numbers; the last valid value is shown.',
-  },
   quaternion: { de: 'Quaternion', en: 'Quaternion' },
   image: { de: 'Bild', en: 'Image' },
   lengths: { de: 'Länge bleibt', en: 'Length kept' },

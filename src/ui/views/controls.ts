@@ -117,13 +117,32 @@ export function vec3Field(
 }
 
 /**
+ * The message line under a group of fields, and `accept` for a valid change: the message is
+ * cleared, the change made, then `changed` runs. Refusals write their text into `element`.
+ */
+export function fieldMessage(changed: () => void): {
+  readonly element: HTMLElement;
+  readonly accept: (change: () => void) => void;
+} {
+  const element = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
+  return {
+    element,
+    accept: (change) => {
+      element.textContent = '';
+      change();
+      changed();
+    },
+  };
+}
+
+/**
  * The rotation-axis field of the axis–angle views: any finite direction will do (1e200 or 1e-200
  * become the unit vector along them); a malformed or zero one is refused with its text in `message`.
  */
 export function axisField(
   legend: string,
   value: Vec3,
-  refusals: { readonly badNumber: string; readonly zeroAxis: string },
+  lang: Lang,
   message: HTMLElement,
   accept: (axis: Vec3) => void,
 ): Vec3Field {
@@ -131,9 +150,9 @@ export function axisField(
     legend,
     value,
     (v) => {
-      if (!v) return void (message.textContent = refusals.badNumber);
+      if (!v) return void (message.textContent = common.badNumber[lang]);
       const axis = usableAxis(v);
-      if (!axis) return void (message.textContent = refusals.zeroAxis);
+      if (!axis) return void (message.textContent = common.zeroAxis[lang]);
       accept(axis);
     },
     'axis',

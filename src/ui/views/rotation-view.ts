@@ -5,7 +5,7 @@ import './views.css';
 import { lengthVec3, vec3, type Vec3 } from '../../math';
 import { hardening } from '../../i18n/hardening-strings';
 import type { Lang } from '../../i18n/lang';
-import { rotationStrings as s } from '../../i18n/views-strings';
+import { common, rotationStrings as s } from '../../i18n/views-strings';
 import { dragStrings as drag } from '../../i18n/drag-strings';
 import { axisAngleNear, rotationModel, type RotationModel } from '../../scene/rotation-model';
 import type { RotationDragCallbacks } from '../../scene/rotation-drag';
@@ -18,6 +18,7 @@ import {
   axisField,
   batchedParams,
   button,
+  fieldMessage,
   formatLocal,
   prefersReducedMotion,
   rejectedParamsNote,
@@ -72,14 +73,8 @@ function createReadouts(lang: Lang) {
  * them, `show` puts a change made elsewhere into them.
  */
 function createRotationInputs(state: RotationState, lang: Lang, changed: () => void) {
-  const message = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
-  const accept = (change: () => void) => {
-    message.textContent = '';
-    change();
-    changed();
-  };
-  const refusals = { badNumber: s.badNumber[lang], zeroAxis: s.zeroAxis[lang] };
-  const axisInput = axisField(s.axis[lang], state.axis, refusals, message, (axis) =>
+  const { element: message, accept } = fieldMessage(changed);
+  const axisInput = axisField(s.axis[lang], state.axis, lang, message, (axis) =>
     accept(() => (state.axis = axis)),
   );
   const presets = h(
@@ -102,7 +97,7 @@ function createRotationInputs(state: RotationState, lang: Lang, changed: () => v
     s.point[lang],
     state.point,
     (v) => {
-      if (!v) return void (message.textContent = s.badNumber[lang]);
+      if (!v) return void (message.textContent = common.badNumber[lang]);
       if (!withinLimit(v)) return void (message.textContent = hardening.tooLarge[lang]);
       accept(() => (state.point = v));
     },

@@ -7,6 +7,7 @@ import './s3.css';
 import { degToRad, normalize, radToDeg, toPaperEuler, vec3, type Quat, type Vec3 } from '../../math';
 import type { Lang } from '../../i18n/lang';
 import { farPointNote, s3Strings as s } from '../../i18n/s3-strings';
+import { common } from '../../i18n/views-strings';
 import { POINT_RADIUS, s3Model, stereographic, type DrawnPoint, type S3Model } from '../../scene/s3-model';
 import { S3_COLORS, createDoubleCoverScene, createS3Scene } from '../../scene/s3-scene';
 import { DEFAULT_ROTATION, formatKeys, formatNumber } from '../../scene/view-params';
@@ -26,6 +27,7 @@ import {
   axisField,
   batchedParams,
   button,
+  fieldMessage,
   formatLocal,
   rejectedParamsNote,
   sceneBox,
@@ -54,14 +56,8 @@ const pointText = (name: string, p: Vec3 | null, lang: Lang) =>
 
 /** Axis (with presets of q) and angle of q; `changed` runs after every valid change. */
 function createQInputs(state: S3State, lang: Lang, changed: () => void): HTMLElement[] {
-  const message = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
-  const accept = (change: () => void) => {
-    message.textContent = '';
-    change();
-    changed();
-  };
-  const refusals = { badNumber: s.badNumber[lang], zeroAxis: s.zeroAxis[lang] };
-  const axisInput = axisField(s.axis[lang], state.axis, refusals, message, (axis) =>
+  const { element: message, accept } = fieldMessage(changed);
+  const axisInput = axisField(s.axis[lang], state.axis, lang, message, (axis) =>
     accept(() => (state.axis = axis)),
   );
   const angleField = sliderField(
@@ -99,7 +95,7 @@ function createPathInputs(state: S3State, lang: Lang, changed: () => void): HTML
       legend,
       state[key],
       (q) => {
-        if (!q) return void (message.textContent = s.badNumber[lang]);
+        if (!q) return void (message.textContent = common.badNumber[lang]);
         if (q.s === 0 && q.x === 0 && q.y === 0 && q.z === 0)
           return void (message.textContent = s.zeroQuat[lang]);
         message.textContent = '';
