@@ -8,7 +8,7 @@ import { add, createQuat, exp, inverse, log, mul, scale } from './quat';
 import type { MutableQuat, Quat } from './quat';
 
 /**
- * slerp from a to b' (b' = b, or −b when `shortest` and a·b < 0) with Ω the angle between them:
+ * slerp from a to b' = sign·b (sign = −1: slerp's flip to the shorter arc) with Ω the angle between them:
  * slerp(a, b', t) = [a·sin((1−t)Ω) + b'·sin(tΩ)]/sin Ω.
  * With D = |a − b'|² = 4·sin²(Ω/2) and P = |a + b'|² = 4·cos²(Ω/2) (unit inputs), the double-angle
  * formulas give Ω = atan2(2·√(D·P), P − D) and sin Ω = √(D·P)/2. Both are accurate to the last bit
@@ -18,21 +18,15 @@ import type { MutableQuat, Quat } from './quat';
  * Ω ≤ π/2) the inputs' own rounding (|a| = 1 ± 1e-16) would enter √(D·P) like 1e-16/P, so there
  * the result is normalized instead of divided by sin Ω.
  */
-function slerpWith(out: MutableQuat, a: Quat, b: Quat, t: number, shortest: boolean): MutableQuat {
+function slerpSigned(out: MutableQuat, a: Quat, b: Quat, t: number, sign: 1 | -1): MutableQuat {
   const as = a.s,
     ax = a.x,
     ay = a.y,
     az = a.z;
-  let bs = b.s,
-    bx = b.x,
-    by = b.y,
-    bz = b.z;
-  if (shortest && as * bs + ax * bx + ay * by + az * bz < 0) {
-    bs = -bs;
-    bx = -bx;
-    by = -by;
-    bz = -bz;
-  }
+  const bs = sign * b.s,
+    bx = sign * b.x,
+    by = sign * b.y,
+    bz = sign * b.z;
   const ds = as - bs,
     dx = ax - bx,
     dy = ay - by,
@@ -45,55 +39,46 @@ function slerpWith(out: MutableQuat, a: Quat, b: Quat, t: number, shortest: bool
   const p2 = ps * ps + px * px + py * py + pz * pz;
   const root = Math.sqrt(d2 * p2); // 2·sin Ω
   const omega = Math.atan2(2 * root, p2 - d2);
-  // every input was read above, so `out` may be `a` or `b`
-  if (d2 > 1e-18 && p2 > 0.5) {
-    // the usual case, kept free of further branches (they cost more than the arithmetic)
-    const k = 2 / root;
-    const wa = Math.sin((1 - t) * omega) * k,
-      wb = Math.sin(t * omega) * k;
-    out.s = wa * as + wb * bs;
-    out.x = wa * ax + wb * bx;
-    out.y = wa * ay + wb * by;
-    out.z = wa * az + wb * bz;
-    return out;
-  }
-  // the rare cases in their own function, so this one stays small enough to be inlined
-  setQuat(endA, as, ax, ay, az);
-  setQuat(endB, bs, bx, by, bz);
-  return slerpNormalized(out, endA, endB, t, omega, d2 <= 1e-18);
-}
-
-/** Scratch copies of slerp's ends for {@link slerpNormalized} (`out` may be one of the inputs). */
-const endA = createQuat();
-const endB = createQuat();
-
-function setQuat(q: MutableQuat, s: number, x: number, y: number, z: number): void {
-  q.s = s;
-  q.x = x;
-  q.y = y;
-  q.z = z;
+  // the rare cases in their own function, and no scratch copies here: this one stays under V8's
+  // size limit for inlining (460 bytes of bytecode), which three.js's slerp is under too
+  if (!(d2 > 1e-18 && p2 > 0.5)) return slerpNormalized(out, a, b, t, sign, omega, d2 <= 1e-18);
+  // the usual case, kept free of further branches (they cost more than the arithmetic); every
+  // input was read above, so `out` may be `a` or `b`
+  const k = 2 / root;
+  const wa = Math.sin((1 - t) * omega) * k,
+    wb = Math.sin(t * omega) * k;
+  out.s = wa * as + wb * bs;
+  out.x = wa * ax + wb * bx;
+  out.y = wa * ay + wb * by;
+  out.z = wa * az + wb * bz;
+  return out;
 }
 
 /**
- * slerp's rare cases: for Ω < 1e-9 the weights (1 − t, t); for Ω > 2.4 the sin weights and a
- * normalized result instead of the division by sin Ω (see {@link slerpWith}).
+ * slerp's rare cases from a to b' = sign·b: for Ω < 1e-9 the weights (1 − t, t); for Ω > 2.4 the
+ * sin weights and a normalized result instead of the division by sin Ω (see {@link slerpSigned}).
+ * Reads every input before it writes `out`, which may be `a` or `b`.
  */
 function slerpNormalized(
   out: MutableQuat,
   a: Quat,
   b: Quat,
   t: number,
+  sign: 1 | -1,
   omega: number,
   nearlyEqual: boolean,
 ): MutableQuat {
   const wa = nearlyEqual ? 1 - t : Math.sin((1 - t) * omega),
     wb = nearlyEqual ? t : Math.sin(t * omega);
-  const s = wa * a.s + wb * b.s,
-    x = wa * a.x + wb * b.x,
-    y = wa * a.y + wb * b.y,
-    z = wa * a.z + wb * b.z;
+  const s = wa * a.s + wb * (sign * b.s),
+    x = wa * a.x + wb * (sign * b.x),
+    y = wa * a.y + wb * (sign * b.y),
+    z = wa * a.z + wb * (sign * b.z);
   const k = nearlyEqual ? 1 : 1 / Math.sqrt(s * s + x * x + y * y + z * z);
-  setQuat(out, s * k, x * k, y * k, z * k);
+  out.s = s * k;
+  out.x = x * k;
+  out.y = y * k;
+  out.z = z * k;
   return out;
 }
 
@@ -105,12 +90,12 @@ function slerpNormalized(
  * @example slerp(IDENTITY, fromAxisAngle(vec3(0, 0, 1), Math.PI / 2), 0.5) // 45° about z
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
-  return slerpWith(createQuat(), a, b, t, true);
+  return slerpTo(createQuat(), a, b, t);
 }
 
 /** {@link slerp} written into `out` (returned); `out` may be `a` or `b`. */
 export function slerpTo(out: MutableQuat, a: Quat, b: Quat, t: number): MutableQuat {
-  return slerpWith(out, a, b, t, true);
+  return slerpSigned(out, a, b, t, a.s * b.s + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1);
 }
 
 /**
@@ -119,7 +104,7 @@ export function slerpTo(out: MutableQuat, a: Quat, b: Quat, t: number): MutableQ
  * For antipodal inputs (b = −a) no arc is distinguished and the result is ±a.
  */
 export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
-  return slerpWith(createQuat(), a, b, t, false);
+  return slerpSigned(createQuat(), a, b, t, 1);
 }
 
 /**
@@ -159,9 +144,9 @@ export function squad(qi: Quat, qi1: Quat, si: Quat, si1: Quat, h: number): Quat
 
 /** {@link squad} written into `out` (returned); the two inner slerps go to module scratch objects. */
 export function squadTo(out: MutableQuat, qi: Quat, qi1: Quat, si: Quat, si1: Quat, h: number): MutableQuat {
-  const onKeys = slerpWith(squadScratchA, qi, qi1, h, false);
-  const onControls = slerpWith(squadScratchB, si, si1, h, false);
-  return slerpWith(out, onKeys, onControls, 2 * h * (1 - h), false);
+  const onKeys = slerpSigned(squadScratchA, qi, qi1, h, 1);
+  const onControls = slerpSigned(squadScratchB, si, si1, h, 1);
+  return slerpSigned(out, onKeys, onControls, 2 * h * (1 - h), 1);
 }
 
 const squadScratchA = createQuat();

@@ -1,9 +1,10 @@
 /**
  * The hot operations of src/math next to three.js and gl-matrix, and a ratio table measured in
  * interleaved rounds: every round times each implementation once (in a rotating order), so a
- * machine that gets busier or quieter during the run affects all of them alike; the table shows
- * the median over the rounds of the time per operation and its ratio src/math ÷ three.js
- * (≤ 1 = as fast as three.js or faster).
+ * machine that gets busier or quieter during the run affects all of them alike. Each case's figure
+ * is its fastest round; the whole measurement is repeated in several runs, and the table shows the
+ * ratios src/math ÷ three.js and ÷ gl-matrix as the median and range over those runs (≤ 1 = as fast
+ * as three.js or faster).
  *
  * `quat.bench.ts` registers the same cases as vitest benchmarks and prints this table in
  * `npm run bench`; `npx tsx tests/math/quat-ratios.ts` prints the table alone.
@@ -183,24 +184,23 @@ export interface RatioRow {
   readonly op: string;
   readonly name: string;
   readonly library: Library;
-  /** Median over the rounds of the time per single operation. */
+  /** Median over the runs of the time per single operation (each run's figure is its fastest round). */
   readonly nsPerOp: number;
-  /** nsPerOp ÷ three.js's nsPerOp for the same op (≤ 1: at least as fast as three.js). */
-  readonly ratio: number;
+  /** nsPerOp ÷ three.js's for the same op, per run (≤ 1: at least as fast as three.js). */
+  readonly ratios: readonly number[];
+  /** The same ÷ gl-matrix, per run; empty where gl-matrix has no such operation. */
+  readonly glRatios: readonly number[];
 }
 
-function median(values: number[]): number {
+function median(values: readonly number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
   const mid = sorted.length >> 1;
   return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 }
 
-/**
- * Times every case in `rounds` interleaved rounds after `warmup` unrecorded ones. Each sample
- * repeats the case's run often enough to take about `sampleMs`, calibrated once per case.
- */
-export function measureRatios(rounds = 21, warmup = 3, sampleMs = 2): RatioRow[] {
-  const repeats = CASES.map((c) => {
+/** How often each case's run must repeat to take about `sampleMs` (timer cost and resolution spread thin). */
+function calibrate(sampleMs: number): number[] {
+  return CASES.map((c) => {
     let reps = 1;
     for (;;) {
       const start = performance.now();
@@ -209,38 +209,76 @@ export function measureRatios(rounds = 21, warmup = 3, sampleMs = 2): RatioRow[]
       reps *= 2;
     }
   });
-  const samples = CASES.map((): number[] => []);
+}
+
+/**
+ * One run: every case timed in `rounds` interleaved rounds (in an order rotated from round to round)
+ * after `warmup` unrecorded ones, all cases with the same inputs and the same warm-up. A case's
+ * figure is its fastest round: on a shared machine the other processes only ever add time (a
+ * preempted sample is slower, never faster), so the minimum is the estimate least moved by them,
+ * where the median drifts with the load.
+ */
+function measureRun(repeats: readonly number[], rounds: number, warmup: number): number[] {
+  const best = CASES.map(() => Infinity);
   for (let round = 0; round < warmup + rounds; round++) {
     for (let k = 0; k < CASES.length; k++) {
-      const index = (k + round) % CASES.length; // rotate the order from round to round
+      const index = (k + round) % CASES.length;
       const c = CASES[index]!;
       const reps = repeats[index]!;
       const start = performance.now();
       for (let r = 0; r < reps; r++) c.run();
-      const elapsed = performance.now() - start;
-      if (round >= warmup) samples[index]!.push((elapsed * 1e6) / (reps * N));
+      const ns = ((performance.now() - start) * 1e6) / (reps * N);
+      if (round >= warmup && ns < best[index]!) best[index] = ns;
     }
   }
-  const ns = samples.map(median);
+  return best;
+}
+
+/**
+ * Times every case in `runs` independent runs (see {@link measureRun}) and gives, per case, the
+ * median time and each run's ratio to three.js and to gl-matrix, so the table can show their spread.
+ */
+export function measureRatios(runs = 3, rounds = 40, warmup = 5, sampleMs = 1): RatioRow[] {
+  const repeats = calibrate(sampleMs);
+  const perRun = Array.from({ length: runs }, () => measureRun(repeats, rounds, warmup));
+  const reference = (op: string, library: Library) =>
+    CASES.findIndex((r) => r.op === op && r.library === library);
   return CASES.map((c, i) => {
-    const reference = CASES.findIndex((r) => r.op === c.op && r.library === 'three.js');
-    return { op: c.op, name: c.name, library: c.library, nsPerOp: ns[i]!, ratio: ns[i]! / ns[reference]! };
+    const three = reference(c.op, 'three.js');
+    const gl = reference(c.op, 'gl-matrix');
+    return {
+      op: c.op,
+      name: c.name,
+      library: c.library,
+      nsPerOp: median(perRun.map((ns) => ns[i]!)),
+      ratios: perRun.map((ns) => ns[i]! / ns[three]!),
+      glRatios: gl < 0 ? [] : perRun.map((ns) => ns[i]! / ns[gl]!),
+    };
   });
+}
+
+/** "0.87 (0.85–0.90)": the median of a ratio over the runs and its range. */
+function spread(ratios: readonly number[]): string {
+  if (ratios.length === 0) return '';
+  return `${median(ratios).toFixed(2)} (${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)})`;
 }
 
 /** The rows as a text table, with the worst src/math ÷ three.js ratio among the `…To` twins. */
 export function formatRatios(rows: readonly RatioRow[]): string {
+  const runs = rows[0]?.ratios.length ?? 0;
   const lines = [
-    'src/math, three.js and gl-matrix in interleaved rounds: median time per operation, ratio ÷ three.js (≤ 1 is the goal)',
-    `${'operation'.padEnd(15)}${'implementation'.padEnd(38)}${'ns/op'.padStart(9)}${'÷ three.js'.padStart(12)}`,
+    `src/math, three.js and gl-matrix in interleaved rounds, ${runs} runs: time per operation (median of the runs' fastest rounds),`,
+    'ratio ÷ three.js and ÷ gl-matrix as median (range) over the runs; ≤ 1 is the goal',
+    `${'operation'.padEnd(15)}${'implementation'.padEnd(38)}${'ns/op'.padStart(8)}${'÷ three.js'.padStart(20)}${'÷ gl-matrix'.padStart(20)}`,
   ];
   for (const r of rows)
     lines.push(
-      `${r.op.padEnd(15)}${r.name.padEnd(38)}${r.nsPerOp.toFixed(2).padStart(9)}${r.ratio.toFixed(2).padStart(12)}`,
+      `${r.op.padEnd(15)}${r.name.padEnd(38)}${r.nsPerOp.toFixed(2).padStart(8)}${spread(r.ratios).padStart(20)}${spread(r.glRatios).padStart(20)}`,
     );
   const twins = rows.filter((r) => r.library === 'src/math' && /To\b/.test(r.name));
-  const worst = twins.reduce((a, b) => (b.ratio > a.ratio ? b : a));
-  lines.push(`worst …To twin ÷ three.js: ${worst.ratio.toFixed(2)} (${worst.name})`);
+  const worstOf = (r: RatioRow) => Math.max(...r.ratios);
+  const worst = twins.reduce((a, b) => (worstOf(b) > worstOf(a) ? b : a));
+  lines.push(`worst …To twin ÷ three.js in any run: ${worstOf(worst).toFixed(2)} (${worst.name})`);
   return lines.join('\n');
 }
 
