@@ -44,6 +44,8 @@ class FakeWorker {
 const BUDGET = 1000;
 let workers: FakeWorker[];
 const worker = () => workers.at(-1)!;
+/** What the newest worker was given, in order. */
+const postedTo = () => worker().posted.map((p) => p.request);
 
 function client(options: Partial<LatestWinsOptions<string, string>> = {}) {
   return createLatestWinsClient<string, string>({
@@ -67,6 +69,21 @@ function recorder() {
   };
 }
 
+/**
+ * The set-up every test starts from: a client, a recorder of its answers and `ask(request)`, which
+ * sends a request whose answers the recorder keeps. `warm`: the worker was started and has loaded
+ * before the first request.
+ */
+function setUp(options: Partial<LatestWinsOptions<string, string>> = {}, warm = false) {
+  const engine = client(options);
+  const log = recorder();
+  if (warm) {
+    engine.warm();
+    worker().ready();
+  }
+  return { engine, log, ask: (request: string) => engine.request(request, log.for(request)) };
+}
+
 beforeEach(() => {
   workers = [];
   vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout', 'performance'] });
@@ -87,39 +104,32 @@ describe('the latest-wins client, newest request wins', () => {
   });
 
   it('answers one request with the worker result', () => {
-    const engine = client();
-    const log = recorder();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp();
+    ask('a');
     worker().ready();
-    expect(worker().posted.map((p) => p.request)).toEqual(['a']);
+    expect(postedTo()).toEqual(['a']);
     worker().reply();
     expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a' }]]);
   });
 
   it('keeps only the newest waiting request and drops the answer a newer one made stale', () => {
-    const engine = client();
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('a', log.for('a'));
-    engine.request('b', log.for('b'));
-    engine.request('c', log.for('c'));
+    const { log, ask } = setUp({}, true);
+    ask('a');
+    ask('b');
+    ask('c');
     // a runs; b was replaced by c before it was posted
-    expect(worker().posted.map((p) => p.request)).toEqual(['a']);
+    expect(postedTo()).toEqual(['a']);
     worker().reply();
     expect(log.answers).toEqual([]);
-    expect(worker().posted.map((p) => p.request)).toEqual(['a', 'c']);
+    expect(postedTo()).toEqual(['a', 'c']);
     worker().reply();
     expect(log.answers).toEqual([['c', { kind: 'done', result: 'worker:c' }]]);
     expect(workers).toHaveLength(1);
   });
 
   it('ignores an answer whose id is not the running request', () => {
-    const engine = client();
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp({}, true);
+    ask('a');
     worker().onmessage?.({ data: { id: 999, result: 'from elsewhere' } });
     expect(log.answers).toEqual([]);
     worker().reply();
@@ -127,34 +137,28 @@ describe('the latest-wins client, newest request wins', () => {
   });
 
   it('restarts the worker for a newer request when the running one is stale', () => {
-    const engine = client({ staleAfterMs: 50 });
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp({ staleAfterMs: 50 }, true);
+    ask('a');
     vi.advanceTimersByTime(20);
-    engine.request('b', log.for('b'));
+    ask('b');
     // a has run only 20 ms: b waits for it
     expect(workers).toHaveLength(1);
     vi.advanceTimersByTime(40);
-    engine.request('c', log.for('c'));
+    ask('c');
     // a has run 60 ms: stopped, c goes to a fresh worker once it has loaded
     expect(workers).toHaveLength(2);
     expect(workers[0]!.terminated).toBe(true);
-    expect(worker().posted.map((p) => p.request)).toEqual(['c']);
+    expect(postedTo()).toEqual(['c']);
     worker().ready();
     worker().reply();
     expect(log.answers).toEqual([['c', { kind: 'done', result: 'worker:c' }]]);
   });
 
   it('never restarts without staleAfterMs: a newer request waits', () => {
-    const engine = client();
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp({}, true);
+    ask('a');
     vi.advanceTimersByTime(BUDGET - 1);
-    engine.request('b', log.for('b'));
+    ask('b');
     expect(workers).toHaveLength(1);
     worker().reply();
     worker().reply();
@@ -164,11 +168,8 @@ describe('the latest-wins client, newest request wins', () => {
 
 describe('the latest-wins client, time budget', () => {
   it('answers too-long when the budget is exceeded and replaces the worker', () => {
-    const engine = client();
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('slow', log.for('slow'));
+    const { log, ask } = setUp({}, true);
+    ask('slow');
     vi.advanceTimersByTime(BUDGET - 1);
     expect(log.answers).toEqual([]);
     vi.advanceTimersByTime(1);
@@ -176,16 +177,15 @@ describe('the latest-wins client, time budget', () => {
     expect(workers[0]!.terminated).toBe(true);
     // a fresh worker loads at once, and answers the next request
     expect(workers).toHaveLength(2);
-    engine.request('next', log.for('next'));
+    ask('next');
     worker().ready();
     worker().reply();
     expect(log.answers.at(-1)).toEqual(['next', { kind: 'done', result: 'worker:next' }]);
   });
 
   it('counts the budget from the worker ready message, not while its script loads', () => {
-    const engine = client();
-    const log = recorder();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp();
+    ask('a');
     vi.advanceTimersByTime(5 * BUDGET);
     expect(log.answers).toEqual([]);
     worker().ready();
@@ -195,15 +195,12 @@ describe('the latest-wins client, time budget', () => {
   });
 
   it('answers the newer request, not too-long, when the stale one runs out of time', () => {
-    const engine = client();
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('a', log.for('a'));
-    engine.request('b', log.for('b'));
+    const { log, ask } = setUp({}, true);
+    ask('a');
+    ask('b');
     vi.advanceTimersByTime(BUDGET);
     expect(log.answers).toEqual([]);
-    expect(worker().posted.map((p) => p.request)).toEqual(['b']);
+    expect(postedTo()).toEqual(['b']);
     worker().ready();
     worker().reply();
     expect(log.answers).toEqual([['b', { kind: 'done', result: 'worker:b' }]]);
@@ -213,22 +210,20 @@ describe('the latest-wins client, time budget', () => {
 describe('the latest-wins client, on the page thread', () => {
   it('runs on the page when the browser has no Worker', () => {
     vi.stubGlobal('Worker', undefined);
-    const engine = client();
-    const log = recorder();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp();
+    ask('a');
     expect(log.answers).toEqual([['a', { kind: 'done', result: 'thread:a' }]]);
     expect(workers).toHaveLength(0);
   });
 
   it('runs on the page when the worker cannot be constructed', () => {
-    const engine = client({
+    const { log, ask } = setUp({
       startWorker: () => {
         throw new Error('blocked by the page policy');
       },
     });
-    const log = recorder();
-    engine.request('a', log.for('a'));
-    engine.request('b', log.for('b'));
+    ask('a');
+    ask('b');
     expect(log.answers.map(([, answer]) => answer)).toEqual([
       { kind: 'done', result: 'thread:a' },
       { kind: 'done', result: 'thread:b' },
@@ -236,24 +231,20 @@ describe('the latest-wins client, on the page thread', () => {
   });
 
   it('takes over the running request when the worker script fails, and stays on the page', () => {
-    const engine = client();
-    const log = recorder();
-    engine.request('a', log.for('a'));
+    const { log, ask } = setUp();
+    ask('a');
     worker().fail();
     expect(log.answers).toEqual([['a', { kind: 'done', result: 'thread:a' }]]);
     expect(workers[0]!.terminated).toBe(true);
-    engine.request('b', log.for('b'));
+    ask('b');
     expect(log.answers.at(-1)).toEqual(['b', { kind: 'done', result: 'thread:b' }]);
     expect(workers).toHaveLength(1);
   });
 
   it('runs only the newest request on the page when a newer one waited', () => {
-    const engine = client();
-    const log = recorder();
-    engine.warm();
-    worker().ready();
-    engine.request('a', log.for('a'));
-    engine.request('b', log.for('b'));
+    const { log, ask } = setUp({}, true);
+    ask('a');
+    ask('b');
     worker().fail();
     expect(log.answers).toEqual([['b', { kind: 'done', result: 'thread:b' }]]);
   });
@@ -261,14 +252,13 @@ describe('the latest-wins client, on the page thread', () => {
 
 describe('the latest-wins client, disposed', () => {
   it('stops the worker and answers nothing more', () => {
-    const engine = client();
-    const log = recorder();
-    engine.request('a', log.for('a'));
+    const { engine, log, ask } = setUp();
+    ask('a');
     worker().ready();
     engine.dispose();
     expect(worker().terminated).toBe(true);
     worker().reply();
-    engine.request('b', log.for('b'));
+    ask('b');
     vi.advanceTimersByTime(10 * BUDGET);
     expect(log.answers).toEqual([]);
     expect(workers).toHaveLength(1);
