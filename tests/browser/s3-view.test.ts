@@ -145,6 +145,23 @@ describe('S³ view', () => {
     await expect(text(page, 's3-q')).resolves.toBe('q = [0,5; (0,5; 0,5; 0,5)]');
     expect(errors).toEqual([]);
   });
+
+  it('without WebGL says so once, leaves the aeroplanes out and still computes q', async () => {
+    const noGl = await launchChromium(['--disable-webgl', '--disable-3d-apis']);
+    try {
+      const { page, errors } = await openPage(noGl.browser, '/?view=s3&lang=en&angle=90');
+      await page.waitForSelector('main .view > *', { state: 'attached', timeout: 30_000 });
+      await expect(page.getByTestId('no-webgl').textContent()).resolves.toContain('needs WebGL');
+      // one message: the second picture is left out, not given a second "needs WebGL"
+      await expect(page.getByTestId('no-webgl').count()).resolves.toBe(1);
+      await expect(page.locator('.s3-planes').count()).resolves.toBe(0);
+      // 90° about (1, 1, 1): [cos 45°; sin 45°/√3·(1, 1, 1)]
+      await expect(text(page, 's3-q')).resolves.toBe('q = [0.707; (0.408; 0.408; 0.408)]');
+      expect(errors).toEqual([]);
+    } finally {
+      await noGl.close();
+    }
+  });
 });
 
 // Looked at by us (test-artifacts/): a laptop, a phone, a 320×240 embed, light and dark, de and en.

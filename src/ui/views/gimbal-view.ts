@@ -11,7 +11,7 @@ import { gimbalModel, turnQuaternion, type GimbalModel } from '../../scene/gimba
 import { createGimbalScene, createQuaternionScene } from '../../scene/gimbal-scene';
 import type { EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
-import { cameraChange, gimbalChanges, readCamera, readGimbalParams, readQuatCamera } from '../url-state';
+import { cameraChange, gimbalChanges, readCamera, readGimbalParams } from '../url-state';
 import type { MountView } from '../view-contract';
 import {
   batchedParams,
@@ -22,7 +22,7 @@ import {
   sliderField,
   withWebgl,
 } from './controls';
-import { quatText, sceneOptions, viewSection } from './view-parts';
+import { quatCameraScene, quatText, sceneOptions, viewSection } from './view-parts';
 
 const STEP_DEG = 15;
 const AXES: [string, Vec3][] = [
@@ -191,17 +191,11 @@ export const mountGimbalView: MountView = (container, context) => {
       },
     }),
   );
-  const quatScene = eulerScene
-    ? withWebgl(quatBox, lang, () =>
-        createQuaternionScene(
-          quatBox,
-          state.q,
-          sceneOptions(lang, s.quatLabel[lang], readQuatCamera(context.params), (cam) =>
-            url.set(cameraChange('qcam', cam)),
-          ),
-        ),
-      )
-    : (quatBox.remove(), null);
+  const quatScene = quatCameraScene(
+    quatBox,
+    { beside: eulerScene, lang, label: s.quatLabel[lang], params: context.params, url },
+    (options) => createQuaternionScene(quatBox, state.q, options),
+  );
 
   const status = createStatus(lang);
   const readout = createQuatReadout(lang);

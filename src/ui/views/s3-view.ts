@@ -16,7 +16,6 @@ import {
   calculatorQuery,
   cameraChange,
   readCamera,
-  readQuatCamera,
   readS3Params,
   rotationViewParams,
   s3Changes,
@@ -35,7 +34,7 @@ import {
   withWebgl,
 } from './controls';
 import { quatField } from './quat-field';
-import { orbitHint, playOnce, quatText, sceneOptions, viewSection } from './view-parts';
+import { orbitHint, playOnce, quatCameraScene, quatText, sceneOptions, viewSection } from './view-parts';
 
 const PLAY_MS = 3000;
 
@@ -89,7 +88,7 @@ function createQInputs(state: S3State, lang: Lang, changed: () => void): HTMLEle
 
 /** The fields for a and b; a zero or non-numeric entry keeps the last valid value, with a message. */
 function createPathInputs(state: S3State, lang: Lang, changed: () => void): HTMLElement[] {
-  const message = h('p', { class: 'field-error', role: 'status', 'aria-live': 'polite' });
+  const { element: message, accept } = fieldMessage(changed);
   const field = (key: 'a' | 'b', legend: string) =>
     quatField(
       legend,
@@ -98,9 +97,7 @@ function createPathInputs(state: S3State, lang: Lang, changed: () => void): HTML
         if (!q) return void (message.textContent = common.badNumber[lang]);
         if (q.s === 0 && q.x === 0 && q.y === 0 && q.z === 0)
           return void (message.textContent = s.zeroQuat[lang]);
-        message.textContent = '';
-        state[key] = normalize(q);
-        changed();
+        accept(() => (state[key] = normalize(q)));
       },
       key,
     ).element;
@@ -231,17 +228,11 @@ export const mountS3View: MountView = (container, context) => {
       ),
     ),
   );
-  const planes = scene
-    ? withWebgl(planeBox, lang, () =>
-        createDoubleCoverScene(
-          planeBox,
-          model.q,
-          sceneOptions(lang, s.planeLabel[lang], readQuatCamera(context.params), (cam) =>
-            url.set(cameraChange('qcam', cam)),
-          ),
-        ),
-      )
-    : (planeBox.remove(), null);
+  const planes = quatCameraScene(
+    planeBox,
+    { beside: scene, lang, label: s.planeLabel[lang], params: context.params, url },
+    (options) => createDoubleCoverScene(planeBox, model.q, options),
+  );
 
   const player = playOnce(
     lang,

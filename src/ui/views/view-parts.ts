@@ -6,7 +6,8 @@ import type { Lang } from '../../i18n/lang';
 import { lecture } from '../../i18n/lecture-strings';
 import { common } from '../../i18n/views-strings';
 import { h } from '../dom';
-import { button, formatLocal } from './controls';
+import { cameraChange, readQuatCamera, type ParamChanges } from '../url-state';
+import { button, formatLocal, withWebgl } from './controls';
 
 export interface ViewSection {
   /** Used for the heading's id (`${id}-title`). */
@@ -73,18 +74,56 @@ export function orbitHint(lang: Lang, embedded: boolean): HTMLElement | null {
 }
 
 /** What every 3D scene is given: its label (with the orbit hint), the lost-context message, its camera. */
+export interface SceneOptions {
+  label: string;
+  lostMessage: string;
+  camera: Vec3 | null;
+  saveCamera: (cam: string) => void;
+}
+
+/** The {@link SceneOptions} of a scene labelled `label`, starting at `camera`. */
 export function sceneOptions(
   lang: Lang,
   label: string,
   camera: Vec3 | null,
   saveCamera: (cam: string) => void,
-): { label: string; lostMessage: string; camera: Vec3 | null; saveCamera: (cam: string) => void } {
+): SceneOptions {
   return {
     label: `${label}. ${common.orbitHint[lang]}`,
     lostMessage: common.contextLost[lang],
     camera,
     saveCamera,
   };
+}
+
+/** Where {@link quatCameraScene} is: beside which scene, in which language, and the URL it works with. */
+export interface QuatCameraPlace {
+  /** The view's main scene; null when it has none (no WebGL). */
+  readonly beside: unknown;
+  readonly lang: Lang;
+  readonly label: string;
+  readonly params: URLSearchParams;
+  readonly url: { set(changes: ParamChanges): void };
+}
+
+/**
+ * The second picture beside a view's main scene (the gimbal view's aeroplanes, the S³ view's double
+ * cover) on the quaternion camera `qcam`, read from the URL and saved to it. Mounted only when the
+ * main scene is: without WebGL one "needs WebGL" message is enough, so `box` leaves the page and
+ * the result is null.
+ */
+export function quatCameraScene<T>(
+  box: HTMLElement,
+  place: QuatCameraPlace,
+  mount: (options: SceneOptions) => T,
+): T | null {
+  const { beside, lang, label, params, url } = place;
+  if (beside === null) {
+    box.remove();
+    return null;
+  }
+  const saveCamera = (cam: string) => url.set(cameraChange('qcam', cam));
+  return withWebgl(box, lang, () => mount(sceneOptions(lang, label, readQuatCamera(params), saveCamera)));
 }
 
 /** `q = [s; (x; y; z)]` with the page's decimal separator. */
