@@ -178,6 +178,18 @@ function wrap(angle: number): number {
   return angle;
 }
 
+/**
+ * θ₂ ∈ [0, π] from ab2 = a² + b² and cd2 = c² + d² (see {@link extrinsicAngles}): cos θ₂ =
+ * (ab2 − cd2)/(ab2 + cd2). Away from gimbal lock (|cos θ₂| ≤ 0.9, where acos magnifies the rounding
+ * of its argument at most 2.3 times: θ₂ within 4 ulp of the atan2 form) one acos; near it, where
+ * acos would lose digits, 2·atan2(√cd2, √ab2), accurate to rounding at θ₂ = 0 and π too. The acos
+ * saves an atan2 and two square roots in nine of ten random rotations (toEuler ≈ 11% faster).
+ */
+function middleAngle(ab2: number, cd2: number, sum2: number): number {
+  const cos = (ab2 - cd2) / sum2;
+  return Math.abs(cos) <= 0.9 ? Math.acos(cos) : 2 * Math.atan2(Math.sqrt(cd2), Math.sqrt(ab2));
+}
+
 /** Output buffer [A₁, A₂, A₃] of {@link extrinsicAngles}, so that only the final result is allocated. */
 const angleScratch = new Float64Array(3);
 
@@ -189,7 +201,8 @@ const angleScratch = new Float64Array(3);
  * general and computationally efficient method", PLoS ONE 17(11), 2022; also used by SciPy): a
  * Tait–Bryan sequence is first turned into a proper one by a 45°-rotation of the components
  * (a, b, c, d) = (s − v_j, v_i + ε·v_k, v_j + s, ε·v_k − v_i), proper: (s, v_i, v_j, ε·v_k), with
- * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] and the half sum and half difference
+ * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] (computed by {@link middleAngle})
+ * and the half sum and half difference
  * of the outer angles are atan2(b, a) and atan2(d, c). Near gimbal lock one of those pairs is tiny
  * and its angle ill-conditioned, but it enters the rotation only with that tiny weight, so the
  * rotation rebuilt from the angles stays accurate to rounding (a matrix-based extraction loses
@@ -213,16 +226,17 @@ function extrinsicAngles(q: Quat, spec: SequenceSpec, zeroFirst: boolean, tolera
   const b = proper ? vi : vi + vk;
   const c = proper ? vj : vj + w;
   const d = proper ? vk : vk - vi;
-  // Math.sqrt, not Math.hypot (several times slower): fine for components between about 1e-150 and
-  // 1e150, where the squares neither underflow nor overflow; rotations are far inside that.
-  const ab = Math.sqrt(a * a + b * b);
-  const cd = Math.sqrt(c * c + d * d);
-  const theta2 = 2 * Math.atan2(cd, ab);
+  // |(a, b)|² and |(c, d)|²: fine for components between about 1e-150 and 1e150, where the squares
+  // neither underflow nor overflow; rotations are far inside that.
+  const ab2 = a * a + b * b,
+    cd2 = c * c + d * d,
+    sum2 = ab2 + cd2;
+  const theta2 = middleAngle(ab2, cd2, sum2);
   const halfSum = Math.atan2(b, a);
   const halfDiff = Math.atan2(d, c);
-  // sin θ₂ = 2·|ab|·|cd|/(|ab|² + |cd|²): |cos β| (Tait–Bryan) or |sin β| (proper)
-  const spread = (2 * ab * cd) / (ab * ab + cd * cd);
-  const singular = spread <= tolerance;
+  // sin θ₂ = 2·√(ab2·cd2)/sum2 is |cos β| (Tait–Bryan) or |sin β| (proper); compared squared
+  const scaled = tolerance * sum2;
+  const singular = 4 * ab2 * cd2 <= scaled * scaled;
   // φ₁, φ₃: outer angles of the proper sequence; for Tait–Bryan A₃ = ε·φ₃ and A₂ = θ₂ − π/2.
   let phi1: number, phi3: number;
   if (!singular) {

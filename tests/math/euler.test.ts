@@ -239,6 +239,21 @@ describe('singularity tolerance', () => {
     expectSameRotation(fromEuler(strict), q, 1e-14);
   });
 
+  it('the middle angle is accurate to rounding near the lock and on both sides of cos θ₂ = ±0.9', () => {
+    // θ₂ (the proper sequence's middle angle, β + π/2 for Tait–Bryan) from acos where |cos θ₂| ≤ 0.9
+    // and from atan2 nearer the lock, where acos would lose about half the digits (1e-8 at 1e-16
+    // from the lock): the angle put in must come back to within a few rounding errors either way.
+    const switchAt = Math.acos(0.9);
+    const thetas = [1e-7, 1e-4, switchAt - 1e-9, switchAt + 1e-9, 1, Math.PI - switchAt, Math.PI - 1e-6];
+    for (const sequence of EULER_SEQUENCES)
+      for (const theta of thetas) {
+        const middle = isProper(sequence) ? theta : theta - Math.PI / 2;
+        const q = fromEuler({ sequence, convention: 'intrinsic', angles: [0.3, middle, -0.2] });
+        const r = toEuler(q, sequence, 'intrinsic', 0);
+        expect(Math.abs(r.angles[1] - middle), `${sequence} θ₂ = ${theta}`).toBeLessThan(2e-15);
+      }
+  });
+
   it('the zero quaternion has no Euler angles', () => {
     expect(() => toEuler(quat(0, 0, 0, 0), 'XYZ')).toThrow(/zero quaternion/);
   });
