@@ -9,6 +9,9 @@
  */
 import { lengthVec3, quat, vec3 } from '../math';
 import type { Quat, Vec3 } from '../math';
+import { formatNumber, formatVec3 } from './url-numbers';
+
+export { formatNumber, formatVec3 } from './url-numbers';
 
 /** The paper's §3.3 example: P(0, 2, 6) turned 60° clockwise about z, i.e. +60° about (0, 0, −1). */
 export const DEFAULT_ROTATION = { axis: vec3(0, 0, -1), angleDeg: 60, point: vec3(0, 2, 6) } as const;
@@ -83,17 +86,6 @@ export function usableAxis(v: Vec3): Vec3 | null {
 export function parseAxis(raw: string | null): Vec3 | null {
   const v = parseVec3(raw, Number.MAX_VALUE);
   return v && usableAxis(v);
-}
-
-/** A number for the URL: at most `digits` decimals, no trailing zeros, no exponent, no "-0". */
-export function formatNumber(value: number, digits = 4): string {
-  const rounded = Number(value.toFixed(digits));
-  return String(Object.is(rounded, -0) ? 0 : rounded);
-}
-
-/** `x,y,z` for the URL. */
-export function formatVec3(v: Vec3, digits = 4): string {
-  return `${formatNumber(v.x, digits)},${formatNumber(v.y, digits)},${formatNumber(v.z, digits)}`;
 }
 
 /** The paper's Euler angles in degrees. */

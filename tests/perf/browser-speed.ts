@@ -194,7 +194,8 @@ async function main(): Promise<void> {
       await page.goto(url);
       firstDerivation.push(await firstDerivationTime(page));
       if (run === 0) {
-        // The scripts the page had requested by the time the derivation was painted.
+        // The scripts the page had requested by the time the derivation was painted (Chromium lists
+        // a dedicated worker's fetches here too, so an engine worker's scripts would count as well).
         const before = await page.evaluate<string[]>(`performance.getEntriesByType('resource')
           .filter((entry) => entry.startTime < window.__shown && entry.name.endsWith('.js'))
           .map((entry) => new URL(entry.name).pathname)`);

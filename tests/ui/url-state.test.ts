@@ -4,27 +4,29 @@ import { DEFAULT_KEYS } from '../../src/scene/view-params';
 import {
   DEFAULT_STATE,
   calculatorQuery,
+  readEmbedOrigins,
+  readState,
+  rotationViewParams,
+  stateChanges,
+  writeState,
+  type AppState,
+} from '../../src/ui/url-state';
+import {
   cameraChange,
   gimbalChanges,
   hamiltonChanges,
   interpolationChanges,
   readCamera,
-  readEmbedOrigins,
   readGimbalParams,
   readHamiltonParams,
   readInterpolationParams,
   readQuatCamera,
   readRotationParams,
-  readState,
   rejectedParams,
   rotationChanges,
-  rotationViewParams,
   readS3Params,
   s3Changes,
-  stateChanges,
-  writeState,
-  type AppState,
-} from '../../src/ui/url-state';
+} from '../../src/ui/url-state-views';
 
 describe('readState', () => {
   it('gives the defaults for an empty query', () => {

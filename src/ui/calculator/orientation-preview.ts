@@ -1,8 +1,8 @@
 // Beside the result: a rotation on a small aeroplane, with its numbers. For a rotation q·p·q* that
 // is q (the result is the turned point, no rotation); for any other quaternion result the result
 // read as a rotation (q/‖q‖). three.js is loaded only after the first derivation is on screen.
-import type { Quat } from '../../math';
-import { exactEquals, normalize, quat } from '../../math';
+import type { Quat } from '../../math/quat';
+import { exactEquals, normalize, quat } from '../../math/quat';
 import { calc } from '../../i18n/calc-strings';
 import { preview } from '../../i18n/phone-strings';
 import type { Lang } from '../../i18n/lang';

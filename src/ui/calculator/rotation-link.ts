@@ -1,6 +1,7 @@
 // From a calculated rotation q·p·q* to the 3D rotation view: axis, angle and point as numbers.
 import { toNumber } from '../../algebra';
-import { toAxisAngle, vec3, type Vec3 } from '../../math';
+import { toAxisAngle } from '../../math/polar';
+import { vec3, type Vec3 } from '../../math/vec3';
 import type { Lang } from '../../i18n/lang';
 import type { Calculation } from '../../symbolic';
 import type { Value } from '../../symbolic';

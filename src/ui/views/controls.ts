@@ -7,7 +7,8 @@ import { WebglUnavailableError, webgl2Available } from '../../scene/renderer-hos
 import { vec3, type Vec3 } from '../../math';
 import { usableAxis } from '../../scene/view-params';
 import { h } from '../dom';
-import { rejectedParams, type ParamChanges, type ViewName } from '../url-state';
+import type { ParamChanges, ViewName } from '../url-state';
+import { rejectedParams } from '../url-state-views';
 import { addScenePngExport } from './scene-export';
 
 let uid = 0;
@@ -213,7 +214,7 @@ export function withWebgl<T>(box: HTMLElement, lang: Lang, mount: () => T): T | 
 
 /**
  * The note under a view's controls naming the URL parameters it could not use as given (`view`'s
- * own, see url-state.ts), or null when all were fine.
+ * own, see url-state-views.ts), or null when all were fine.
  */
 export function rejectedParamsNote(view: ViewName, params: URLSearchParams, lang: Lang): HTMLElement | null {
   const names = rejectedParams(view, params);

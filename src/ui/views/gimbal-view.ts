@@ -1,6 +1,6 @@
 // The gimbal-lock view (paper §4): three nested rings driven by the paper's Euler angles
 // M = Rx(γ)·Ry(β)·Rz(α), and beside it the same aeroplane turned by a quaternion. URL parameters
-// (see src/ui/url-state.ts): `alpha`, `beta`, `gamma` (degrees), `cam` (Euler scene camera), `qcam`
+// (see src/ui/url-state-views.ts): `alpha`, `beta`, `gamma` (degrees), `cam` (Euler scene camera), `qcam`
 // (quaternion scene camera).
 import './views.css';
 import { degToRad, fromPaperEuler, radToDeg, toPaperEuler, vec3, type Quat, type Vec3 } from '../../math';
@@ -11,7 +11,13 @@ import { gimbalModel, turnQuaternion, type GimbalModel } from '../../scene/gimba
 import { createGimbalScene, createQuaternionScene } from '../../scene/gimbal-scene';
 import type { EulerDegrees } from '../../scene/view-params';
 import { h } from '../dom';
-import { cameraChange, gimbalChanges, readCamera, readGimbalParams, readQuatCamera } from '../url-state';
+import {
+  cameraChange,
+  gimbalChanges,
+  readCamera,
+  readGimbalParams,
+  readQuatCamera,
+} from '../url-state-views';
 import type { MountView } from '../view-contract';
 import {
   batchedParams,

@@ -12,7 +12,7 @@ import {
   type SignedUnit,
 } from '../../scene/hamilton-model';
 import { h } from '../dom';
-import { hamiltonChanges, readHamiltonParams, type HamiltonSettings } from '../url-state';
+import { hamiltonChanges, readHamiltonParams, type HamiltonSettings } from '../url-state-views';
 import type { MountView } from '../view-contract';
 import { button, nextId, rejectedParamsNote } from './controls';
 import { viewSection } from './view-parts';

@@ -1,5 +1,5 @@
 // The interpolation view (paper §5.1): Euler-angle lerp, nlerp, slerp and squad through the same
-// keyframes, animated together. URL parameters (see src/ui/url-state.ts): `keys=a,b,g;…` (the
+// keyframes, animated together. URL parameters (see src/ui/url-state-views.ts): `keys=a,b,g;…` (the
 // paper's Euler angles in degrees), `t`, `play=0|1`, `dur` (seconds per run), `cam`.
 // A keyframe can be posed: its row's "Pose" toggle shows it (t at that key, the animation paused)
 // and turns the four aeroplanes into arcballs; dragging one turns the keyframe, and its fields, the
@@ -18,7 +18,7 @@ import { poseFollower } from '../../scene/interpolation-pose';
 import type { EulerDegrees } from '../../scene/view-params';
 import { METHOD_COLORS, createInterpolationScene } from '../../scene/interpolation-scene';
 import { h } from '../dom';
-import { cameraChange, interpolationChanges, readCamera, readInterpolationParams } from '../url-state';
+import { cameraChange, interpolationChanges, readCamera, readInterpolationParams } from '../url-state-views';
 import type { MountView } from '../view-contract';
 import {
   batchedParams,

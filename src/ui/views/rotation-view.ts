@@ -1,5 +1,5 @@
 // The rotation view: p turned about n̂ by θ, p′ = q·p·q*, with its own controls. Its state lives in
-// the URL (`axis`, `angle`, `point`, `cam`, `play`; see src/ui/url-state.ts), which is how the
+// the URL (`axis`, `angle`, `point`, `cam`, `play`; see src/ui/url-state-views.ts), which is how the
 // calculator drives it: it links to `?view=rotation&…` (rotationViewQuery).
 import './views.css';
 import { lengthVec3, vec3, type Vec3 } from '../../math';
@@ -12,7 +12,8 @@ import type { RotationDragCallbacks } from '../../scene/rotation-drag';
 import { createRotationScene } from '../../scene/rotation-scene';
 import { formatNumber, withinLimit } from '../../scene/view-params';
 import { h } from '../dom';
-import { calculatorQuery, cameraChange, readCamera, readRotationParams, rotationChanges } from '../url-state';
+import { calculatorQuery } from '../url-state';
+import { cameraChange, readCamera, readRotationParams, rotationChanges } from '../url-state-views';
 import type { MountView } from '../view-contract';
 import {
   axisField,

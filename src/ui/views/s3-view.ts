@@ -1,6 +1,6 @@
 // The S³ view (`?view=s3`): the unit quaternions by stereographic projection from −1, the turn q
 // and −q (one rotation, two points), and the slerp/nlerp path from a to b. URL parameters (see
-// src/ui/url-state.ts): `axis`, `angle` (q, as in the rotation view), `a`, `b` (w,x,y,z), `cam`
+// src/ui/url-state-views.ts): `axis`, `angle` (q, as in the rotation view), `a`, `b` (w,x,y,z), `cam`
 // (the S³ picture), `qcam` (the aeroplanes).
 import './views.css';
 import './s3.css';
@@ -12,16 +12,15 @@ import { POINT_RADIUS, s3Model, stereographic, type DrawnPoint, type S3Model } f
 import { S3_COLORS, createDoubleCoverScene, createS3Scene } from '../../scene/s3-scene';
 import { DEFAULT_ROTATION, formatKeys, formatNumber } from '../../scene/view-params';
 import { h } from '../dom';
+import { calculatorQuery, rotationViewParams } from '../url-state';
 import {
-  calculatorQuery,
   cameraChange,
   readCamera,
   readQuatCamera,
   readS3Params,
-  rotationViewParams,
   s3Changes,
   type S3Settings,
-} from '../url-state';
+} from '../url-state-views';
 import type { MountView } from '../view-contract';
 import {
   axisField,
