@@ -6,7 +6,6 @@ import { shell, viewTitles } from '../../i18n/shell-strings';
 import { h } from '../dom';
 import '../embed.css';
 import '../responsive.css';
-import { attachEmbedFit } from '../embed-fit';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import {
   applyChanges,
@@ -70,7 +69,9 @@ export function startApp(root: HTMLElement): void {
     const main = h('main', { id: 'main', tabindex: '-1' }, loading, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
     if (state.embed && !fitting) {
-      attachEmbedFit(root); // lives as long as the page: an embed stays an embed
+      // Lives as long as the page (an embed stays an embed); loaded only by embeds, and sooner
+      // than the view's chunk, so it is there when the view first lays out its lines.
+      void import('../embed-fit').then(({ attachEmbedFit }) => attachEmbedFit(root));
       fitting = true;
     }
 

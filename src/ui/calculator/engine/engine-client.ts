@@ -2,10 +2,13 @@
 // wins; a calculation that has run for long when the student types on is stopped (the worker is
 // restarted), so that the newest input is always answered soon. Without workers the engine runs on
 // the page's thread, as before. The queue, budget and fallback are latest-wins-worker.ts's.
+//
+// The worker's client is loaded with the first request or warm-up, not with the page: the first
+// derivation is calculated on the page's thread (calculator-view.ts), so its paint need not wait
+// for these scripts.
 import { calculate, type Calculation } from '../../../symbolic';
 import type { EngineJob } from '../../engine/engine-worker';
-import { createEngineWorker } from '../../engine/engine-worker-factory';
-import { createLatestWinsClient } from '../../engine/latest-wins-worker';
+import type { LatestWinsAnswer, LatestWinsClient } from '../../engine/latest-wins-worker';
 
 /** What a request ends in: the calculation, or `too-long` when the engine ran out of time. */
 export type EngineAnswer =
@@ -27,21 +30,49 @@ export interface EngineClient {
 }
 
 type CalculateJob = Extract<EngineJob, { kind: 'calculate' }>;
+type Client = LatestWinsClient<CalculateJob, Calculation>;
 
-export function createEngineClient(options: EngineOptions): EngineClient {
-  const client = createLatestWinsClient<CalculateJob, Calculation>({
+const answerOf = (result: LatestWinsAnswer<Calculation>): EngineAnswer =>
+  result.kind === 'done' ? { kind: 'done', calculation: result.result } : result;
+
+async function loadClient(options: EngineOptions): Promise<Client> {
+  const [{ createLatestWinsClient }, { createEngineWorker }] = await Promise.all([
+    import('../../engine/latest-wins-worker'),
+    import('../../engine/engine-worker-factory'),
+  ]);
+  return createLatestWinsClient<CalculateJob, Calculation>({
     startWorker: createEngineWorker,
     runOnThread: (job) => calculate(job.text),
     budgetMs: options.budgetMs,
     staleAfterMs: options.staleAfterMs,
   });
+}
+
+/** The client on the page's thread alone, for when the worker's client cannot load. */
+const onThread: Client = {
+  request: (job, answer) => answer({ kind: 'done', result: calculate(job.text) }),
+  warm() {},
+  dispose() {},
+};
+
+export function createEngineClient(options: EngineOptions): EngineClient {
+  let client: Promise<Client> | null = null;
+  let disposed = false;
+  /** The newest request made while the client loads: the only one it is then given. */
+  let newest = 0;
+  const ready = () => (client ??= loadClient(options).catch(() => onThread));
   return {
     request(text, answer) {
-      client.request({ kind: 'calculate', text }, (result) =>
-        answer(result.kind === 'done' ? { kind: 'done', calculation: result.result } : result),
-      );
+      const mine = ++newest;
+      void ready().then((loaded) => {
+        if (disposed || mine !== newest) return; // a newer request came while the client loaded
+        loaded.request({ kind: 'calculate', text }, (result) => answer(answerOf(result)));
+      });
     },
-    warm: () => client.warm(),
-    dispose: () => client.dispose(),
+    warm: () => void ready().then((loaded) => !disposed && loaded.warm()),
+    dispose() {
+      disposed = true;
+      void client?.then((loaded) => loaded.dispose());
+    },
   };
 }
