@@ -6,7 +6,8 @@ import type { Lang } from '../../i18n/lang';
 import { lecture } from '../../i18n/lecture-strings';
 import { common } from '../../i18n/views-strings';
 import { h } from '../dom';
-import { cameraChange, readQuatCamera, type ParamChanges } from '../url-state';
+import type { ParamChanges } from '../url-state';
+import { cameraChange, readQuatCamera } from '../url-state-views';
 import { button, formatLocal, withWebgl } from './controls';
 
 export interface ViewSection {
