@@ -9,6 +9,8 @@ import type { Plugin } from 'vite';
 interface Edit {
   readonly find: string;
   readonly replace: string;
+  /** How often `find` occurs (1 unless told). */
+  readonly count?: number;
 }
 
 /** The message of every stub that is reached after all: names the feature and this file. */
@@ -41,6 +43,9 @@ function trimmedShadowMap( type ) {
 function trimmedEnvironments() {
 	return { get( texture ) { if ( texture === null || texture === undefined ) return null; throw ${TRIMMED('an environment or background texture')}; }, dispose() {} };
 }
+function trimmedShader( id ) {
+	throw ${TRIMMED("the shader ' + id + '")};
+}
 function trimmedMorphtargets() {
 	return { update() { throw ${TRIMMED('morph targets')}; } };
 }
@@ -60,6 +65,12 @@ const MODULE_EDITS: readonly Edit[] = [
     replace: 'shadowMap = trimmedShadowMap( PCFShadowMap );',
   },
   { find: 'const xr = new WebXRManager( _this, _gl );', replace: 'const xr = trimmedXR();' },
+  // WebGLPrograms looks a material's shader up by its type (getParameters, getUniforms).
+  {
+    find: 'const shader = ShaderLib[ shaderID ];',
+    replace: 'const shader = ShaderLib[ shaderID ] || trimmedShader( shaderID );',
+    count: 2,
+  },
   // The stubs go before the renderer's class, where EventDispatcher and PCFShadowMap are imported.
   // (On one line: the edits add no lines, so three's own source map still holds line by line.)
   {
@@ -89,14 +100,14 @@ function countOf(code: string, find: string): number {
   return code.split(find).length - 1;
 }
 
-function applyEdit(code: string, { find, replace }: Edit, file: string): string {
-  const count = countOf(code, find);
-  if (count !== 1) {
+function applyEdit(code: string, { find, replace, count = 1 }: Edit, file: string): string {
+  const found = countOf(code, find);
+  if (found !== count) {
     throw new Error(
-      `vite-three-trim: expected one \`${find.trim()}\` in ${file}, found ${count}; three.js changed`,
+      `vite-three-trim: expected ${count}× \`${find.trim()}\` in ${file}, found ${found}; three.js changed`,
     );
   }
-  return code.replace(find, () => replace);
+  return code.split(find).join(replace);
 }
 
 /**
@@ -141,10 +152,94 @@ function wrapClass(code: string, name: string): string {
   return code.slice(0, start) + wrapped + code.slice(start + region.length);
 }
 
+/**
+ * The ShaderLib entries that the scenes' materials compile (MeshBasicMaterial: basic,
+ * MeshStandardMaterial: physical, whose uniforms start from standard's; SpriteMaterial: sprite).
+ * The others (lambert, phong, toon, matcap, normal, points, dashed, depth, distance, shadow, and
+ * the background, cube and equirect shaders of texture backgrounds and environment maps) go, and
+ * with them every GLSL chunk that no kept shader includes.
+ */
+export const KEPT_SHADERS = ['basic', 'standard', 'sprite'] as const;
+
+/** The text of an object literal `const Name = {` … `\n};` (three's formatting), with its bounds. */
+function objectLiteral(code: string, name: string): { start: number; end: number; body: string } {
+  const head = `\nconst ${name} = {\n`;
+  if (countOf(code, head) !== 1)
+    throw new Error(`vite-three-trim: expected one \`const ${name} = {\` in three.module.js`);
+  const start = code.indexOf(head) + head.length;
+  const end = code.indexOf('\n};\n', start);
+  return { start, end, body: code.slice(start, end) };
+}
+
+/** One entry of ShaderLib: `\tname: {` … `\t}` at one tab, with its comma. */
+const ENTRY = /^\t(\w+): \{\n[\s\S]*?^\t\},?$/gm;
+
+/** ShaderLib without the entries a kept material never compiles. */
+function trimShaderLib(code: string): string {
+  const { start, end, body } = objectLiteral(code, 'ShaderLib');
+  // Entries are `\tname: {` … `\t}` at one tab, separated by `,` and blank lines.
+  const entries = [...body.matchAll(ENTRY)];
+  const names = entries.map((m) => m[1]!);
+  for (const kept of KEPT_SHADERS) {
+    if (!names.includes(kept))
+      throw new Error(`vite-three-trim: ShaderLib has no ${kept} entry; three.js changed`);
+  }
+  if (names.length < 10 || body.replace(ENTRY, '').trim() !== '') {
+    throw new Error('vite-three-trim: ShaderLib is not a list of `name: { … }` entries; three.js changed');
+  }
+  // A dropped entry leaves its line breaks, so that three's source map still holds line by line.
+  const trimmed = body.replace(ENTRY, (entry: string, name: string) =>
+    (KEPT_SHADERS as readonly string[]).includes(name) ? entry : '\n'.repeat(countOf(entry, '\n')),
+  );
+  return code.slice(0, start) + trimmed + code.slice(end);
+}
+
+/** The GLSL of every `const|var name = "…";` in three's build, by variable name. */
+function glslStrings(code: string): Map<string, string> {
+  const strings = new Map<string, string>();
+  for (const [, name, literal] of code.matchAll(/^(?:const|var) ([\w$]+) = ("(?:[^"\\\n]|\\.)*");$/gm)) {
+    strings.set(name!, JSON.parse(literal!) as string);
+  }
+  return strings;
+}
+
+/**
+ * ShaderChunk without the chunks nothing reaches: reached are the chunks the code outside the
+ * ShaderChunk table names (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries,
+ * WebGLProgram's prefix), and every chunk a reached chunk `#include`s, as WebGLProgram resolves them.
+ */
+function trimShaderChunk(code: string): string {
+  const { start, end, body } = objectLiteral(code, 'ShaderChunk');
+  const chunkVariable = new Map<string, string>();
+  for (const line of body.split('\n').filter((l) => l.trim() !== '')) {
+    const entry = /^\t(\w+): ([\w$]+),?$/.exec(line);
+    if (!entry) throw new Error(`vite-three-trim: unexpected ShaderChunk line \`${line}\`; three.js changed`);
+    chunkVariable.set(entry[1]!, entry[2]!);
+  }
+  const glsl = glslStrings(code);
+  const outside = code.slice(0, start) + code.slice(end);
+  const pending = [...outside.matchAll(/ShaderChunk(?:\.(\w+)|\[ '(\w+)' \])/g)].map((m) => (m[1] ?? m[2])!);
+  const reached = new Set<string>();
+  for (let chunk = pending.pop(); chunk !== undefined; chunk = pending.pop()) {
+    if (reached.has(chunk)) continue;
+    const text = glsl.get(chunkVariable.get(chunk) ?? '');
+    if (text === undefined)
+      throw new Error(`vite-three-trim: no GLSL found for ShaderChunk.${chunk}; three.js changed`);
+    reached.add(chunk);
+    for (const [, include] of text.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm)) pending.push(include!);
+  }
+  const trimmed = body.replace(/^\t(\w+): ([\w$]+),?$/gm, (line: string, chunk: string) =>
+    reached.has(chunk) ? line.replace(/,?$/, ',') : '',
+  );
+  return code.slice(0, start) + trimmed + code.slice(end);
+}
+
 /** three's build file `three.module.js` or `three.core.js`, trimmed; any other file unchanged. */
 export function trimThree(code: string, file: string): string {
-  if (file === 'three.module.js')
-    return MODULE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
+  if (file === 'three.module.js') {
+    const edited = MODULE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
+    return trimShaderChunk(trimShaderLib(edited));
+  }
   if (file === 'three.core.js') return SIDE_EFFECT_CLASSES.reduce(wrapClass, code);
   return code;
 }
