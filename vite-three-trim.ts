@@ -234,13 +234,83 @@ function trimShaderChunk(code: string): string {
   return code.slice(0, start) + trimmed + code.slice(end);
 }
 
+/**
+ * Replaces the body of the method or function starting on `lines[start]` by `throw`, up to the
+ * first line that is `close`; blank lines stand in for the rest, so that three's source map still
+ * holds line by line.
+ */
+function stubAt(lines: string[], start: number, close: string, feature: string): void {
+  const end = lines.indexOf(close, start);
+  if (!lines[start]!.endsWith('{') || end < 0) {
+    throw new Error(
+      `vite-three-trim: \`${lines[start]!.trim()}\` has no body ending in \`${close}\`; three.js changed`,
+    );
+  }
+  const stub = `${lines[start]} throw ${TRIMMED(feature)}; ${close.trim()}`;
+  lines.splice(start, end - start + 1, stub, ...Array<string>(end - start).fill(''));
+}
+
+/** {@link stubAt} on the one line that starts with `head`. */
+function stubBody(code: string, head: string, close: string, feature: string, file: string): string {
+  const lines = code.split('\n');
+  const at = lines.flatMap((line, i) => (line.startsWith(head) ? [i] : []));
+  if (at.length !== 1) {
+    throw new Error(
+      `vite-three-trim: expected 1× \`${head.trim()}\` in ${file}, found ${at.length}; three.js changed`,
+    );
+  }
+  stubAt(lines, at[0]!, close, feature);
+  return lines.join('\n');
+}
+
+/**
+ * WebGLRenderer methods the scenes never call (they render to the canvas and read it there): shader
+ * pre-compilation, reading render targets back, copies between textures. Each throws if called.
+ */
+const RENDERER_METHODS = [
+  'compile',
+  'compileAsync',
+  'readRenderTargetPixels',
+  'readRenderTargetPixelsAsync',
+  'copyFramebufferToTexture',
+  'copyTextureToTexture',
+] as const;
+
+/**
+ * Value types whose `toJSON` stays: `JSON.stringify` of a quaternion or a colour is ordinary use.
+ * Every other class's `toJSON` and `fromJSON` (scene graph, materials, geometries, curves, textures,
+ * lights, cameras, animation: three's JSON scene format, which the app never reads or writes) throws.
+ */
+const KEPT_JSON = new Set(['Quaternion', 'Color', 'Box3', 'Sphere', 'Plane']);
+
+/** three.core.js with the serialisation methods of every class but {@link KEPT_JSON} stubbed. */
+function stubSerialisation(code: string): string {
+  const lines = code.split('\n');
+  let owner = '';
+  let stubbed = 0;
+  lines.forEach((line, i) => {
+    owner = /^class (\w+)/.exec(line)?.[1] ?? owner;
+    if (!/^\t(?:static )?(?:toJSON|fromJSON)\(/.test(line) || KEPT_JSON.has(owner)) return;
+    stubAt(lines, i, '\t}', `${owner} (de)serialisation`);
+    stubbed++;
+  });
+  // 84 in three r187; far fewer means the class layout changed and the loop above no longer sees it.
+  if (stubbed < 80)
+    throw new Error(`vite-three-trim: only ${stubbed} toJSON/fromJSON methods found; three.js changed`);
+  return lines.join('\n');
+}
+
 /** three's build file `three.module.js` or `three.core.js`, trimmed; any other file unchanged. */
 export function trimThree(code: string, file: string): string {
   if (file === 'three.module.js') {
     const edited = MODULE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
-    return trimShaderChunk(trimShaderLib(edited));
+    const stubbed = RENDERER_METHODS.reduce(
+      (text, name) => stubBody(text, `\t\tthis.${name} = `, '\t\t};', `WebGLRenderer.${name}`, file),
+      edited,
+    );
+    return trimShaderChunk(trimShaderLib(stubbed));
   }
-  if (file === 'three.core.js') return SIDE_EFFECT_CLASSES.reduce(wrapClass, code);
+  if (file === 'three.core.js') return stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
   return code;
 }
 

@@ -77,6 +77,26 @@ describe('vite-three-trim on the installed three.js', () => {
     expect(Object.keys(ShaderChunk).length).toBeLessThan(Object.keys(before).length);
   });
 
+  it('stubs three’s JSON scene format and unused renderer methods, and keeps value types’ JSON', () => {
+    expect(() => new three.Mesh().toJSON()).toThrow(/Object3D \(de\)serialisation is trimmed/);
+    expect(() => new three.MeshStandardMaterial().toJSON()).toThrow(
+      /Material \(de\)serialisation is trimmed/,
+    );
+    expect(() => three.TubeGeometry.fromJSON({})).toThrow(/TubeGeometry \(de\)serialisation is trimmed/);
+    expect(new untrimmed.Mesh().toJSON()).toHaveProperty('object');
+    expect(JSON.stringify({ q: new three.Quaternion(), c: new three.Color(0xff0000) })).toBe(
+      '{"q":[0,0,0,1],"c":16711680}',
+    );
+    const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
+    expect(module).toMatch(/this\.copyTextureToTexture = function \([^\n]*\{ throw new Error\(/);
+    // Line for line: three's source map still fits the trimmed files.
+    for (const file of ['three.core.js', 'three.module.js']) {
+      expect(readFileSync(join(dir, file), 'utf8').split('\n').length).toBe(
+        original(file).split('\n').length,
+      );
+    }
+  });
+
   it('leaves the classes it wraps working as before', () => {
     const { NumberKeyframeTrack, StringKeyframeTrack, PropertyBinding, InterpolateDiscrete } = three;
     const track = new NumberKeyframeTrack('.x', [0, 1], [0, 2]);
