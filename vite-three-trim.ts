@@ -46,6 +46,9 @@ function trimmedEnvironments() {
 function trimmedShader( id ) {
 	throw ${TRIMMED("the shader ' + id + '")};
 }
+function trimmedUniformsGroups() {
+	return { update() { throw ${TRIMMED('uniforms groups')}; }, bind() { throw ${TRIMMED('uniforms groups')}; }, dispose() {} };
+}
 function trimmedMorphtargets() {
 	return { update() { throw ${TRIMMED('morph targets')}; } };
 }
@@ -65,6 +68,15 @@ const MODULE_EDITS: readonly Edit[] = [
     replace: 'shadowMap = trimmedShadowMap( PCFShadowMap );',
   },
   { find: 'const xr = new WebXRManager( _this, _gl );', replace: 'const xr = trimmedXR();' },
+  {
+    find: 'uniformsGroups = new WebGLUniformsGroups( _gl, info, capabilities, state );',
+    replace: 'uniformsGroups = trimmedUniformsGroups();',
+  },
+  // Only a renderer made with `outputBufferType` other than UnsignedByteType (post-processing) has one.
+  {
+    find: 'output = new WebGLOutput( _outputBufferType, canvas.width, canvas.height, antialias, depth, stencil );',
+    replace: `throw ${TRIMMED('outputBufferType')};`,
+  },
   // WebGLPrograms looks a material's shader up by its type (getParameters, getUniforms).
   {
     find: 'const shader = ShaderLib[ shaderID ];',
@@ -264,6 +276,23 @@ function stubBody(code: string, head: string, close: string, feature: string, fi
 }
 
 /**
+ * Inner functions of three.module.js that only render targets, cube textures or transmissive
+ * materials reach: the scenes draw straight to the canvas (no RenderTarget; the ones three makes
+ * itself belong to the stubbed shadow maps, environment maps and output buffer), with 2D textures
+ * only (the labels) and no MeshPhysicalMaterial. `[first line's start, closing line, what]`.
+ */
+const MODULE_FUNCTIONS: readonly (readonly [string, string, string])[] = [
+  ['\tfunction uploadCubeTexture(', '\t}', 'cube textures'],
+  ['\tfunction setupFrameBufferTexture(', '\t}', 'render targets'],
+  ['\tfunction setupRenderBufferStorage(', '\t}', 'render targets'],
+  ['\tfunction setupDepthTexture(', '\t}', 'render targets'],
+  ['\tfunction setupDepthRenderbuffer(', '\t}', 'render targets'],
+  ['\tfunction setupRenderTarget(', '\t}', 'render targets'],
+  ['\tfunction updateMultisampleRenderTarget(', '\t}', 'render targets'],
+  ['\t\tfunction renderTransmissionPass(', '\t\t}', 'transmission'],
+];
+
+/**
  * WebGLRenderer methods the scenes never call (they render to the canvas and read it there): shader
  * pre-compilation, reading render targets back, copies between textures. Each throws if called.
  */
@@ -304,9 +333,13 @@ function stubSerialisation(code: string): string {
 export function trimThree(code: string, file: string): string {
   if (file === 'three.module.js') {
     const edited = MODULE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
-    const stubbed = RENDERER_METHODS.reduce(
+    const methods = RENDERER_METHODS.reduce(
       (text, name) => stubBody(text, `\t\tthis.${name} = `, '\t\t};', `WebGLRenderer.${name}`, file),
       edited,
+    );
+    const stubbed = MODULE_FUNCTIONS.reduce(
+      (text, [head, close, feature]) => stubBody(text, head, close, feature, file),
+      methods,
     );
     return trimShaderChunk(trimShaderLib(stubbed));
   }

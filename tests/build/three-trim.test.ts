@@ -54,7 +54,8 @@ describe('vite-three-trim on the installed three.js', () => {
 
   it('no longer builds the renderer subsystems it stubs', () => {
     const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
-    for (const built of ['WebXRManager', 'WebGLShadowMap', 'WebGLEnvironments', 'WebGLMorphtargets']) {
+    const stubbed = ['WebXRManager', 'WebGLShadowMap', 'WebGLEnvironments', 'WebGLMorphtargets'];
+    for (const built of [...stubbed, 'WebGLUniformsGroups', 'WebGLOutput']) {
       expect(original('three.module.js')).toContain(`new ${built}(`);
       expect(module).not.toContain(`new ${built}(`);
     }
@@ -89,6 +90,12 @@ describe('vite-three-trim on the installed three.js', () => {
     );
     const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
     expect(module).toMatch(/this\.copyTextureToTexture = function \([^\n]*\{ throw new Error\(/);
+    expect(module).toMatch(
+      /\tfunction setupRenderTarget\( renderTarget \) \{ throw new Error\( 'three\.js: render targets/,
+    );
+    expect(module).toMatch(
+      /\tfunction uploadCubeTexture\([^\n]*\{ throw new Error\( 'three\.js: cube textures/,
+    );
     // Line for line: three's source map still fits the trimmed files.
     for (const file of ['three.core.js', 'three.module.js']) {
       expect(readFileSync(join(dir, file), 'utf8').split('\n').length).toBe(
