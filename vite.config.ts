@@ -4,7 +4,7 @@ import { bootPreload } from './vite-boot-preload.ts';
 import { deckFontsAsFiles } from './vite-deck-fonts.ts';
 import { katexWoff2Only } from './vite-katex-fonts.ts';
 import { moduleWorkerWithSharedChunks } from './vite-module-worker.ts';
-import { threeTrim } from './vite-three-trim.ts';
+import { trims } from './vite-trims.ts';
 
 const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 
@@ -14,7 +14,7 @@ export default defineConfig({
   base: './',
   // KaTeX's fonts as woff2 only (the single-file build inherits this); the deck's fonts as files;
   // the engine worker sharing the page's chunks; the first paint's downloads started by the HTML.
-  plugins: [katexWoff2Only(), deckFontsAsFiles(), moduleWorkerWithSharedChunks(), bootPreload(), threeTrim()],
+  plugins: [katexWoff2Only(), deckFontsAsFiles(), moduleWorkerWithSharedChunks(), bootPreload(), trims()],
   // Pre-bundled at start: discovered later (when a 3D view first loads OrbitControls), the dev
   // server would re-optimize and reload the page under a running test.
   optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex'] },

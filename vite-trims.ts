@@ -1,0 +1,9 @@
+// The build's edits of third-party code, one entry in vite.config.ts' plugin list: three.js without
+// the renderer features the scenes never use, KaTeX's font metrics in a denser form.
+import type { Plugin } from 'vite';
+import { katexMetricsPacked } from './vite-katex-metrics.ts';
+import { threeTrim } from './vite-three-trim.ts';
+
+export function trims(): Plugin[] {
+  return [threeTrim(), katexMetricsPacked()];
+}
