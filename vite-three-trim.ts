@@ -1,0 +1,360 @@
+// A build plugin for vite.config.ts: three.js without the renderer features the scenes never use.
+import type { Plugin } from 'vite';
+
+/**
+ * One exact edit of three's build. `find` must occur exactly once in the file, so that an update of
+ * three that changes the code around it fails the build (see {@link trimThree}) instead of leaving a
+ * stub next to code that has moved on.
+ */
+interface Edit {
+  readonly find: string;
+  readonly replace: string;
+  /** How often `find` occurs (1 unless told). */
+  readonly count?: number;
+}
+
+/** The message of every stub that is reached after all: names the feature and this file. */
+const TRIMMED = (feature: string) =>
+  `new Error( 'three.js: ${feature} is trimmed from this build (vite-three-trim.ts); remove its stub there to use it' )`;
+
+/**
+ * Stubs for WebGLRenderer's optional subsystems, each built where the renderer would build the real
+ * one. What the scenes do (src/scene: no XR session, `shadowMap.enabled` never set, no environment
+ * or background textures, no morph targets) reaches only the members the stubs keep with the
+ * defaults the real ones start with; anything else throws at once rather than drawing a different
+ * picture.
+ */
+const STUBS = `
+function trimmedXR() {
+	const xr = new EventDispatcher();
+	xr.enabled = false;
+	xr.isPresenting = false;
+	xr.cameraAutoUpdate = true;
+	xr.setAnimationLoop = function () {};
+	xr.getEnvironmentBlendMode = function () {};
+	xr.hasDepthSensing = function () { return false; };
+	xr.dispose = function () {};
+	xr.setSession = function () { return Promise.reject( ${TRIMMED('WebXR')} ); };
+	return xr;
+}
+function trimmedShadowMap( type ) {
+	return { enabled: false, autoUpdate: true, needsUpdate: false, type, render() { if ( this.enabled ) throw ${TRIMMED('shadowMap')}; } };
+}
+function trimmedEnvironments() {
+	return { get( texture ) { if ( texture === null || texture === undefined ) return null; throw ${TRIMMED('an environment or background texture')}; }, dispose() {} };
+}
+function trimmedShader( id ) {
+	throw ${TRIMMED("the shader ' + id + '")};
+}
+function trimmedUniformsGroups() {
+	return { update() { throw ${TRIMMED('uniforms groups')}; }, bind() { throw ${TRIMMED('uniforms groups')}; }, dispose() {} };
+}
+function trimmedMorphtargets() {
+	return { update() { throw ${TRIMMED('morph targets')}; } };
+}
+`;
+
+const MODULE_EDITS: readonly Edit[] = [
+  {
+    find: 'environments = new WebGLEnvironments( _this );',
+    replace: 'environments = trimmedEnvironments();',
+  },
+  {
+    find: 'morphtargets = new WebGLMorphtargets( _gl, capabilities, textures );',
+    replace: 'morphtargets = trimmedMorphtargets();',
+  },
+  {
+    find: 'shadowMap = new WebGLShadowMap( _this, objects, capabilities );',
+    replace: 'shadowMap = trimmedShadowMap( PCFShadowMap );',
+  },
+  { find: 'const xr = new WebXRManager( _this, _gl );', replace: 'const xr = trimmedXR();' },
+  {
+    find: 'uniformsGroups = new WebGLUniformsGroups( _gl, info, capabilities, state );',
+    replace: 'uniformsGroups = trimmedUniformsGroups();',
+  },
+  // Only a renderer made with `outputBufferType` other than UnsignedByteType (post-processing) has one.
+  {
+    find: 'output = new WebGLOutput( _outputBufferType, canvas.width, canvas.height, antialias, depth, stencil );',
+    replace: `throw ${TRIMMED('outputBufferType')};`,
+  },
+  // WebGLPrograms looks a material's shader up by its type (getParameters, getUniforms).
+  {
+    find: 'const shader = ShaderLib[ shaderID ];',
+    replace: 'const shader = ShaderLib[ shaderID ] || trimmedShader( shaderID );',
+    count: 2,
+  },
+  // The stubs go before the renderer's class, where EventDispatcher and PCFShadowMap are imported.
+  // (On one line: the edits add no lines, so three's own source map still holds line by line.)
+  {
+    find: '\nclass WebGLRenderer {\n',
+    replace: `\n${STUBS.trim().replace(/\n\t*/g, ' ')} class WebGLRenderer {\n`,
+  },
+];
+
+/**
+ * Classes of three.core.js followed by top-level assignments to their prototype or statics
+ * (`KeyframeTrack.prototype.ValueTypeName = ''`): a bundler must keep such a statement, and with it
+ * the class, even when nothing imports the class. Wrapped into a pure IIFE (class plus assignments,
+ * unchanged), the class is dropped when unused and behaves the same when used.
+ */
+const SIDE_EFFECT_CLASSES = [
+  'KeyframeTrack',
+  'BooleanKeyframeTrack',
+  'ColorKeyframeTrack',
+  'NumberKeyframeTrack',
+  'QuaternionKeyframeTrack',
+  'StringKeyframeTrack',
+  'VectorKeyframeTrack',
+  'PropertyBinding',
+] as const;
+
+function countOf(code: string, find: string): number {
+  return code.split(find).length - 1;
+}
+
+function applyEdit(code: string, { find, replace, count = 1 }: Edit, file: string): string {
+  const found = countOf(code, find);
+  if (found !== count) {
+    throw new Error(
+      `vite-three-trim: expected ${count}× \`${find.trim()}\` in ${file}, found ${found}; three.js changed`,
+    );
+  }
+  return code.split(find).join(replace);
+}
+
+/**
+ * A line of the region after a class that may go inside its wrapper: comment, blank, indented,
+ * closing a bracket, an assignment to the class, or a helper function's head (checked to be used
+ * only there, see {@link wrapClass}).
+ */
+function belongsToClass(line: string, name: string): boolean {
+  return /^(\s|\/\*\*|\*|\/\/|[\]}]|function \w+\(|$)/.test(line) || line.startsWith(`${name}.`);
+}
+
+const wordCount = (text: string, word: string) => text.match(new RegExp(`\\b${word}\\b`, 'g'))?.length ?? 0;
+
+/**
+ * `class Name … }` and the `Name.…` statements after it → `const Name = /*@__PURE__*\/ (() => { … return Name; })();`.
+ * The region ends at the last line starting with `Name.` before the next top-level declaration;
+ * every line in between must be a comment, blank, indented or closing a bracket, or the build fails.
+ */
+function wrapClass(code: string, name: string): string {
+  const head = `\nclass ${name} `;
+  if (countOf(code, head) !== 1)
+    throw new Error(`vite-three-trim: expected one \`class ${name}\` in three.core.js`);
+  const start = code.indexOf(head) + 1;
+  const classEnd = code.indexOf('\n}\n', start) + 3;
+  const lines = code.slice(classEnd).split('\n');
+  let last = -1;
+  for (let i = 0; i < lines.length && belongsToClass(lines[i]!, name); i++) {
+    if (lines[i]!.startsWith(`${name}.`)) last = i;
+  }
+  if (last < 0)
+    throw new Error(`vite-three-trim: no \`${name}.…\` assignment after its class; three.js changed`);
+  // The last assignment may span lines (an array or object literal): it ends at the first `;` line end.
+  let end = last;
+  while (!lines[end]!.trimEnd().endsWith(';')) end++;
+  const region = code.slice(start, classEnd) + lines.slice(0, end + 1).join('\n');
+  for (const [, helper] of region.matchAll(/^function (\w+)\(/gm)) {
+    if (wordCount(code, helper!) !== wordCount(region, helper!)) {
+      throw new Error(`vite-three-trim: ${helper} next to class ${name} is used elsewhere; three.js changed`);
+    }
+  }
+  const wrapped = `const ${name} = /*@__PURE__*/ ( () => { ${region} return ${name}; } )();`;
+  return code.slice(0, start) + wrapped + code.slice(start + region.length);
+}
+
+/**
+ * The ShaderLib entries that the scenes' materials compile (MeshBasicMaterial: basic,
+ * MeshStandardMaterial: physical, whose uniforms start from standard's; SpriteMaterial: sprite).
+ * The others (lambert, phong, toon, matcap, normal, points, dashed, depth, distance, shadow, and
+ * the background, cube and equirect shaders of texture backgrounds and environment maps) go, and
+ * with them every GLSL chunk that no kept shader includes.
+ */
+export const KEPT_SHADERS = ['basic', 'standard', 'sprite'] as const;
+
+/** The text of an object literal `const Name = {` … `\n};` (three's formatting), with its bounds. */
+function objectLiteral(code: string, name: string): { start: number; end: number; body: string } {
+  const head = `\nconst ${name} = {\n`;
+  if (countOf(code, head) !== 1)
+    throw new Error(`vite-three-trim: expected one \`const ${name} = {\` in three.module.js`);
+  const start = code.indexOf(head) + head.length;
+  const end = code.indexOf('\n};\n', start);
+  return { start, end, body: code.slice(start, end) };
+}
+
+/** One entry of ShaderLib: `\tname: {` … `\t}` at one tab, with its comma. */
+const ENTRY = /^\t(\w+): \{\n[\s\S]*?^\t\},?$/gm;
+
+/** ShaderLib without the entries a kept material never compiles. */
+function trimShaderLib(code: string): string {
+  const { start, end, body } = objectLiteral(code, 'ShaderLib');
+  // Entries are `\tname: {` … `\t}` at one tab, separated by `,` and blank lines.
+  const entries = [...body.matchAll(ENTRY)];
+  const names = entries.map((m) => m[1]!);
+  for (const kept of KEPT_SHADERS) {
+    if (!names.includes(kept))
+      throw new Error(`vite-three-trim: ShaderLib has no ${kept} entry; three.js changed`);
+  }
+  if (names.length < 10 || body.replace(ENTRY, '').trim() !== '') {
+    throw new Error('vite-three-trim: ShaderLib is not a list of `name: { … }` entries; three.js changed');
+  }
+  // A dropped entry leaves its line breaks, so that three's source map still holds line by line.
+  const trimmed = body.replace(ENTRY, (entry: string, name: string) =>
+    (KEPT_SHADERS as readonly string[]).includes(name) ? entry : '\n'.repeat(countOf(entry, '\n')),
+  );
+  return code.slice(0, start) + trimmed + code.slice(end);
+}
+
+/** The GLSL of every `const|var name = "…";` in three's build, by variable name. */
+function glslStrings(code: string): Map<string, string> {
+  const strings = new Map<string, string>();
+  for (const [, name, literal] of code.matchAll(/^(?:const|var) ([\w$]+) = ("(?:[^"\\\n]|\\.)*");$/gm)) {
+    strings.set(name!, JSON.parse(literal!) as string);
+  }
+  return strings;
+}
+
+/**
+ * ShaderChunk without the chunks nothing reaches: reached are the chunks the code outside the
+ * ShaderChunk table names (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries,
+ * WebGLProgram's prefix), and every chunk a reached chunk `#include`s, as WebGLProgram resolves them.
+ */
+function trimShaderChunk(code: string): string {
+  const { start, end, body } = objectLiteral(code, 'ShaderChunk');
+  const chunkVariable = new Map<string, string>();
+  for (const line of body.split('\n').filter((l) => l.trim() !== '')) {
+    const entry = /^\t(\w+): ([\w$]+),?$/.exec(line);
+    if (!entry) throw new Error(`vite-three-trim: unexpected ShaderChunk line \`${line}\`; three.js changed`);
+    chunkVariable.set(entry[1]!, entry[2]!);
+  }
+  const glsl = glslStrings(code);
+  const outside = code.slice(0, start) + code.slice(end);
+  const pending = [...outside.matchAll(/ShaderChunk(?:\.(\w+)|\[ '(\w+)' \])/g)].map((m) => (m[1] ?? m[2])!);
+  const reached = new Set<string>();
+  for (let chunk = pending.pop(); chunk !== undefined; chunk = pending.pop()) {
+    if (reached.has(chunk)) continue;
+    const text = glsl.get(chunkVariable.get(chunk) ?? '');
+    if (text === undefined)
+      throw new Error(`vite-three-trim: no GLSL found for ShaderChunk.${chunk}; three.js changed`);
+    reached.add(chunk);
+    for (const [, include] of text.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm)) pending.push(include!);
+  }
+  const trimmed = body.replace(/^\t(\w+): ([\w$]+),?$/gm, (line: string, chunk: string) =>
+    reached.has(chunk) ? line.replace(/,?$/, ',') : '',
+  );
+  return code.slice(0, start) + trimmed + code.slice(end);
+}
+
+/**
+ * Replaces the body of the method or function starting on `lines[start]` by `throw`, up to the
+ * first line that is `close`; blank lines stand in for the rest, so that three's source map still
+ * holds line by line.
+ */
+function stubAt(lines: string[], start: number, close: string, feature: string): void {
+  const end = lines.indexOf(close, start);
+  if (!lines[start]!.endsWith('{') || end < 0) {
+    throw new Error(
+      `vite-three-trim: \`${lines[start]!.trim()}\` has no body ending in \`${close}\`; three.js changed`,
+    );
+  }
+  const stub = `${lines[start]} throw ${TRIMMED(feature)}; ${close.trim()}`;
+  lines.splice(start, end - start + 1, stub, ...Array<string>(end - start).fill(''));
+}
+
+/** {@link stubAt} on the one line that starts with `head`. */
+function stubBody(code: string, head: string, close: string, feature: string, file: string): string {
+  const lines = code.split('\n');
+  const at = lines.flatMap((line, i) => (line.startsWith(head) ? [i] : []));
+  if (at.length !== 1) {
+    throw new Error(
+      `vite-three-trim: expected 1× \`${head.trim()}\` in ${file}, found ${at.length}; three.js changed`,
+    );
+  }
+  stubAt(lines, at[0]!, close, feature);
+  return lines.join('\n');
+}
+
+/**
+ * Inner functions of three.module.js that only render targets, cube textures or transmissive
+ * materials reach: the scenes draw straight to the canvas (no RenderTarget; the ones three makes
+ * itself belong to the stubbed shadow maps, environment maps and output buffer), with 2D textures
+ * only (the labels) and no MeshPhysicalMaterial. `[first line's start, closing line, what]`.
+ */
+const MODULE_FUNCTIONS: readonly (readonly [string, string, string])[] = [
+  ['\tfunction uploadCubeTexture(', '\t}', 'cube textures'],
+  ['\tfunction setupFrameBufferTexture(', '\t}', 'render targets'],
+  ['\tfunction setupRenderBufferStorage(', '\t}', 'render targets'],
+  ['\tfunction setupDepthTexture(', '\t}', 'render targets'],
+  ['\tfunction setupDepthRenderbuffer(', '\t}', 'render targets'],
+  ['\tfunction setupRenderTarget(', '\t}', 'render targets'],
+  ['\tfunction updateMultisampleRenderTarget(', '\t}', 'render targets'],
+  ['\t\tfunction renderTransmissionPass(', '\t\t}', 'transmission'],
+];
+
+/**
+ * WebGLRenderer methods the scenes never call (they render to the canvas and read it there): shader
+ * pre-compilation, reading render targets back, copies between textures. Each throws if called.
+ */
+const RENDERER_METHODS = [
+  'compile',
+  'compileAsync',
+  'readRenderTargetPixels',
+  'readRenderTargetPixelsAsync',
+  'copyFramebufferToTexture',
+  'copyTextureToTexture',
+] as const;
+
+/**
+ * Value types whose `toJSON` stays: `JSON.stringify` of a quaternion or a colour is ordinary use.
+ * Every other class's `toJSON` and `fromJSON` (scene graph, materials, geometries, curves, textures,
+ * lights, cameras, animation: three's JSON scene format, which the app never reads or writes) throws.
+ */
+const KEPT_JSON = new Set(['Quaternion', 'Color', 'Box3', 'Sphere', 'Plane']);
+
+/** three.core.js with the serialisation methods of every class but {@link KEPT_JSON} stubbed. */
+function stubSerialisation(code: string): string {
+  const lines = code.split('\n');
+  let owner = '';
+  let stubbed = 0;
+  lines.forEach((line, i) => {
+    owner = /^class (\w+)/.exec(line)?.[1] ?? owner;
+    if (!/^\t(?:static )?(?:toJSON|fromJSON)\(/.test(line) || KEPT_JSON.has(owner)) return;
+    stubAt(lines, i, '\t}', `${owner} (de)serialisation`);
+    stubbed++;
+  });
+  // 84 in three r187; far fewer means the class layout changed and the loop above no longer sees it.
+  if (stubbed < 80)
+    throw new Error(`vite-three-trim: only ${stubbed} toJSON/fromJSON methods found; three.js changed`);
+  return lines.join('\n');
+}
+
+/** three's build file `three.module.js` or `three.core.js`, trimmed; any other file unchanged. */
+export function trimThree(code: string, file: string): string {
+  if (file === 'three.module.js') {
+    const edited = MODULE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
+    const methods = RENDERER_METHODS.reduce(
+      (text, name) => stubBody(text, `\t\tthis.${name} = `, '\t\t};', `WebGLRenderer.${name}`, file),
+      edited,
+    );
+    const stubbed = MODULE_FUNCTIONS.reduce(
+      (text, [head, close, feature]) => stubBody(text, head, close, feature, file),
+      methods,
+    );
+    return trimShaderChunk(trimShaderLib(stubbed));
+  }
+  if (file === 'three.core.js') return stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+  return code;
+}
+
+/** The plugin: {@link trimThree} on three's build files, in the production build only. */
+export function threeTrim(): Plugin {
+  return {
+    name: 'qlab:three-trim',
+    apply: 'build',
+    transform(code, id) {
+      const file = /node_modules\/three\/build\/(three\.(?:module|core)\.js)$/.exec(id.split('?')[0]!)?.[1];
+      return file ? { code: trimThree(code, file), map: null } : null;
+    },
+  };
+}
