@@ -10,7 +10,10 @@
 // map of them would need no script): Chromium decodes a data: module on the main thread and
 // compiles it there, a blob: module it streams to a background compile; measured from file://, the
 // page's main thread spent ≈ 420 ms to the first derivation with blob: URLs, ≈ 550 ms with data:.
-import type { OutputBundle, OutputChunk, Plugin } from 'vite';
+import type { Plugin, Rolldown } from 'vite';
+
+type OutputBundle = Rolldown.OutputBundle;
+type OutputChunk = Rolldown.OutputChunk;
 
 const SPECIFIER_PREFIX = '@qlab/chunk/';
 const CHUNK_TYPE = 'text/x-qlab-chunk';

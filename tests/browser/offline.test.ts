@@ -40,24 +40,63 @@ interface Offline {
   network: string[];
 }
 
-/** Opens the single file with `query`, every request but file:, data: and blob: aborted. */
-async function openOffline(query: string): Promise<Offline> {
+/**
+ * Opens the single file with `query`, every request but file:, data: and blob: aborted (`page`
+ * other than the file: that page's own requests are let through too).
+ */
+async function openOffline(query: string, page = fileUrl): Promise<Offline> {
   const context = await chromium.browser.newContext({ viewport: { width: 1280, height: 800 } });
   const network: string[] = [];
+  const own = new URL(page).origin;
   await context.route('**', (route) => {
     const url = route.request().url();
-    if (/^(file|data|blob):/.test(url)) return route.continue();
+    if (/^(file|data|blob):/.test(url) || (own !== 'null' && url.startsWith(own))) return route.continue();
     network.push(url);
     return route.abort();
   });
-  const page = await context.newPage();
+  const tab = await context.newPage();
   const errors: string[] = [];
-  page.on('console', (message) => {
+  tab.on('console', (message) => {
     if (message.type() === 'error') errors.push(message.text());
   });
-  page.on('pageerror', (error) => errors.push(String(error)));
-  await page.goto(`${fileUrl}?${query}`);
-  return { page, context, errors, network };
+  tab.on('pageerror', (error) => errors.push(String(error)));
+  await tab.goto(`${page}?${query}`);
+  return { page: tab, context, errors, network };
+}
+
+/** §3.3 of the paper: P(0, 2, 6) turned 60° clockwise about z. */
+const ROTATION_3_3 = 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*';
+
+/**
+ * The page (opened with ROTATION_3_3) shows (√3, 1, 6), the image quaternion 0 + √3 i + j + 6k, and
+ * its derivation typeset with the KaTeX fonts the file brought.
+ */
+async function expectTypesetDerivation(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid="result"]')?.getAttribute('data-components') !== null,
+    undefined,
+    { timeout: 20_000 },
+  );
+  const components = await page.locator('[data-testid="result"]').getAttribute('data-components');
+  expect(JSON.parse(components ?? 'null')).toEqual(['0', 'sqrt(3)', '1', '6']);
+  // (The lines out of sight are typeset once the page is idle.)
+  await page.waitForFunction(() => !document.querySelector('.steps [aria-busy]'));
+  expect(await page.locator('[data-testid="step"] .katex').count()).toBeGreaterThan(3);
+  const fonts = await page.evaluate(async () => {
+    const main = await document.fonts.load('1em KaTeX_Main');
+    await document.fonts.ready;
+    const katexFaces = [...document.fonts].filter((face) => face.family.includes('KaTeX'));
+    return {
+      main: main.map((face) => face.status),
+      check: document.fonts.check('1em KaTeX_Main'),
+      failed: katexFaces.filter((face) => face.status === 'error').map((face) => face.family),
+      loaded: katexFaces.filter((face) => face.status === 'loaded').length,
+    };
+  });
+  expect(fonts.main).toEqual(['loaded']);
+  expect(fonts.check).toBe(true);
+  expect(fonts.failed).toEqual([]);
+  expect(fonts.loaded).toBeGreaterThan(1); // Main and at least the math italic of the variables
 }
 
 /**
@@ -94,6 +133,33 @@ async function expectEngineWorker(page: Page, appUrl: string): Promise<string[]>
   return workers;
 }
 
+/**
+ * The blob: URLs of the single file's chunks that contain three.js (which marks itself with
+ * `__THREE__`), from the import map the page made; at least one, or the file bundles three.js with
+ * the rest.
+ */
+async function threeChunkUrls(page: Page): Promise<string[]> {
+  const urls = await page.evaluate(() => {
+    const map = document.querySelector('script[type="importmap"]')?.textContent;
+    const imports: Record<string, string> = map ? JSON.parse(map).imports : {};
+    return [...document.querySelectorAll('script[data-file]')]
+      .filter((chunk) => chunk.textContent?.includes('__THREE__'))
+      .map((chunk) => imports[`@qlab/chunk/${chunk.getAttribute('data-file')}`] ?? 'unmapped');
+  });
+  expect(urls.length).toBeGreaterThanOrEqual(1);
+  expect(urls.every((url) => url.startsWith('blob:'))).toBe(true);
+  return urls;
+}
+
+/** The URLs of the scripts the page's V8 parses from now on (a list that grows). */
+async function parsedScripts(page: Page): Promise<string[]> {
+  const cdp = await page.context().newCDPSession(page);
+  const urls: string[] = [];
+  cdp.on('Debugger.scriptParsed', (script) => urls.push(script.url));
+  await cdp.send('Debugger.enable');
+  return urls;
+}
+
 describe('single-file offline build', () => {
   it('is one file, with everything inside', () => {
     const size = statSync(join(outDir, OFFLINE_FILE_NAME)).size;
@@ -101,43 +167,17 @@ describe('single-file offline build', () => {
   });
 
   it('works a derivation out, typeset with the KaTeX fonts of the file', async () => {
-    const expr = 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*';
     const { page, context, errors, network } = await openOffline(
-      `view=calc&lang=de&expr=${encodeURIComponent(expr)}`,
+      `view=calc&lang=de&expr=${encodeURIComponent(ROTATION_3_3)}`,
     );
-    // §3.3: P(0, 2, 6) turned 60° clockwise about z is (√3, 1, 6), the image quaternion 0 + √3 i + j + 6k.
-    await page.waitForFunction(
-      () => document.querySelector('[data-testid="result"]')?.getAttribute('data-components') !== null,
-      undefined,
-      { timeout: 20_000 },
-    );
-    const components = await page.locator('[data-testid="result"]').getAttribute('data-components');
-    expect(JSON.parse(components ?? 'null')).toEqual(['0', 'sqrt(3)', '1', '6']);
-    // (The lines out of sight are typeset once the page is idle.)
-    await page.waitForFunction(() => !document.querySelector('.steps [aria-busy]'));
-    expect(await page.locator('[data-testid="step"] .katex').count()).toBeGreaterThan(3);
-    const fonts = await page.evaluate(async () => {
-      const main = await document.fonts.load('1em KaTeX_Main');
-      await document.fonts.ready;
-      const katexFaces = [...document.fonts].filter((face) => face.family.includes('KaTeX'));
-      return {
-        main: main.map((face) => face.status),
-        check: document.fonts.check('1em KaTeX_Main'),
-        failed: katexFaces.filter((face) => face.status === 'error').map((face) => face.family),
-        loaded: katexFaces.filter((face) => face.status === 'loaded').length,
-      };
-    });
-    expect(fonts.main).toEqual(['loaded']);
-    expect(fonts.check).toBe(true);
-    expect(fonts.failed).toEqual([]);
-    expect(fonts.loaded).toBeGreaterThan(1); // Main and at least the math italic of the variables
+    await expectTypesetDerivation(page);
     await saveScreenshot(page, 'offline-calc');
     expect(network).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();
   });
 
-  it.each(['rotation', 'gimbal', 'interpolation'])('draws the %s scene', async (view) => {
+  it.each(['rotation', 'gimbal', 'interpolation', 's3'])('draws the %s scene', async (view) => {
     const { page, context, errors, network } = await openOffline(`view=${view}&lang=en&play=0`);
     const canvas = '[data-testid="scene"] canvas';
     await page.waitForSelector(canvas, { timeout: 20_000 });
@@ -172,6 +212,48 @@ describe('single-file offline build', () => {
     await context.close();
   });
 
+  it('parses three.js only once a view asks for it', async () => {
+    // The check view draws nothing in 3D. (The calculator and the chapters load three.js after their
+    // first derivation, for the aeroplane beside a rotation; the Hamilton view with the 3D views'
+    // controls.)
+    const { page, context, errors, network } = await openOffline('view=check&lang=en');
+    const threeUrls = await threeChunkUrls(page);
+    const parsed = await parsedScripts(page);
+    // (A module graph is parsed before it runs: once the view is up, its imports are all parsed.)
+    await page.waitForSelector('[data-testid="check-task"]', { timeout: 20_000 });
+    expect(parsed.filter((url) => threeUrls.includes(url))).toEqual([]);
+    expect(parsed.length).toBeGreaterThan(2); // the entry and the check view's chunks
+    await page.locator('nav a[href*="view=rotation"]').click();
+    await waitForDrawnCanvas(page, '[data-testid="scene"] canvas', { timeout: 20_000 });
+    expect(parsed.filter((url) => threeUrls.includes(url))).toEqual(threeUrls);
+    expect(network).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('runs three.js in the calculator only after the first derivation is on screen', async () => {
+    const context = await chromium.browser.newContext();
+    // three.js announces itself as window.__THREE__ when its module runs.
+    await context.addInitScript(() => {
+      Object.defineProperty(window, '__THREE__', {
+        configurable: true,
+        set(revision: string) {
+          const shown = document.querySelector('[data-testid="result"][data-components]') !== null;
+          Object.defineProperty(window, '__THREE__', { value: revision, configurable: true });
+          Object.assign(window, { qlabThreeRanAfterResult: shown });
+        },
+      });
+    });
+    const page = await context.newPage();
+    await page.goto(`${fileUrl}?view=calc&lang=de&expr=${encodeURIComponent(ROTATION_3_3)}`);
+    // The aeroplane beside the result is drawn with three.js, loaded once the derivation is there.
+    await page.waitForFunction(() => 'qlabThreeRanAfterResult' in window, undefined, { timeout: 20_000 });
+    expect(
+      await page.evaluate(() => (window as { qlabThreeRanAfterResult?: boolean }).qlabThreeRanAfterResult),
+    ).toBe(true);
+    await context.close();
+  });
+
   it('checks and calculates in the engine worker, inlined in the file', async () => {
     const { page, context, errors, network } = await openOffline('view=calc&lang=en');
     const workers = await expectEngineWorker(page, fileUrl);
@@ -182,20 +264,78 @@ describe('single-file offline build', () => {
   });
 });
 
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+  '.map': 'application/json',
+};
+
+interface StaticServer {
+  origin: string;
+  close(): Promise<void>;
+}
+
+/** `dir` from a plain static server at `sub`; anything else is 404, so an absolute /x path fails. */
+async function serveFolder(dir: string, sub: string): Promise<StaticServer> {
+  const server: Server = createServer((request, response) => {
+    const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
+    const rest = path.slice(sub.length);
+    const relative = normalize(rest === '' || rest.endsWith('/') ? `${rest}index.html` : rest);
+    if (!path.startsWith(sub) || relative.startsWith('..')) {
+      response.writeHead(404).end();
+      return;
+    }
+    try {
+      const body = readFileSync(join(dir, relative));
+      response.writeHead(200, { 'content-type': TYPES[extname(relative)] ?? 'application/octet-stream' });
+      response.end(body);
+    } catch {
+      response.writeHead(404).end();
+    }
+  });
+  await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
+  return {
+    origin: `http://127.0.0.1:${(server.address() as AddressInfo).port}`,
+    close: () => new Promise((done) => server.close(() => done())),
+  };
+}
+
+// The single file put on a course page: served over http, it must work as from file://.
+describe('the single file from a static host', () => {
+  let server: StaticServer;
+  let appUrl: string;
+  beforeAll(async () => {
+    server = await serveFolder(outDir, '/lab/');
+    appUrl = `${server.origin}/lab/${OFFLINE_FILE_NAME}`;
+  });
+  afterAll(() => server?.close());
+
+  it('works a derivation out and draws a scene', async () => {
+    const { page, context, errors, network } = await openOffline(
+      `view=calc&lang=de&expr=${encodeURIComponent(ROTATION_3_3)}`,
+      appUrl,
+    );
+    await expectTypesetDerivation(page);
+    await page.goto(`${appUrl}?view=interpolation&lang=en&play=0`);
+    await waitForDrawnCanvas(page, '[data-testid="scene"] canvas', { timeout: 20_000 });
+    await saveScreenshot(page, 'offline-http-interpolation');
+    const workers = await expectEngineWorker(page, appUrl);
+    for (const url of workers) expect(url).toMatch(/^blob:/);
+    expect(network).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 // The normal build (vite.config.ts) from a plain static server, below a sub-path as on a course page.
 describe('dist/ from a static host at a sub-path', () => {
   const SUB = '/courses/cg/quaternion-lab/';
-  const TYPES: Record<string, string> = {
-    '.html': 'text/html; charset=utf-8',
-    '.js': 'text/javascript',
-    '.css': 'text/css',
-    '.woff2': 'font/woff2',
-    '.woff': 'font/woff',
-    '.ttf': 'font/ttf',
-    '.map': 'application/json',
-  };
   let distDir: string;
-  let server: Server;
+  let server: StaticServer;
   let origin: string;
 
   beforeAll(async () => {
@@ -205,28 +345,11 @@ describe('dist/ from a static host at a sub-path', () => {
       logLevel: 'error',
       build: { outDir: distDir, emptyOutDir: true, sourcemap: false },
     });
-    // Files under SUB only; anything else is 404, so an absolute /assets/… path would fail.
-    server = createServer((request, response) => {
-      const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
-      const rest = path.slice(SUB.length);
-      const relative = normalize(rest === '' || rest.endsWith('/') ? `${rest}index.html` : rest);
-      if (!path.startsWith(SUB) || relative.startsWith('..')) {
-        response.writeHead(404).end();
-        return;
-      }
-      try {
-        const body = readFileSync(join(distDir, relative));
-        response.writeHead(200, { 'content-type': TYPES[extname(relative)] ?? 'application/octet-stream' });
-        response.end(body);
-      } catch {
-        response.writeHead(404).end();
-      }
-    });
-    await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
-    origin = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
+    server = await serveFolder(distDir, SUB);
+    origin = server.origin;
   }, 120_000);
   afterAll(async () => {
-    await new Promise((done) => server?.close(done));
+    await server?.close();
     if (distDir) rmSync(distDir, { recursive: true, force: true });
   });
 
