@@ -18,8 +18,16 @@ type OutputChunk = Rolldown.OutputChunk;
 const SPECIFIER_PREFIX = '@qlab/chunk/';
 const CHUNK_TYPE = 'text/x-qlab-chunk';
 
-/** Runs before any module script (plain ES5-safe code): chunk texts → blob: URLs → an import map. */
-const LOADER = `(function () {
+/** The calculator view's module: its imports are fetched ahead when the URL opens it. */
+const CALCULATOR = /\/src\/ui\/calculator\/calculator-view\.ts$/;
+
+/**
+ * Runs before any module script (plain ES5-safe code): chunk texts → blob: URLs → an import map.
+ * Then, as vite-boot-preload.ts does for dist/, modulepreload links for the chunks the first view
+ * imports statically: else the browser learns of each level of imports only once the level above
+ * is parsed, one trip to the blob store per level.
+ */
+const loader = (preload: { all: string[]; calc: string[] }) => `(function (preload) {
   var imports = {};
   var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]');
   for (var i = 0; i < chunks.length; i++) {
@@ -30,7 +38,26 @@ const LOADER = `(function () {
   map.type = 'importmap';
   map.textContent = JSON.stringify({ imports: imports });
   document.currentScript.after(map);
-})();`;
+  var view = new URLSearchParams(location.search).get('view') || 'calc';
+  var ahead = view === 'calc' ? preload.calc : preload.all;
+  for (var j = 0; j < ahead.length; j++) {
+    var link = document.createElement('link');
+    link.rel = 'modulepreload';
+    link.href = imports['${SPECIFIER_PREFIX}' + ahead[j]];
+    document.head.appendChild(link);
+  }
+})(${JSON.stringify(preload)});`;
+
+/** `chunk` and every chunk it imports statically, each once. */
+function staticClosure(chunk: OutputChunk | undefined, bundle: OutputBundle, into = new Set<string>()) {
+  if (!chunk || into.has(chunk.fileName)) return into;
+  into.add(chunk.fileName);
+  for (const name of chunk.imports) {
+    const child = bundle[name];
+    if (child?.type === 'chunk') staticClosure(child, bundle, into);
+  }
+  return into;
+}
 
 /**
  * Text inside a `<script>` element: the HTML parser must not see it end (nor a comment open; both
@@ -73,6 +100,9 @@ function inlineChunks(html: string, bundle: OutputBundle): string {
   const entries = chunks.filter((chunk) => chunk.isEntry);
   if (entries.length !== 1) throw new Error(`qlab:inert-chunks: expected one entry, found ${entries.length}`);
   const entry = entries[0]!.fileName;
+  const all = staticClosure(entries[0], bundle);
+  const calculator = chunks.find((chunk) => CALCULATOR.test(chunk.facadeModuleId ?? ''));
+  const preload = { all: [...all], calc: [...staticClosure(calculator, bundle, new Set(all))] };
   const files = chunks.map((chunk) => chunk.fileName);
   const texts = chunks.map(
     (chunk) =>
@@ -84,7 +114,7 @@ function inlineChunks(html: string, bundle: OutputBundle): string {
     .replace(/<link rel="modulepreload"[^>]*>\s*/g, '');
   // At the end of the body: the page's markup and styles come first; a module script runs after
   // parsing anyway.
-  const tail = `${texts.join('\n')}\n<script>${LOADER}</script>\n${start}\n`;
+  const tail = `${texts.join('\n')}\n<script>${loader(preload)}</script>\n${start}\n`;
   const result = withoutEntry.replace(/<\/body>/, () => `${tail}</body>`);
   const leftover = files.find((file) => result.includes(`./${file}`));
   if (leftover) throw new Error(`qlab:inert-chunks: the HTML still loads ${leftover} from a file`);
