@@ -8,8 +8,9 @@
 // A blob: URL is no base for a relative import, so the chunks import each other by bare specifiers
 // (`@qlab/chunk/<file>`), which only the import map resolves. blob:, not data: URLs (a static import
 // map of them would need no script): Chromium decodes a data: module on the main thread and
-// compiles it there, a blob: module it streams to a background compile; measured from file://, the
-// page's main thread spent ≈ 420 ms to the first derivation with blob: URLs, ≈ 550 ms with data:.
+// compiles it there, a blob: module it streams to a background compile. Measured from file:// (trace
+// thread time of the page's main thread to the §3.3 derivation, a heavily loaded 2-core machine):
+// one bundled script ≈ 500 ms, blob: chunks ≈ 475 ms, data: chunks ≈ 550 ms.
 import type { Plugin, Rolldown } from 'vite';
 
 type OutputBundle = Rolldown.OutputBundle;
@@ -18,8 +19,8 @@ type OutputChunk = Rolldown.OutputChunk;
 const SPECIFIER_PREFIX = '@qlab/chunk/';
 const CHUNK_TYPE = 'text/x-qlab-chunk';
 
-/** The calculator view's module: its imports are fetched ahead when the URL opens it. */
-const CALCULATOR = /\/src\/ui\/calculator\/calculator-view\.ts$/;
+/** A view's module, src/ui/<folder>/<name>-view.ts: its imports are fetched ahead when the URL opens it. */
+const VIEW_MODULE = /\/src\/ui\/[\w/-]+\/([\w-]+)-view\.ts$/;
 
 /**
  * Runs before any module script (plain ES5-safe code): chunk texts → blob: URLs → an import map.
@@ -27,7 +28,7 @@ const CALCULATOR = /\/src\/ui\/calculator\/calculator-view\.ts$/;
  * imports statically: else the browser learns of each level of imports only once the level above
  * is parsed, one trip to the blob store per level.
  */
-const loader = (preload: { all: string[]; calc: string[] }) => `(function (preload) {
+const loader = (preload: Record<string, string[]>) => `(function (preload) {
   var imports = {};
   var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]');
   for (var i = 0; i < chunks.length; i++) {
@@ -38,8 +39,10 @@ const loader = (preload: { all: string[]; calc: string[] }) => `(function (prelo
   map.type = 'importmap';
   map.textContent = JSON.stringify({ imports: imports });
   document.currentScript.after(map);
+  // ?view= names the module: calc is calculator-view.ts, chapter-2 … chapter-5 chapter-view.ts.
   var view = new URLSearchParams(location.search).get('view') || 'calc';
-  var ahead = view === 'calc' ? preload.calc : preload.all;
+  var module = view === 'calc' ? 'calculator' : view.indexOf('chapter-') === 0 ? 'chapter' : view;
+  var ahead = preload[module] || preload[''];
   for (var j = 0; j < ahead.length; j++) {
     var link = document.createElement('link');
     link.rel = 'modulepreload';
@@ -100,9 +103,13 @@ function inlineChunks(html: string, bundle: OutputBundle): string {
   const entries = chunks.filter((chunk) => chunk.isEntry);
   if (entries.length !== 1) throw new Error(`qlab:inert-chunks: expected one entry, found ${entries.length}`);
   const entry = entries[0]!.fileName;
-  const all = staticClosure(entries[0], bundle);
-  const calculator = chunks.find((chunk) => CALCULATOR.test(chunk.facadeModuleId ?? ''));
-  const preload = { all: [...all], calc: [...staticClosure(calculator, bundle, new Set(all))] };
+  const shared = staticClosure(entries[0], bundle);
+  // '' (any view): the entry's imports; a view's name: those and the view module's.
+  const preload: Record<string, string[]> = { '': [...shared] };
+  for (const chunk of chunks) {
+    const view = VIEW_MODULE.exec(chunk.facadeModuleId ?? '')?.[1];
+    if (view) preload[view] = [...staticClosure(chunk, bundle, new Set(shared))];
+  }
   const files = chunks.map((chunk) => chunk.fileName);
   const texts = chunks.map(
     (chunk) =>
