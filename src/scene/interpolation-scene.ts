@@ -40,7 +40,14 @@ export const METHOD_COLORS: Readonly<Record<InterpolationMethod, number>> = {
 /** The nose tip in the aeroplane's frame: its path is drawn on a sphere of this radius. */
 export const NOSE = vec3(1.3, 0, 0);
 const SPACING = 3.6;
-const SAMPLES = 240;
+/**
+ * Points on each path (a multiple of TICKS). Under software WebGL a frame costs about half a
+ * microsecond per triangle, whatever the resolution (measured with SwiftShader: 55 000 triangles,
+ * 26 ms of GPU-process CPU per frame; 29 ms at half the pixels, 38 at all): so the paths, dots and
+ * spheres have as many triangles as a projector at 1920×1080 shows, and no more (a dot a few pixels
+ * across looks as round with 8 × 5 faces as with 10 × 8).
+ */
+const SAMPLES = 120;
 /** Dots on the full path at equal steps of t, so uneven speed shows as uneven spacing. */
 const TICKS = 24;
 /** The shortest time between two rebuilds of the paths while the keys keep changing (a drag). */
@@ -134,9 +141,9 @@ export function createInterpolationScene(
     lostMessage: options.lostMessage,
   });
   const orbit = attachOrbit(host, camera, options.saveCamera, vec3(0, 0, -0.2));
-  const sphereGeometry = new THREE.SphereGeometry(1, 32, 20);
-  const dot = new THREE.SphereGeometry(0.045, 10, 8);
-  const key = new THREE.SphereGeometry(0.09, 14, 10);
+  const sphereGeometry = new THREE.SphereGeometry(1, 24, 16);
+  const dot = new THREE.SphereGeometry(0.045, 8, 5);
+  const key = new THREE.SphereGeometry(0.09, 10, 7);
 
   let current = frames;
   const lanes: Lane[] = INTERPOLATION_METHODS.map((method, i) => {
@@ -162,9 +169,9 @@ export function createInterpolationScene(
       disposeTree(lane.statics);
       lane.statics = new THREE.Group();
       lane.path = tipPath(current, lane.method, NOSE, SAMPLES).map((p) => addVec3(p, lane.centre));
-      lane.statics.add(makeTube(lane.path, METHOD_COLORS[lane.method], 0.014, 0.45));
+      lane.statics.add(makeTube(lane.path, METHOD_COLORS[lane.method], 0.014, 0.45, 4));
       // The part travelled so far: the same path, thicker, shown up to t by its draw range.
-      lane.traced = makeTube(lane.path, METHOD_COLORS[lane.method], 0.035);
+      lane.traced = makeTube(lane.path, METHOD_COLORS[lane.method], 0.035, 1, 6);
       lane.statics.add(lane.traced);
       // Tick dots and key markers as two instanced meshes (two draw calls instead of dozens).
       const ticks = new THREE.InstancedMesh(dot, material(METHOD_COLORS[lane.method]), TICKS + 1);

@@ -69,10 +69,20 @@ export function makeArrow(from: Vec3, to: Vec3, color: number, radius = 0.04): T
   return group;
 }
 
-/** A tube through `points` (for arcs and paths: WebGL lines are one pixel thin on most systems). */
-export function makeTube(points: readonly Vec3[], color: number, radius = 0.03, opacity = 1): THREE.Mesh {
+/**
+ * A tube through `points` (for arcs and paths: WebGL lines are one pixel thin on most systems).
+ * `sides`: faces around it; a tube a few pixels thick looks as round with fewer, and under software
+ * WebGL each triangle costs (see renderer-host.ts).
+ */
+export function makeTube(
+  points: readonly Vec3[],
+  color: number,
+  radius = 0.03,
+  opacity = 1,
+  sides = 8,
+): THREE.Mesh {
   const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
-  const geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length - 1), radius, 8, false);
+  const geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length - 1), radius, sides, false);
   const mat = material(color, opacity < 1 ? { transparent: true, opacity, depthWrite: false } : {});
   return new THREE.Mesh(geometry, mat);
 }
