@@ -88,3 +88,34 @@ export function createResolutionGovernor(options: ResolutionGovernorOptions = {}
     },
   };
 }
+
+/**
+ * When an animation frame gives way to input. Under software WebGL the page's main thread waits
+ * for each drawn frame to be rasterized (its pixels are read back for the compositor), so a frame
+ * that draws right after a click or a key delays that input's paint by a whole frame. The host
+ * skips drawing in the frame after a discrete input (noted by `noteInput`) or while input waits
+ * (`pending`), so the page answers first and the scene follows a frame later; never two frames in a
+ * row, so typing or holding a key does not stop an animation.
+ */
+export interface InputYield {
+  /** A press, release or key reached the page. */
+  noteInput(): void;
+  /** Called when a frame is about to be drawn: true when it should be skipped. */
+  skip(pending: boolean): boolean;
+}
+
+export function createInputYield(): InputYield {
+  let input = false;
+  let skipped = false;
+  return {
+    noteInput() {
+      input = true;
+    },
+    skip(pending) {
+      const skip = (input || pending) && !skipped;
+      input = false;
+      skipped = skip;
+      return skip;
+    },
+  };
+}

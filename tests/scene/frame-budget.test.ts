@@ -3,6 +3,7 @@ import {
   MAX_FPS,
   MIN_FRAME_INTERVAL_MS,
   RESOLUTION_SCALES,
+  createInputYield,
   createResolutionGovernor,
 } from '../../src/scene/frame-budget';
 
@@ -74,5 +75,39 @@ describe('resolution governor', () => {
     g.reset();
     expect(feed(g, 33, 5)).toBe(0);
     expect(g.scale).toBe(1);
+  });
+});
+
+describe('input yield', () => {
+  it('skips the one frame after an input, then draws again', () => {
+    const y = createInputYield();
+    expect(y.skip(false)).toBe(false);
+    y.noteInput();
+    expect(y.skip(false)).toBe(true);
+    expect(y.skip(false)).toBe(false);
+    expect(y.skip(false)).toBe(false);
+  });
+
+  it('skips while input waits to be handled', () => {
+    const y = createInputYield();
+    expect(y.skip(true)).toBe(true);
+  });
+
+  it('never skips two frames in a row, so held keys or fast typing do not stop an animation', () => {
+    const y = createInputYield();
+    const drawn = Array.from({ length: 10 }, () => {
+      y.noteInput(); // an input before every frame
+      return !y.skip(true);
+    });
+    expect(drawn).toEqual([false, true, false, true, false, true, false, true, false, true]);
+  });
+
+  it('forgets an input once a frame was drawn after it', () => {
+    const y = createInputYield();
+    y.noteInput();
+    expect(y.skip(false)).toBe(true);
+    y.noteInput(); // handled before the frame that draws
+    expect(y.skip(false)).toBe(false);
+    expect(y.skip(false)).toBe(false);
   });
 });
