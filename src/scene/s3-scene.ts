@@ -63,7 +63,14 @@ const TICK_LENGTH = 0.1;
 function inkOf(container: HTMLElement): string {
   return textColor(container.isConnected ? container : document.body);
 }
-const sphereGeometry = () => new THREE.SphereGeometry(1, 24, 16);
+/**
+ * Markers, ticks and the moving points are a few pixels to a few dozen across: 16 × 11 faces look
+ * round there. Thin curves (a pixel or two) get four sides. Under software WebGL every triangle
+ * costs (about half a microsecond, see src/scene/interpolation-scene.ts), and the S³ picture had
+ * 60 000 of them, most in the three body circles.
+ */
+const sphereGeometry = () => new THREE.SphereGeometry(1, 16, 11);
+const THIN_SIDES = 4;
 
 /** A point marker with a label; a point beyond the drawn region is a wire ring-like ball. */
 function marker(point: DrawnPoint, color: number, name: string, ink: string, size = 0.09): THREE.Object3D[] {
@@ -93,6 +100,7 @@ function unitSphere(): THREE.Group {
       S3_COLORS.sphere,
       0.006,
       0.5,
+      THIN_SIDES,
     );
   group.add(
     ring((c, s) => vec3(c, s, 0)),
@@ -138,7 +146,7 @@ function buildDynamic(m: S3Model, ink: string): THREE.Group {
   group.add(nLabel);
   const bodyColor = { x: COLORS.x, y: COLORS.y, z: COLORS.z };
   for (const circle of m.bodyCircles) {
-    for (const run of circle.runs) group.add(makeTube(run, bodyColor[circle.axis], 0.01, 0.55));
+    for (const run of circle.runs) group.add(makeTube(run, bodyColor[circle.axis], 0.01, 0.55, THIN_SIDES));
   }
   group.add(
     ...marker(m.qPoint, S3_COLORS.q, 'q', ink, 0.1),
@@ -146,7 +154,7 @@ function buildDynamic(m: S3Model, ink: string): THREE.Group {
   );
 
   const path = m.path;
-  for (const run of path.runs) group.add(makeTube(run, S3_COLORS.path, 0.012, 0.8));
+  for (const run of path.runs) group.add(makeTube(run, S3_COLORS.path, 0.012, 0.8, THIN_SIDES));
   // Ruler ticks: slerp's on the outer side of the path, nlerp's on the inner side.
   const ball = sphereGeometry();
   const octahedron = new THREE.OctahedronGeometry(1);
@@ -159,7 +167,7 @@ function buildDynamic(m: S3Model, ink: string): THREE.Group {
   ) => {
     if (!p || !side) return;
     const end = addVec3(p, scaleVec3(side, sign * TICK_LENGTH));
-    group.add(makeTube([p, end], color, 0.006));
+    group.add(makeTube([p, end], color, 0.006, 1, THIN_SIDES));
     const mesh = new THREE.Mesh(shape, material(color));
     mesh.scale.setScalar(0.03);
     toThreeVector3(end, mesh.position);

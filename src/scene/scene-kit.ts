@@ -82,7 +82,9 @@ export function makeTube(
   sides = 8,
 ): THREE.Mesh {
   const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
-  const geometry = new THREE.TubeGeometry(curve, Math.max(8, points.length - 1), radius, sides, false);
+  // a straight piece needs one segment; a curve through few points more, to be smooth
+  const segments = points.length === 2 ? 1 : Math.max(8, points.length - 1);
+  const geometry = new THREE.TubeGeometry(curve, segments, radius, sides, false);
   const mat = material(color, opacity < 1 ? { transparent: true, opacity, depthWrite: false } : {});
   return new THREE.Mesh(geometry, mat);
 }

@@ -10,7 +10,8 @@
 //   npx tsx tests/perf/scene-speed.ts --reuse    measure the build browser-speed.ts just made
 //   npx tsx tests/perf/scene-speed.ts DIST_A DIST_B …   compare builds in interleaved rounds
 // ROUNDS (default 1; 3 when comparing) runs per build, view and size; the median is printed, and
-// the range when there are several. "< 16" ms: quicker than Event Timing reports.
+// the range when there are several. "< 16" ms: quicker than Event Timing reports. ONLY=s3 (part of
+// the view's URL) measures one view.
 import { existsSync } from 'node:fs';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { build, preview } from 'vite';
@@ -198,6 +199,22 @@ async function settledRun(page: Page, cdp: CDPSession): Promise<Playing> {
   }
 }
 
+/** Starts a once-view if it is not playing, waits a frame, then gives the input. */
+async function whilePlaying(page: Page, view: ViewCase, give: () => Promise<number>): Promise<number> {
+  if ((await playText(page)) !== 'Pause') await page.getByTestId('play').click();
+  await framesLater(page, 1);
+  return give();
+}
+
+/** A click on Pause while playing (again if a once-view's run ended just before the click). */
+async function pauseLatency(page: Page, view: ViewCase): Promise<number> {
+  for (let tries = 0; tries < 3; tries++) {
+    const click = await whilePlaying(page, view, () => clickPlay(page));
+    if ((await playText(page)) === 'Play') return click;
+  }
+  throw new Error(`${view.name}: a click on Pause did not pause`);
+}
+
 async function measure(
   browser: Browser,
   cdp: CDPSession,
@@ -219,13 +236,8 @@ async function measure(
     const played = view.mode === 'loop' ? await settledLoop(page, cdp) : await settledRun(page, cdp);
     // While it plays: a keypress (once-views are started again first), then a click on Pause.
     // (one frame in: a run lasts only two or three seconds, a frame may take one under SwiftShader)
-    if (view.mode === 'once') await page.getByTestId('play').click();
-    await framesLater(page, 1);
-    const key = await keyLatency(page, view, 0);
-    if (view.mode === 'once' && (await playText(page)) !== 'Pause') await page.getByTestId('play').click();
-    await framesLater(page, 1);
-    const click = await clickPlay(page);
-    if ((await playText(page)) !== 'Play') throw new Error(`${view.name}: the click did not pause`);
+    const key = await whilePlaying(page, view, () => keyLatency(page, view, 0));
+    const click = await pauseLatency(page, view);
     return { ...played, click, key };
   } finally {
     await context.close();
@@ -281,7 +293,8 @@ async function main(): Promise<void> {
   const servers = await Promise.all(dirs.map(serve));
   const chromium = await launchChromium();
   const cdp = await chromium.browser.newBrowserCDPSession();
-  const cases = VIEWS.flatMap((view) => SIZES.map((size) => ({ view, size })));
+  const views = VIEWS.filter((view) => view.query.includes(process.env.ONLY ?? ''));
+  const cases = views.flatMap((view) => SIZES.map((size) => ({ view, size })));
   const runs = dirs.map(() => cases.map((): Figures[] => []));
   try {
     for (let round = 0; round < rounds; round++)
