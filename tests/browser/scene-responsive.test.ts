@@ -1,6 +1,7 @@
 // The interpolation view playing under software WebGL (SwiftShader): it keeps drawing at a usable
 // frame rate and a click on Pause is answered at once. The figures are printed for the report;
-// the assertions are conservative floors that a loaded machine still passes.
+// the assertions are conservative floors that a loaded machine still passes (the bench,
+// tests/perf/scene-speed.ts, measures the goal: 20 frames/s, clicks under 100 ms).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type LaunchedBrowser } from './chromium';
@@ -46,50 +47,48 @@ describe('interpolation view under software WebGL', () => {
     const ratio = await page.locator(CANVAS).getAttribute('data-pixel-ratio');
     await saveScreenshot(page, 'scene-responsive-interpolation-playing');
 
-    // Time from the browser's click event (its timestamp is when the input arrived) to the
-    // button's new text, measured in the page: a main thread busy with frames would delay it.
-    await page.evaluate(() => {
-      const button = document.querySelector('[data-testid="play"]')!;
-      const w = window as unknown as { clickLatency?: Promise<number> };
-      w.clickLatency = new Promise((resolve) => {
-        button.addEventListener(
-          'click',
-          (event) => {
-            const observer = new MutationObserver(() => {
-              observer.disconnect();
-              resolve(performance.now() - event.timeStamp);
-            });
-            observer.observe(button, { childList: true, characterData: true, subtree: true });
-          },
-          { capture: true, once: true },
-        );
-      });
-    });
-    const clicked = Date.now();
-    await play.click();
-    await expect(play.textContent()).resolves.toBe('Play');
-    const roundTrip = Date.now() - clicked;
-    const latency = await page.evaluate(
-      () => (window as unknown as { clickLatency: Promise<number> }).clickLatency,
-    );
-    console.log(
-      `interpolation view, SwiftShader: ${fps.toFixed(1)} frames/s at pixel ratio ${ratio}; ` +
-        `click → Pause answered in ${latency.toFixed(0)} ms in the page, ${roundTrip} ms from the test`,
-    );
-    expect(latency).toBeLessThan(1000);
-    expect(fps).toBeGreaterThan(5);
-
-    // paused: the next ten browser frames draw nothing (render on demand only)
-    const after = await framesDrawn(page);
+    // Click → painted as the browser's Event Timing reports it (the input event to the paint after
+    // its handlers: what a person waits for); a main thread busy with frames would delay it. The
+    // frames drawn when the click's handler ran are noted too.
     await page.evaluate(
+      ([s]) => {
+        const w = window as unknown as { clicks: number[]; framesAtClick: number };
+        w.clicks = [];
+        new PerformanceObserver((list) => {
+          for (const entry of list.getEntries()) if (entry.name === 'click') w.clicks.push(entry.duration);
+        }).observe({ type: 'event', durationThreshold: 16 } as PerformanceObserverInit);
+        const button = document.querySelector('[data-testid="play"]')!;
+        const note = () =>
+          (w.framesAtClick = Number(document.querySelector(s!)?.getAttribute('data-frames')));
+        button.addEventListener('click', note, { capture: true, once: true });
+      },
+      [CANVAS],
+    );
+    const box = await play.boundingBox();
+    if (!box) throw new Error('no Play button');
+    await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+    await expect(play.textContent()).resolves.toBe('Play');
+    // Ten browser frames later: the click's entry is reported (none: under the API's 16 ms), and
+    // Pause drew nothing more (render on demand only; the paint answering it waits for no scene).
+    const { latency, framesAtClick } = await page.evaluate(
       () =>
-        new Promise<void>((resolve) => {
+        new Promise<{ latency: number; framesAtClick: number }>((resolve) => {
+          const w = window as unknown as { clicks: number[]; framesAtClick: number };
           let left = 10;
-          const next = () => (--left === 0 ? resolve() : requestAnimationFrame(next));
+          const next = () =>
+            --left === 0
+              ? resolve({ latency: Math.max(16, ...w.clicks), framesAtClick: w.framesAtClick })
+              : requestAnimationFrame(next);
           requestAnimationFrame(next);
         }),
     );
-    expect(await framesDrawn(page)).toBe(after);
+    console.log(
+      `interpolation view, SwiftShader: ${fps.toFixed(1)} frames/s at pixel ratio ${ratio}; ` +
+        `click on Pause → painted in ${latency.toFixed(0)} ms (Event Timing)`,
+    );
+    expect(latency).toBeLessThan(1000);
+    expect(fps).toBeGreaterThan(5);
+    expect(await framesDrawn(page)).toBe(framesAtClick);
     expect(errors).toEqual([]);
   }, 90_000);
 });
