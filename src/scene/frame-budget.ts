@@ -10,8 +10,13 @@ export const MAX_FPS = 30;
 /** The shortest time between two drawn frames (a little less than 1/MAX_FPS: vsync jitter). */
 export const MIN_FRAME_INTERVAL_MS = 1000 / MAX_FPS - 2;
 
-/** Resolution scales, full first; the canvas' pixel ratio is the device's times the scale. */
-export const RESOLUTION_SCALES: readonly number[] = [1, 0.75, 0.5];
+/**
+ * Resolution scales, full first; the canvas' pixel ratio is the device's times the scale. Not below
+ * 0.6: under SwiftShader half the resolution saved only a quarter of a frame's cost (the triangles
+ * cost more than the pixels), and at 0.5 the labels blur and the path's tick dots vanish on a
+ * 1920×1080 projector.
+ */
+export const RESOLUTION_SCALES: readonly number[] = [1, 0.75, 0.6];
 
 export interface ResolutionGovernorOptions {
   /** A frame interval above this is slow (default 1000/20: fewer than 20 frames per second). */
