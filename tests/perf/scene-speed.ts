@@ -10,7 +10,8 @@
 //   npx tsx tests/perf/scene-speed.ts --reuse    measure the build browser-speed.ts just made
 //   npx tsx tests/perf/scene-speed.ts DIST_A DIST_B …   compare builds in interleaved rounds
 // ROUNDS (default 1; 3 when comparing) runs per build, view and size; the median is printed, and
-// the range when there are several. "< 16" ms: quicker than Event Timing reports. ONLY=s3 (part of
+// the range when there are several. "< 16" ms: quicker than Event Timing reports; "—": not
+// measured (a still view, or every run of a once-view ended before the click on Pause). ONLY=s3 (part of
 // the view's URL) measures one view.
 import { existsSync } from 'node:fs';
 import type { Browser, CDPSession, Page } from 'playwright-core';
@@ -206,13 +207,16 @@ async function whilePlaying(page: Page, view: ViewCase, give: () => Promise<numb
   return give();
 }
 
-/** A click on Pause while playing (again if a once-view's run ended just before the click). */
+/**
+ * A click on Pause while playing (again if a once-view's run ended just before the click); NaN
+ * when that happened three times.
+ */
 async function pauseLatency(page: Page, view: ViewCase): Promise<number> {
   for (let tries = 0; tries < 3; tries++) {
     const click = await whilePlaying(page, view, () => clickPlay(page));
     if ((await playText(page)) === 'Play') return click;
   }
-  throw new Error(`${view.name}: a click on Pause did not pause`);
+  return NaN; // the machine is so slow that every run ended before the click
 }
 
 async function measure(
