@@ -10,8 +10,13 @@ export const MAX_FPS = 30;
 /** The shortest time between two drawn frames (a little less than 1/MAX_FPS: vsync jitter). */
 export const MIN_FRAME_INTERVAL_MS = 1000 / MAX_FPS - 2;
 
-/** Resolution scales, full first; the canvas' pixel ratio is the device's times the scale. */
-export const RESOLUTION_SCALES: readonly number[] = [1, 0.75, 0.5];
+/**
+ * Resolution scales, full first; the canvas' pixel ratio is the device's times the scale. Not below
+ * 0.6: under SwiftShader half the resolution saved only a quarter of a frame's cost (the triangles
+ * cost more than the pixels), and at 0.5 the labels blur and the path's tick dots vanish on a
+ * 1920×1080 projector.
+ */
+export const RESOLUTION_SCALES: readonly number[] = [1, 0.75, 0.6];
 
 export interface ResolutionGovernorOptions {
   /** A frame interval above this is slow (default 1000/20: fewer than 20 frames per second). */
@@ -85,6 +90,37 @@ export function createResolutionGovernor(options: ResolutionGovernorOptions = {}
     },
     reset() {
       samples.length = 0;
+    },
+  };
+}
+
+/**
+ * When an animation frame gives way to input. Under software WebGL the page's main thread waits
+ * for each drawn frame to be rasterized (its pixels are read back for the compositor), so a frame
+ * that draws right after a click or a key delays that input's paint by a whole frame. The host
+ * skips drawing in the frame after a discrete input (noted by `noteInput`) or while input waits
+ * (`pending`), so the page answers first and the scene follows a frame later; never two frames in a
+ * row, so typing or holding a key does not stop an animation.
+ */
+export interface InputYield {
+  /** A press, release or key reached the page. */
+  noteInput(): void;
+  /** Called when a frame is about to be drawn: true when it should be skipped. */
+  skip(pending: boolean): boolean;
+}
+
+export function createInputYield(): InputYield {
+  let input = false;
+  let skipped = false;
+  return {
+    noteInput() {
+      input = true;
+    },
+    skip(pending) {
+      const skip = (input || pending) && !skipped;
+      input = false;
+      skipped = skip;
+      return skip;
     },
   };
 }
