@@ -7,52 +7,8 @@
  */
 import * as THREE from 'three';
 import { MIN_FRAME_INTERVAL_MS, createInputYield, createResolutionGovernor } from './frame-budget';
-
-/** What a probe context tells about the graphics: WebGL2 or not, and whether it is rasterized in software. */
-interface GraphicsProbe {
-  readonly webgl2: boolean;
-  readonly software: boolean;
-}
-
-let probed: GraphicsProbe | null = null;
-
-/** Renderer names of the software rasterizers (Chromium's SwiftShader, Mesa's llvmpipe, Windows' WARP). */
-const SOFTWARE_RENDERER = /swiftshader|llvmpipe|softpipe|software|basic render/i;
-
-/**
- * Probes once per page with a throw-away context, released at once (browsers cap the number of
- * live contexts). Checked before three.js creates its renderer, because three logs an error to the
- * console when it cannot get a context.
- */
-function probeGraphics(): GraphicsProbe {
-  if (probed) return probed;
-  try {
-    const gl = document.createElement('canvas').getContext('webgl2');
-    if (!gl) return (probed = { webgl2: false, software: false });
-    const info = gl.getExtension('WEBGL_debug_renderer_info');
-    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return (probed = { webgl2: true, software: SOFTWARE_RENDERER.test(name) });
-  } catch {
-    return (probed = { webgl2: false, software: false });
-  }
-}
-
-/**
- * Thrown by {@link createRendererHost} when the browser refuses a WebGL context, so that views tell
- * "no WebGL here" apart from a scene that failed for any other reason (a bug).
- */
-export class WebglUnavailableError extends Error {
-  constructor(cause: unknown) {
-    super('WebGL is not available', { cause });
-    this.name = 'WebglUnavailableError';
-  }
-}
-
-/** True when the browser gives a WebGL2 context. */
-export function webgl2Available(): boolean {
-  return probeGraphics().webgl2;
-}
+import { WebglUnavailableError, probeGraphics } from './graphics-probe';
+import { forgetHost, registerHost } from './host-registry';
 
 /** One animation step: gets the milliseconds since the last frame, returns whether to keep animating. */
 export type AnimationStep = (deltaMs: number) => boolean;
@@ -323,16 +279,9 @@ export function createRendererHost(
       renderer.forceContextLoss();
       canvas.remove();
       lostNote.remove();
-      hosts.delete(container);
+      forgetHost(container);
     },
   };
-  hosts.set(container, host);
+  registerHost(container, host);
   return host;
-}
-
-const hosts = new WeakMap<HTMLElement, RendererHost>();
-
-/** The host drawing into `container`, if any (the PNG export finds a view's picture this way). */
-export function hostOf(container: HTMLElement): RendererHost | undefined {
-  return hosts.get(container);
 }

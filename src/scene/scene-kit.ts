@@ -18,7 +18,8 @@ import {
 } from '../math';
 import type { Vec3 } from '../math';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
-import { hostOf, type RendererHost } from './renderer-host';
+import { hostOf } from './host-registry';
+import type { RendererHost } from './renderer-host';
 import { formatVec3 } from './view-params';
 
 /** Red, green, blue for x, y, z, as in every 3D tool; calm accents for the rest. */

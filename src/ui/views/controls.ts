@@ -3,7 +3,7 @@
 import type { Lang } from '../../i18n/lang';
 import { common } from '../../i18n/views-strings';
 import { hardening, rejectedParamsMessage } from '../../i18n/hardening-strings';
-import { WebglUnavailableError, webgl2Available } from '../../scene/renderer-host';
+import { WebglUnavailableError, webgl2Available } from '../../scene/graphics-probe';
 import { vec3, type Vec3 } from '../../math';
 import { usableAxis } from '../../scene/view-params';
 import { h } from '../dom';

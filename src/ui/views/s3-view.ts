@@ -13,13 +13,7 @@ import { S3_COLORS, createDoubleCoverScene, createS3Scene } from '../../scene/s3
 import { DEFAULT_ROTATION, formatKeys, formatNumber } from '../../scene/view-params';
 import { h } from '../dom';
 import { calculatorQuery, rotationViewParams } from '../url-state';
-import {
-  cameraChange,
-  readCamera,
-  readS3Params,
-  s3Changes,
-  type S3Settings,
-} from '../url-state-views';
+import { cameraChange, readCamera, readS3Params, s3Changes, type S3Settings } from '../url-state-views';
 import type { MountView } from '../view-contract';
 import {
   axisField,

@@ -2,7 +2,7 @@
 import { downloadBlob, exportCanvasPng, shortFileName } from '../../export';
 import type { Lang } from '../../i18n/lang';
 import { common } from '../../i18n/views-strings';
-import { hostOf } from '../../scene/renderer-host';
+import { hostOf } from '../../scene/host-registry';
 import { h } from '../dom';
 import './scene-export.css';
 
