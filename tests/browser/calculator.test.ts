@@ -184,6 +184,28 @@ describe('calculator: state, errors and storage', () => {
     await expect(input(page).inputValue()).resolves.toBe('2i · 3j');
   });
 
+  it('restores what was typed when the page is reloaded right after the keystroke', async () => {
+    // The URL and storage are written after the keystroke's frame, not in it: a reload straight
+    // after the key (before any frame) must still find the new text, in the address and in storage.
+    const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en&expr=(1%2Bi)(1%2Bj)');
+    await expectComponents(page, ['1', '1', '1', '1']);
+    const reloaded = page.waitForEvent('domcontentloaded');
+    await page.evaluate(() => {
+      const area = document.querySelector<HTMLTextAreaElement>('[data-testid="expr-input"]')!;
+      area.value = '2i · 3j';
+      area.dispatchEvent(new Event('input', { bubbles: true }));
+      location.reload();
+    });
+    await reloaded;
+    await page.waitForSelector('[data-testid="result"][data-components]');
+    await expect(input(page).inputValue()).resolves.toBe('2i · 3j');
+    expect(new URL(page.url()).searchParams.get('expr')).toBe('2i · 3j');
+    await expectComponents(page, ['0', '0', '0', '6']);
+    await page.goto(new URL('/?view=calc&lang=en', page.url()).href);
+    await expect(input(page).inputValue()).resolves.toBe('2i · 3j');
+    expect(errors).toEqual([]);
+  });
+
   it('never runs script from the URL', async () => {
     const payload = '<img src=x onerror="window.__pwned=1">';
     const { page, errors } = await openPage(

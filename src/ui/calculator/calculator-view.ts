@@ -139,12 +139,15 @@ function createBehaviour(
    */
   function update(now = false): void {
     const text = input.textarea.value;
-    context.setParams(stateChanges({ expr: text }));
     // An embed is someone else's page: it neither shows nor overwrites what the student typed last
     // (a framing site could otherwise read it through the message API).
     const remember = !context.embedded;
-    if (remember) safeStorageSet(EXPR_KEY, text);
+    const save = () => {
+      context.setParams(stateChanges({ expr: text }));
+      if (remember) safeStorageSet(EXPR_KEY, text);
+    };
     if (now && !(remember && safeStorageGet(PENDING_KEY) === text)) {
+      save();
       if (remember) safeStorageSet(PENDING_KEY, text);
       show(calculate(text));
       if (remember) forgetPending();
@@ -161,6 +164,9 @@ function createBehaviour(
       if (answer.kind === 'done') show(answer.calculation);
       else stopped();
     });
+    // After the request, so that the worker calculates while this thread writes. Written now, not
+    // after the frame: a reload right after the key reads the text from the URL.
+    save();
   }
 
   // The worker's script loads once the first derivation is on screen and the page is idle.

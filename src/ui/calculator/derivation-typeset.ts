@@ -37,21 +37,20 @@ export interface LineTypesetter {
   /** Typesets `latex` into the empty `math`: now when `now` or cached, else queued until `flush`. */
   line(math: HTMLElement, latex: string, lang: Lang, now: boolean): void;
   /**
-   * Typesets the queued lines that are in or near sight now, once they are in the document; the
-   * others follow in idle time or as they scroll near.
+   * Typesets the queued lines that are in sight now, once they are in the document; the others
+   * follow in idle time or as they scroll near. `inSight` tells which are (default: measured, which
+   * lays the changed page out once more before its frame).
    */
-  flush(): void;
+  flush(inSight?: (box: HTMLElement) => boolean): void;
   dispose(): void;
 }
 
 /**
- * How far outside the viewport a line is typeset at once (a fraction of the viewport's height): a
- * little, for a line cut by the viewport's edge. Lines further off are typeset when idle or when
- * they scroll within `SCROLL_NEAR` of it.
+ * Lines in the viewport, a line cut by its edge included, are typeset at once; the others when
+ * idle or when they scroll within `SCROLL_NEAR` of it (a fraction of the viewport's height).
  */
-const NEAR = 0.1;
 const SCROLL_NEAR = 0.25;
-/** Idle time left below which the next line waits for the next idle period (a line takes a few ms). */
+/** Idle time left below which a line waits for the next idle period (a line takes a few ms). */
 const IDLE_SLACK_MS = 6;
 
 const idleApi = typeof requestIdleCallback === 'function';
@@ -61,14 +60,15 @@ const whenIdle = (task: (deadline?: IdleDeadline) => void): number =>
   idleApi ? requestIdleCallback(task, { timeout: IDLE_TIMEOUT_MS }) : window.setTimeout(task, 50);
 const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
 
-/** Whether `box` (laid out) is in the viewport or within `NEAR` of it. */
-function near(box: HTMLElement): boolean {
-  // The item's box, not the formula's: a step out of sight is not laid out inside (lazy-steps.css),
-  // and measuring inside it would lay it out.
-  const rect = (box.parentElement ?? box).getBoundingClientRect();
-  const margin = innerHeight * NEAR;
-  return rect.bottom >= -margin && rect.top <= innerHeight + margin;
+/**
+ * Whether `element` (laid out) is in the viewport. For a line, pass its item, not the formula: a
+ * step out of sight is not laid out inside (lazy-steps.css), and measuring inside would lay it out.
+ */
+export function inViewport(element: Element): boolean {
+  const rect = element.getBoundingClientRect();
+  return rect.bottom >= 0 && rect.top <= innerHeight;
 }
+const measured = (box: HTMLElement) => inViewport(box.parentElement ?? box);
 
 /**
  * `typesetDone`: told of the lines typeset, once they are in the document (their width can then be
@@ -76,13 +76,20 @@ function near(box: HTMLElement): boolean {
  */
 export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void): LineTypesetter {
   const waiting = new Map<HTMLElement, { readonly latex: string; readonly lang: Lang }>();
-  let idle = 0;
+  /** Each waiting line's idle callback. */
+  const idle = new Map<HTMLElement, number>();
+  const forget = (box: HTMLElement) => {
+    waiting.delete(box);
+    observer?.unobserve(box);
+    const id = idle.get(box);
+    if (id !== undefined) cancelIdle(id);
+    idle.delete(box);
+  };
   const run = (boxes: HTMLElement[]) => {
     for (const box of boxes) {
       const job = waiting.get(box);
       if (!job) continue;
-      waiting.delete(box);
-      observer?.unobserve(box);
+      forget(box);
       box.removeAttribute('aria-busy');
       typesetLine(box, job.latex, job.lang);
     }
@@ -90,11 +97,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
   };
   /** Forgets the lines no longer in the document (a newer keystroke replaced them). */
   const prune = () => {
-    for (const box of waiting.keys())
-      if (!box.isConnected) {
-        waiting.delete(box);
-        observer?.unobserve(box);
-      }
+    for (const box of waiting.keys()) if (!box.isConnected) forget(box);
   };
   const observer =
     typeof IntersectionObserver === 'undefined'
@@ -103,15 +106,19 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
           (entries) => run(entries.filter((e) => e.isIntersecting).map((e) => e.target as HTMLElement)),
           { rootMargin: `${SCROLL_NEAR * 100}% 0px` },
         );
-  const idleWork = (deadline?: IdleDeadline) => {
-    idle = 0;
-    prune();
-    const order = [...waiting.keys()];
-    // At least one line, then as many as the idle period holds.
-    let next = 0;
-    do run(order.slice(next, ++next));
-    while (next < order.length && (deadline?.timeRemaining() ?? 0) > IDLE_SLACK_MS);
-    if (waiting.size) idle = whenIdle(idleWork);
+  // One idle callback per line, all asked for at once: they run in the same idle period, each its
+  // own task, so that the next keystroke's answer (a higher priority) goes between two lines
+  // instead of waiting for all of them.
+  const typesetWhenIdle = (box: HTMLElement) => {
+    idle.set(
+      box,
+      whenIdle((deadline) => {
+        idle.delete(box);
+        const late = deadline && !deadline.didTimeout && deadline.timeRemaining() < IDLE_SLACK_MS;
+        if (late) typesetWhenIdle(box);
+        else run([box]);
+      }),
+    );
   };
   // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.
   const all = () => run([...waiting.keys()].filter((box) => box.isConnected));
@@ -125,20 +132,18 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       math.setAttribute('aria-busy', 'true');
       waiting.set(math, { latex, lang });
     },
-    flush() {
+    flush(inSight = measured) {
       prune();
-      const boxes = [...waiting.keys()];
-      // The first measurement lays out the list, with the waiting lines still empty (cheap).
-      run(boxes.filter(near));
-      for (const box of waiting.keys()) observer?.observe(box);
-      if (!waiting.size || idle) return;
-      idle = whenIdle(idleWork);
+      run([...waiting.keys()].filter(inSight));
+      for (const box of waiting.keys()) {
+        observer?.observe(box);
+        if (!idle.has(box)) typesetWhenIdle(box);
+      }
     },
     dispose() {
       removeEventListener('beforeprint', all);
-      cancelIdle(idle);
+      for (const box of [...waiting.keys()]) forget(box);
       observer?.disconnect();
-      waiting.clear();
     },
   };
 }

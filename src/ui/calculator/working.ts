@@ -6,7 +6,7 @@ import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
 import { renderDerivationList } from './derivation-list';
-import { createLineTypesetter } from './derivation-typeset';
+import { createLineTypesetter, inViewport } from './derivation-typeset';
 import { createStepPlayer, type StepMove } from './step-player';
 
 export interface WorkingView {
@@ -25,6 +25,23 @@ const idleApi = typeof requestIdleCallback === 'function';
 const whenIdle = (task: () => void): number =>
   idleApi ? requestIdleCallback(task, { timeout: 300 }) : window.setTimeout(task, 50);
 const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
+
+/**
+ * Which lines of the new rendering of `list` are in sight, read from the old one's positions
+ * before it changes (its layout is the last frame's, so reading costs nothing; measured after the
+ * change, it would lay the list out once more before the frame). A new line takes the place of the
+ * old one at its position; a line past the old list's end is measured when that end was in sight.
+ * Undefined on the first rendering: nothing to read from.
+ */
+function sightByPosition(list: HTMLElement): ((box: HTMLElement) => boolean) | undefined {
+  const before = [...list.children].map(inViewport);
+  if (before.length === 0) return undefined;
+  return (box) => {
+    const item = box.parentElement;
+    const at = item ? [...list.children].indexOf(item) : -1;
+    return before[at] ?? (before.at(-1) === true && inViewport(item ?? box));
+  };
+}
 
 /** `scroll`: keep the current step in sight (a slide's frame has no page of its own to scroll). */
 export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove) => void): WorkingView {
@@ -50,12 +67,13 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
+      const inSight = sightByPosition(steps);
       const made = renderDerivationList(steps, derivation, { ...render, shown, context }, typesetter);
       const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
       // (A line still waiting is checked once the typesetter has put it in.)
       checkLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
-      typesetter.flush();
+      typesetter.flush(shown === undefined ? inSight : undefined);
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },

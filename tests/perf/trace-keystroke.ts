@@ -1,0 +1,137 @@
+// Where a keystroke's main-thread time goes, from a Chromium trace: types KEYS coefficients into
+// §3.3 (or the product) with the bench's measurement, and prints, per key, the self CPU time (thread time) of each
+// kind of trace event on the page's main thread between the marks around the keys (script, style,
+// layout, paint, commit …), the layouts forced by script, and the worker's time.
+// A diagnostic for speed work: `npx tsx tests/perf/trace-keystroke.ts DIST [rotation|product]`
+// (STILL=1: reduced motion, no animated preview).
+import { preview } from 'vite';
+import { launchChromium } from '../browser/chromium';
+import { keystrokeScript } from './keystroke-script';
+
+const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
+const kind = process.argv[3] ?? 'rotation';
+const KEYS = 20;
+const EXPR = (k: number) =>
+  kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
+
+interface TraceEvent {
+  name: string;
+  ph: string;
+  ts: number;
+  dur?: number;
+  pid: number;
+  tid: number;
+  args?: {
+    name?: string;
+    data?: { stackTrace?: unknown; functionName?: string; url?: string; lineNumber?: number; type?: string };
+  };
+  tts?: number;
+  /** The thread's CPU time in the event (µs): unlike `dur`, hardly longer on a loaded machine. */
+  tdur?: number;
+}
+
+const server = await preview({
+  logLevel: 'error',
+  build: { outDir: dir },
+  preview: { port: 0, host: '127.0.0.1' },
+});
+const chromium = await launchChromium();
+const context = await chromium.browser.newContext({ viewport: { width: 1280, height: 800 } });
+const page = await context.newPage();
+if (process.env.STILL) await page.emulateMedia({ reducedMotion: 'reduce' });
+await page.goto(`${server.resolvedUrls!.local[0]!}?view=calc&lang=de&expr=${encodeURIComponent(EXPR(6))}`);
+await page.waitForSelector('[data-testid="result"][data-components]');
+await page.waitForTimeout(1500);
+const cdp = await context.newCDPSession(page);
+const events: TraceEvent[] = [];
+cdp.on('Tracing.dataCollected', (e: { value: object[] }) => events.push(...(e.value as TraceEvent[])));
+const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
+await cdp.send('Tracing.start', {
+  transferMode: 'ReportEvents',
+  traceConfig: {
+    includedCategories: [
+      'devtools.timeline',
+      'disabled-by-default-devtools.timeline',
+      'blink.user_timing',
+      'v8.execute',
+      'toplevel',
+      '__metadata',
+    ],
+  },
+});
+const wall = await page.evaluate<number[]>(keystrokeScript(Array.from({ length: KEYS }, (_, i) => EXPR(7 + i))));
+await cdp.send('Tracing.end');
+await complete;
+await chromium.close();
+server.httpServer.close();
+
+const threadName = new Map<string, string>();
+for (const e of events)
+  if (e.ph === 'M' && e.name === 'thread_name') threadName.set(`${e.pid}:${e.tid}`, e.args?.name ?? '');
+const marks = (name: string) => events.filter((e) => e.name === name).map((e) => e.ts);
+const starts = marks('qlab-key-start');
+const ends = marks('qlab-key-end');
+const inKey = (ts: number) => starts.some((s, i) => ts >= s && ts <= (ends[i] ?? -1));
+
+/** Self time by event name on threads whose name matches, within the keys' windows (µs). */
+function selfTimes(thread: RegExp): Map<string, number> {
+  const self = new Map<string, number>();
+  const byThread = new Map<string, TraceEvent[]>();
+  for (const e of events) {
+    if (e.ph !== 'X' || e.dur === undefined || !inKey(e.ts)) continue;
+    const key = `${e.pid}:${e.tid}`;
+    if (!thread.test(threadName.get(key) ?? '')) continue;
+    (byThread.get(key) ?? byThread.set(key, []).get(key)!).push(e);
+  }
+  for (const list of byThread.values()) {
+    list.sort((a, b) => a.ts - b.ts || b.dur! - a.dur!);
+    const stack: TraceEvent[] = [];
+    for (const e of list) {
+      while (stack.length && stack.at(-1)!.ts + stack.at(-1)!.dur! <= e.ts) stack.pop();
+      const parent = stack.at(-1);
+      const cpu = e.tdur ?? 0;
+      if (parent) self.set(parent.name, (self.get(parent.name) ?? 0) - cpu);
+      self.set(e.name, (self.get(e.name) ?? 0) + cpu);
+      stack.push(e);
+    }
+  }
+  return self;
+}
+
+const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+console.log(`keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')})`);
+for (const [label, pattern] of [
+  ['main thread', /CrRendererMain/],
+  ['worker', /DedicatedWorker/],
+  ['compositor', /Compositor/],
+] as const) {
+  const self = selfTimes(pattern);
+  const total = [...self.values()].reduce((a, b) => a + b, 0);
+  console.log(`\n${label}: ${(total / KEYS / 1000).toFixed(2)} ms per key`);
+  [...self.entries()]
+    .sort((a, b) => b[1] - a[1])
+    .slice(0, 14)
+    .forEach(([name, us]) => console.log(`  ${(us / KEYS / 1000).toFixed(2).padStart(6)} ${name}`));
+}
+// The script entered from the event loop, by function (inclusive CPU time): which callback costs what.
+const calls = new Map<string, number>();
+let outer = -1;
+for (const e of events
+  .filter((e) => e.ph === 'X' && e.name === 'FunctionCall' && inKey(e.ts))
+  .filter((e) => /CrRendererMain/.test(threadName.get(`${e.pid}:${e.tid}`) ?? ''))
+  .sort((a, b) => a.ts - b.ts)) {
+  if (e.ts < outer) continue;
+  outer = e.ts + (e.dur ?? 0);
+  const d = e.args?.data;
+  const key = `${d?.functionName || '(anon)'} ${d?.url?.split('/').pop() ?? ''}:${d?.lineNumber ?? ''}`;
+  calls.set(key, (calls.get(key) ?? 0) + (e.tdur ?? 0));
+}
+console.log('\nscript by entry function (inclusive CPU per key):');
+[...calls.entries()]
+  .sort((a, b) => b[1] - a[1])
+  .slice(0, 12)
+  .forEach(([name, us]) => console.log(`  ${(us / KEYS / 1000).toFixed(2).padStart(6)} ${name}`));
+const forced = events.filter(
+  (e) => (e.name === 'Layout' || e.name === 'UpdateLayoutTree') && e.args?.data?.stackTrace && inKey(e.ts),
+);
+console.log(`\nforced by script (style/layout with a stack): ${(forced.length / KEYS).toFixed(1)} per key`);
