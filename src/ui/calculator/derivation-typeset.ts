@@ -61,12 +61,18 @@ const whenIdle = (task: (deadline?: IdleDeadline) => void): number =>
 const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
 
 /**
+ * How much of a line must be in the viewport for it to count as in sight: less than this shows only
+ * the item's padding (calculator.css, `.step`), and the line follows right after the frame.
+ */
+const EDGE_PX = 8;
+
+/**
  * Whether `element` (laid out) is in the viewport. For a line, pass its item, not the formula: a
  * step out of sight is not laid out inside (lazy-steps.css), and measuring inside would lay it out.
  */
 export function inViewport(element: Element): boolean {
   const rect = element.getBoundingClientRect();
-  return rect.bottom >= 0 && rect.top <= innerHeight;
+  return rect.bottom >= EDGE_PX && rect.top <= innerHeight - EDGE_PX;
 }
 const measured = (box: HTMLElement) => inViewport(box.parentElement ?? box);
 
