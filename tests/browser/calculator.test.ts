@@ -143,7 +143,11 @@ describe('calculator: state, errors and storage', () => {
     await expectComponents(page, ['1', '1', '2', '0']);
     await page.getByRole('button', { name: '[s, (x, y, z)]' }).click();
     expect(new URL(page.url()).searchParams.get('notation')).toBe('bracket');
-    // The bracket notation typesets a column vector (pmatrix) in the result.
+    // The bracket notation typesets a column vector (pmatrix) in the result (below the working it
+    // may wait for idle time: aria-busy until then).
+    await page
+      .locator('[data-testid="result"]:not([aria-busy]) .katex-mathml mtable')
+      .waitFor({ state: 'attached' });
     await expect(page.locator('[data-testid="result"] .katex-mathml').textContent()).resolves.toContain('2');
     await page.getByRole('button', { name: 'DE', exact: true }).click();
     await expect(page.locator('label[for="expr"]').textContent()).resolves.toBe('Ausdruck');

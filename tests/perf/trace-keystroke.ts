@@ -59,7 +59,9 @@ await cdp.send('Tracing.start', {
     ],
   },
 });
-const wall = await page.evaluate<number[]>(keystrokeScript(Array.from({ length: KEYS }, (_, i) => EXPR(7 + i))));
+const wall = await page.evaluate<number[]>(
+  keystrokeScript(Array.from({ length: KEYS }, (_, i) => EXPR(7 + i))),
+);
 await cdp.send('Tracing.end');
 await complete;
 await chromium.close();
@@ -99,7 +101,9 @@ function selfTimes(thread: RegExp): Map<string, number> {
 }
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
-console.log(`keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')})`);
+console.log(
+  `keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')})`,
+);
 for (const [label, pattern] of [
   ['main thread', /CrRendererMain/],
   ['worker', /DedicatedWorker/],

@@ -20,8 +20,16 @@ export function asRotation(value: Value): Quat | null {
   return q.s === 0 && q.x === 0 && q.y === 0 && q.z === 0 ? null : q;
 }
 
+/** One formatter per language: `toLocaleString` with options builds a new one on every call. */
+const formatters = new Map<Lang, Intl.NumberFormat>();
+
 function formatQuat(q: Quat, lang: Lang): string {
-  const n = (v: number) => v.toLocaleString(lang, { minimumFractionDigits: 3, maximumFractionDigits: 3 });
+  let format = formatters.get(lang);
+  if (!format) {
+    format = new Intl.NumberFormat(lang, { minimumFractionDigits: 3, maximumFractionDigits: 3 });
+    formatters.set(lang, format);
+  }
+  const n = (v: number) => format.format(v);
   const sep = lang === 'de' ? ';' : ',';
   return `[${n(q.s)}${sep} (${n(q.x)}${sep} ${n(q.y)}${sep} ${n(q.z)})]`;
 }
@@ -30,6 +38,11 @@ function formatQuat(q: Quat, lang: Lang): string {
 function afterPaint(task: () => void): void {
   if ('requestIdleCallback' in window) requestIdleCallback(task, { timeout: 1500 });
   else setTimeout(task, 200);
+}
+
+/** Runs `task` once the next frame is painted (a task queued from the frame's callback). */
+function afterFrame(task: () => void): void {
+  requestAnimationFrame(() => setTimeout(task));
 }
 
 export interface OrientationPreview {
@@ -81,6 +94,16 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
       element.remove();
     });
 
+  let retargeting = false;
+  const retargetAfterFrame = () => {
+    if (retargeting) return;
+    retargeting = true;
+    afterFrame(() => {
+      retargeting = false;
+      if (!disposed) view?.setTarget(latest);
+    });
+  };
+
   return {
     element,
     show(value, rotation) {
@@ -94,9 +117,10 @@ export function createOrientationPreview(lang: Lang): OrientationPreview {
       box.dataset.label = ofRotation ? preview.rotationQLabel[lang] : calc.asRotationLabel[lang];
       readout.textContent = formatQuat(normalize(latest), lang);
       // The same target (a keystroke in p of q·p·q*): no new turn, whose frames would cost the
-      // keystroke's frame time.
+      // keystroke's frame time. A new one starts once the keystroke's frame is painted: drawing
+      // the scene (software WebGL on many lecture PCs) would otherwise lengthen that frame.
       if (view) {
-        if (!before || !exactEquals(before, latest)) view.setTarget(latest);
+        if (!before || !exactEquals(before, latest)) retargetAfterFrame();
       }
       // three.js waits until the derivation is on screen and the browser is idle.
       else if (!loading) afterPaint(() => void load());

@@ -24,6 +24,57 @@ export interface ResultPanel {
   dispose(): void;
 }
 
+const idleApi = typeof requestIdleCallback === 'function';
+const whenIdle = (task: () => void): number =>
+  idleApi ? requestIdleCallback(task, { timeout: 1000 }) : window.setTimeout(task, 50);
+const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
+
+/**
+ * The result's formula. In sight (as of the last frame, from an IntersectionObserver: measuring it
+ * now would lay the changed page out) it is typeset at once; below a long working it waits, like
+ * the lines out of sight, until it scrolls into sight, is shown, or the page is idle (and is then
+ * `aria-busy`). Unchanged LaTeX is not typeset again.
+ */
+function createResultFormula(result: HTMLElement, lang: Lang) {
+  let inSight = true; // until the observer has seen it: the first result is typeset at once
+  let shown: string | null = null;
+  let pending: string | null = null;
+  let idle = 0;
+  const typeset = () => {
+    cancelIdle(idle);
+    idle = 0;
+    if (pending === null) return;
+    if (pending !== shown) renderLimitedMath(result, pending, lang, { displayMode: true });
+    shown = pending;
+    pending = null;
+    result.removeAttribute('aria-busy');
+  };
+  const observer =
+    typeof IntersectionObserver === 'undefined'
+      ? null
+      : new IntersectionObserver(([entry]) => {
+          inSight = entry?.isIntersecting ?? true;
+          if (inSight) typeset();
+        });
+  observer?.observe(result);
+  addEventListener('beforeprint', typeset);
+  return {
+    show(latex: string) {
+      pending = latex;
+      if (inSight || latex === shown) return typeset();
+      result.setAttribute('aria-busy', 'true');
+      idle ||= whenIdle(typeset);
+    },
+    /** Typesets a waiting formula now (it is about to be shown). */
+    flush: typeset,
+    dispose() {
+      cancelIdle(idle);
+      observer?.disconnect();
+      removeEventListener('beforeprint', typeset);
+    },
+  };
+}
+
 /**
  * `preview`: the 3D orientation beside the result (slides and projectors show the working alone);
  * `linkToScene`: a link into the rotation view (inside a slide's frame it would navigate the frame
@@ -39,6 +90,7 @@ export function createResultPanel(
     { class: 'scene-link', 'data-testid': 'scene-link', hidden: true },
     calc.showInScene[lang],
   );
+  const formula = createResultFormula(result, lang);
   const preview = options.preview ? createOrientationPreview(lang) : null;
   const warnings = createResultWarnings(lang);
   const elements = [
@@ -53,6 +105,7 @@ export function createResultPanel(
   return {
     elements,
     setVisible(visible) {
+      if (visible && elements[0]!.hidden) formula.flush();
       for (const element of elements) element.hidden = !visible;
     },
     show(good, render) {
@@ -60,9 +113,7 @@ export function createResultPanel(
       const json = valueToJson(value);
       result.dataset.components = JSON.stringify(json.components);
       result.dataset.kind = json.kind;
-      renderLimitedMath(result, displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }), lang, {
-        displayMode: true,
-      });
+      formula.show(displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }));
       warnings.show(good.warnings);
       // A rotation q·p·q* previews its q: the result is the turned point, not a rotation.
       preview?.show(value, good.rotation?.q ?? null);
@@ -71,6 +122,7 @@ export function createResultPanel(
       if (rotation) sceneLink.href = `?${rotation}`;
     },
     dispose() {
+      formula.dispose();
       preview?.dispose();
     },
   };
