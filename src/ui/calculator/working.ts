@@ -67,13 +67,14 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
-      const inSight = sightByPosition(steps);
+      // (In step mode the current step is scrolled to: the old positions say nothing then.)
+      const inSight = shown === undefined ? sightByPosition(steps) : undefined;
       const made = renderDerivationList(steps, derivation, { ...render, shown, context }, typesetter);
       const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
       // (A line still waiting is checked once the typesetter has put it in.)
       checkLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
-      typesetter.flush(shown === undefined ? inSight : undefined);
+      typesetter.flush(inSight);
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },
