@@ -11,7 +11,7 @@
 // compiles it there, a blob: module it streams to a background compile. Measured from file:// (trace
 // thread time of the page's main thread to the §3.3 derivation, a heavily loaded 2-core machine):
 // one bundled script ≈ 500 ms, blob: chunks ≈ 475 ms, data: chunks ≈ 550 ms.
-import type { Plugin, Rolldown } from 'vite';
+import { parseAst, type Plugin, type Rolldown } from 'vite';
 
 type OutputBundle = Rolldown.OutputBundle;
 type OutputChunk = Rolldown.OutputChunk;
@@ -42,7 +42,7 @@ const loader = (preload: Record<string, string[]>) => `(function (preload) {
   // ?view= names the module: calc is calculator-view.ts, chapter-2 … chapter-5 chapter-view.ts.
   var view = new URLSearchParams(location.search).get('view') || 'calc';
   var module = view === 'calc' ? 'calculator' : view.indexOf('chapter-') === 0 ? 'chapter' : view;
-  var ahead = preload[module] || preload[''];
+  var ahead = Object.prototype.hasOwnProperty.call(preload, module) ? preload[module] : preload[''];
   for (var j = 0; j < ahead.length; j++) {
     var link = document.createElement('link');
     link.rel = 'modulepreload';
@@ -68,7 +68,16 @@ function staticClosure(chunk: OutputChunk | undefined, bundle: OutputBundle, int
  */
 function scriptText(code: string, file: string): string {
   if (code.includes('\0')) throw new Error(`qlab:inert-chunks: ${file} contains a NUL character`);
-  return code.replace(/<(\/script|!--)/gi, '\\x3C$1');
+  const escaped = code.replace(/<(\/script|!--)/gi, '\\x3C$1');
+  // Outside a literal (`a<!--b`, or String.raw) the escape is not the same code: it must still parse.
+  if (escaped !== code) {
+    try {
+      parseAst(escaped);
+    } catch (error) {
+      throw new Error(`qlab:inert-chunks: ${file} has </script or <!-- outside a string`, { cause: error });
+    }
+  }
+  return escaped;
 }
 
 /**

@@ -234,9 +234,9 @@ function extrinsicAngles(q: Quat, spec: SequenceSpec, zeroFirst: boolean, tolera
   const theta2 = middleAngle(ab2, cd2, sum2);
   const halfSum = Math.atan2(b, a);
   const halfDiff = Math.atan2(d, c);
-  // sin θ₂ = 2·√(ab2·cd2)/sum2 is |cos β| (Tait–Bryan) or |sin β| (proper); compared squared
-  const scaled = tolerance * sum2;
-  const singular = 4 * ab2 * cd2 <= scaled * scaled;
+  // sin θ₂ = 2·√(ab2·cd2)/sum2 is |cos β| (Tait–Bryan) or |sin β| (proper); compared squared, as
+  // ratios in [0, 1] (a product of the squares themselves underflows for tiny quaternions)
+  const singular = 4 * (ab2 / sum2) * (cd2 / sum2) <= tolerance * tolerance;
   // φ₁, φ₃: outer angles of the proper sequence; for Tait–Bryan A₃ = ε·φ₃ and A₂ = θ₂ − π/2.
   let phi1: number, phi3: number;
   if (!singular) {

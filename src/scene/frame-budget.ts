@@ -103,22 +103,28 @@ export function createResolutionGovernor(options: ResolutionGovernorOptions = {}
  * row, so typing or holding a key does not stop an animation.
  */
 export interface InputYield {
-  /** A press, release or key reached the page. */
-  noteInput(): void;
-  /** Called when a frame is about to be drawn: true when it should be skipped. */
-  skip(pending: boolean): boolean;
+  /** A press, release or key reached the page at time `at` (ms, the frame clock's origin). */
+  noteInput(at: number): void;
+  /** Called when a frame is about to be drawn at `now`: true when it should be skipped. */
+  skip(pending: boolean, now: number): boolean;
 }
 
+/**
+ * An input older than this when a frame comes has had its paint already (the scene was idle, or a
+ * frame was skipped for it): drawing now delays nothing.
+ */
+const INPUT_FRESH_MS = 1000 / MAX_FPS;
+
 export function createInputYield(): InputYield {
-  let input = false;
+  let inputAt = -Infinity;
   let skipped = false;
   return {
-    noteInput() {
-      input = true;
+    noteInput(at) {
+      inputAt = at;
     },
-    skip(pending) {
-      const skip = (input || pending) && !skipped;
-      input = false;
+    skip(pending, now) {
+      const skip = (now - inputAt <= INPUT_FRESH_MS || pending) && !skipped;
+      inputAt = -Infinity;
       skipped = skip;
       return skip;
     },

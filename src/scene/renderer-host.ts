@@ -69,7 +69,7 @@ function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
   const canvas = renderer.domElement;
   const governor = createResolutionGovernor();
   const yieldToInput = createInputYield();
-  const stopWatchingInput = watchInput(() => yieldToInput.noteInput());
+  const stopWatchingInput = watchInput(() => yieldToInput.noteInput(performance.now()));
   let frame = 0;
   let pause = 0;
   /** Something changed since the last frame (not only the animation's next step is due). */
@@ -103,7 +103,7 @@ function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
     frame = 0;
     if (!animation && !changed) return;
     if (time - lastDraw < MIN_FRAME_INTERVAL_MS) return schedule();
-    if (yieldToInput.skip(inputPending())) return void ((yielded = true), schedule());
+    if (yieldToInput.skip(inputPending(), time)) return void ((yielded = true), schedule());
     const started = performance.now();
     if (animation) step(time);
     lastDraw = time;

@@ -9,6 +9,7 @@
 // measured, when it comes into sight or else one at a time when the page is idle. A keystroke
 // measures only the boxes it put in, and all boxes are measured again only when the column's width
 // changes (a resized window, a font that arrived), not when new lines make it taller.
+import { cancelIdle, whenIdle } from './idle';
 
 export interface OverflowWatch {
   /** Rechecks `boxes` (the ones just put in), or every box when none are given. */
@@ -33,11 +34,6 @@ function mark(box: HTMLElement, overflows: boolean, label: string): void {
 function skipped(box: HTMLElement): boolean {
   return typeof box.checkVisibility === 'function' && !box.checkVisibility({ contentVisibilityAuto: true });
 }
-
-const idleApi = typeof requestIdleCallback === 'function';
-const whenIdle = (task: (deadline?: IdleDeadline) => void): number =>
-  idleApi ? requestIdleCallback(task) : window.setTimeout(task, 50);
-const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
 
 /** Watches the boxes matching `selector` inside `root`; `label` names a focusable box for screen readers. */
 export function watchOverflow(root: HTMLElement, selector: string, label: string): OverflowWatch {

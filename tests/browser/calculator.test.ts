@@ -189,8 +189,8 @@ describe('calculator: state, errors and storage', () => {
   });
 
   it('restores what was typed when the page is reloaded right after the keystroke', async () => {
-    // The URL and storage are written after the keystroke's frame, not in it: a reload straight
-    // after the key (before any frame) must still find the new text, in the address and in storage.
+    // The URL and storage are written with the keystroke, not deferred: a reload straight after the
+    // key (before any frame) must still find the new text, in the address and in storage.
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en&expr=(1%2Bi)(1%2Bj)');
     await expectComponents(page, ['1', '1', '1', '1']);
     const reloaded = page.waitForEvent('domcontentloaded');

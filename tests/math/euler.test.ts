@@ -254,6 +254,18 @@ describe('singularity tolerance', () => {
       }
   });
 
+  it('a tiny or huge multiple of a rotation gives the unit quaternion’s angles and flag', () => {
+    // toEuler accepts any non-zero quaternion; the lock test must not underflow or overflow with it.
+    const q = quat(0.7, 0.1, 0.5, 0.3);
+    for (const sequence of EULER_SEQUENCES)
+      for (const scale of [1e-100, 1e-60, 1e60]) {
+        const unit = toEuler(q, sequence);
+        const scaled = toEuler(quat(q.s * scale, q.x * scale, q.y * scale, q.z * scale), sequence);
+        expect(scaled.singular, `${sequence} × ${scale}`).toBe(unit.singular);
+        for (let i = 0; i < 3; i++) expectClose(scaled.angles[i]!, unit.angles[i]!, 1e-12);
+      }
+  });
+
   it('the zero quaternion has no Euler angles', () => {
     expect(() => toEuler(quat(0, 0, 0, 0), 'XYZ')).toThrow(/zero quaternion/);
   });

@@ -79,35 +79,43 @@ describe('resolution governor', () => {
 });
 
 describe('input yield', () => {
+  const frame = 1000 / 30;
+
   it('skips the one frame after an input, then draws again', () => {
     const y = createInputYield();
-    expect(y.skip(false)).toBe(false);
-    y.noteInput();
-    expect(y.skip(false)).toBe(true);
-    expect(y.skip(false)).toBe(false);
-    expect(y.skip(false)).toBe(false);
+    expect(y.skip(false, 0)).toBe(false);
+    y.noteInput(10);
+    expect(y.skip(false, frame)).toBe(true);
+    expect(y.skip(false, 2 * frame)).toBe(false);
+    expect(y.skip(false, 3 * frame)).toBe(false);
   });
 
   it('skips while input waits to be handled', () => {
     const y = createInputYield();
-    expect(y.skip(true)).toBe(true);
+    expect(y.skip(true, 0)).toBe(true);
   });
 
   it('never skips two frames in a row, so held keys or fast typing do not stop an animation', () => {
     const y = createInputYield();
-    const drawn = Array.from({ length: 10 }, () => {
-      y.noteInput(); // an input before every frame
-      return !y.skip(true);
+    const drawn = Array.from({ length: 10 }, (_, i) => {
+      y.noteInput(i * frame - 1); // an input before every frame
+      return !y.skip(true, i * frame);
     });
     expect(drawn).toEqual([false, true, false, true, false, true, false, true, false, true]);
   });
 
   it('forgets an input once a frame was drawn after it', () => {
     const y = createInputYield();
-    y.noteInput();
-    expect(y.skip(false)).toBe(true);
-    y.noteInput(); // handled before the frame that draws
-    expect(y.skip(false)).toBe(false);
-    expect(y.skip(false)).toBe(false);
+    y.noteInput(0);
+    expect(y.skip(false, 5)).toBe(true);
+    y.noteInput(10); // handled before the frame that draws
+    expect(y.skip(false, frame)).toBe(false);
+    expect(y.skip(false, 2 * frame)).toBe(false);
+  });
+
+  it('does not skip for an input that came while the scene was idle, long before this frame', () => {
+    const y = createInputYield();
+    y.noteInput(0); // a key typed elsewhere on the page; the scene drew nothing then
+    expect(y.skip(false, 1000)).toBe(false);
   });
 });

@@ -164,8 +164,8 @@ function createBehaviour(
       if (answer.kind === 'done') show(answer.calculation);
       else stopped();
     });
-    // After the request, so that the worker calculates while this thread writes. Written now, not
-    // after the frame: a reload right after the key reads the text from the URL.
+    // After the request, so that the worker (once loaded) calculates while this thread writes.
+    // Written now, not after the frame: a reload right after the key reads the text from the URL.
     save();
   }
 

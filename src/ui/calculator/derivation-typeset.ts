@@ -4,6 +4,7 @@
 // typeset at once, the others when the page is idle or when they scroll near, whichever is first.
 import type { Lang } from '../../i18n/lang';
 import { renderLimitedMath } from './limited-math';
+import { cancelIdle, whenIdle } from '../idle';
 
 /**
  * Typeset lines by their LaTeX. Some lines stay the same while a student types (the given values,
@@ -53,12 +54,8 @@ const SCROLL_NEAR = 0.25;
 /** Idle time left below which a line waits for the next idle period (a line takes a few ms). */
 const IDLE_SLACK_MS = 6;
 
-const idleApi = typeof requestIdleCallback === 'function';
-/** Idle time, or within `IDLE_TIMEOUT_MS` when the page is never idle (an animation), or in Safari soon. */
+/** A waiting line is typeset within this time even when the page is never idle (an animation). */
 const IDLE_TIMEOUT_MS = 1000;
-const whenIdle = (task: (deadline?: IdleDeadline) => void): number =>
-  idleApi ? requestIdleCallback(task, { timeout: IDLE_TIMEOUT_MS }) : window.setTimeout(task, 50);
-const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
 
 /**
  * How much of a line must be in the viewport for it to count as in sight: less than this shows only
@@ -115,15 +112,18 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
   // One idle callback per line, all asked for at once: they run in the same idle period, each its
   // own task, so that the next keystroke's answer (a higher priority) goes between two lines
   // instead of waiting for all of them.
-  const typesetWhenIdle = (box: HTMLElement) => {
+  // A line that waits for a longer idle period still comes within IDLE_TIMEOUT_MS of being queued:
+  // each new request is given only the time left, not a fresh timeout.
+  const typesetWhenIdle = (box: HTMLElement, since = performance.now()) => {
+    const left = Math.max(1, IDLE_TIMEOUT_MS - (performance.now() - since));
     idle.set(
       box,
       whenIdle((deadline) => {
         idle.delete(box);
         const late = deadline && !deadline.didTimeout && deadline.timeRemaining() < IDLE_SLACK_MS;
-        if (late) typesetWhenIdle(box);
+        if (late && left > 1) typesetWhenIdle(box, since);
         else run([box]);
-      }),
+      }, left),
     );
   };
   // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.

@@ -8,6 +8,7 @@ import type { RenderOptions } from '../../render/options';
 import type { Calculation } from '../../symbolic';
 import { valueToDisplay } from '../../symbolic';
 import { h } from '../dom';
+import { cancelIdle, whenIdle } from '../idle';
 import { renderLimitedMath } from './limited-math';
 import { createOrientationPreview } from './orientation-preview';
 import { rotationViewQuery } from './rotation-link';
@@ -23,11 +24,6 @@ export interface ResultPanel {
   setVisible(visible: boolean): void;
   dispose(): void;
 }
-
-const idleApi = typeof requestIdleCallback === 'function';
-const whenIdle = (task: () => void): number =>
-  idleApi ? requestIdleCallback(task, { timeout: 1000 }) : window.setTimeout(task, 50);
-const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
 
 /**
  * The result's formula. In sight (as of the last frame, from an IntersectionObserver: measuring it
@@ -52,8 +48,9 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
   const observer =
     typeof IntersectionObserver === 'undefined'
       ? null
-      : new IntersectionObserver(([entry]) => {
-          inSight = entry?.isIntersecting ?? true;
+      : new IntersectionObserver((entries) => {
+          // Oldest first: the last entry is where the result is now.
+          inSight = entries.at(-1)?.isIntersecting ?? true;
           if (inSight) typeset();
         });
   observer?.observe(result);
@@ -63,7 +60,7 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
       pending = latex;
       if (inSight || latex === shown) return typeset();
       result.setAttribute('aria-busy', 'true');
-      idle ||= whenIdle(typeset);
+      idle ||= whenIdle(typeset, 1000);
     },
     /** Typesets a waiting formula now (it is about to be shown). */
     flush: typeset,

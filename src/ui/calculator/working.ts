@@ -4,6 +4,7 @@ import type { Lang } from '../../i18n/lang';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
+import { cancelIdle, whenIdle } from '../idle';
 import { watchOverflow } from '../overflow';
 import { renderDerivationList } from './derivation-list';
 import { createLineTypesetter, inViewport } from './derivation-typeset';
@@ -20,16 +21,11 @@ export interface WorkingView {
   dispose(): void;
 }
 
-/** Runs `task` when the page is idle, within 300 ms (Safari has no requestIdleCallback: a timeout). */
-const idleApi = typeof requestIdleCallback === 'function';
-const whenIdle = (task: () => void): number =>
-  idleApi ? requestIdleCallback(task, { timeout: 300 }) : window.setTimeout(task, 50);
-const cancelIdle = (id: number): void => (idleApi ? cancelIdleCallback(id) : clearTimeout(id));
-
 /**
  * Which lines of the new rendering of `list` are in sight, read from the old one's positions
- * before it changes (its layout is the last frame's, so reading costs nothing; measured after the
- * change, it would lay the list out once more before the frame). A new line takes the place of the
+ * before it changes (a layout at most of what changed since the last frame, such as the input's
+ * message, not of the new lines; measured after the change, the new lines would be laid out once
+ * more before the frame). A new line takes the place of the
  * old one at its position; a line past the old list's end is measured when that end was in sight.
  * Undefined on the first rendering: nothing to read from.
  */
@@ -60,7 +56,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
     cancelAnimationFrame(check);
     cancelIdle(idle);
     check = requestAnimationFrame(() => {
-      idle = whenIdle(() => overflow.update(fresh.splice(0)));
+      idle = whenIdle(() => overflow.update(fresh.splice(0)), 300);
     });
   };
   const typesetter = createLineTypesetter(checkLater);

@@ -69,9 +69,10 @@ export function startApp(root: HTMLElement): void {
     const main = h('main', { id: 'main', tabindex: '-1' }, loading, container);
     root.replaceChildren(...(state.embed ? [] : [renderHeader(state, lang)]), main);
     if (state.embed && !fitting) {
-      // Lives as long as the page (an embed stays an embed); loaded only by embeds, and sooner
-      // than the view's chunk, so it is there when the view first lays out its lines.
-      void import('../embed-fit').then(({ attachEmbedFit }) => attachEmbedFit(root));
+      // Lives as long as the page (an embed stays an embed); loaded only by embeds. It fits the
+      // frame once when attached, so it may arrive after the view. A chunk that fails to load
+      // (a flaky network) leaves the embed unfitted, not an error in the console.
+      void import('../embed-fit').then(({ attachEmbedFit }) => attachEmbedFit(root)).catch(() => {});
       fitting = true;
     }
 

@@ -58,21 +58,31 @@ const onThread: Client = {
 export function createEngineClient(options: EngineOptions): EngineClient {
   let client: Promise<Client> | null = null;
   let disposed = false;
+  /** The client once loaded: a request then goes to the worker before `request` returns. */
+  let loaded: Client | null = null;
   /** The newest request made while the client loads: the only one it is then given. */
   let newest = 0;
-  const ready = () => (client ??= loadClient(options).catch(() => onThread));
+  const ready = () =>
+    (client ??= loadClient(options)
+      .catch(() => onThread)
+      .then((c) => (loaded = c)));
   return {
     request(text, answer) {
+      if (disposed) return;
+      const job = { kind: 'calculate', text } as const;
+      const reply = (result: LatestWinsAnswer<Calculation>) => answer(answerOf(result));
+      if (loaded) return loaded.request(job, reply);
       const mine = ++newest;
-      void ready().then((loaded) => {
-        if (disposed || mine !== newest) return; // a newer request came while the client loaded
-        loaded.request({ kind: 'calculate', text }, (result) => answer(answerOf(result)));
+      void ready().then((c) => {
+        if (!disposed && mine === newest) c.request(job, reply); // else a newer request came
       });
     },
-    warm: () => void ready().then((loaded) => !disposed && loaded.warm()),
+    warm() {
+      if (!disposed) void ready().then((c) => !disposed && c.warm());
+    },
     dispose() {
       disposed = true;
-      void client?.then((loaded) => loaded.dispose());
+      void client?.then((c) => c.dispose());
     },
   };
 }
