@@ -14,6 +14,11 @@ import { cancelIdle, whenIdle } from './idle';
 export interface OverflowWatch {
   /** Rechecks `boxes` (the ones just put in), or every box when none are given. */
   update(boxes?: Iterable<HTMLElement>): void;
+  /**
+   * Makes `boxes` tab stops until `update` measures them: for boxes put in now and measured later,
+   * so that no wide box is out of the keyboard's reach meanwhile.
+   */
+  assumeWide(boxes: Iterable<HTMLElement>): void;
   dispose(): void;
 }
 
@@ -48,6 +53,10 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     for (const box of boxes) if (box.isConnected) read.push([box, box.scrollWidth > box.clientWidth + 1]);
     for (const [box, overflows] of read) mark(box, overflows, label);
   };
+  /** A tab stop too many is harmless; a scrolling box out of the keyboard's reach is not. */
+  const assumeWide = (boxes: Iterable<HTMLElement>) => {
+    for (const box of boxes) mark(box, true, label);
+  };
   /** The skipped boxes, one at a time while the page has nothing else to do. */
   const drain = (deadline?: IdleDeadline) => {
     idle = 0;
@@ -65,9 +74,8 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
       else now.push(box);
     }
     measure(now);
-    // Until measured, a skipped box counts as wide: a tab stop too many is harmless, a scrolling
-    // box out of the keyboard's reach is not (and axe, which lays it out, would find it).
-    for (const box of later) mark(box, true, label);
+    // Until measured, a skipped box counts as wide (axe, which lays it out, would find it).
+    assumeWide(later);
     if (later.size > 0 && idle === 0) idle = whenIdle(drain);
   };
   // A skipped step scrolled into sight is laid out anyway: its boxes are measured then, at no cost.
@@ -88,7 +96,7 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   };
   if (typeof ResizeObserver === 'undefined') {
     update();
-    return { update, dispose: stop };
+    return { update, assumeWide, dispose: stop };
   }
   let width = -1;
   const observer = new ResizeObserver(([entry]) => {
@@ -102,6 +110,7 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   void document.fonts?.ready.then(() => update());
   return {
     update,
+    assumeWide,
     dispose() {
       observer.disconnect();
       stop();

@@ -19,8 +19,9 @@ const TASK = '(1 + 2i)(3 - j)';
 const RIGHT = '= 3 + 6i - j - 2k';
 // The j·i slip: +2k instead of −2k.
 const WRONG = '= 3 + 6i - j + 2k';
-// (1 + j + k)(1 + i) = 1 + i + j + ji + k + ki = 1 + i + j − k + k + j = 1 + i + 2j: (1, 1, 2, 0).
-const TYPED = '(1 + j + k)(1 + i)';
+// (1 + i)(1 + j) = 1 + j + i + ij = 1 + i + j + k: (1, 1, 1, 1). Not the calculator's default
+// expression, whose result the first paint shows before anything reached the worker.
+const TYPED = '(1 + i)(1 + j)';
 
 const checkUrl = `/?${new URLSearchParams({ view: 'check', lang: 'en', expr: TASK, work: `${RIGHT}\n${WRONG}` })}`;
 
@@ -33,7 +34,7 @@ async function typeIntoCalculator(page: Page): Promise<void> {
   await page.waitForFunction(
     () =>
       document.querySelector('[data-testid="result"]')?.getAttribute('data-components') ===
-      '["1","1","2","0"]',
+      '["1","1","1","1"]',
     undefined,
     { timeout: 45_000 },
   );

@@ -52,6 +52,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   // their widths would force the browser to lay the page out before it can paint, and a key typed
   // meanwhile goes first. Only the new lines: the kept ones have not changed their width.
   const checkLater = (boxes: HTMLElement[]) => {
+    overflow.assumeWide(boxes);
     fresh.push(...boxes);
     cancelAnimationFrame(check);
     cancelIdle(idle);
