@@ -12,7 +12,7 @@ const VIEWS_WITHOUT_MATH = ['rotation', 'gimbal', 'interpolation', 'hamilton', '
 const FIRST_FONTS = /KaTeX_(Main-Regular|Math-Italic)-[\w-]+\.woff2$/;
 const CALCULATOR = /\/src\/ui\/calculator\/calculator-view\.ts$/;
 
-interface ChunkInfo {
+export interface ChunkInfo {
   readonly type: 'chunk';
   readonly fileName: string;
   readonly facadeModuleId: string | null;
@@ -21,7 +21,7 @@ interface ChunkInfo {
 }
 
 /** `entry`'s file and every file it imports statically, depth first, each once; and their CSS. */
-function staticClosure(bundle: Record<string, { type: string }>, entry: ChunkInfo) {
+export function staticClosure(bundle: Record<string, { type: string }>, entry: ChunkInfo) {
   const scripts: string[] = [];
   const styles = new Set<string>();
   const visit = (name: string) => {

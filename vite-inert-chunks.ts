@@ -12,6 +12,7 @@
 // thread time of the page's main thread to the §3.3 derivation, a heavily loaded 2-core machine):
 // one bundled script ≈ 500 ms, blob: chunks ≈ 475 ms, data: chunks ≈ 550 ms.
 import { parseAst, type Plugin, type Rolldown } from 'vite';
+import { staticClosure } from './vite-boot-preload';
 
 type OutputBundle = Rolldown.OutputBundle;
 type OutputChunk = Rolldown.OutputChunk;
@@ -50,17 +51,6 @@ const loader = (preload: Record<string, string[]>) => `(function (preload) {
     document.head.appendChild(link);
   }
 })(${JSON.stringify(preload)});`;
-
-/** `chunk` and every chunk it imports statically, each once. */
-function staticClosure(chunk: OutputChunk | undefined, bundle: OutputBundle, into = new Set<string>()) {
-  if (!chunk || into.has(chunk.fileName)) return into;
-  into.add(chunk.fileName);
-  for (const name of chunk.imports) {
-    const child = bundle[name];
-    if (child?.type === 'chunk') staticClosure(child, bundle, into);
-  }
-  return into;
-}
 
 /**
  * Text inside a `<script>` element: the HTML parser must not see it end (nor a comment open; both
@@ -112,12 +102,12 @@ function inlineChunks(html: string, bundle: OutputBundle): string {
   const entries = chunks.filter((chunk) => chunk.isEntry);
   if (entries.length !== 1) throw new Error(`qlab:inert-chunks: expected one entry, found ${entries.length}`);
   const entry = entries[0]!.fileName;
-  const shared = staticClosure(entries[0], bundle);
+  const shared = staticClosure(bundle, entries[0]!).scripts;
   // '' (any view): the entry's imports; a view's name: those and the view module's.
   const preload: Record<string, string[]> = { '': [...shared] };
   for (const chunk of chunks) {
     const view = VIEW_MODULE.exec(chunk.facadeModuleId ?? '')?.[1];
-    if (view) preload[view] = [...staticClosure(chunk, bundle, new Set(shared))];
+    if (view) preload[view] = [...new Set([...shared, ...staticClosure(bundle, chunk).scripts])];
   }
   const files = chunks.map((chunk) => chunk.fileName);
   const texts = chunks.map(

@@ -32,9 +32,11 @@ export interface WorkingView {
 function sightByPosition(list: HTMLElement): ((box: HTMLElement) => boolean) | undefined {
   const before = [...list.children].map(inViewport);
   if (before.length === 0) return undefined;
+  let after: Map<Element, number> | undefined; // the new list's positions, read once
   return (box) => {
+    after ??= new Map([...list.children].map((item, at) => [item, at]));
     const item = box.parentElement;
-    const at = item ? [...list.children].indexOf(item) : -1;
+    const at = item ? (after.get(item) ?? -1) : -1;
     return before[at] ?? (before.at(-1) === true && inViewport(item ?? box));
   };
 }
