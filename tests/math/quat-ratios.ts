@@ -1,59 +1,46 @@
 /**
  * The hot operations of src/math next to three.js and gl-matrix, and a ratio table measured in
- * interleaved rounds: every round times each implementation once (in a rotating order), so a
- * machine that gets busier or quieter during the run affects all of them alike. Each case's figure
- * is its fastest round; the whole measurement is repeated in several runs, and the table shows the
- * ratios src/math ÷ three.js and ÷ gl-matrix as the median and range over those runs (≤ 1 = as fast
- * as three.js or faster).
+ * interleaved rounds. The table shows src/math ÷ three.js and ÷ gl-matrix as the median and range
+ * over several runs (≤ 1 = as fast as three.js or faster), and a noise floor: the same src/math
+ * code loaded twice (`…(module copy)`, a second instance of `src/math/euler.ts`) measured as two
+ * contenders, copy ÷ original. A ratio closer to 1 than that floor says nothing.
  *
- * `quat.bench.ts` registers the same cases as vitest benchmarks and prints this table in
- * `npm run bench`; `npx tsx tests/math/quat-ratios.ts` prints the table alone.
+ * Why the measurement is built the way it is:
+ * V8 compiles each contender's loop on its own, and identical loops compiled separately in one
+ * process run at different, stable speeds (up to 1.5× apart for toEuler; min and median agree, so it
+ * is not machine noise, but what the JIT made of that one compilation). One closure per contender
+ * therefore measures one draw of that lottery, which is the ≈ 15 % per-process bias seen before.
+ * So every case is compiled as `INSTANCES` independent instances per run (`new Function` with a
+ * unique source: fresh bytecode, feedback and machine code, nothing shared with another contender
+ * or instance), each run compiles new ones, and a case's figure in a run is the median over its
+ * instances of each instance's fastest round.
  *
- * Each case runs its operation once on each of N random inputs (nothing is constant-folded and the
- * timer's cost is spread over N operations). The immutable src/math functions return new values
- * (that allocation is part of their cost); the `…To` twins, three.js and gl-matrix write into
- * preallocated objects, their idiomatic use. gl-matrix runs with its default Float32Array storage.
+ * Equal conditions otherwise: all contenders of an operation repeat their loop the same number of
+ * times per sample (calibrated on the slowest of them), so they get the same calls and the same
+ * warm-up; every round visits all instances in a freshly shuffled order (no contender always runs
+ * after the same neighbour); each instance has its own result sink. Each case runs its operation
+ * once on each of N random inputs (nothing is constant-folded, the timer's cost is spread over N).
+ * The immutable src/math functions return new values (that allocation is part of their cost); the
+ * `…To` twins, three.js and gl-matrix write into preallocated objects, their idiomatic use.
+ * gl-matrix runs with its default Float32Array storage.
+ *
+ * `quat.bench.ts` prints this table in `npm run bench`; `npx tsx tests/math/quat-ratios.ts` prints
+ * it alone.
  */
 import { pathToFileURL } from 'node:url';
-import { mat3 as glMat3Module, quat as glQuatModule, vec3 as glVec3Module } from 'gl-matrix';
+import { mat3 as glMat3, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
-import * as mathModule from '../../src/math';
+import * as math from '../../src/math';
 import type { EulerAngles, Mat3, Quat, Vec3 } from '../../src/math';
 import { seededRandom } from './helpers';
 
-// Under vitest, vite's module runner turns every use of an imported name into a getter call on the
-// module's namespace object (`__vi_import_0__.mul(...)`). That getter would be timed too, for
-// src/math and gl-matrix but not for three.js's methods; so every function is read once, here,
-// into a local binding.
-const {
-  createEulerResult,
-  createMat3,
-  createMat4,
-  createQuat,
-  createVec3,
-  fromEuler,
-  fromEulerTo,
-  fromMat3,
-  fromMat3To,
-  mul,
-  mulTo,
-  randomUnit,
-  rotateVector,
-  rotateVectorFast,
-  rotateVectorFastTo,
-  slerp,
-  slerpTo,
-  toEuler,
-  toEulerTo,
-  toMat3,
-  toMat3To,
-  toMat4,
-  toMat4To,
-  vec3,
-} = mathModule;
-const glQuat = { ...glQuatModule };
-const glVec3 = { ...glVec3Module };
-const glMat3 = { ...glMat3Module };
+/**
+ * A second instance of the Euler module: the same source, its own functions (the noise check). The
+ * query makes it a different module to both vite and Node; a variable keeps TypeScript from resolving it.
+ */
+const eulerCopyUrl = '../../src/math/euler.ts?copy';
+const eulerCopy = (await import(/* @vite-ignore */ eulerCopyUrl)) as typeof import('../../src/math/euler');
+if (eulerCopy.toEulerTo === math.toEulerTo) throw new Error('the module copy is the original module');
 
 export type Library = 'src/math' | 'three.js' | 'gl-matrix';
 
@@ -62,134 +49,279 @@ export interface BenchCase {
   readonly op: string;
   readonly name: string;
   readonly library: Library;
-  /** Runs the operation once on each of the N inputs. */
+  /** One instance of the case's loop: runs the operation once on each of the N inputs. */
   readonly run: () => void;
+}
+
+/** A case as source: the expression evaluated for input i, over the names of {@link SCOPE}. */
+interface CaseSource {
+  readonly op: string;
+  readonly name: string;
+  readonly library: Library;
+  readonly expression: string;
+  /** Noise check: the same code as the case `copyOf`, compiled from a second module instance. */
+  readonly copyOf?: string;
 }
 
 export const N = 1024;
 const rng = seededRandom(42);
-const qs: Quat[] = Array.from({ length: N }, () => randomUnit(rng));
-const rs: Quat[] = Array.from({ length: N }, () => randomUnit(rng));
-const vs: Vec3[] = Array.from({ length: N }, () => vec3(rng() * 2 - 1, rng() * 2 - 1, rng() * 2 - 1));
+const qs: Quat[] = Array.from({ length: N }, () => math.randomUnit(rng));
+const rs: Quat[] = Array.from({ length: N }, () => math.randomUnit(rng));
+const vs: Vec3[] = Array.from({ length: N }, () => math.vec3(rng() * 2 - 1, rng() * 2 - 1, rng() * 2 - 1));
 const ts: number[] = Array.from({ length: N }, () => rng());
-const ms: Mat3[] = qs.map(toMat3);
-const es: EulerAngles[] = qs.map((q) => toEuler(q, 'XYZ'));
+const ms: Mat3[] = qs.map(math.toMat3);
+const es: EulerAngles[] = qs.map((q) => math.toEuler(q, 'XYZ'));
 
-const threeQ = qs.map((q) => new Quaternion(q.x, q.y, q.z, q.s));
-const threeR = rs.map((q) => new Quaternion(q.x, q.y, q.z, q.s));
-const threeV = vs.map((v) => new Vector3(v.x, v.y, v.z));
-const threeM = qs.map((q) => new Matrix4().makeRotationFromQuaternion(new Quaternion(q.x, q.y, q.z, q.s)));
-const threeE = es.map((e) => new Euler(e.angles[0], e.angles[1], e.angles[2], 'XYZ'));
-const glQ = qs.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.s));
-const glR = rs.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.s));
-const glV = vs.map((v) => glVec3.fromValues(v.x, v.y, v.z));
-// gl-matrix mat3 is column-major: the transpose of our row-major Mat3
-const glM = ms.map((m) => glMat3.fromValues(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]));
-// gl-matrix's fromEuler takes degrees
-const glE = es.map((e) => e.angles.map((a) => (a * 180) / Math.PI) as [number, number, number]);
+/**
+ * Everything a case's loop may name. The loops are compiled by `new Function` with these as
+ * parameters, so each name is a plain captured variable (no module namespace getter of vite's
+ * module runner is timed, for any library).
+ */
+const SCOPE = {
+  N,
+  qs,
+  rs,
+  vs,
+  ts,
+  ms,
+  es,
+  threeQ: qs.map((q) => new Quaternion(q.x, q.y, q.z, q.s)),
+  threeR: rs.map((q) => new Quaternion(q.x, q.y, q.z, q.s)),
+  threeV: vs.map((v) => new Vector3(v.x, v.y, v.z)),
+  threeM: qs.map((q) => new Matrix4().makeRotationFromQuaternion(new Quaternion(q.x, q.y, q.z, q.s))),
+  threeE: es.map((e) => new Euler(e.angles[0], e.angles[1], e.angles[2], 'XYZ')),
+  glQ: qs.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.s)),
+  glR: rs.map((q) => glQuat.fromValues(q.x, q.y, q.z, q.s)),
+  glV: vs.map((v) => glVec3.fromValues(v.x, v.y, v.z)),
+  // gl-matrix mat3 is column-major: the transpose of our row-major Mat3
+  glM: ms.map((m) => glMat3.fromValues(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8])),
+  // gl-matrix's fromEuler takes degrees
+  glE: es.map((e) => e.angles.map((a) => (a * 180) / Math.PI) as [number, number, number]),
+  outQ: math.createQuat(),
+  outV: math.createVec3(),
+  outM3: math.createMat3(),
+  outM4: math.createMat4(),
+  outE: math.createEulerResult(),
+  threeOutQ: new Quaternion(),
+  threeOutV: new Vector3(),
+  threeOutM: new Matrix4(),
+  threeOutE: new Euler(),
+  glOutQ: glQuat.create(),
+  glOutV: glVec3.create(),
+  glOutM: glMat3.create(),
+  ...math,
+  toEulerToCopy: eulerCopy.toEulerTo,
+  fromEulerToCopy: eulerCopy.fromEulerTo,
+  glMultiply: glQuat.multiply,
+  glTransformQuat: glVec3.transformQuat,
+  glSlerp: glQuat.slerp,
+  glFromQuat: glMat3.fromQuat,
+  glFromMat3: glQuat.fromMat3,
+  glFromEuler: glQuat.fromEuler,
+};
 
-const outQ = createQuat();
-const outV = createVec3();
-const outM3 = createMat3();
-const outM4 = createMat4();
-const outE = createEulerResult();
-const threeOutQ = new Quaternion();
-const threeOutV = new Vector3();
-const threeOutM = new Matrix4();
-const threeOutE = new Euler();
-const glOutQ = glQuat.create();
-const glOutV = glVec3.create();
-const glOutM = glMat3.create();
+const SOURCES: readonly CaseSource[] = [
+  { op: 'mul', name: 'src/math mul', library: 'src/math', expression: 'mul(qs[i], rs[i])' },
+  { op: 'mul', name: 'src/math mulTo', library: 'src/math', expression: 'mulTo(outQ, qs[i], rs[i])' },
+  {
+    op: 'mul',
+    name: 'three.js multiplyQuaternions',
+    library: 'three.js',
+    expression: 'threeOutQ.multiplyQuaternions(threeQ[i], threeR[i])',
+  },
+  {
+    op: 'mul',
+    name: 'gl-matrix quat.multiply',
+    library: 'gl-matrix',
+    expression: 'glMultiply(glOutQ, glQ[i], glR[i])',
+  },
 
-let sink: unknown;
-/** Keeps the results observable, so no engine can drop the work. */
-export const lastResult = () => sink;
+  {
+    op: 'rotate vector',
+    name: 'src/math rotateVectorFast',
+    library: 'src/math',
+    expression: 'rotateVectorFast(qs[i], vs[i])',
+  },
+  {
+    op: 'rotate vector',
+    name: 'src/math rotateVectorFastTo',
+    library: 'src/math',
+    expression: 'rotateVectorFastTo(outV, qs[i], vs[i])',
+  },
+  {
+    op: 'rotate vector',
+    name: 'src/math rotateVector (q·p·q⁻¹)',
+    library: 'src/math',
+    expression: 'rotateVector(qs[i], vs[i])',
+  },
+  {
+    op: 'rotate vector',
+    name: 'three.js applyQuaternion',
+    library: 'three.js',
+    expression: 'threeOutV.copy(threeV[i]).applyQuaternion(threeQ[i])',
+  },
+  {
+    op: 'rotate vector',
+    name: 'gl-matrix vec3.transformQuat',
+    library: 'gl-matrix',
+    expression: 'glTransformQuat(glOutV, glV[i], glQ[i])',
+  },
 
-// Every case is its own loop over the N inputs: one shared loop calling an `op(i)` callback would
-// make that call site megamorphic and add the same call cost to every library.
-export const CASES: readonly BenchCase[] = [
-  // prettier-ignore
-  { op: 'mul', name: 'src/math mul', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = mul(qs[i]!, rs[i]!); } },
-  // prettier-ignore
-  { op: 'mul', name: 'src/math mulTo', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = mulTo(outQ, qs[i]!, rs[i]!); } },
-  // prettier-ignore
-  { op: 'mul', name: 'three.js multiplyQuaternions', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutQ.multiplyQuaternions(threeQ[i]!, threeR[i]!); } },
-  // prettier-ignore
-  { op: 'mul', name: 'gl-matrix quat.multiply', library: 'gl-matrix', run: () => { for (let i = 0; i < N; i++) sink = glQuat.multiply(glOutQ, glQ[i]!, glR[i]!); } },
+  { op: 'slerp', name: 'src/math slerp', library: 'src/math', expression: 'slerp(qs[i], rs[i], ts[i])' },
+  {
+    op: 'slerp',
+    name: 'src/math slerpTo',
+    library: 'src/math',
+    expression: 'slerpTo(outQ, qs[i], rs[i], ts[i])',
+  },
+  {
+    op: 'slerp',
+    name: 'three.js slerpQuaternions',
+    library: 'three.js',
+    expression: 'threeOutQ.slerpQuaternions(threeQ[i], threeR[i], ts[i])',
+  },
+  {
+    op: 'slerp',
+    name: 'gl-matrix quat.slerp',
+    library: 'gl-matrix',
+    expression: 'glSlerp(glOutQ, glQ[i], glR[i], ts[i])',
+  },
 
-  // prettier-ignore
-  { op: 'rotate vector', name: 'src/math rotateVectorFast', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = rotateVectorFast(qs[i]!, vs[i]!); } },
-  // prettier-ignore
-  { op: 'rotate vector', name: 'src/math rotateVectorFastTo', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = rotateVectorFastTo(outV, qs[i]!, vs[i]!); } },
-  // prettier-ignore
-  { op: 'rotate vector', name: 'src/math rotateVector (q·p·q⁻¹)', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = rotateVector(qs[i]!, vs[i]!); } },
-  // prettier-ignore
-  { op: 'rotate vector', name: 'three.js applyQuaternion', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutV.copy(threeV[i]!).applyQuaternion(threeQ[i]!); } },
-  // prettier-ignore
-  { op: 'rotate vector', name: 'gl-matrix vec3.transformQuat', library: 'gl-matrix', run: () => { for (let i = 0; i < N; i++) sink = glVec3.transformQuat(glOutV, glV[i]!, glQ[i]!); } },
-
-  // prettier-ignore
-  { op: 'slerp', name: 'src/math slerp', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = slerp(qs[i]!, rs[i]!, ts[i]!); } },
-  // prettier-ignore
-  { op: 'slerp', name: 'src/math slerpTo', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = slerpTo(outQ, qs[i]!, rs[i]!, ts[i]!); } },
-  // prettier-ignore
-  { op: 'slerp', name: 'three.js slerpQuaternions', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutQ.slerpQuaternions(threeQ[i]!, threeR[i]!, ts[i]!); } },
-  // prettier-ignore
-  { op: 'slerp', name: 'gl-matrix quat.slerp', library: 'gl-matrix', run: () => { for (let i = 0; i < N; i++) sink = glQuat.slerp(glOutQ, glQ[i]!, glR[i]!, ts[i]!); } },
-
-  // prettier-ignore
-  { op: 'toMat3', name: 'src/math toMat3', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = toMat3(qs[i]!); } },
-  // prettier-ignore
-  { op: 'toMat3', name: 'src/math toMat3To', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = toMat3To(outM3, qs[i]!); } },
-  // prettier-ignore
-  { op: 'toMat3', name: 'three.js makeRotationFromQuaternion', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutM.makeRotationFromQuaternion(threeQ[i]!); } },
-  // prettier-ignore
-  { op: 'toMat3', name: 'gl-matrix mat3.fromQuat', library: 'gl-matrix', run: () => { for (let i = 0; i < N; i++) sink = glMat3.fromQuat(glOutM, glQ[i]!); } },
+  { op: 'toMat3', name: 'src/math toMat3', library: 'src/math', expression: 'toMat3(qs[i])' },
+  { op: 'toMat3', name: 'src/math toMat3To', library: 'src/math', expression: 'toMat3To(outM3, qs[i])' },
+  {
+    op: 'toMat3',
+    name: 'three.js makeRotationFromQuaternion',
+    library: 'three.js',
+    expression: 'threeOutM.makeRotationFromQuaternion(threeQ[i])',
+  },
+  {
+    op: 'toMat3',
+    name: 'gl-matrix mat3.fromQuat',
+    library: 'gl-matrix',
+    expression: 'glFromQuat(glOutM, glQ[i])',
+  },
 
   // three.js has one rotation matrix type (Matrix4), so it is the reference for both sizes.
-  // prettier-ignore
-  { op: 'toMat4', name: 'src/math toMat4', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = toMat4(qs[i]!); } },
-  // prettier-ignore
-  { op: 'toMat4', name: 'src/math toMat4To', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = toMat4To(outM4, qs[i]!); } },
-  // prettier-ignore
-  { op: 'toMat4', name: 'three.js makeRotationFromQuaternion', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutM.makeRotationFromQuaternion(threeQ[i]!); } },
+  { op: 'toMat4', name: 'src/math toMat4', library: 'src/math', expression: 'toMat4(qs[i])' },
+  { op: 'toMat4', name: 'src/math toMat4To', library: 'src/math', expression: 'toMat4To(outM4, qs[i])' },
+  {
+    op: 'toMat4',
+    name: 'three.js makeRotationFromQuaternion',
+    library: 'three.js',
+    expression: 'threeOutM.makeRotationFromQuaternion(threeQ[i])',
+  },
 
-  // prettier-ignore
-  { op: 'fromMat3', name: 'src/math fromMat3 (checked)', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = fromMat3(ms[i]!); } },
-  // prettier-ignore
-  { op: 'fromMat3', name: 'src/math fromMat3To (unchecked)', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = fromMat3To(outQ, ms[i]!); } },
-  // prettier-ignore
-  { op: 'fromMat3', name: 'three.js setFromRotationMatrix', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutQ.setFromRotationMatrix(threeM[i]!); } },
-  // prettier-ignore
-  { op: 'fromMat3', name: 'gl-matrix quat.fromMat3', library: 'gl-matrix', run: () => { for (let i = 0; i < N; i++) sink = glQuat.fromMat3(glOutQ, glM[i]!); } },
+  { op: 'fromMat3', name: 'src/math fromMat3 (checked)', library: 'src/math', expression: 'fromMat3(ms[i])' },
+  {
+    op: 'fromMat3',
+    name: 'src/math fromMat3To (unchecked)',
+    library: 'src/math',
+    expression: 'fromMat3To(outQ, ms[i])',
+  },
+  {
+    op: 'fromMat3',
+    name: 'three.js setFromRotationMatrix',
+    library: 'three.js',
+    expression: 'threeOutQ.setFromRotationMatrix(threeM[i])',
+  },
+  {
+    op: 'fromMat3',
+    name: 'gl-matrix quat.fromMat3',
+    library: 'gl-matrix',
+    expression: 'glFromMat3(glOutQ, glM[i])',
+  },
 
-  // prettier-ignore
-  { op: 'toEuler', name: 'src/math toEuler XYZ', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = toEuler(qs[i]!, 'XYZ'); } },
-  // prettier-ignore
-  { op: 'toEuler', name: 'src/math toEulerTo XYZ', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = toEulerTo(outE, qs[i]!, 'XYZ'); } },
-  // prettier-ignore
-  { op: 'toEuler', name: 'three.js Euler.setFromQuaternion', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutE.setFromQuaternion(threeQ[i]!, 'XYZ'); } },
+  { op: 'toEuler', name: 'src/math toEuler XYZ', library: 'src/math', expression: "toEuler(qs[i], 'XYZ')" },
+  {
+    op: 'toEuler',
+    name: 'src/math toEulerTo XYZ',
+    library: 'src/math',
+    expression: "toEulerTo(outE, qs[i], 'XYZ')",
+  },
+  {
+    op: 'toEuler',
+    name: 'src/math toEulerTo XYZ (module copy)',
+    library: 'src/math',
+    expression: "toEulerToCopy(outE, qs[i], 'XYZ')",
+    copyOf: 'src/math toEulerTo XYZ',
+  },
+  {
+    op: 'toEuler',
+    name: 'three.js Euler.setFromQuaternion',
+    library: 'three.js',
+    expression: "threeOutE.setFromQuaternion(threeQ[i], 'XYZ')",
+  },
 
-  // prettier-ignore
-  { op: 'fromEuler', name: 'src/math fromEuler XYZ', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = fromEuler(es[i]!); } },
-  // prettier-ignore
-  { op: 'fromEuler', name: 'src/math fromEulerTo XYZ', library: 'src/math', run: () => { for (let i = 0; i < N; i++) sink = fromEulerTo(outQ, es[i]!); } },
-  // prettier-ignore
-  { op: 'fromEuler', name: 'three.js Quaternion.setFromEuler', library: 'three.js', run: () => { for (let i = 0; i < N; i++) sink = threeOutQ.setFromEuler(threeE[i]!); } },
-  // prettier-ignore
-  { op: 'fromEuler', name: 'gl-matrix quat.fromEuler', library: 'gl-matrix', run: () => { for (let i = 0; i < N; i++) { const e = glE[i]!; sink = glQuat.fromEuler(glOutQ, e[0], e[1], e[2], 'xyz'); } } },
+  { op: 'fromEuler', name: 'src/math fromEuler XYZ', library: 'src/math', expression: 'fromEuler(es[i])' },
+  {
+    op: 'fromEuler',
+    name: 'src/math fromEulerTo XYZ',
+    library: 'src/math',
+    expression: 'fromEulerTo(outQ, es[i])',
+  },
+  {
+    op: 'fromEuler',
+    name: 'src/math fromEulerTo XYZ (module copy)',
+    library: 'src/math',
+    expression: 'fromEulerToCopy(outQ, es[i])',
+    copyOf: 'src/math fromEulerTo XYZ',
+  },
+  {
+    op: 'fromEuler',
+    name: 'three.js Quaternion.setFromEuler',
+    library: 'three.js',
+    expression: 'threeOutQ.setFromEuler(threeE[i])',
+  },
+  {
+    op: 'fromEuler',
+    name: 'gl-matrix quat.fromEuler',
+    library: 'gl-matrix',
+    expression: "glFromEuler(glOutQ, glE[i][0], glE[i][1], glE[i][2], 'xyz')",
+  },
 ];
+
+let compiled = 0;
+
+/**
+ * A fresh instance of a case's loop. The source is unique (it names the instance), so V8's
+ * compilation cache cannot hand back an earlier function: new bytecode, new feedback, new machine
+ * code. Its `sink` keeps the results observable, so no engine can drop the work.
+ */
+function compile(source: CaseSource): { run: () => void; last: () => unknown } {
+  const names = Object.keys(SCOPE);
+  const body = `// ${source.name}, instance ${compiled++}
+let sink;
+return { run() { for (let i = 0; i < N; i++) sink = ${source.expression}; }, last: () => sink };`;
+  const make = new Function(...names, body) as (...values: unknown[]) => {
+    run: () => void;
+    last: () => unknown;
+  };
+  return make(...Object.values(SCOPE));
+}
+
+/** The cases with one instance each, for vitest's `bench` (tinybench times them one after the other). */
+export const CASES: readonly BenchCase[] = SOURCES.map((s) => ({
+  op: s.op,
+  name: s.name,
+  library: s.library,
+  run: compile(s).run,
+}));
 
 export interface RatioRow {
   readonly op: string;
   readonly name: string;
   readonly library: Library;
-  /** Median over the runs of the time per single operation (each run's figure is its fastest round). */
+  /** Median over the runs of the time per single operation. */
   readonly nsPerOp: number;
   /** nsPerOp ÷ three.js's for the same op, per run (≤ 1: at least as fast as three.js). */
   readonly ratios: readonly number[];
   /** The same ÷ gl-matrix, per run; empty where gl-matrix has no such operation. */
   readonly glRatios: readonly number[];
+  /** Slowest ÷ fastest instance of this case, per run: how far the JIT's compilations of one loop differ. */
+  readonly instanceSpread: readonly number[];
+  /** For a module copy: copy ÷ original per run (the noise floor); empty otherwise. */
+  readonly copyRatios: readonly number[];
 }
 
 function median(values: readonly number[]): number {
@@ -198,61 +330,91 @@ function median(values: readonly number[]): number {
   return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 }
 
-/** How often each case's run must repeat to take about `sampleMs` (timer cost and resolution spread thin). */
-function calibrate(sampleMs: number): number[] {
-  return CASES.map((c) => {
-    let reps = 1;
-    for (;;) {
-      const start = performance.now();
-      for (let r = 0; r < reps; r++) c.run();
-      if (performance.now() - start >= sampleMs / 4 || reps >= 1 << 16) return Math.max(1, reps * 4);
-      reps *= 2;
-    }
-  });
+/** Time of `reps` calls of `run`, in ms. */
+function time(run: () => void, reps: number): number {
+  const start = performance.now();
+  for (let r = 0; r < reps; r++) run();
+  return performance.now() - start;
 }
 
 /**
- * One run: every case timed in `rounds` interleaved rounds (in an order rotated from round to round)
- * after `warmup` unrecorded ones, all cases with the same inputs and the same warm-up. A case's
- * figure is its fastest round: on a shared machine the other processes only ever add time (a
- * preempted sample is slower, never faster), so the minimum is the estimate least moved by them,
- * where the median drifts with the load.
+ * Calls per sample for each operation: enough that its slowest contender's sample takes about
+ * `sampleMs`. Every contender of the operation gets this count, so all get the same calls.
  */
-function measureRun(repeats: readonly number[], rounds: number, warmup: number): number[] {
-  const best = CASES.map(() => Infinity);
+function calibrate(instances: readonly (() => void)[][], sampleMs: number): number[] {
+  const perOp = new Map<string, number>();
+  SOURCES.forEach((s, c) => {
+    let reps = 1;
+    while (time(instances[c]![0]!, reps) < sampleMs / 4 && reps < 1 << 16) reps *= 2;
+    perOp.set(s.op, Math.min(perOp.get(s.op) ?? Infinity, Math.max(1, reps * 4)));
+  });
+  return SOURCES.map((s) => perOp.get(s.op)!);
+}
+
+/** Fisher–Yates shuffle with the seeded source, in place. */
+function shuffle<T>(items: T[], random: () => number): T[] {
+  for (let i = items.length - 1; i > 0; i--) {
+    const j = Math.floor(random() * (i + 1));
+    [items[i], items[j]] = [items[j]!, items[i]!];
+  }
+  return items;
+}
+
+interface RunResult {
+  /** Per case: the median over its instances of each instance's fastest round, ns per operation. */
+  readonly ns: number[];
+  /** Per case: slowest ÷ fastest instance. */
+  readonly spread: number[];
+}
+
+/**
+ * One run: `instances` fresh compilations of every case, timed in `rounds` rounds after `warmup`
+ * unrecorded ones; each round visits every instance once, in a shuffled order. An instance's figure
+ * is its fastest round: on a shared machine the other processes only ever add time (a preempted
+ * sample is slower, never faster), so the minimum is the estimate least moved by them.
+ */
+function measureRun(
+  instances: number,
+  rounds: number,
+  warmup: number,
+  sampleMs: number,
+  random: () => number,
+): RunResult {
+  const runs = SOURCES.map((s) => Array.from({ length: instances }, () => compile(s).run));
+  const reps = calibrate(runs, sampleMs);
+  const best = runs.map((list) => list.map(() => Infinity));
+  const order = SOURCES.flatMap((_, c) => runs[c]!.map((_, k) => [c, k] as const));
   for (let round = 0; round < warmup + rounds; round++) {
-    for (let k = 0; k < CASES.length; k++) {
-      const index = (k + round) % CASES.length;
-      const c = CASES[index]!;
-      const reps = repeats[index]!;
-      const start = performance.now();
-      for (let r = 0; r < reps; r++) c.run();
-      const ns = ((performance.now() - start) * 1e6) / (reps * N);
-      if (round >= warmup && ns < best[index]!) best[index] = ns;
+    for (const [c, k] of shuffle(order, random)) {
+      const ns = (time(runs[c]![k]!, reps[c]!) * 1e6) / (reps[c]! * N);
+      if (round >= warmup && ns < best[c]![k]!) best[c]![k] = ns;
     }
   }
-  return best;
+  return { ns: best.map(median), spread: best.map((b) => Math.max(...b) / Math.min(...b)) };
 }
 
 /**
- * Times every case in `runs` independent runs (see {@link measureRun}) and gives, per case, the
- * median time and each run's ratio to three.js and to gl-matrix, so the table can show their spread.
+ * Times every case in `runs` runs (see {@link measureRun}; each compiles its own instances) and
+ * gives per case the median time and each run's ratios to three.js, gl-matrix and (copies) the original.
  */
-export function measureRatios(runs = 3, rounds = 40, warmup = 5, sampleMs = 1): RatioRow[] {
-  const repeats = calibrate(sampleMs);
-  const perRun = Array.from({ length: runs }, () => measureRun(repeats, rounds, warmup));
-  const reference = (op: string, library: Library) =>
-    CASES.findIndex((r) => r.op === op && r.library === library);
-  return CASES.map((c, i) => {
-    const three = reference(c.op, 'three.js');
-    const gl = reference(c.op, 'gl-matrix');
+export function measureRatios(runs = 3, instances = 4, rounds = 25, warmup = 5, sampleMs = 0.5): RatioRow[] {
+  const random = seededRandom(7);
+  const perRun = Array.from({ length: runs }, () => measureRun(instances, rounds, warmup, sampleMs, random));
+  const index = (predicate: (s: CaseSource) => boolean) => SOURCES.findIndex(predicate);
+  return SOURCES.map((s, i) => {
+    const three = index((r) => r.op === s.op && r.library === 'three.js');
+    const gl = index((r) => r.op === s.op && r.library === 'gl-matrix');
+    const original = s.copyOf === undefined ? -1 : index((r) => r.name === s.copyOf);
+    const ratiosTo = (j: number) => (j < 0 ? [] : perRun.map((run) => run.ns[i]! / run.ns[j]!));
     return {
-      op: c.op,
-      name: c.name,
-      library: c.library,
-      nsPerOp: median(perRun.map((ns) => ns[i]!)),
-      ratios: perRun.map((ns) => ns[i]! / ns[three]!),
-      glRatios: gl < 0 ? [] : perRun.map((ns) => ns[i]! / ns[gl]!),
+      op: s.op,
+      name: s.name,
+      library: s.library,
+      nsPerOp: median(perRun.map((run) => run.ns[i]!)),
+      ratios: ratiosTo(three),
+      glRatios: ratiosTo(gl),
+      instanceSpread: perRun.map((run) => run.spread[i]!),
+      copyRatios: ratiosTo(original),
     };
   });
 }
@@ -263,19 +425,24 @@ function spread(ratios: readonly number[]): string {
   return `${median(ratios).toFixed(2)} (${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)})`;
 }
 
-/** The rows as a text table, with the worst src/math ÷ three.js ratio among the `…To` twins. */
+/** The rows as a text table, with the noise floor and the worst src/math ÷ three.js ratio among the `…To` twins. */
 export function formatRatios(rows: readonly RatioRow[]): string {
   const runs = rows[0]?.ratios.length ?? 0;
   const lines = [
-    `src/math, three.js and gl-matrix in interleaved rounds, ${runs} runs: time per operation (median of the runs' fastest rounds),`,
-    'ratio ÷ three.js and ÷ gl-matrix as median (range) over the runs; ≤ 1 is the goal',
-    `${'operation'.padEnd(15)}${'implementation'.padEnd(38)}${'ns/op'.padStart(8)}${'÷ three.js'.padStart(20)}${'÷ gl-matrix'.padStart(20)}`,
+    `src/math, three.js and gl-matrix in shuffled interleaved rounds, ${runs} runs of fresh compilations: time per operation`,
+    "(median of the runs' figures, each the median over the instances of their fastest rounds), ratio ÷ three.js and",
+    '÷ gl-matrix as median (range) over the runs; ≤ 1 is the goal. "instances" is slowest ÷ fastest compilation of one loop.',
+    `${'operation'.padEnd(15)}${'implementation'.padEnd(40)}${'ns/op'.padStart(8)}${'÷ three.js'.padStart(20)}${'÷ gl-matrix'.padStart(20)}${'instances'.padStart(20)}`,
   ];
   for (const r of rows)
     lines.push(
-      `${r.op.padEnd(15)}${r.name.padEnd(38)}${r.nsPerOp.toFixed(2).padStart(8)}${spread(r.ratios).padStart(20)}${spread(r.glRatios).padStart(20)}`,
+      `${r.op.padEnd(15)}${r.name.padEnd(40)}${r.nsPerOp.toFixed(2).padStart(8)}${spread(r.ratios).padStart(20)}${spread(r.glRatios).padStart(20)}${spread(r.instanceSpread).padStart(20)}`,
     );
-  const twins = rows.filter((r) => r.library === 'src/math' && /To\b/.test(r.name));
+  for (const r of rows.filter((row) => row.copyRatios.length > 0))
+    lines.push(`noise floor: ${r.name} ÷ original = ${spread(r.copyRatios)}`);
+  const twins = rows.filter(
+    (r) => r.library === 'src/math' && /To\b/.test(r.name) && r.copyRatios.length === 0,
+  );
   const worstOf = (r: RatioRow) => Math.max(...r.ratios);
   const worst = twins.reduce((a, b) => (worstOf(b) > worstOf(a) ? b : a));
   lines.push(`worst …To twin ÷ three.js in any run: ${worstOf(worst).toFixed(2)} (${worst.name})`);
