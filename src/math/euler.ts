@@ -18,7 +18,7 @@
  * determined; the result then has `singular: true` and its third listed angle is set to 0, so it is
  * deterministic.
  */
-import { createQuat, normSq } from './quat';
+import { createQuat } from './quat';
 import type { MutableQuat, Quat } from './quat';
 import { axisRotationMat3, mulMat3 } from './mat3';
 import type { AxisName, Mat3 } from './mat3';
@@ -73,6 +73,12 @@ interface SequenceSpec {
   readonly proper: boolean;
   /** Levi-Civita sign ε_ijk: +1 when (i, j, k) is cyclic (X→Y→Z), −1 otherwise. */
   readonly sigma: 1 | -1;
+  // The differences between proper and Tait–Bryan sequences in toEuler as numbers, not branches
+  // (see extrinsicAngles): the 45° turn's weight (0 proper, 1 Tait–Bryan), the middle angle's offset
+  // from θ₂ − π/2 (π/2, 0) and the sign of the third angle (1, ε).
+  readonly turn: 0 | 1;
+  readonly offset: number;
+  readonly thirdSign: 1 | -1;
 }
 
 const AXIS_INDEX: Readonly<Record<AxisName, number>> = { X: 0, Y: 1, Z: 2 };
@@ -82,46 +88,25 @@ function specOf(sequence: EulerSequence): SequenceSpec {
   const j = AXIS_INDEX[sequence[1] as AxisName];
   const third = AXIS_INDEX[sequence[2] as AxisName];
   const k = 3 - i - j;
-  return { i, j, third, k, proper: third === i, sigma: (j - i + 3) % 3 === 1 ? 1 : -1 };
+  const proper = third === i;
+  const sigma = (j - i + 3) % 3 === 1 ? 1 : -1;
+  return {
+    i,
+    j,
+    third,
+    k,
+    proper,
+    sigma,
+    turn: proper ? 0 : 1,
+    offset: proper ? Math.PI / 2 : 0,
+    thirdSign: proper ? 1 : sigma,
+  };
 }
 
 const SPECS = Object.fromEntries(EULER_SEQUENCES.map((s) => [s, specOf(s)])) as Record<
   EulerSequence,
   SequenceSpec
 >;
-
-/** q ← c + s·e_axis, the elementary rotation about a basis axis (the first factor of a product). */
-function setAxis(q: MutableQuat, axis: number, c: number, s: number): void {
-  q.s = c;
-  q.x = axis === 0 ? s : 0;
-  q.y = axis === 1 ? s : 0;
-  q.z = axis === 2 ? s : 0;
-}
-
-/** q ← q·(c + s·e_axis), the Hamilton product with an elementary rotation about a basis axis. */
-function mulByAxis(q: MutableQuat, axis: number, c: number, s: number): void {
-  const w = q.s,
-    x = q.x,
-    y = q.y,
-    z = q.z;
-  // [w, v]·[c, s·e] = [w·c − s·(v·e), c·v + w·s·e + s·(v × e)]
-  if (axis === 0) {
-    q.s = w * c - s * x;
-    q.x = x * c + w * s;
-    q.y = y * c + z * s;
-    q.z = z * c - y * s;
-  } else if (axis === 1) {
-    q.s = w * c - s * y;
-    q.x = x * c - z * s;
-    q.y = y * c + w * s;
-    q.z = z * c + x * s;
-  } else {
-    q.s = w * c - s * z;
-    q.x = x * c + y * s;
-    q.y = y * c - x * s;
-    q.z = z * c + w * s;
-  }
-}
 
 /**
  * Unit quaternion of a set of Euler angles: the product of the three elementary rotations
@@ -134,21 +119,59 @@ export function fromEuler(e: EulerAngles): Quat {
   return fromEulerTo(createQuat(), e);
 }
 
-/** {@link fromEuler} written into `out` (returned): the three products are done in `out` itself. */
+/**
+ * {@link fromEuler} written into `out` (returned). The product of the three elementary rotations
+ * about axes f, m, l (f, m, l = i, j, third intrinsic; third, j, i extrinsic, with the angles in
+ * that order) written out, with cₙ, sₙ = cos, sin of half the n-th angle and ε = ε of the axes:
+ * Tait–Bryan (l = the third axis o ≠ f, m):
+ *   [c₁c₂c₃ − ε·s₁s₂s₃, (s₁c₂c₃ + ε·c₁s₂s₃)·e_f + (c₁s₂c₃ − ε·s₁c₂s₃)·e_m + (c₁c₂s₃ + ε·s₁s₂c₃)·e_o],
+ * proper (l = f):
+ *   [c₁c₂c₃ − s₁c₂s₃, (s₁c₂c₃ + c₁c₂s₃)·e_f + (c₁s₂c₃ + s₁s₂s₃)·e_m + ε·(s₁s₂c₃ − c₁s₂s₃)·e_o].
+ * Each product is grouped as the Hamilton products q₁·q₂, then ·q₃, would round it, so the result is
+ * theirs bit for bit (zeros aside, whose sign may differ); computed in local numbers and written
+ * once, where the products one factor at a time read and wrote `out` three times.
+ */
 export function fromEulerTo(out: MutableQuat, e: EulerAngles): MutableQuat {
-  const { i, j, third } = SPECS[e.sequence];
-  const a1 = e.angles[0],
-    a2 = e.angles[1],
-    a3 = e.angles[2];
-  if (e.convention === 'intrinsic') {
-    setAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
-    mulByAxis(out, j, Math.cos(a2 / 2), Math.sin(a2 / 2));
-    mulByAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
+  const spec = SPECS[e.sequence];
+  const intrinsic = e.convention === 'intrinsic';
+  const angles = e.angles;
+  const h1 = (intrinsic ? angles[0] : angles[2]) / 2,
+    h2 = angles[1] / 2,
+    h3 = (intrinsic ? angles[2] : angles[0]) / 2;
+  const c1 = Math.cos(h1),
+    s1 = Math.sin(h1),
+    c2 = Math.cos(h2),
+    s2 = Math.sin(h2),
+    c3 = Math.cos(h3),
+    s3 = Math.sin(h3);
+  // first and middle axis (o is the remaining one), and ε of (f, m, o): reversing a Tait–Bryan
+  // sequence flips ε, a proper one (same first and last axis) keeps it
+  const f = intrinsic ? spec.i : spec.third,
+    m = spec.j,
+    sigma = intrinsic || spec.proper ? spec.sigma : -spec.sigma;
+  // q₁·q₂ = [c₁c₂, s₁c₂·e_f + c₁s₂·e_m + ε·s₁s₂·e_o], then ·q₃
+  const w2 = c1 * c2,
+    vf = s1 * c2,
+    vm = c1 * s2,
+    vo = sigma * (s1 * s2);
+  let w: number, qf: number, qm: number, qo: number;
+  if (spec.proper) {
+    // ·(c₃ + s₃·e_f)
+    w = w2 * c3 - s3 * vf;
+    qf = vf * c3 + w2 * s3;
+    qm = vm * c3 + sigma * (vo * s3);
+    qo = vo * c3 - sigma * (vm * s3);
   } else {
-    setAxis(out, third, Math.cos(a3 / 2), Math.sin(a3 / 2));
-    mulByAxis(out, j, Math.cos(a2 / 2), Math.sin(a2 / 2));
-    mulByAxis(out, i, Math.cos(a1 / 2), Math.sin(a1 / 2));
+    // ·(c₃ + s₃·e_o)
+    w = w2 * c3 - s3 * vo;
+    qf = vf * c3 + sigma * (vm * s3);
+    qm = vm * c3 - sigma * (vf * s3);
+    qo = vo * c3 + w2 * s3;
   }
+  out.s = w;
+  out.x = f === 0 ? qf : m === 0 ? qm : qo;
+  out.y = f === 1 ? qf : m === 1 ? qm : qo;
+  out.z = f === 2 ? qf : m === 2 ? qm : qo;
   return out;
 }
 
@@ -171,91 +194,118 @@ function component(q: Quat, axis: number): number {
   return axis === 0 ? q.x : axis === 1 ? q.y : q.z;
 }
 
-/** Wraps an angle in (−2π, 2π] into (−π, π]. */
-function wrap(angle: number): number {
-  if (angle > Math.PI) return angle - 2 * Math.PI;
-  if (angle <= -Math.PI) return angle + 2 * Math.PI;
-  return angle;
+/**
+ * μ = θ₂ − π/2 ∈ [−π/2, π/2] (θ₂ ∈ [0, π] as in {@link extrinsicAngles}; μ is the Tait–Bryan middle
+ * angle β) from r = cd2/sum2 = sin²(θ₂/2): sin μ = −cos θ₂ = 2r − 1. Away from gimbal lock
+ * (|sin μ| ≤ 0.9, where asin magnifies the rounding of its argument at most 2.3 times: μ within
+ * 4 ulp of the atan2 form) one asin; near it, where asin would lose digits,
+ * 2·atan2(√cd2, √ab2) − π/2, accurate to rounding at the lock too. The asin saves an atan2 and two
+ * square roots in nine of ten random rotations, and is cheaper than acos in V8 (and than atan2).
+ */
+function middleAngle(ab2: number, cd2: number, r: number): number {
+  const sin = 2 * r - 1;
+  return Math.abs(sin) <= 0.9 ? Math.asin(sin) : 2 * Math.atan2(Math.sqrt(cd2), Math.sqrt(ab2)) - Math.PI / 2;
 }
 
 /**
- * θ₂ ∈ [0, π] from ab2 = a² + b² and cd2 = c² + d² (see {@link extrinsicAngles}): cos θ₂ =
- * (ab2 − cd2)/(ab2 + cd2). Away from gimbal lock (|cos θ₂| ≤ 0.9, where acos magnifies the rounding
- * of its argument at most 2.3 times: θ₂ within 4 ulp of the atan2 form) one acos; near it, where
- * acos would lose digits, 2·atan2(√cd2, √ab2), accurate to rounding at θ₂ = 0 and π too. The acos
- * saves an atan2 and two square roots in nine of ten random rotations (toEuler ≈ 11% faster).
+ * 2·atan2(b, a) in (−π, π], the same for (a, b) and (−a, −b) (so for q and −q): the pair is first
+ * turned into the half plane a > 0 (or a = 0, b > 0), where atan2 is in (−π/2, π/2].
  */
-function middleAngle(ab2: number, cd2: number, sum2: number): number {
-  const cos = (ab2 - cd2) / sum2;
-  return Math.abs(cos) <= 0.9 ? Math.acos(cos) : 2 * Math.atan2(Math.sqrt(cd2), Math.sqrt(ab2));
+function doubledAngle(a: number, b: number): number {
+  return a < 0 || (a === 0 && b < 0) ? 2 * Math.atan2(-b, -a) : 2 * Math.atan2(b, a);
 }
-
-/** Output buffer [A₁, A₂, A₃] of {@link extrinsicAngles}, so that only the final result is allocated. */
-const angleScratch = new Float64Array(3);
 
 /**
  * Extrinsic angles (A₁, A₂, A₃), R = R_k(A₃)·R_j(A₂)·R_i(A₁), of the rotation of q for the sequence
- * with axes i, j, third, written to `angleScratch`; returns whether q is in gimbal lock.
+ * with axes i, j, third, written to `angles` (in reverse order, A₃ first, when `reversed`); returns
+ * whether q is in gimbal lock.
  *
  * Direct quaternion method of Bernardes and Viollet ("Quaternion to Euler angles conversion: a direct,
  * general and computationally efficient method", PLoS ONE 17(11), 2022; also used by SciPy): a
  * Tait–Bryan sequence is first turned into a proper one by a 45°-rotation of the components
  * (a, b, c, d) = (s − v_j, v_i + ε·v_k, v_j + s, ε·v_k − v_i), proper: (s, v_i, v_j, ε·v_k), with
- * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] (computed by {@link middleAngle})
- * and the half sum and half difference
- * of the outer angles are atan2(b, a) and atan2(d, c). Near gimbal lock one of those pairs is tiny
- * and its angle ill-conditioned, but it enters the rotation only with that tiny weight, so the
- * rotation rebuilt from the angles stays accurate to rounding (a matrix-based extraction loses
- * accuracy like 1e-16/|cos β| there).
+ * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] (computed by {@link middleAngle}),
+ * and the outer angles of the proper sequence are φ₁ = atan2(b, a) − atan2(d, c) and
+ * φ₃ = atan2(b, a) + atan2(d, c). Those are computed as the arguments of the complex products
+ * (a + ib)·(c ∓ id): φ₁ = atan2(bc − ad, ac + bd), φ₃ = atan2(bc + ad, ac − bd). That is the same
+ * number of atan2 calls, but the results are already in (−π, π] (no wrapping) and unchanged when q
+ * is replaced by −q (all four of a, b, c, d change sign, the products do not), so no sign
+ * normalization of q is needed; each angle is within about 2 ulp of π of the difference form.
+ * Near gimbal lock one of the pairs is tiny and its angle ill-conditioned, but it enters the
+ * rotation only with that tiny weight, so the rotation rebuilt from the angles stays accurate to
+ * rounding (a matrix-based extraction loses accuracy like 1e-16/|cos β| there).
  * In gimbal lock (|sin θ₂| ≤ tolerance) only the sum (θ₂ ≈ 0) or the difference (θ₂ ≈ π) of the
- * outer angles is known; one outer angle is set to 0 (A₁ when `zeroFirst`, else A₃) and the other
- * carries the whole known combination.
+ * outer angles is known: 2·atan2(b, a) resp. 2·atan2(d, c); the outer angle written to angles[2]
+ * is set to 0 and the other carries that whole combination.
  */
-function extrinsicAngles(q: Quat, spec: SequenceSpec, zeroFirst: boolean, tolerance: number): boolean {
-  if (normSq(q) === 0) throw new Error('the zero quaternion is not a rotation');
-  const { i, j, k, sigma, proper } = spec;
-  // q and −q are the same rotation: use the one whose first non-zero component is positive, so both
-  // give bit-identical angles.
-  const flip =
-    q.s < 0 || (q.s === 0 && (q.x < 0 || (q.x === 0 && (q.y < 0 || (q.y === 0 && q.z < 0))))) ? -1 : 1;
-  const w = flip * q.s,
-    vi = flip * component(q, i),
-    vj = flip * component(q, j),
-    vk = flip * sigma * component(q, k);
-  const a = proper ? w : w - vj;
-  const b = proper ? vi : vi + vk;
-  const c = proper ? vj : vj + w;
-  const d = proper ? vk : vk - vi;
+function extrinsicAngles(
+  q: Quat,
+  spec: SequenceSpec,
+  reversed: boolean,
+  tolerance: number,
+  angles: [number, number, number],
+): boolean {
+  const w = q.s,
+    vi = component(q, spec.i),
+    vj = component(q, spec.j),
+    vk = spec.sigma * component(q, spec.k),
+    turn = spec.turn;
+  // proper (turn 0): (w, vi, vj, vk) as they are (adding 0·x changes at most the sign of a zero)
+  const a = w - turn * vj,
+    b = vi + turn * vk,
+    c = vj + turn * w,
+    d = vk - turn * vi;
   // |(a, b)|² and |(c, d)|²: fine for components between about 1e-150 and 1e150, where the squares
-  // neither underflow nor overflow; rotations are far inside that.
+  // (and the products below) neither underflow nor overflow; rotations are far inside that.
   const ab2 = a * a + b * b,
     cd2 = c * c + d * d,
     sum2 = ab2 + cd2;
-  const theta2 = middleAngle(ab2, cd2, sum2);
-  const halfSum = Math.atan2(b, a);
-  const halfDiff = Math.atan2(d, c);
-  // sin θ₂ = 2·√(ab2·cd2)/sum2 is |cos β| (Tait–Bryan) or |sin β| (proper); compared squared, as
-  // ratios in [0, 1] (a product of the squares themselves underflows for tiny quaternions)
-  const singular = 4 * (ab2 / sum2) * (cd2 / sum2) <= tolerance * tolerance;
-  // φ₁, φ₃: outer angles of the proper sequence; for Tait–Bryan A₃ = ε·φ₃ and A₂ = θ₂ − π/2.
-  let phi1: number, phi3: number;
-  if (!singular) {
-    phi1 = halfSum - halfDiff;
-    phi3 = halfSum + halfDiff;
-  } else if (theta2 < Math.PI / 2) {
-    // θ₂ ≈ 0: φ₁ + φ₃ = 2·halfSum
-    phi1 = zeroFirst ? 0 : 2 * halfSum;
-    phi3 = zeroFirst ? 2 * halfSum : 0;
-  } else {
-    // θ₂ ≈ π: φ₃ − φ₁ = 2·halfDiff
-    phi1 = zeroFirst ? 0 : -2 * halfDiff;
-    phi3 = zeroFirst ? 2 * halfDiff : 0;
+  // (a, b, c, d) is q turned and scaled by √2, so it is zero exactly when q is
+  if (sum2 === 0) throw new Error('the zero quaternion is not a rotation');
+  const inverse = 1 / sum2;
+  const r = cd2 * inverse; // sin²(θ₂/2)
+  const mu = middleAngle(ab2, cd2, r); // θ₂ − π/2
+  angles[1] = mu + spec.offset;
+  // sin²θ₂ = 4·sin²(θ₂/2)·cos²(θ₂/2) is cos²β (Tait–Bryan) or sin²β (proper); as ratios in
+  // [0, 1], since a product of the squares themselves underflows for tiny quaternions (and not
+  // with 1 − r for cos², which is 0 within 1e-16 of θ₂ = π)
+  if (4 * (ab2 * inverse) * r <= tolerance * tolerance) {
+    lockedAngles(a, b, c, d, mu < 0, spec, reversed, angles);
+    return true;
   }
-  // `+ 0` turns −0 into 0, so a zeroed angle is exactly 0.
-  angleScratch[0] = wrap(phi1) + 0;
-  angleScratch[1] = proper ? theta2 : theta2 - Math.PI / 2;
-  angleScratch[2] = wrap(proper ? phi3 : sigma * phi3) + 0;
-  return singular;
+  // φ₁ and φ₃ (for Tait–Bryan A₃ = ε·φ₃); `+ 0` turns −0 into 0, so an exactly zero angle is 0
+  // and atan2(−0, x < 0) does not give −π. (The rare gimbal lock in its own function keeps this
+  // one small enough for V8 to inline.)
+  angles[reversed ? 2 : 0] = Math.atan2(b * c - a * d + 0, a * c + b * d);
+  angles[reversed ? 0 : 2] = Math.atan2(spec.thirdSign * (b * c + a * d) + 0, a * c - b * d);
+  return false;
+}
+
+/**
+ * The outer angles A₁, A₃ in gimbal lock (see {@link extrinsicAngles}): only their sum (θ₂ ≈ 0:
+ * φ₁ + φ₃ = 2·atan2(b, a)) or difference (θ₂ ≈ π: φ₃ − φ₁ = 2·atan2(d, c)) is known. The one that
+ * goes to angles[2] (A₁ when `reversed`, else A₃) is set to 0, angles[0] carries the combination.
+ */
+function lockedAngles(
+  a: number,
+  b: number,
+  c: number,
+  d: number,
+  nearZero: boolean,
+  spec: SequenceSpec,
+  reversed: boolean,
+  angles: [number, number, number],
+): void {
+  const known = nearZero ? doubledAngle(a, b) : doubledAngle(c, d);
+  // angles[0] is A₃ = ε·φ₃ (Tait–Bryan) when reversed, else A₁ = φ₁ (= −known at θ₂ ≈ π)
+  const factor = reversed ? spec.thirdSign : nearZero ? 1 : -1;
+  angles[0] = wrap(factor * known) + 0;
+  angles[2] = 0;
+}
+
+/** −π (only that, from negating an angle in (−π, π]) becomes π. */
+function wrap(angle: number): number {
+  return angle === -Math.PI ? Math.PI : angle;
 }
 
 /** Each sequence with its axes in reverse order ('XYZ' → 'ZYX'); a sequence reversed is again a sequence. */
@@ -303,13 +353,10 @@ export function toEulerTo(
   tolerance: number = DEFAULT_SINGULARITY_TOLERANCE,
 ): MutableEulerResult {
   const intrinsic = convention === 'intrinsic';
-  out.singular = extrinsicAngles(q, SPECS[intrinsic ? REVERSED[sequence] : sequence], intrinsic, tolerance);
+  const spec = SPECS[intrinsic ? REVERSED[sequence] : sequence];
+  out.singular = extrinsicAngles(q, spec, intrinsic, tolerance, out.angles);
   out.sequence = sequence;
   out.convention = convention;
-  const angles = out.angles;
-  angles[0] = angleScratch[intrinsic ? 2 : 0]!;
-  angles[1] = angleScratch[1]!;
-  angles[2] = angleScratch[intrinsic ? 0 : 2]!;
   return out;
 }
 

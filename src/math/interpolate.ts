@@ -38,7 +38,7 @@ function slerpSigned(out: MutableQuat, a: Quat, b: Quat, t: number, sign: 1 | -1
   const d2 = ds * ds + dx * dx + dy * dy + dz * dz;
   const p2 = ps * ps + px * px + py * py + pz * pz;
   const root = Math.sqrt(d2 * p2); // 2·sin Ω
-  const omega = Math.atan2(2 * root, p2 - d2);
+  const omega = angleOf(d2, p2, root);
   // the rare cases in their own function, and no scratch copies here: this one stays under V8's
   // size limit for inlining (460 bytes of bytecode), which three.js's slerp is under too
   if (!(d2 > 1e-18 && p2 > 0.5)) return slerpNormalized(out, a, b, t, sign, omega, d2 <= 1e-18);
@@ -52,6 +52,17 @@ function slerpSigned(out: MutableQuat, a: Quat, b: Quat, t: number, sign: 1 | -1
   out.y = wa * ay + wb * by;
   out.z = wa * az + wb * bz;
   return out;
+}
+
+/**
+ * Ω from D = |a − b'|², P = |a + b'|² and √(D·P) (see {@link slerpSigned}): cos Ω = (P − D)/(P + D).
+ * Where |cos Ω| ≤ 0.9 one acos (acos magnifies the rounding of its argument at most 2.3 times
+ * there: Ω within 4 ulp of the atan2 form), which is cheaper than atan2 and taken by most random
+ * pairs (Ω > 26°); nearer 0 and π, where acos would lose digits, atan2(2·√(D·P), P − D).
+ */
+function angleOf(d2: number, p2: number, root: number): number {
+  const cos = (p2 - d2) / (p2 + d2);
+  return Math.abs(cos) <= 0.9 ? Math.acos(cos) : Math.atan2(2 * root, p2 - d2);
 }
 
 /**

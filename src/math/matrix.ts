@@ -132,6 +132,10 @@ export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
   // prettier-ignore
   const m00 = m[0], m01 = m[1], m02 = m[2], m10 = m[3], m11 = m[4], m12 = m[5], m20 = m[6], m21 = m[7], m22 = m[8];
   const trace = m00 + m11 + m22;
+  // q and −q are the same rotation: s ≥ 0. Where s comes from its root it is ≥ 0; elsewhere the
+  // root's component takes the sign of 4s·(that component), so s = (…)·k is ≥ 0 and the other
+  // components follow. (A sign fix at the end instead would be a branch that random rotations
+  // mispredict half the time.)
   let s: number, x: number, y: number, z: number;
   if (trace > 0) {
     s = 0.5 * Math.sqrt(1 + trace);
@@ -140,30 +144,31 @@ export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
     y = (m02 - m20) * k;
     z = (m10 - m01) * k;
   } else if (m00 >= m11 && m00 >= m22) {
-    x = 0.5 * Math.sqrt(1 + m00 - m11 - m22);
+    const sx = m21 - m12; // 4sx
+    x = (sx < 0 ? -0.5 : 0.5) * Math.sqrt(1 + m00 - m11 - m22);
     const k = 0.25 / x;
-    s = (m21 - m12) * k;
+    s = sx * k;
     y = (m01 + m10) * k;
     z = (m02 + m20) * k;
   } else if (m11 >= m22) {
-    y = 0.5 * Math.sqrt(1 - m00 + m11 - m22);
+    const sy = m02 - m20; // 4sy
+    y = (sy < 0 ? -0.5 : 0.5) * Math.sqrt(1 - m00 + m11 - m22);
     const k = 0.25 / y;
-    s = (m02 - m20) * k;
+    s = sy * k;
     x = (m01 + m10) * k;
     z = (m12 + m21) * k;
   } else {
-    z = 0.5 * Math.sqrt(1 - m00 - m11 + m22);
+    const sz = m10 - m01; // 4sz
+    z = (sz < 0 ? -0.5 : 0.5) * Math.sqrt(1 - m00 - m11 + m22);
     const k = 0.25 / z;
-    s = (m10 - m01) * k;
+    s = sz * k;
     x = (m02 + m20) * k;
     y = (m12 + m21) * k;
   }
-  // q and −q are the same rotation: pick s ≥ 0 (only the branches without s's root can give s < 0)
-  const k = s < 0 ? -1 : 1;
-  out.s = s * k;
-  out.x = x * k;
-  out.y = y * k;
-  out.z = z * k;
+  out.s = s;
+  out.x = x;
+  out.y = y;
+  out.z = z;
   return out;
 }
 
