@@ -224,13 +224,14 @@ function doubledAngle(a: number, b: number): number {
  * general and computationally efficient method", PLoS ONE 17(11), 2022; also used by SciPy): a
  * Tait–Bryan sequence is first turned into a proper one by a 45°-rotation of the components
  * (a, b, c, d) = (s − v_j, v_i + ε·v_k, v_j + s, ε·v_k − v_i), proper: (s, v_i, v_j, ε·v_k), with
- * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] (computed by {@link middleAngle}),
+ * ε = ε_ijk. Then θ₂ = 2·atan2(√(c² + d²), √(a² + b²)) ∈ [0, π] ({@link middleAngle} gives θ₂ − π/2),
  * and the outer angles of the proper sequence are φ₁ = atan2(b, a) − atan2(d, c) and
  * φ₃ = atan2(b, a) + atan2(d, c). Those are computed as the arguments of the complex products
  * (a + ib)·(c ∓ id): φ₁ = atan2(bc − ad, ac + bd), φ₃ = atan2(bc + ad, ac − bd). That is the same
  * number of atan2 calls, but the results are already in (−π, π] (no wrapping) and unchanged when q
  * is replaced by −q (all four of a, b, c, d change sign, the products do not), so no sign
- * normalization of q is needed; each angle is within about 2 ulp of π of the difference form.
+ * normalization of q is needed; each angle is within 4 ulp of π of the difference form
+ * (tests/math/fast-formulas.test.ts).
  * Near gimbal lock one of the pairs is tiny and its angle ill-conditioned, but it enters the
  * rotation only with that tiny weight, so the rotation rebuilt from the angles stays accurate to
  * rounding (a matrix-based extraction loses accuracy like 1e-16/|cos β| there).
@@ -308,10 +309,13 @@ function wrap(angle: number): number {
   return angle === -Math.PI ? Math.PI : angle;
 }
 
-/** Each sequence with its axes in reverse order ('XYZ' → 'ZYX'); a sequence reversed is again a sequence. */
-const REVERSED = Object.fromEntries(
-  EULER_SEQUENCES.map((s) => [s, `${s[2]}${s[1]}${s[0]}` as EulerSequence]),
-) as Record<EulerSequence, EulerSequence>;
+/**
+ * For each sequence the spec of its reverse ('XYZ' → that of 'ZYX'; a sequence reversed is again a
+ * sequence): intrinsic angles are extrinsic ones of the reversed sequence. One lookup per call.
+ */
+const REVERSED_SPECS = Object.fromEntries(
+  EULER_SEQUENCES.map((s) => [s, SPECS[`${s[2]}${s[1]}${s[0]}` as EulerSequence]]),
+) as Record<EulerSequence, SequenceSpec>;
 
 /**
  * Euler angles of the rotation of q for any sequence and convention (see the file comment for the
@@ -353,7 +357,7 @@ export function toEulerTo(
   tolerance: number = DEFAULT_SINGULARITY_TOLERANCE,
 ): MutableEulerResult {
   const intrinsic = convention === 'intrinsic';
-  const spec = SPECS[intrinsic ? REVERSED[sequence] : sequence];
+  const spec = (intrinsic ? REVERSED_SPECS : SPECS)[sequence];
   out.singular = extrinsicAngles(q, spec, intrinsic, tolerance, out.angles);
   out.sequence = sequence;
   out.convention = convention;
