@@ -1,5 +1,6 @@
 // vite-three-trim.ts changes no picture: every 3D view, built with and without the trim, draws the
-// same canvas pixels and exports the same PNG bytes, in the light and the dark theme.
+// same canvas pixels and exports the same PNG bytes, in the light and the dark theme, and the GPU
+// gets the same shaders (as translated after preprocessing: the trim removes only dead branches).
 import { mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -87,7 +88,23 @@ interface Picture {
   readonly canvases: readonly string[];
   /** The first scene's 1280×720 export (the view's PNG button), base64. */
   readonly exported: string;
+  /** The shaders as the GPU got them (ANGLE's translation, after the GLSL preprocessor), sorted. */
+  readonly shaders: readonly string[];
   readonly errors: readonly string[];
+}
+
+/** In the page, before its scripts: notes every shader's translated source on `window`. */
+function recordShaders(): void {
+  const proto = WebGL2RenderingContext.prototype;
+  const compile = proto.compileShader;
+  const seen = new Set<string>();
+  (window as unknown as { qlabShaders: Set<string> }).qlabShaders = seen;
+  proto.compileShader = function (shader: WebGLShader) {
+    compile.call(this, shader);
+    const debug = this.getExtension('WEBGL_debug_shaders');
+    if (!debug) throw new Error('no WEBGL_debug_shaders');
+    seen.add(debug.getTranslatedShaderSource(shader));
+  };
 }
 
 async function picture(
@@ -104,6 +121,7 @@ async function picture(
   const errors: string[] = [];
   page.on('console', (m) => void (m.type() === 'error' && errors.push(m.text())));
   page.on('pageerror', (e) => errors.push(String(e)));
+  await page.addInitScript(recordShaders);
   try {
     await page.goto(url);
     await page.locator('canvas').first().waitFor();
@@ -117,7 +135,10 @@ async function picture(
     const download = page.waitForEvent('download');
     await page.locator('.scene-export button[data-size="1280x720"]').first().click();
     const file = await (await download).path();
-    return { canvases, exported: readFileSync(file).toString('base64'), errors };
+    const shaders = await page.evaluate(() =>
+      [...(window as unknown as { qlabShaders: Set<string> }).qlabShaders].sort(),
+    );
+    return { canvases, exported: readFileSync(file).toString('base64'), shaders, errors };
   } finally {
     await context.close();
   }
@@ -155,6 +176,8 @@ describe('three.js trimmed vs untrimmed build', () => {
         const after = await picture(chromium, `${builds[1]!.base}?${view}&lang=en`, theme);
         expect(before.errors).toEqual([]);
         expect(after.errors).toEqual([]);
+        expect(before.shaders.length).toBeGreaterThan(1);
+        expect(after.shaders).toEqual(before.shaders);
         expect(after.canvases.length).toBe(before.canvases.length);
         after.canvases.forEach((png, i) =>
           expect(png === before.canvases[i], `canvas ${i + 1} differs`).toBe(true),

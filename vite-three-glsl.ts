@@ -1,0 +1,209 @@
+// For vite-three-trim.ts: three's GLSL without the preprocessor branches no program of ours compiles.
+
+/**
+ * What the build assumes of every program: macros that are never defined, and macros (three's
+ * `NUM_…` placeholders, replaced by numbers before compiling) whose value is known. Any other
+ * identifier may be either way.
+ */
+export interface Assumed {
+  readonly undefinedMacros: ReadonlySet<string>;
+  readonly values: ReadonlyMap<string, number>;
+}
+
+/** A value of a `#if` expression: a number, or `undefined` when it depends on the program. */
+type Value = number | undefined;
+
+const TOKEN = /\s*(\|\||&&|==|!=|<=|>=|[<>!()+\-*]|\d+(?:\.\d*)?|[A-Za-z_]\w*)/y;
+
+function tokens(expression: string): string[] {
+  const list: string[] = [];
+  TOKEN.lastIndex = 0;
+  while (TOKEN.lastIndex < expression.length) {
+    const at = TOKEN.lastIndex;
+    const match = TOKEN.exec(expression);
+    if (!match) {
+      if (expression.slice(at).trim() === '') break;
+      throw new SyntaxError(`unexpected \`${expression.slice(at)}\``);
+    }
+    list.push(match[1]!);
+  }
+  return list;
+}
+
+const BINARY: Record<string, (a: number, b: number) => number> = {
+  '==': (a, b) => +(a === b),
+  '!=': (a, b) => +(a !== b),
+  '<': (a, b) => +(a < b),
+  '>': (a, b) => +(a > b),
+  '<=': (a, b) => +(a <= b),
+  '>=': (a, b) => +(a >= b),
+  '+': (a, b) => a + b,
+  '-': (a, b) => a - b,
+  '*': (a, b) => a * b,
+};
+
+/** Operators by precedence level, loosest first (after `||` and `&&`, which short-circuit). */
+const LEVELS = [['==', '!='], ['<', '>', '<=', '>='], ['+', '-'], ['*']];
+
+/**
+ * The value of a `#if` expression under `assumed` (C preprocessor rules, three-valued): `undefined`
+ * when it depends on what the program defines. Throws on syntax it does not know.
+ */
+export function evaluate(expression: string, assumed: Assumed): Value {
+  const list = tokens(expression);
+  let at = 0;
+  const peek = () => list[at];
+  const take = (expected?: string) => {
+    const token = list[at++];
+    if (token === undefined || (expected !== undefined && token !== expected))
+      throw new SyntaxError(`expected ${expected ?? 'more'} in \`${expression}\``);
+    return token;
+  };
+  const logical = (op: '||' | '&&', operand: () => Value): Value => {
+    let value = operand();
+    while (peek() === op) {
+      take();
+      const next = operand();
+      const decides = op === '||' ? (v: Value) => v !== undefined && v !== 0 : (v: Value) => v === 0;
+      if (decides(value) || decides(next)) value = op === '||' ? 1 : 0;
+      else if (value !== undefined && next !== undefined) value = +(op === '||' ? value || next : value && next);
+      else value = undefined;
+    }
+    return value;
+  };
+  const level = (index: number): Value => {
+    if (index === LEVELS.length) return unary();
+    let value = level(index + 1);
+    while (LEVELS[index]!.includes(peek() ?? '')) {
+      const op = take();
+      const next = level(index + 1);
+      value = value !== undefined && next !== undefined ? BINARY[op]!(value, next) : undefined;
+    }
+    return value;
+  };
+  const unary = (): Value => {
+    const token = take();
+    if (token === '!' || token === '-') {
+      const value = unary();
+      return value === undefined ? undefined : token === '!' ? +!value : -value;
+    }
+    if (token === '(') {
+      const value = or();
+      take(')');
+      return value;
+    }
+    if (token === 'defined') {
+      const parenthesised = peek() === '(';
+      if (parenthesised) take();
+      const name = take();
+      if (parenthesised) take(')');
+      return assumed.undefinedMacros.has(name) ? 0 : undefined;
+    }
+    if (/^\d/.test(token)) return Number(token);
+    if (/^[A-Za-z_]/.test(token)) return assumed.values.get(token);
+    throw new SyntaxError(`unexpected \`${token}\` in \`${expression}\``);
+  };
+  const or = (): Value => logical('||', () => logical('&&', () => level(0)));
+  const value = or();
+  if (at !== list.length) throw new SyntaxError(`unexpected \`${list[at]}\` in \`${expression}\``);
+  return value;
+}
+
+type Node = string | Group;
+/** One `#if` … `#endif`: its branches (`#if`/`#ifdef`/`#ifndef`, `#elif`s, `#else`) and closing line. */
+interface Group {
+  readonly branches: { readonly line: string; readonly condition: string; readonly body: Node[] }[];
+  readonly end: string;
+}
+
+const DIRECTIVE = /^(\s*)#\s*(if|ifdef|ifndef|elif|else|endif)\b(.*)$/;
+
+const withoutComment = (text: string) => text.replace(/\/\/.*$|\/\*.*?\*\//g, '').trim();
+
+/** The lines of `glsl` as a tree of conditional groups. */
+function parse(lines: readonly string[]): Node[] {
+  let at = 0;
+  const block = (): Node[] => {
+    const nodes: Node[] = [];
+    while (at < lines.length) {
+      const line = lines[at]!;
+      const directive = DIRECTIVE.exec(line);
+      if (!directive) {
+        nodes.push(line);
+        at++;
+        continue;
+      }
+      const [, , kind, rest] = directive;
+      if (kind === 'elif' || kind === 'else' || kind === 'endif') return nodes;
+      nodes.push(group(kind!, withoutComment(rest!), line));
+    }
+    return nodes;
+  };
+  const group = (kind: string, rest: string, line: string): Group => {
+    const branches: Group['branches'][number][] = [];
+    const name = rest.split(/\s|\/\//)[0]!;
+    let condition = kind === 'if' ? rest : kind === 'ifdef' ? `defined( ${name} )` : `! defined( ${name} )`;
+    let head = line;
+    for (;;) {
+      at++;
+      branches.push({ line: head, condition, body: block() });
+      const next = lines[at];
+      const directive = next === undefined ? null : DIRECTIVE.exec(next);
+      if (!directive) throw new SyntaxError(`unterminated \`${line.trim()}\``);
+      const [, , kind2, rest2] = directive;
+      if (kind2 === 'endif') {
+        at++;
+        return { branches, end: next! };
+      }
+      head = next!;
+      condition = kind2 === 'else' ? '1' : withoutComment(rest2!);
+    }
+  };
+  const nodes = block();
+  if (at !== lines.length) throw new SyntaxError(`unmatched \`${lines[at]!.trim()}\``);
+  return nodes;
+}
+
+/** The text of `nodes` with every branch that `assumed` decides resolved. */
+function emit(nodes: readonly Node[], assumed: Assumed, out: string[]): void {
+  for (const node of nodes) {
+    if (typeof node === 'string') {
+      out.push(node);
+      continue;
+    }
+    const kept: { line: string; body: Node[]; always: boolean; first: boolean }[] = [];
+    for (const [index, { line, condition, body }] of node.branches.entries()) {
+      const value = evaluate(condition, assumed);
+      if (value === 0) continue;
+      kept.push({ line, body, always: value !== undefined, first: index === 0 });
+      if (value !== undefined) break;
+    }
+    if (kept.length === 0) continue;
+    if (kept[0]!.always) {
+      emit(kept[0]!.body, assumed, out);
+      continue;
+    }
+    kept.forEach(({ line, body, always, first }, index) => {
+      const indent = DIRECTIVE.exec(line)![1]!;
+      if (index === 0) out.push(first ? line : line.replace(/#\s*elif\b/, '#if'));
+      else out.push(always ? `${indent}#else` : line);
+      emit(body, assumed, out);
+    });
+    out.push(node.end);
+  }
+}
+
+/**
+ * `glsl` without the preprocessor branches that are dead under `assumed`, and without the
+ * directives of branches that are always taken: the same program after preprocessing, shorter.
+ * Throws if the text defines or undefines a macro that `assumed` claims to know.
+ */
+export function specialise(glsl: string, assumed: Assumed): string {
+  for (const [, name] of glsl.matchAll(/^\s*#\s*(?:define|undef)\s+(\w+)/gm)) {
+    if (assumed.undefinedMacros.has(name!) || assumed.values.has(name!))
+      throw new Error(`vite-three-trim: the GLSL defines ${name}, which the trim assumes is never defined`);
+  }
+  const out: string[] = [];
+  emit(parse(glsl.split('\n')), assumed, out);
+  return out.join('\n');
+}
