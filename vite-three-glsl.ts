@@ -66,7 +66,8 @@ export function evaluate(expression: string, assumed: Assumed): Value {
       const next = operand();
       const decides = op === '||' ? (v: Value) => v !== undefined && v !== 0 : (v: Value) => v === 0;
       if (decides(value) || decides(next)) value = op === '||' ? 1 : 0;
-      else if (value !== undefined && next !== undefined) value = +(op === '||' ? value || next : value && next);
+      else if (value !== undefined && next !== undefined)
+        value = +(op === '||' ? value || next : value && next);
       else value = undefined;
     }
     return value;

@@ -272,7 +272,7 @@ export const ABSENT_PARAMETERS: Readonly<Record<string, readonly string[]>> = {
  * one directional light, no shadows, no clipping planes): the parameter and the `NUM_…` placeholder
  * that replaceLightNums / replaceClippingPlaneNums turn into it. Only the zeros are assumed.
  */
-const ZERO_COUNTS: Readonly<Record<string, readonly string[]>> = {
+export const ZERO_COUNTS: Readonly<Record<string, readonly string[]>> = {
   numSunLights: ['NUM_SUN_LIGHTS'],
   numPointLights: ['NUM_POINT_LIGHTS'],
   numSpotLights: ['NUM_SPOT_LIGHTS'],
@@ -386,7 +386,8 @@ function trimShaderChunk(code: string): string {
       throw new Error(`vite-three-trim: no GLSL found for ShaderChunk.${chunk}; three.js changed`);
     const specialised = specialise(text, ASSUMED);
     reached.set(chunk, specialised);
-    for (const [, include] of specialised.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm)) pending.push(include!);
+    for (const [, include] of specialised.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm))
+      pending.push(include!);
   }
   const trimmed = body.replace(/^\t(\w+): ([\w$]+),?$/gm, (line: string, chunk: string) =>
     reached.has(chunk) ? line.replace(/,?$/, ',') : '',
@@ -394,8 +395,10 @@ function trimShaderChunk(code: string): string {
   const strings = new Map([...reached].map(([chunk, text]) => [chunkVariable.get(chunk)!, text]));
   // Each string is one line `const|var name = "…";`: rewritten in place, the line count stays.
   const rewrite = (text: string) =>
-    text.replace(/^((?:const|var) ([\w$]+) = )("(?:[^"\\\n]|\\.)*");$/gm, (line, head: string, name: string) =>
-      strings.has(name) ? `${head}${JSON.stringify(strings.get(name))};` : line,
+    text.replace(
+      /^((?:const|var) ([\w$]+) = )("(?:[^"\\\n]|\\.)*");$/gm,
+      (line, head: string, name: string) =>
+        strings.has(name) ? `${head}${JSON.stringify(strings.get(name))};` : line,
     );
   return rewrite(code.slice(0, start)) + trimmed + rewrite(code.slice(end));
 }
@@ -495,7 +498,9 @@ export function trimThree(code: string, file: string): string {
       (text, [head, close, feature]) => stubBody(text, head, close, feature, file),
       methods,
     );
-    return trimShaderChunk(trimShaderLib(PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), stubbed)));
+    return trimShaderChunk(
+      trimShaderLib(PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), stubbed)),
+    );
   }
   if (file === 'three.core.js') return stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
   return code;

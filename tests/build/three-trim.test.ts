@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { KEPT_SHADERS, trimThree } from '../../vite-three-trim';
+import { KEPT_SHADERS, trimThree, ZERO_COUNTS } from '../../vite-three-trim';
 
 const buildDir = dirname(createRequire(import.meta.url).resolve('three'));
 const original = (file: string) => readFileSync(join(buildDir, file), 'utf8');
@@ -67,15 +67,74 @@ describe('vite-three-trim on the installed three.js', () => {
     const before = chunksOf(untrimmed);
     expect(Object.keys(ShaderLib).sort()).toEqual([...KEPT_SHADERS, 'physical'].sort());
     for (const { vertexShader, fragmentShader } of Object.values(ShaderLib)) {
-      // Identical GLSL to the untrimmed build's: the same pictures.
-      expect(resolveIncludes(vertexShader, ShaderChunk)).toBe(resolveIncludes(vertexShader, before));
-      expect(resolveIncludes(fragmentShader, ShaderChunk)).toBe(resolveIncludes(fragmentShader, before));
+      resolveIncludes(vertexShader, ShaderChunk);
+      resolveIncludes(fragmentShader, ShaderChunk);
     }
-    // WebGLProgram's own prefix names these two.
-    expect(ShaderChunk.tonemapping_pars_fragment).toBe(before.tonemapping_pars_fragment);
+    // WebGLProgram's own prefix names this one; the tone-mapping operators only a TONE_MAPPING program.
     expect(ShaderChunk.colorspace_pars_fragment).toBe(before.colorspace_pars_fragment);
+    expect(ShaderChunk.tonemapping_pars_fragment).toBeUndefined();
     expect(ShaderChunk.meshlambert_frag).toBeUndefined();
     expect(Object.keys(ShaderChunk).length).toBeLessThan(Object.keys(before).length);
+  });
+
+  it('keeps the GLSL of what the scenes draw and drops the branches of features they never use', () => {
+    const glsl = (lib: Three['ShaderLib'], chunks: Record<string, string>, part: 'vertex' | 'fragment') =>
+      resolveIncludes(lib.standard![`${part}Shader`], chunks);
+    const fragment = glsl(three.ShaderLib, chunksOf(three), 'fragment');
+    const vertex = glsl(three.ShaderLib, chunksOf(three), 'vertex');
+    const untrimmedFragment = glsl(untrimmed.ShaderLib, chunksOf(untrimmed), 'fragment');
+    // Kept: hemisphere and directional lights, the sprites' map, instancing, transparency.
+    for (const kept of ['getHemisphereLightIrradiance', 'directionalLights[ i ]', '#ifdef USE_MAP', 'OPAQUE'])
+      expect(fragment).toContain(kept);
+    expect(vertex).toContain('#ifdef USE_INSTANCING');
+    // Gone: fog, shadows, point, spot and rect-area lights, clipping, tone mapping, env maps.
+    for (const gone of [
+      'USE_FOG',
+      'getShadow(',
+      'pointLights[',
+      'spotLights[',
+      'rectAreaLights[',
+      'clipPlane',
+      'TONE_MAPPING',
+      'envMap',
+    ])
+      expect(`${gone}: ${fragment.includes(gone)}`).toBe(`${gone}: false`);
+    for (const gone of ['USE_SKINNING', 'USE_MORPHTARGETS', 'USE_BATCHING', 'USE_LOGARITHMIC_DEPTH_BUFFER'])
+      expect(`${gone}: ${vertex.includes(gone)}`).toBe(`${gone}: false`);
+    expect(fragment.length).toBeLessThan(untrimmedFragment.length * 0.4);
+  });
+
+  it('makes WebGLProgram refuse a program that needs GLSL the trim removed', () => {
+    const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
+    expect(module).toContain(
+      'function WebGLProgram( renderer, cacheKey, parameters, bindingStates ) { trimmedProgram( parameters );',
+    );
+    const source = /function trimmedProgram\( parameters \) \{.*?\} function WebGLProgram/.exec(module)?.[0];
+    const check = new Function(
+      `${source!.replace(/ function WebGLProgram$/, '')} return trimmedProgram;`,
+    )() as (parameters: object) => void;
+    const counts = Object.fromEntries(Object.keys(ZERO_COUNTS).map((name) => [name, 0]));
+    // A program of the scenes: standard material, instanced, map, one hemisphere and one sun light.
+    const ours = {
+      ...counts,
+      instancing: true,
+      map: true,
+      numDirLights: 1,
+      numHemiLights: 1,
+      defines: { STANDARD: '' },
+    };
+    expect(() => check(ours)).not.toThrow();
+    for (const [change, feature] of [
+      [{ fog: true }, 'shader feature fog'],
+      [{ numPointLights: 1 }, 'shader feature numPointLights'],
+      [{ toneMapping: 4 }, 'shader feature toneMapping'],
+      [{ numClippingPlanes: 2 }, 'shader feature numClippingPlanes'],
+      [{ defines: { STANDARD: '', PHYSICAL: '' } }, 'shader define PHYSICAL'],
+    ] as const) {
+      expect(() => check({ ...ours, ...change })).toThrow(
+        new RegExp(`three\\.js: the ${feature} is trimmed`),
+      );
+    }
   });
 
   it('stubs three’s JSON scene format and unused renderer methods, and keeps value types’ JSON', () => {
@@ -137,10 +196,37 @@ describe('the scenes use only what the trim keeps', () => {
     expect([...used].sort()).toEqual(['MeshBasicMaterial', 'MeshStandardMaterial', 'SpriteMaterial']);
   });
 
-  it('no shadows, XR, environment or background textures, morph targets or custom shaders', () => {
-    const trimmed =
-      /shadowMap|castShadow|receiveShadow|\.xr\b|\.environment\b|\.background\b|envMap|morphAttributes|ShaderMaterial|onBeforeCompile/;
-    for (const { name, text } of sources)
-      expect(`${name}: ${trimmed.exec(text)?.[0] ?? ''}`).toBe(`${name}: `);
+  /** What vite-three-trim.ts removes, and how a scene would start to use it. */
+  const TRIMMED_FEATURES: readonly (readonly [string, RegExp])[] = [
+    ['shadows', /shadowMap|castShadow|receiveShadow/],
+    ['WebXR', /\.xr\b/],
+    ['environment and background textures', /\.environment\b|\.background\b|envMap|CubeTexture|PMREM/],
+    ['morph targets', /morphAttributes|morphTargetInfluences/],
+    ['custom shaders', /ShaderMaterial|onBeforeCompile|\bdefines\b/],
+    ['fog', /\.fog\b|\bFog(?:Exp2)?\b/],
+    ['clipping planes', /clippingPlanes|localClippingEnabled|clipShadows/],
+    ['skinning and batching', /SkinnedMesh|Skeleton|\bBone\b|BatchedMesh/],
+    ['instance colours and vertex colours', /setColorAt|instanceColor|vertexColors/],
+    ['lights other than hemisphere and directional', /PointLight|SpotLight|RectAreaLight|LightProbe/],
+    ['tone mapping', /toneMapping/],
+    ['logarithmic or reversed depth', /logarithmicDepthBuffer|reversedDepthBuffer/],
+    ['alpha test, hash and coverage', /alphaTest|alphaHash|alphaToCoverage/],
+    ['flat shading, double and back sides', /flatShading|DoubleSide|BackSide/],
+    ['dithering and premultiplied alpha', /dithering|premultipliedAlpha/],
+    [
+      'texture slots other than map',
+      /\b(?:ao|light|bump|normal|displacement|emissive|roughness|metalness|alpha|specular|gradient)Map\b|matcap/,
+    ],
+    ['tangents', /computeTangents|\btangent\b/],
+  ];
+
+  it.each(TRIMMED_FEATURES)('no scene uses %s (trimmed from the build)', (feature, pattern) => {
+    const users = sources.flatMap(({ name, text }) => {
+      const found = pattern.exec(text);
+      return found
+        ? [`src/scene/${name} uses ${feature} (\`${found[0]}\`), which vite-three-trim.ts removes`]
+        : [];
+    });
+    expect(users).toEqual([]);
   });
 });
