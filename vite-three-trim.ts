@@ -78,6 +78,12 @@ const MODULE_EDITS: readonly Edit[] = [
     find: 'output = new WebGLOutput( _outputBufferType, canvas.width, canvas.height, antialias, depth, stencil );',
     replace: `throw ${TRIMMED('outputBufferType')};`,
   },
+  // A shadow sampler (sampler2DShadow) belongs to the stubbed shadow maps.
+  {
+    find: '\t\temptyTexture2D = initShadowTexture( emptyShadowTexture );',
+    replace: `\t\tthrow ${TRIMMED('shadow samplers')};`,
+    count: 2,
+  },
   // WebGLPrograms looks a material's shader up by its type (getParameters, getUniforms).
   {
     find: 'const shader = ShaderLib[ shaderID ];',
@@ -447,7 +453,135 @@ const MODULE_FUNCTIONS: readonly (readonly [string, string, string])[] = [
   ['\tfunction setupRenderTarget(', '\t}', 'render targets'],
   ['\tfunction updateMultisampleRenderTarget(', '\t}', 'render targets'],
   ['\t\tfunction renderTransmissionPass(', '\t\t}', 'transmission'],
+  // WebGLMaterials' uniforms of materials and fog that no program of the scenes has (see KEPT_SHADERS,
+  // ABSENT_PARAMETERS: WebGLProgram throws for them before their uniforms are set).
+  ['\tfunction refreshFogUniforms(', '\t}', 'fog'],
+  ['\tfunction refreshUniformsLine(', '\t}', 'LineBasicMaterial'],
+  ['\tfunction refreshUniformsDash(', '\t}', 'LineDashedMaterial'],
+  ['\tfunction refreshUniformsPoints(', '\t}', 'PointsMaterial'],
+  ['\tfunction refreshUniformsPhong(', '\t}', 'MeshPhongMaterial'],
+  ['\tfunction refreshUniformsToon(', '\t}', 'MeshToonMaterial'],
+  ['\tfunction refreshUniformsPhysical(', '\t}', 'MeshPhysicalMaterial'],
+  ['\tfunction refreshUniformsMatcap(', '\t}', 'MeshMatcapMaterial'],
+  ['\tfunction refreshUniformsDistance(', '\t}', 'MeshDistanceMaterial'],
+  // Samplers other than sampler2D: the kept GLSL (map, dfgLUT) declares none.
+  ['\tfunction setTextureCube(', '\t}', 'cube textures'],
+  ['\tfunction setTexture3D(', '\t}', '3D textures'],
+  ['\tfunction setTexture2DArray(', '\t}', 'array textures'],
+  ['function setValueT3D1(', '}', '3D textures'],
+  ['function setValueT6(', '}', 'cube textures'],
+  ['function setValueT2DArray1(', '}', 'array textures'],
+  ['function setValueT1Array(', '}', 'arrays of textures'],
+  ['function setValueT3DArray(', '}', '3D textures'],
+  ['function setValueT6Array(', '}', 'cube textures'],
+  ['function setValueT2DArrayArray(', '}', 'array textures'],
+  ['\tfunction deallocateRenderTarget(', '\t}', 'render targets'],
 ];
+
+/**
+ * A run of lines inside a function of three.module.js that the scenes never reach: from the first
+ * line `from` after the one line `anchor` up to (without) the next line `to`, which must contain
+ * exactly the `expected` lines matching `heads` (the branches three has today), or the build fails.
+ */
+interface Region {
+  readonly anchor: string;
+  readonly from: string;
+  readonly to: string;
+  readonly heads: RegExp;
+  readonly expected: readonly string[];
+  /** The one line in the region's place (blank lines keep the rest, for three's source map). */
+  readonly replace: string;
+}
+
+/** The light types of WebGLLights' `setup` or `setupView` (`anchor`) that the scenes never add. */
+function lightRegions(anchor: string): Region[] {
+  const heads = /^\t\t\t(?:\} else )?if \( light\.(\w+) \) \{$/;
+  const setup = anchor.includes('setup(');
+  return [
+    {
+      anchor,
+      from: setup ? '\t\t\t} else if ( light.isLightProbe ) {' : '\t\t\tif ( light.isSunLight ) {',
+      to: '\t\t\t} else if ( light.isDirectionalLight ) {',
+      heads,
+      expected: setup ? ['isLightProbe', 'isSunLight'] : ['isSunLight'],
+      replace: `\t\t\t${setup ? '} else ' : ''}if ( light.isLightProbe || light.isSunLight ) { throw ${TRIMMED('LightProbe and SunLight')};`,
+    },
+    {
+      anchor,
+      from: '\t\t\t} else if ( light.isSpotLight ) {',
+      to: '\t\t\t} else if ( light.isHemisphereLight ) {',
+      heads,
+      expected: ['isSpotLight', 'isRectAreaLight', 'isPointLight'],
+      replace: `\t\t\t} else if ( light.isSpotLight || light.isRectAreaLight || light.isPointLight ) { throw ${TRIMMED('SpotLight, RectAreaLight and PointLight')};`,
+    },
+  ];
+}
+
+const REGIONS: readonly Region[] = [
+  // Only the labels' CanvasTexture reaches uploadTexture: an image, uploaded by its last branch.
+  {
+    anchor: '\tfunction uploadTexture( textureProperties, texture, slot ) {',
+    from: '\t\t\tif ( texture.isDepthTexture ) {',
+    to: '\t\t\t} else {',
+    heads: /^\t\t\t(?:\} else )?if \( texture\.(\w+) \) \{$/,
+    expected: [
+      'isDepthTexture',
+      'isDataTexture',
+      'isCompressedTexture',
+      'isDataArrayTexture',
+      'isData3DTexture',
+      'isFramebufferTexture',
+      'isHTMLTexture',
+    ],
+    replace: `\t\t\tif ( texture.isDepthTexture || texture.isDataTexture || texture.isCompressedTexture || texture.isDataArrayTexture || texture.isData3DTexture || texture.isFramebufferTexture || texture.isHTMLTexture ) { throw ${TRIMMED('depth, data, compressed, array, 3D, framebuffer and HTML textures')};`,
+  },
+  // The GL constants of compressed formats: only uploadTexture's compressed branch (above) asks.
+  {
+    anchor: 'function WebGLUtils( gl, extensions ) {',
+    from: '\t\t// S3TC',
+    to: '\t\tif ( p === UnsignedInt248Type ) return gl.UNSIGNED_INT_24_8;',
+    heads: /^\t\t\/\/ ?(\w*)$/,
+    expected: ['S3TC', 'PVRTC', 'ETC', 'ASTC', 'BPTC', 'RGTC', ''],
+    replace: '',
+  },
+  // WebGLLights: the scenes light with one HemisphereLight and one DirectionalLight (scene-kit's
+  // addLights); other lights throw where WebGLLights would take them in (ZERO_COUNTS: no program
+  // has code for them). AmbientLight stays: it adds to a uniform every program has.
+  ...lightRegions('\tfunction setup( lights ) {'),
+  ...lightRegions('\tfunction setupView( lights, camera ) {'),
+  {
+    anchor: '\tfunction setup( lights ) {',
+    from: '\t\tif ( rectAreaLength > 0 ) {',
+    to: '\t\tstate.ambient[ 0 ] = r;',
+    heads: /^\t+state\.(rectAreaLTC\d) = /,
+    expected: ['rectAreaLTC1', 'rectAreaLTC2', 'rectAreaLTC1', 'rectAreaLTC2'],
+    replace: '',
+  },
+  // Background textures: getBackground hands them to the environments stub, which throws.
+  {
+    anchor: '\tfunction addToRenderList( renderList, scene ) {',
+    from: '\t\tif ( background && background.isCubeTexture ) {',
+    to: '\t}',
+    heads: /^\t\t(?:\} else )?if \( background && background\.(\w+) \) \{$/,
+    expected: ['isCubeTexture', 'isTexture'],
+    replace: `\t\tif ( background && background.isTexture ) throw ${TRIMMED('a background texture')};`,
+  },
+];
+
+function stubRegion(code: string, region: Region, file: string): string {
+  const lines = code.split('\n');
+  const anchors = lines.flatMap((line, i) => (line === region.anchor ? [i] : []));
+  const start = lines.indexOf(region.from, anchors[0]);
+  const end = lines.indexOf(region.to, start);
+  const heads = lines.slice(start, end).flatMap((line) => region.heads.exec(line)?.[1] ?? []);
+  if (anchors.length !== 1 || start < 0 || end < 0 || heads.join() !== region.expected.join()) {
+    throw new Error(
+      `vite-three-trim: \`${region.from.trim()}\` after \`${region.anchor.trim()}\` in ${file} has the branches ${heads.join(', ')}, not ${region.expected.join(', ')}; three.js changed`,
+    );
+  }
+  lines.splice(start, end - start, region.replace, ...Array<string>(end - start - 1).fill(''));
+  return lines.join('\n');
+}
 
 /**
  * WebGLRenderer methods the scenes never call (they render to the canvas and read it there): shader
@@ -486,6 +620,28 @@ function stubSerialisation(code: string): string {
   return lines.join('\n');
 }
 
+/**
+ * Colours by CSS name (`color.set( 'aliceblue' )`, `Color.NAMES`): the scenes give colours as
+ * numbers, so the 148 names go and a name throws. `rgb()`, `hsl()` and `#hex` strings still work.
+ */
+function stubColourNames(code: string, file: string): string {
+  const stubbed = stubBody(
+    code,
+    '\tsetColorName( style, colorSpace = SRGBColorSpace ) {',
+    '\t}',
+    'Color by name',
+    file,
+  );
+  return applyEdit(
+    stubbed,
+    {
+      find: '\nColor.NAMES = _colorKeywords;\n',
+      replace: `\nObject.defineProperty( Color, 'NAMES', { get() { throw ${TRIMMED('Color.NAMES')}; } } );\n`,
+    },
+    file,
+  );
+}
+
 /** three's build file `three.module.js` or `three.core.js`, trimmed; any other file unchanged. */
 export function trimThree(code: string, file: string): string {
   if (file === 'three.module.js') {
@@ -494,15 +650,19 @@ export function trimThree(code: string, file: string): string {
       (text, name) => stubBody(text, `\t\tthis.${name} = `, '\t\t};', `WebGLRenderer.${name}`, file),
       edited,
     );
-    const stubbed = MODULE_FUNCTIONS.reduce(
+    const functions = MODULE_FUNCTIONS.reduce(
       (text, [head, close, feature]) => stubBody(text, head, close, feature, file),
       methods,
     );
+    const stubbed = REGIONS.reduce((text, region) => stubRegion(text, region, file), functions);
     return trimShaderChunk(
       trimShaderLib(PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), stubbed)),
     );
   }
-  if (file === 'three.core.js') return stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+  if (file === 'three.core.js') {
+    const wrapped = stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+    return stubColourNames(wrapped, file);
+  }
   return code;
 }
 

@@ -36,7 +36,8 @@ describe('vite-three-trim on the installed three.js', () => {
     }
     three = (await import(pathToFileURL(join(dir, 'three.module.js')).href)) as Three;
     untrimmed = (await import(pathToFileURL(join(buildDir, 'three.module.js')).href)) as Three;
-  });
+    // Two 1–2 MB files trimmed and imported: seconds on a shared, loaded machine.
+  }, 60_000);
   afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
   it('fails loudly when a snippet it edits is gone', () => {
@@ -161,6 +162,27 @@ describe('vite-three-trim on the installed three.js', () => {
         original(file).split('\n').length,
       );
     }
+  });
+
+  it('stubs other textures, lights and colour names, and keeps what the scenes use', () => {
+    expect(() => new three.Color().setStyle('aliceblue')).toThrow(/Color by name is trimmed/);
+    expect(() => three.Color.NAMES).toThrow(/Color\.NAMES is trimmed/);
+    expect(new three.Color('#ff8000').getHex()).toBe(0xff8000);
+    expect(new three.Color('rgb(0, 128, 255)').getHexString()).toBe(
+      new untrimmed.Color('rgb(0, 128, 255)').getHexString(),
+    );
+    const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
+    for (const trimmed of [
+      'depth, data, compressed, array, 3D, framebuffer and HTML textures',
+      'a background texture',
+      'SpotLight, RectAreaLight and PointLight',
+      'LightProbe and SunLight',
+      'shadow samplers',
+      'MeshPhongMaterial',
+    ])
+      expect(module).toContain(`'three.js: ${trimmed} is trimmed from this build`);
+    expect(module).not.toContain('UniformsLib.LTC_FLOAT_1');
+    expect(module).not.toContain('COMPRESSED_RGBA_S3TC_DXT5_EXT');
   });
 
   it('leaves the classes it wraps working as before', () => {
