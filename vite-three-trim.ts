@@ -517,23 +517,32 @@ function lightRegions(anchor: string): Region[] {
   ];
 }
 
+const TEXTURE_BRANCH = /^\t\t\t(?:\} else )?if \( texture\.(\w+) \) \{$/;
+
 const REGIONS: readonly Region[] = [
-  // Only the labels' CanvasTexture reaches uploadTexture: an image, uploaded by its last branch.
+  // uploadTexture gets the labels' CanvasTexture (its last branch, images) and the DataTexture of
+  // MeshStandardMaterial's DFG table; none of the depth, compressed, array, 3D, … textures.
   {
     anchor: '\tfunction uploadTexture( textureProperties, texture, slot ) {',
     from: '\t\t\tif ( texture.isDepthTexture ) {',
+    to: '\t\t\t} else if ( texture.isDataTexture ) {',
+    heads: TEXTURE_BRANCH,
+    expected: ['isDepthTexture'],
+    replace: `\t\t\tif ( texture.isDepthTexture ) { throw ${TRIMMED('depth textures')};`,
+  },
+  {
+    anchor: '\tfunction uploadTexture( textureProperties, texture, slot ) {',
+    from: '\t\t\t} else if ( texture.isCompressedTexture ) {',
     to: '\t\t\t} else {',
-    heads: /^\t\t\t(?:\} else )?if \( texture\.(\w+) \) \{$/,
+    heads: TEXTURE_BRANCH,
     expected: [
-      'isDepthTexture',
-      'isDataTexture',
       'isCompressedTexture',
       'isDataArrayTexture',
       'isData3DTexture',
       'isFramebufferTexture',
       'isHTMLTexture',
     ],
-    replace: `\t\t\tif ( texture.isDepthTexture || texture.isDataTexture || texture.isCompressedTexture || texture.isDataArrayTexture || texture.isData3DTexture || texture.isFramebufferTexture || texture.isHTMLTexture ) { throw ${TRIMMED('depth, data, compressed, array, 3D, framebuffer and HTML textures')};`,
+    replace: `\t\t\t} else if ( texture.isCompressedTexture || texture.isDataArrayTexture || texture.isData3DTexture || texture.isFramebufferTexture || texture.isHTMLTexture ) { throw ${TRIMMED('compressed, array, 3D, framebuffer and HTML textures')};`,
   },
   // The GL constants of compressed formats: only uploadTexture's compressed branch (above) asks.
   {

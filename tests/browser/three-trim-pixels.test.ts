@@ -126,7 +126,14 @@ async function picture(
     await page.goto(url);
     await page.locator('canvas').first().waitFor();
     const count = await page.locator('canvas').count();
-    for (let i = 0; i < count; i++) await waitForDrawnCanvas(page, `:nth-match(canvas, ${i + 1})`);
+    for (let i = 0; i < count; i++) {
+      // A stub reached after all throws in the page: say which, rather than only that nothing drew.
+      await waitForDrawnCanvas(page, `:nth-match(canvas, ${i + 1})`).catch((error: unknown) => {
+        throw new Error(`${url}: canvas ${i + 1} not drawn; page errors: ${errors.join('\n') || 'none'}`, {
+          cause: error,
+        });
+      });
+    }
     await waitForStill(page);
     const canvases = await page.$$eval('canvas', (all) =>
       all.map((c) => (c as HTMLCanvasElement).toDataURL()),

@@ -173,7 +173,8 @@ describe('vite-three-trim on the installed three.js', () => {
     );
     const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
     for (const trimmed of [
-      'depth, data, compressed, array, 3D, framebuffer and HTML textures',
+      'depth textures',
+      'compressed, array, 3D, framebuffer and HTML textures',
       'a background texture',
       'SpotLight, RectAreaLight and PointLight',
       'LightProbe and SunLight',
