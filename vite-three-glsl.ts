@@ -1,4 +1,5 @@
-// For vite-three-trim.ts: three's GLSL without the preprocessor branches no program of ours compiles.
+// For vite-three-trim.ts: what every shader program of the scenes leaves out (ASSUMED), and three's
+// GLSL without the preprocessor branches that this makes dead.
 
 /**
  * What the build assumes of every program: macros that are never defined, and macros (three's
@@ -208,3 +209,125 @@ export function specialise(glsl: string, assumed: Assumed): string {
   emit(parse(glsl.split('\n')), assumed, out);
   return out.join('\n');
 }
+
+/**
+ * Program parameters (WebGLPrograms' `getParameters`) that no program of the scenes turns on, and
+ * the GLSL macros WebGLProgram defines for them. Their shader code goes (see {@link specialise}),
+ * and a program that asks for one throws (`trimmedProgram`): fog, clipping, skinning, morph targets,
+ * batching, instance colours, vertex colours and tangents, every texture but the sprites' `map`
+ * (environment, light, AO, bump, normal, displacement, emissive, roughness, metalness, alpha,
+ * specular, …), alpha test and hash, MeshPhysicalMaterial's layers, shadows, light probes, flat
+ * shading, double and back sides, tone mapping, dithering, premultiplied alpha, logarithmic depth.
+ */
+export const ABSENT_PARAMETERS: Readonly<Record<string, readonly string[]>> = {
+  extensionClipCullDistance: ['USE_CLIP_DISTANCE'],
+  batching: ['USE_BATCHING'],
+  batchingColor: ['USE_BATCHING_COLOR'],
+  instancingColor: ['USE_INSTANCING_COLOR'],
+  instancingMorph: ['USE_INSTANCING_MORPH'],
+  fog: ['USE_FOG'],
+  fogExp2: ['FOG_EXP2'],
+  alphaToCoverage: ['ALPHA_TO_COVERAGE'],
+  matcap: ['USE_MATCAP'],
+  envMap: [
+    'USE_ENVMAP',
+    'ENVMAP_TYPE_CUBE',
+    'ENVMAP_MODE_REFLECTION',
+    'ENVMAP_MODE_REFRACTION',
+    'ENVMAP_BLENDING_NONE',
+    'ENVMAP_BLENDING_MULTIPLY',
+    'ENVMAP_BLENDING_MIX',
+    'ENVMAP_BLENDING_ADD',
+  ],
+  envMapPMREM: ['ENVMAP_TYPE_PMREM', 'ENVMAP_MAX_LOD', 'ENVMAP_SIZE'],
+  lightMap: ['USE_LIGHTMAP'],
+  aoMap: ['USE_AOMAP'],
+  bumpMap: ['USE_BUMPMAP'],
+  normalMap: ['USE_NORMALMAP'],
+  normalMapObjectSpace: ['USE_NORMALMAP_OBJECTSPACE'],
+  normalMapTangentSpace: ['USE_NORMALMAP_TANGENTSPACE'],
+  packedNormalMap: ['USE_PACKED_NORMALMAP'],
+  displacementMap: ['USE_DISPLACEMENTMAP'],
+  emissiveMap: ['USE_EMISSIVEMAP'],
+  anisotropy: ['USE_ANISOTROPY'],
+  anisotropyMap: ['USE_ANISOTROPYMAP'],
+  clearcoat: ['USE_CLEARCOAT'],
+  clearcoatMap: ['USE_CLEARCOATMAP'],
+  clearcoatRoughnessMap: ['USE_CLEARCOAT_ROUGHNESSMAP'],
+  clearcoatNormalMap: ['USE_CLEARCOAT_NORMALMAP'],
+  diffuseRoughness: ['USE_DIFFUSE_ROUGHNESS'],
+  diffuseRoughnessMap: ['USE_DIFFUSE_ROUGHNESSMAP'],
+  dispersion: ['USE_DISPERSION'],
+  retroreflection: ['USE_RETROREFLECTION'],
+  iridescence: ['USE_IRIDESCENCE'],
+  iridescenceMap: ['USE_IRIDESCENCEMAP'],
+  iridescenceThicknessMap: ['USE_IRIDESCENCE_THICKNESSMAP'],
+  specularMap: ['USE_SPECULARMAP'],
+  specularColorMap: ['USE_SPECULAR_COLORMAP'],
+  specularIntensityMap: ['USE_SPECULAR_INTENSITYMAP'],
+  roughnessMap: ['USE_ROUGHNESSMAP'],
+  metalnessMap: ['USE_METALNESSMAP'],
+  alphaMap: ['USE_ALPHAMAP'],
+  alphaTest: ['USE_ALPHATEST'],
+  alphaHash: ['USE_ALPHAHASH'],
+  sheen: ['USE_SHEEN'],
+  sheenColorMap: ['USE_SHEEN_COLORMAP'],
+  sheenRoughnessMap: ['USE_SHEEN_ROUGHNESSMAP'],
+  transmission: ['USE_TRANSMISSION'],
+  transmissionMap: ['USE_TRANSMISSIONMAP'],
+  thicknessMap: ['USE_THICKNESSMAP'],
+  vertexTangents: ['USE_TANGENT'],
+  vertexColors: ['USE_COLOR'],
+  vertexAlphas: ['USE_COLOR_ALPHA'],
+  vertexUv1s: ['USE_UV1'],
+  vertexUv2s: ['USE_UV2'],
+  vertexUv3s: ['USE_UV3'],
+  pointsUvs: ['USE_POINTS_UV'],
+  gradientMap: ['USE_GRADIENTMAP'],
+  flatShading: ['FLAT_SHADED'],
+  skinning: ['USE_SKINNING'],
+  morphTargets: ['USE_MORPHTARGETS', 'MORPHTARGETS_TEXTURE_STRIDE', 'MORPHTARGETS_COUNT'],
+  morphNormals: ['USE_MORPHNORMALS'],
+  morphColors: ['USE_MORPHCOLORS'],
+  doubleSided: ['DOUBLE_SIDED'],
+  flipSided: ['FLIP_SIDED'],
+  shadowMapEnabled: ['USE_SHADOWMAP', 'SHADOWMAP_TYPE_PCF', 'SHADOWMAP_TYPE_VSM', 'SHADOWMAP_TYPE_BASIC'],
+  premultipliedAlpha: ['PREMULTIPLIED_ALPHA'],
+  numLightProbes: ['USE_LIGHT_PROBES'],
+  decodeVideoTexture: ['DECODE_VIDEO_TEXTURE'],
+  decodeVideoTextureEmissive: ['DECODE_VIDEO_TEXTURE_EMISSIVE'],
+  logarithmicDepthBuffer: ['USE_LOGARITHMIC_DEPTH_BUFFER'],
+  reversedDepthBuffer: ['USE_REVERSED_DEPTH_BUFFER'],
+  toneMapping: ['TONE_MAPPING'],
+  dithering: ['DITHERING'],
+  useDepthPacking: ['DEPTH_PACKING'],
+};
+
+/**
+ * Light, shadow and clipping-plane counts of every program of the scenes (one hemisphere light and
+ * one directional light, no shadows, no clipping planes): the parameter and the `NUM_…` placeholder
+ * that replaceLightNums / replaceClippingPlaneNums turn into it. Only the zeros are assumed.
+ */
+export const ZERO_COUNTS: Readonly<Record<string, readonly string[]>> = {
+  numSunLights: ['NUM_SUN_LIGHTS'],
+  numPointLights: ['NUM_POINT_LIGHTS'],
+  numSpotLights: ['NUM_SPOT_LIGHTS'],
+  numSpotLightMaps: ['NUM_SPOT_LIGHT_MAPS', 'NUM_SPOT_LIGHT_COORDS'],
+  numRectAreaLights: ['NUM_RECT_AREA_LIGHTS'],
+  numSunLightShadows: ['NUM_SUN_LIGHT_SHADOWS'],
+  numDirLightShadows: ['NUM_DIR_LIGHT_SHADOWS'],
+  numPointLightShadows: ['NUM_POINT_LIGHT_SHADOWS'],
+  numSpotLightShadows: ['NUM_SPOT_LIGHT_SHADOWS', 'NUM_SPOT_LIGHT_COORDS'],
+  numSpotLightShadowsWithMaps: ['NUM_SPOT_LIGHT_SHADOWS_WITH_MAPS'],
+  numLightProbeGrids: ['NUM_LIGHT_PROBE_GRIDS'],
+  numClippingPlanes: ['NUM_CLIPPING_PLANES', 'UNION_CLIPPING_PLANES'],
+  numClipIntersection: ['UNION_CLIPPING_PLANES'],
+};
+
+/** Material defines that only MeshPhysicalMaterial (not kept) sets. */
+export const ABSENT_DEFINES = ['PHYSICAL'] as const;
+
+export const ASSUMED: Assumed = {
+  undefinedMacros: new Set([...Object.values(ABSENT_PARAMETERS).flat(), ...ABSENT_DEFINES]),
+  values: new Map(Object.values(ZERO_COUNTS).flatMap((names) => names.map((name) => [name, 0] as const))),
+};

@@ -6,7 +6,8 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { KEPT_SHADERS, trimThree, ZERO_COUNTS } from '../../vite-three-trim';
+import { ZERO_COUNTS } from '../../vite-three-glsl';
+import { KEPT_SHADERS, trimThree } from '../../vite-three-trim';
 
 const buildDir = dirname(createRequire(import.meta.url).resolve('three'));
 const original = (file: string) => readFileSync(join(buildDir, file), 'utf8');
