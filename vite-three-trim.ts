@@ -1,5 +1,6 @@
 // A build plugin for vite.config.ts: three.js without the renderer features the scenes never use.
 import type { Plugin } from 'vite';
+import { ABSENT_DEFINES, ABSENT_PARAMETERS, ASSUMED, specialise, ZERO_COUNTS } from './vite-three-glsl.ts';
 
 /**
  * One exact edit of three's build. `find` must occur exactly once in the file, so that an update of
@@ -76,6 +77,12 @@ const MODULE_EDITS: readonly Edit[] = [
   {
     find: 'output = new WebGLOutput( _outputBufferType, canvas.width, canvas.height, antialias, depth, stencil );',
     replace: `throw ${TRIMMED('outputBufferType')};`,
+  },
+  // A shadow sampler (sampler2DShadow) belongs to the stubbed shadow maps.
+  {
+    find: '\t\temptyTexture2D = initShadowTexture( emptyShadowTexture );',
+    replace: `\t\tthrow ${TRIMMED('shadow samplers')};`,
+    count: 2,
   },
   // WebGLPrograms looks a material's shader up by its type (getParameters, getUniforms).
   {
@@ -173,6 +180,29 @@ function wrapClass(code: string, name: string): string {
  */
 export const KEPT_SHADERS = ['basic', 'standard', 'sprite'] as const;
 
+/**
+ * Run by WebGLProgram before it builds a program: throws if the program needs any of the shader
+ * code {@link ASSUMED} removed (one line: see MODULE_EDITS).
+ */
+const PROGRAM_CHECK = `function trimmedProgram( parameters ) {
+	for ( const name of ${JSON.stringify(Object.keys(ABSENT_PARAMETERS))} ) if ( parameters[ name ] ) throw ${TRIMMED("the shader feature ' + name + '")};
+	for ( const name of ${JSON.stringify(Object.keys(ZERO_COUNTS))} ) if ( parameters[ name ] !== 0 ) throw ${TRIMMED("the shader feature ' + name + '")};
+	for ( const name in parameters.defines ) if ( ${JSON.stringify(ABSENT_DEFINES)}.includes( name ) || ${JSON.stringify(Object.values(ABSENT_PARAMETERS).flat())}.includes( name ) ) throw ${TRIMMED("the shader define ' + name + '")};
+}`;
+
+/** Where WebGLProgram checks {@link PROGRAM_CHECK}, and the tone-mapping operators it no longer needs. */
+const PROGRAM_EDITS: readonly Edit[] = [
+  {
+    find: '\nfunction WebGLProgram( renderer, cacheKey, parameters, bindingStates ) {\n',
+    replace: `\n${PROGRAM_CHECK.replace(/\n\t*/g, ' ')} function WebGLProgram( renderer, cacheKey, parameters, bindingStates ) { trimmedProgram( parameters );\n`,
+  },
+  // Only with tone mapping (TONE_MAPPING, checked above) does a program include the operators.
+  {
+    find: "( parameters.toneMapping !== NoToneMapping ) ? ShaderChunk[ 'tonemapping_pars_fragment' ] : '',",
+    replace: "'',",
+  },
+];
+
 /** The text of an object literal `const Name = {` … `\n};` (three's formatting), with its bounds. */
 function objectLiteral(code: string, name: string): { start: number; end: number; body: string } {
   const head = `\nconst ${name} = {\n`;
@@ -216,9 +246,10 @@ function glslStrings(code: string): Map<string, string> {
 }
 
 /**
- * ShaderChunk without the chunks nothing reaches: reached are the chunks the code outside the
- * ShaderChunk table names (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries,
- * WebGLProgram's prefix), and every chunk a reached chunk `#include`s, as WebGLProgram resolves them.
+ * ShaderChunk without the chunks nothing reaches, and each kept chunk's GLSL {@link specialise}d to
+ * {@link ASSUMED}: reached are the chunks the code outside the ShaderChunk table names
+ * (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries, WebGLProgram's prefix), and
+ * every chunk a reached chunk `#include`s in a branch that stays, as WebGLProgram resolves them.
  */
 function trimShaderChunk(code: string): string {
   const { start, end, body } = objectLiteral(code, 'ShaderChunk');
@@ -231,19 +262,29 @@ function trimShaderChunk(code: string): string {
   const glsl = glslStrings(code);
   const outside = code.slice(0, start) + code.slice(end);
   const pending = [...outside.matchAll(/ShaderChunk(?:\.(\w+)|\[ '(\w+)' \])/g)].map((m) => (m[1] ?? m[2])!);
-  const reached = new Set<string>();
+  const reached = new Map<string, string>();
   for (let chunk = pending.pop(); chunk !== undefined; chunk = pending.pop()) {
     if (reached.has(chunk)) continue;
     const text = glsl.get(chunkVariable.get(chunk) ?? '');
     if (text === undefined)
       throw new Error(`vite-three-trim: no GLSL found for ShaderChunk.${chunk}; three.js changed`);
-    reached.add(chunk);
-    for (const [, include] of text.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm)) pending.push(include!);
+    const specialised = specialise(text, ASSUMED);
+    reached.set(chunk, specialised);
+    for (const [, include] of specialised.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm))
+      pending.push(include!);
   }
   const trimmed = body.replace(/^\t(\w+): ([\w$]+),?$/gm, (line: string, chunk: string) =>
     reached.has(chunk) ? line.replace(/,?$/, ',') : '',
   );
-  return code.slice(0, start) + trimmed + code.slice(end);
+  const strings = new Map([...reached].map(([chunk, text]) => [chunkVariable.get(chunk)!, text]));
+  // Each string is one line `const|var name = "…";`: rewritten in place, the line count stays.
+  const rewrite = (text: string) =>
+    text.replace(
+      /^((?:const|var) ([\w$]+) = )("(?:[^"\\\n]|\\.)*");$/gm,
+      (line, head: string, name: string) =>
+        strings.has(name) ? `${head}${JSON.stringify(strings.get(name))};` : line,
+    );
+  return rewrite(code.slice(0, start)) + trimmed + rewrite(code.slice(end));
 }
 
 /**
@@ -276,10 +317,11 @@ function stubBody(code: string, head: string, close: string, feature: string, fi
 }
 
 /**
- * Inner functions of three.module.js that only render targets, cube textures or transmissive
- * materials reach: the scenes draw straight to the canvas (no RenderTarget; the ones three makes
- * itself belong to the stubbed shadow maps, environment maps and output buffer), with 2D textures
- * only (the labels) and no MeshPhysicalMaterial. `[first line's start, closing line, what]`.
+ * Functions of three.module.js that only render targets, cube, 3D or array textures, transmissive
+ * materials or the materials no scene uses reach: the scenes draw straight to the canvas (no
+ * RenderTarget; the ones three makes itself belong to the stubbed shadow maps, environment maps and
+ * output buffer), with 2D textures only (the labels, the DFG table) and the materials of
+ * KEPT_SHADERS. `[first line's start, closing line, what]`.
  */
 const MODULE_FUNCTIONS: readonly (readonly [string, string, string])[] = [
   ['\tfunction uploadCubeTexture(', '\t}', 'cube textures'],
@@ -290,7 +332,144 @@ const MODULE_FUNCTIONS: readonly (readonly [string, string, string])[] = [
   ['\tfunction setupRenderTarget(', '\t}', 'render targets'],
   ['\tfunction updateMultisampleRenderTarget(', '\t}', 'render targets'],
   ['\t\tfunction renderTransmissionPass(', '\t\t}', 'transmission'],
+  // WebGLMaterials' uniforms of materials and fog that no program of the scenes has (see KEPT_SHADERS,
+  // ABSENT_PARAMETERS: WebGLProgram throws for them before their uniforms are set).
+  ['\tfunction refreshFogUniforms(', '\t}', 'fog'],
+  ['\tfunction refreshUniformsLine(', '\t}', 'LineBasicMaterial'],
+  ['\tfunction refreshUniformsDash(', '\t}', 'LineDashedMaterial'],
+  ['\tfunction refreshUniformsPoints(', '\t}', 'PointsMaterial'],
+  ['\tfunction refreshUniformsPhong(', '\t}', 'MeshPhongMaterial'],
+  ['\tfunction refreshUniformsToon(', '\t}', 'MeshToonMaterial'],
+  ['\tfunction refreshUniformsPhysical(', '\t}', 'MeshPhysicalMaterial'],
+  ['\tfunction refreshUniformsMatcap(', '\t}', 'MeshMatcapMaterial'],
+  ['\tfunction refreshUniformsDistance(', '\t}', 'MeshDistanceMaterial'],
+  // Samplers other than sampler2D: the kept GLSL (map, dfgLUT) declares none.
+  ['\tfunction setTextureCube(', '\t}', 'cube textures'],
+  ['\tfunction setTexture3D(', '\t}', '3D textures'],
+  ['\tfunction setTexture2DArray(', '\t}', 'array textures'],
+  ['function setValueT3D1(', '}', '3D textures'],
+  ['function setValueT6(', '}', 'cube textures'],
+  ['function setValueT2DArray1(', '}', 'array textures'],
+  ['function setValueT1Array(', '}', 'arrays of textures'],
+  ['function setValueT3DArray(', '}', '3D textures'],
+  ['function setValueT6Array(', '}', 'cube textures'],
+  ['function setValueT2DArrayArray(', '}', 'array textures'],
+  ['\tfunction deallocateRenderTarget(', '\t}', 'render targets'],
 ];
+
+/**
+ * A run of lines inside a function of three.module.js that the scenes never reach: from the first
+ * line `from` after the one line `anchor` up to (without) the next line `to`, which must contain
+ * exactly the `expected` lines matching `heads` (the branches three has today), or the build fails.
+ */
+interface Region {
+  readonly anchor: string;
+  readonly from: string;
+  readonly to: string;
+  readonly heads: RegExp;
+  readonly expected: readonly string[];
+  /** The one line in the region's place (blank lines keep the rest, for three's source map). */
+  readonly replace: string;
+}
+
+/** The light types of WebGLLights' `setup` or `setupView` (`anchor`) that the scenes never add. */
+function lightRegions(anchor: string): Region[] {
+  const heads = /^\t\t\t(?:\} else )?if \( light\.(\w+) \) \{$/;
+  const setup = anchor.includes('setup(');
+  return [
+    {
+      anchor,
+      from: setup ? '\t\t\t} else if ( light.isLightProbe ) {' : '\t\t\tif ( light.isSunLight ) {',
+      to: '\t\t\t} else if ( light.isDirectionalLight ) {',
+      heads,
+      expected: setup ? ['isLightProbe', 'isSunLight'] : ['isSunLight'],
+      replace: `\t\t\t${setup ? '} else ' : ''}if ( light.isLightProbe || light.isSunLight ) { throw ${TRIMMED('LightProbe and SunLight')};`,
+    },
+    {
+      anchor,
+      from: '\t\t\t} else if ( light.isSpotLight ) {',
+      to: '\t\t\t} else if ( light.isHemisphereLight ) {',
+      heads,
+      expected: ['isSpotLight', 'isRectAreaLight', 'isPointLight'],
+      replace: `\t\t\t} else if ( light.isSpotLight || light.isRectAreaLight || light.isPointLight ) { throw ${TRIMMED('SpotLight, RectAreaLight and PointLight')};`,
+    },
+  ];
+}
+
+const TEXTURE_BRANCH = /^\t\t\t(?:\} else )?if \( texture\.(\w+) \) \{$/;
+
+const REGIONS: readonly Region[] = [
+  // uploadTexture gets the labels' CanvasTexture (its last branch, images) and the DataTexture of
+  // MeshStandardMaterial's DFG table; none of the depth, compressed, array, 3D, … textures.
+  {
+    anchor: '\tfunction uploadTexture( textureProperties, texture, slot ) {',
+    from: '\t\t\tif ( texture.isDepthTexture ) {',
+    to: '\t\t\t} else if ( texture.isDataTexture ) {',
+    heads: TEXTURE_BRANCH,
+    expected: ['isDepthTexture'],
+    replace: `\t\t\tif ( texture.isDepthTexture ) { throw ${TRIMMED('depth textures')};`,
+  },
+  {
+    anchor: '\tfunction uploadTexture( textureProperties, texture, slot ) {',
+    from: '\t\t\t} else if ( texture.isCompressedTexture ) {',
+    to: '\t\t\t} else {',
+    heads: TEXTURE_BRANCH,
+    expected: [
+      'isCompressedTexture',
+      'isDataArrayTexture',
+      'isData3DTexture',
+      'isFramebufferTexture',
+      'isHTMLTexture',
+    ],
+    replace: `\t\t\t} else if ( texture.isCompressedTexture || texture.isDataArrayTexture || texture.isData3DTexture || texture.isFramebufferTexture || texture.isHTMLTexture ) { throw ${TRIMMED('compressed, array, 3D, framebuffer and HTML textures')};`,
+  },
+  // The GL constants of compressed formats: only uploadTexture's compressed branch (above) asks.
+  {
+    anchor: 'function WebGLUtils( gl, extensions ) {',
+    from: '\t\t// S3TC',
+    to: '\t\tif ( p === UnsignedInt248Type ) return gl.UNSIGNED_INT_24_8;',
+    heads: /^\t\t\/\/ ?(\w*)$/,
+    expected: ['S3TC', 'PVRTC', 'ETC', 'ASTC', 'BPTC', 'RGTC', ''],
+    replace: '',
+  },
+  // WebGLLights: the scenes light with one HemisphereLight and one DirectionalLight (scene-kit's
+  // addLights); other lights throw where WebGLLights would take them in (ZERO_COUNTS: no program
+  // has code for them). AmbientLight stays: it adds to a uniform every program has.
+  ...lightRegions('\tfunction setup( lights ) {'),
+  ...lightRegions('\tfunction setupView( lights, camera ) {'),
+  {
+    anchor: '\tfunction setup( lights ) {',
+    from: '\t\tif ( rectAreaLength > 0 ) {',
+    to: '\t\tstate.ambient[ 0 ] = r;',
+    heads: /^\t+state\.(rectAreaLTC\d) = /,
+    expected: ['rectAreaLTC1', 'rectAreaLTC2', 'rectAreaLTC1', 'rectAreaLTC2'],
+    replace: '',
+  },
+  // Background textures: getBackground hands them to the environments stub, which throws.
+  {
+    anchor: '\tfunction addToRenderList( renderList, scene ) {',
+    from: '\t\tif ( background && background.isCubeTexture ) {',
+    to: '\t}',
+    heads: /^\t\t(?:\} else )?if \( background && background\.(\w+) \) \{$/,
+    expected: ['isCubeTexture', 'isTexture'],
+    replace: `\t\tif ( background && background.isTexture ) throw ${TRIMMED('a background texture')};`,
+  },
+];
+
+function stubRegion(code: string, region: Region, file: string): string {
+  const lines = code.split('\n');
+  const anchors = lines.flatMap((line, i) => (line === region.anchor ? [i] : []));
+  const start = lines.indexOf(region.from, anchors[0]);
+  const end = lines.indexOf(region.to, start);
+  const heads = lines.slice(start, end).flatMap((line) => region.heads.exec(line)?.[1] ?? []);
+  if (anchors.length !== 1 || start < 0 || end < 0 || heads.join() !== region.expected.join()) {
+    throw new Error(
+      `vite-three-trim: \`${region.from.trim()}\` after \`${region.anchor.trim()}\` in ${file} has the branches ${heads.join(', ')}, not ${region.expected.join(', ')}; three.js changed`,
+    );
+  }
+  lines.splice(start, end - start, region.replace, ...Array<string>(end - start - 1).fill(''));
+  return lines.join('\n');
+}
 
 /**
  * WebGLRenderer methods the scenes never call (they render to the canvas and read it there): shader
@@ -329,6 +508,28 @@ function stubSerialisation(code: string): string {
   return lines.join('\n');
 }
 
+/**
+ * Colours by CSS name (`color.set( 'aliceblue' )`, `Color.NAMES`): the scenes give colours as
+ * numbers, so the 148 names go and a name throws. `rgb()`, `hsl()` and `#hex` strings still work.
+ */
+function stubColourNames(code: string, file: string): string {
+  const stubbed = stubBody(
+    code,
+    '\tsetColorName( style, colorSpace = SRGBColorSpace ) {',
+    '\t}',
+    'Color by name',
+    file,
+  );
+  return applyEdit(
+    stubbed,
+    {
+      find: '\nColor.NAMES = _colorKeywords;\n',
+      replace: `\nObject.defineProperty( Color, 'NAMES', { get() { throw ${TRIMMED('Color.NAMES')}; } } );\n`,
+    },
+    file,
+  );
+}
+
 /** three's build file `three.module.js` or `three.core.js`, trimmed; any other file unchanged. */
 export function trimThree(code: string, file: string): string {
   if (file === 'three.module.js') {
@@ -337,13 +538,19 @@ export function trimThree(code: string, file: string): string {
       (text, name) => stubBody(text, `\t\tthis.${name} = `, '\t\t};', `WebGLRenderer.${name}`, file),
       edited,
     );
-    const stubbed = MODULE_FUNCTIONS.reduce(
+    const functions = MODULE_FUNCTIONS.reduce(
       (text, [head, close, feature]) => stubBody(text, head, close, feature, file),
       methods,
     );
-    return trimShaderChunk(trimShaderLib(stubbed));
+    const stubbed = REGIONS.reduce((text, region) => stubRegion(text, region, file), functions);
+    return trimShaderChunk(
+      trimShaderLib(PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), stubbed)),
+    );
   }
-  if (file === 'three.core.js') return stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+  if (file === 'three.core.js') {
+    const wrapped = stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+    return stubColourNames(wrapped, file);
+  }
   return code;
 }
 
