@@ -5,7 +5,8 @@ import type { Lang } from '../i18n/lang';
 import { check } from '../i18n/check-strings';
 import { valueToJson } from '../render/json';
 import { displayToText } from '../render/text';
-import { checkWorking, valueToDisplay, type CheckedLine } from '../symbolic';
+import { valueToDisplay } from '../symbolic';
+import { checkWorking, type CheckedLine } from '../symbolic/checker';
 
 const MARK: Record<CheckedLine['verdict'], string> = { right: '✓', wrong: '✗', error: '!' };
 

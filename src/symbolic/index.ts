@@ -1,6 +1,6 @@
 // The quaternion language as the layers above see it (render, ui, cli, the paper check): the
 // engine, the data it returns and the parser bound to the language's functions. Everything else in
-// this folder is how it works inside.
+// this folder is how it works inside, but for the checker of a student's working (checker.ts).
 import type { ParseResult } from './parse/parse-error';
 import { parse as parseWith } from './parse/parser';
 import { tokenize as tokenizeWith, type Token } from './parse/lexer';
@@ -21,7 +21,6 @@ export type { Expr, Program, Statement } from './parse/ast';
 export type { Token } from './parse/lexer';
 export { FUNCTIONS, GRAMMAR } from './functions';
 export { exactDifference, exactlyEqual, frame as valueFrame } from './check/compare';
-export { checkWorking, type CheckedLine, type CheckedWorking, type Verdict } from './check/working';
 export { lineToDisplay } from './check/line-display';
 
 /**

@@ -5,7 +5,8 @@ import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { allExercises, CHAPTERS } from '../../src/i18n/chapters';
 import { katexOptions } from '../../src/render/katex-settings';
-import { calculate, checkWorking } from '../../src/symbolic';
+import { calculate } from '../../src/symbolic';
+import { checkWorking } from '../../src/symbolic/checker';
 import { createCheckJob } from '../../src/ui/engine/check-job';
 
 const exercises = allExercises();

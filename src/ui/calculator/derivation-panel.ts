@@ -2,7 +2,7 @@
 // calculator, read-only, with a link that opens the example in the calculator.
 import './calculator.css';
 import { calc } from '../../i18n/calc-strings';
-import { formatError } from '../../i18n/errors';
+import { withErrorMessage } from '../../i18n/errors-on-demand';
 import type { Lang } from '../../i18n/lang';
 import { displayToLatex } from '../../render/latex';
 import { renderMath } from '../../render/katex';
@@ -34,9 +34,8 @@ export function mountDerivationPanel(container: HTMLElement, options: PanelOptio
   const link = h('a', { class: 'panel-link', href: calculatorLink(expr, lang) }, calc.openInCalculator[lang]);
   if (!calculation.ok) {
     // Our own examples are tested to calculate; this only guards against a future regression.
-    container.replaceChildren(
-      source,
-      h('p', { class: 'error-message', role: 'alert' }, formatError(calculation.error, lang)),
+    withErrorMessage(calculation.error, lang, (message) =>
+      container.replaceChildren(source, h('p', { class: 'error-message', role: 'alert' }, message)),
     );
     return { dispose() {} };
   }

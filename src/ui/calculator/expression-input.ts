@@ -1,7 +1,7 @@
 // The calculator's input: the expression box, the keypad for characters a keyboard lacks, the
 // paper's examples, the error message (with the offending characters marked) and the toggles.
 import { calc } from '../../i18n/calc-strings';
-import { formatError } from '../../i18n/errors';
+import { loadErrorMessages, withErrorMessage } from '../../i18n/errors-on-demand';
 import type { Lang } from '../../i18n/lang';
 import type { Calculation } from '../../symbolic';
 import { h } from '../dom';
@@ -59,6 +59,11 @@ export function createExpressionInput(options: InputOptions): ExpressionInput {
   });
   textarea.value = options.initial;
   textarea.addEventListener('input', () => options.changed('typed'));
+  // The error messages are not on the first derivation's path: fetched when the student turns to
+  // the input, so that a mistyped line is answered at once.
+  textarea.addEventListener('focus', () => void loadErrorMessages().catch(() => {}), { once: true });
+  /** Counts the errors shown and cleared: a message that arrives late shows only if still the latest. */
+  let errorsShown = 0;
   const examples = examplePicker(lang, (expr) => {
     if (!insertExample(textarea, expr)) options.changed('picked');
   });
@@ -89,15 +94,21 @@ export function createExpressionInput(options: InputOptions): ExpressionInput {
       const from = Math.max(0, Math.min(start, text.length));
       const to = Math.max(from, Math.min(end, text.length));
       const marked = h('mark', {}, text.slice(from, to) || ' ');
-      error.replaceChildren(
-        h('p', { class: 'error-message' }, formatError(calculation.error, lang)),
-        h('p', { class: 'error-source' }, h('code', {}, text.slice(0, from), marked, text.slice(to))),
-        stale ? h('p', { class: 'error-stale' }, calc.staleNote[lang]) : '',
-      );
-      error.hidden = false;
-      textarea.setAttribute('aria-invalid', 'true');
+      const shown = ++errorsShown;
+      // (At once once the messages are loaded; a message that comes after a newer answer is dropped.)
+      withErrorMessage(calculation.error, lang, (message) => {
+        if (shown !== errorsShown) return;
+        error.replaceChildren(
+          h('p', { class: 'error-message' }, message),
+          h('p', { class: 'error-source' }, h('code', {}, text.slice(0, from), marked, text.slice(to))),
+          stale ? h('p', { class: 'error-stale' }, calc.staleNote[lang]) : '',
+        );
+        error.hidden = false;
+        textarea.setAttribute('aria-invalid', 'true');
+      });
     },
     clearError() {
+      errorsShown++;
       error.hidden = true;
       error.replaceChildren();
       textarea.removeAttribute('aria-invalid');

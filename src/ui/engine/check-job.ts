@@ -5,7 +5,8 @@
 import type { Bilingual } from '../../i18n/lang';
 import { displayToLatex, displayToText } from '../../render';
 import { derivationStepLines } from '../../render/latex';
-import { calculate, checkWorking, valueToDisplay, type Calculation, type CheckedLine } from '../../symbolic';
+import { calculate, valueToDisplay, type Calculation } from '../../symbolic';
+import { checkWorking, type CheckedLine } from '../../symbolic/checker';
 import { isFinished, nextStepIndex } from './next-step';
 
 export interface CheckRequest {

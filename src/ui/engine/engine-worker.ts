@@ -4,7 +4,6 @@
 // stops and replaces (latest-wins-worker.ts).
 import { calculate, type Calculation } from '../../symbolic';
 import type { CheckReport, CheckRequest } from './check-job';
-import { createCheckJob } from './check-job';
 import { serveLatestWins } from './latest-wins-worker';
 
 /** A request to the engine worker, by kind; the answer is the kind's result (`EngineResult`). */
@@ -16,11 +15,12 @@ export type EngineResult<Job extends EngineJob> = Job extends { kind: 'calculate
   ? Calculation
   : CheckReport;
 
-// (Created with the first check: it keeps the task's derivation between checks.)
-let check: ReturnType<typeof createCheckJob> | null = null;
+// Loaded and created with the first check (a calculator's worker never needs the checker and its
+// error messages); it keeps the task's derivation between checks.
+let check: Promise<(request: CheckRequest) => CheckReport> | null = null;
 
-serveLatestWins((job: EngineJob): Calculation | CheckReport => {
+serveLatestWins<EngineJob, Calculation | CheckReport>((job) => {
   if (job.kind === 'calculate') return calculate(job.text);
-  check ??= createCheckJob();
-  return check(job.check);
+  check ??= import('./check-job').then(({ createCheckJob }) => createCheckJob());
+  return check.then((run) => run(job.check));
 });

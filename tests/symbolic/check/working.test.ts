@@ -3,7 +3,8 @@
 // with their position in the line, bindings from the task. Differences are worked out by hand.
 import { describe, expect, it } from 'vitest';
 import { toText } from '../../../src/algebra';
-import { checkWorking, valueComponents } from '../../../src/symbolic';
+import { valueComponents } from '../../../src/symbolic';
+import { checkWorking } from '../../../src/symbolic/checker';
 
 const verdicts = (task: string, lines: string[]) => checkWorking(task, lines).lines.map((l) => l.verdict);
 const difference = (task: string, line: string) => {

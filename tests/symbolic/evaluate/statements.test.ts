@@ -3,7 +3,8 @@
 // visitor seeing each value before the binding. Values worked out by hand.
 import { describe, expect, it } from 'vitest';
 import { toText } from '../../../src/algebra';
-import { calculate, checkWorking, valueComponents } from '../../../src/symbolic';
+import { calculate, valueComponents } from '../../../src/symbolic';
+import { checkWorking } from '../../../src/symbolic/checker';
 import { Bindings } from '../../../src/symbolic/evaluate/environment';
 import { runStatements } from '../../../src/symbolic/evaluate/statements';
 import type { Value } from '../../../src/symbolic/evaluate/value';
