@@ -6,6 +6,9 @@ import { katexWoff2Only } from './vite-katex-fonts.ts';
 import { moduleWorkerWithSharedChunks } from './vite-module-worker.ts';
 import { trims } from './vite-trims.ts';
 
+/** The modules of the engine chunk: src/symbolic but its checker, and src/algebra. */
+const ENGINE = /\/src\/(algebra\/|symbolic\/(?!checker\.ts|check\/(working|slips)\.ts))/;
+
 const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 
 // Relative base so that dist/ works from any static host and any sub-path.
@@ -23,6 +26,19 @@ export default defineConfig({
     sourcemap: true,
     rolldownOptions: {
       input: { main: page('./index.html'), deck: page('./src/deck/index.html') },
+      // The engine (the language and its exact scalars) as one chunk, which the page's first
+      // derivation and the engine worker both load: split by who imports what, it came in three
+      // files of which each costs its own request and gzip dictionary. The checker of a student's
+      // working stays out (loaded with the first check), and so do the input limits, which the
+      // embed protocol (in the deck's page too) reads without the engine.
+      output: {
+        codeSplitting: {
+          groups: [
+            { name: 'limits', test: /\/src\/symbolic\/parse\/limits\.ts$/, priority: 2 },
+            { name: 'engine', test: ENGINE, priority: 1 },
+          ],
+        },
+      },
     },
   },
 });

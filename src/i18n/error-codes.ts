@@ -65,14 +65,6 @@ export interface ParseError {
   readonly params: Readonly<Record<string, string | number>>;
 }
 
-export interface ParseError {
-  readonly code: ParseErrorCode;
-  /** UTF-16 offsets into the input of the characters to mark, end exclusive (start = end: a caret) */
-  readonly start: number;
-  readonly end: number;
-  readonly params: Readonly<Record<string, string | number>>;
-}
-
 /** Every way evaluation can reject an input (parse errors use ParseErrorCode). */
 export type EvalErrorCode =
   /** a value of the wrong kind for an operation; params: op, expected, got */

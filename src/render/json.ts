@@ -4,12 +4,13 @@
  * in the order s, x, y, z (a matrix row by row); `numeric` their decimal values, or null when any
  * component has a free symbol.
  */
-import { toInfix, toNumber } from '../algebra';
+import { toNumber } from '../algebra';
 import type { Bilingual, Lang } from '../i18n/lang';
 import type { Value } from '../symbolic';
 import { valueComponents } from '../symbolic';
 import { valueToDisplay } from '../symbolic';
 import type { Derivation, RuleId } from '../symbolic';
+import { componentTexts } from './components';
 import type { RenderOptions } from './options';
 import { displayToLatex } from './latex';
 import { displayToText } from './text';
@@ -54,7 +55,7 @@ export function valueToJson(value: Value, opts: Lang | Partial<RenderOptions> = 
     kind: value.kind,
     text: displayToText(display, o),
     latex: displayToLatex(display, o),
-    components: components.map(toInfix),
+    components: componentTexts(value),
     numeric,
   };
 }

@@ -2,7 +2,7 @@
 // opens a rotation in the 3D view, and (on the student's own page) the value as an orientation.
 import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
-import { valueToJson } from '../../render/json';
+import { componentTexts } from '../../render/components';
 import { displayToLatex } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
 import type { Calculation } from '../../symbolic';
@@ -107,9 +107,8 @@ export function createResultPanel(
     },
     show(good, render) {
       const { value } = good;
-      const json = valueToJson(value);
-      result.dataset.components = JSON.stringify(json.components);
-      result.dataset.kind = json.kind;
+      result.dataset.components = JSON.stringify(componentTexts(value));
+      result.dataset.kind = value.kind;
       formula.show(displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }));
       warnings.show(good.warnings);
       // A rotation q·p·q* previews its q: the result is the turned point, not a rotation.
