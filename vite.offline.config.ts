@@ -6,6 +6,8 @@
 import { defineConfig, mergeConfig, type Plugin, type PluginOption } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config.ts';
+import { asciiPage } from './vite-ascii-page.ts';
+import { DEFAULT_STATE, VIEWS } from './src/ui/url-state.ts';
 import { inertChunks } from './vite-inert-chunks.ts';
 
 /** Where the single file goes; the offline browser test builds into a temporary folder instead. */
@@ -41,9 +43,14 @@ export default mergeConfig(
     base: './',
     plugins: [
       inlineEngineWorker(),
-      inertChunks(),
+      inertChunks({
+        viewRegistry: /\/src\/ui\/shell\/view-registry\.ts$/,
+        views: VIEWS,
+        defaultView: DEFAULT_STATE.view,
+      }),
       // Its recommended config would bundle every chunk into one script: the parts still needed here.
       viteSingleFile({ outputFileName: OFFLINE_FILE_NAME, useRecommendedBuildConfig: false }),
+      asciiPage(),
     ],
     build: {
       // The normal build's dist/ is already there: add the one file beside it.

@@ -1,0 +1,24 @@
+import { resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { launchChromium } from '../browser/chromium';
+const EXPR = 'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*';
+const chromium = await launchChromium();
+const context = await chromium.browser.newContext();
+await context.addInitScript({ content: `new MutationObserver(() => {
+    if (window.__shown !== undefined || !document.querySelector('[data-testid="result"][data-components]')) return;
+    window.__shown = -1; requestAnimationFrame(() => setTimeout(() => (window.__shown = performance.now())));
+  }).observe(document, { subtree: true, childList: true, attributes: true });` });
+const page = await context.newPage();
+const cdp = await context.newCDPSession(page);
+const parsed: [string, number][] = [];
+cdp.on('Debugger.scriptParsed', (s) => parsed.push([s.url, Date.now()]));
+await cdp.send('Debugger.enable');
+const t0 = Date.now();
+await page.goto(`${pathToFileURL(resolve(process.argv[2]!)).href}?view=calc&lang=de&expr=${encodeURIComponent(EXPR)}`);
+await page.waitForFunction('window.__shown > 0');
+const tShown = Date.now();
+await page.waitForTimeout(3000);
+const map = await page.evaluate(() => JSON.parse(document.querySelector('script[type="importmap"]')!.textContent!).imports);
+const byUrl = Object.fromEntries(Object.entries(map).map(([k, v]) => [v, k]));
+for (const [url, t] of parsed) console.log(t <= tShown ? 'BEFORE' : 'after ', t - t0, byUrl[url] ?? url.slice(0, 60));
+await chromium.close();
