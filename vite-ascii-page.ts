@@ -6,7 +6,7 @@
 // style sheets, &#xXXXX; in the markup.
 import { parseAst, type Plugin } from 'vite';
 
-const NON_ASCII = /[^\x00-\x7f]/;
+const NON_ASCII = /[\u0080-\uffff]/;
 
 interface Node {
   type: string;
@@ -46,7 +46,10 @@ function taggedQuasis(code: string): { start: number; end: number; raw: boolean 
     if (node.type === 'CatchClause') names.push(node.param);
     if (/^Class/.test(node.type)) names.push(node.id);
     for (const id of names) {
-      const name = (id as { type?: string; name?: string } | null)?.type === 'Identifier' ? (id as { name: string }).name : null;
+      const name =
+        (id as { type?: string; name?: string } | null)?.type === 'Identifier'
+          ? (id as { name: string }).name
+          : null;
       if (name) declared.set(name, (declared.get(name) ?? 0) + 1);
     }
     if (node.type === 'VariableDeclarator' && isStringRaw(node.init as Node))
@@ -73,7 +76,7 @@ const jsEscapes = (text: string) =>
     .join('');
 
 /** A run of non-ASCII characters, with the backslash that escapes its first one, if any. */
-const RUN = /(?<!\\)((?:\\\\)*)(\\?)([^\x00-\x7f]+)/g;
+const RUN = /(?<!\\)((?:\\\\)*)(\\?)([\u0080-\uffff]+)/g;
 
 /**
  * `code` with every non-ASCII character escaped, same meaning. In a String.raw template a run
@@ -115,7 +118,7 @@ function escapeRuns(text: string, escape: (run: string) => string): string {
 }
 
 const codePoints = (text: string, escape: (point: number) => string) =>
-  text.replace(/[^\x00-\x7f]/gu, (char) => escape(char.codePointAt(0)!));
+  text.replace(/[\u{80}-\u{10ffff}]/gu, (char) => escape(char.codePointAt(0)!));
 
 /**
  * The page's markup and style sheets in ASCII (its scripts are, by asciiScript): a character
@@ -127,8 +130,7 @@ export function asciiMarkup(html: string): string {
     .split(/(<script\b[^>]*>[\s\S]*?<\/script>|<style\b[^>]*>[\s\S]*?<\/style>)/i)
     .map((part) => {
       if (/^<script/i.test(part)) return part;
-      if (/^<style/i.test(part))
-        return codePoints(part, (point) => `\\${point.toString(16)} `);
+      if (/^<style/i.test(part)) return codePoints(part, (point) => `\\${point.toString(16)} `);
       return codePoints(part, (point) => `&#x${point.toString(16)};`);
     })
     .join('');

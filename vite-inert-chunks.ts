@@ -71,7 +71,13 @@ const loader = (data: LoaderData) => `(function (d) {
       if (!told && document.body) {
         var note = document.createElement('p');
         note.setAttribute('role', 'alert');
-        note.textContent = /^en/.test(document.documentElement.lang) ? d.message.en : d.message.de;
+        // In both languages, as the page's boot line: the app may not have chosen one yet.
+        ['de', 'en'].forEach(function (lang) {
+          var line = document.createElement('span');
+          line.lang = lang;
+          line.textContent = d.message[lang] + ' ';
+          note.appendChild(line);
+        });
         document.body.prepend(note);
       }
       told = true;
@@ -83,7 +89,7 @@ const loader = (data: LoaderData) => `(function (d) {
   };
   var unpack = function (file) {
     if (!unpacked[file]) unpacked[file] = inflate(packed[file].textContent).then(function (code) {
-      var needs = (code.match(/${PACKED_PREFIX.replaceAll('/', '\\/')}[\w.-]+/g) || []).filter(function (dep, k, all) {
+      var needs = (code.match(/${PACKED_PREFIX.replaceAll('/', '\\/')}[\\w.-]+/g) || []).filter(function (dep, k, all) {
         return all.indexOf(dep) === k;
       });
       return Promise.all(needs.map(function (dep) { return unpack(dep.slice(${PACKED_PREFIX.length})); })).then(function (urls) {

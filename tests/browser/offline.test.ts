@@ -5,10 +5,12 @@ import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve } from 'node:path';
+import { gunzipSync } from 'node:zlib';
 import { pathToFileURL } from 'node:url';
 import type { BrowserContext, Page } from 'playwright-core';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { DEFAULT_STATE, VIEWS } from '../../src/ui/url-state';
 import { OFFLINE_FILE_NAME } from '../../vite.offline.config';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, saveScreenshot, waitForDrawnCanvas } from './page';
@@ -134,30 +136,35 @@ async function expectEngineWorker(page: Page, appUrl: string): Promise<string[]>
 }
 
 /**
- * The blob: URLs of the single file's chunks that contain three.js (which marks itself with
- * `__THREE__`), from the import map the page made; at least one, or the file bundles three.js with
- * the rest.
+ * The scripts the page's V8 parses from now on (a list that grows), with a test of whether one
+ * of them is three.js (which marks itself with `__THREE__`), read from V8: a packed chunk's text
+ * is in the page only once it is unpacked.
  */
-async function threeChunkUrls(page: Page): Promise<string[]> {
-  const urls = await page.evaluate(() => {
-    const map = document.querySelector('script[type="importmap"]')?.textContent;
-    const imports: Record<string, string> = map ? JSON.parse(map).imports : {};
-    return [...document.querySelectorAll('script[data-file]')]
-      .filter((chunk) => chunk.textContent?.includes('__THREE__'))
-      .map((chunk) => imports[`@qlab/chunk/${chunk.getAttribute('data-file')}`] ?? 'unmapped');
-  });
-  expect(urls.length).toBeGreaterThanOrEqual(1);
-  expect(urls.every((url) => url.startsWith('blob:'))).toBe(true);
-  return urls;
+async function parsedScripts(page: Page) {
+  const cdp = await page.context().newCDPSession(page);
+  const scripts: { id: string; url: string }[] = [];
+  cdp.on('Debugger.scriptParsed', (script) => scripts.push({ id: script.scriptId, url: script.url }));
+  await cdp.send('Debugger.enable');
+  const isThree = async (id: string) =>
+    (await cdp.send('Debugger.getScriptSource', { scriptId: id })).scriptSource.includes('__THREE__');
+  return {
+    scripts,
+    /** The URLs of the parsed scripts that are three.js. */
+    three: async () =>
+      (await Promise.all(scripts.map(async ({ id, url }) => ((await isThree(id)) ? [url] : [])))).flat(),
+  };
 }
 
-/** The URLs of the scripts the page's V8 parses from now on (a list that grows). */
-async function parsedScripts(page: Page): Promise<string[]> {
-  const cdp = await page.context().newCDPSession(page);
-  const urls: string[] = [];
-  cdp.on('Debugger.scriptParsed', (script) => urls.push(script.url));
-  await cdp.send('Debugger.enable');
-  return urls;
+/** The single file's chunks: file name, packed or not, and text (unpacked with node's zlib). */
+function fileChunks(): { file: string; packed: boolean; text: string }[] {
+  const html = readFileSync(join(outDir, OFFLINE_FILE_NAME), 'latin1');
+  return [
+    ...html.matchAll(/<script type="text\/x-qlab-chunk" data-file="([^"]+)"( data-gzip)?>([^<]*)/g),
+  ].map(([, file, packed, body]) => ({
+    file: file!,
+    packed: packed !== undefined,
+    text: packed ? gunzipSync(Buffer.from(body!, 'base64')).toString('utf8') : body!,
+  }));
 }
 
 describe('single-file offline build', () => {
@@ -212,21 +219,67 @@ describe('single-file offline build', () => {
     await context.close();
   });
 
-  it('parses three.js only once a view asks for it', async () => {
+  it('parses three.js only once a view asks for it, unpacked then', async () => {
     // The check view draws nothing in 3D. (The calculator and the chapters load three.js after their
     // first derivation, for the aeroplane beside a rotation; the Hamilton view with the 3D views'
     // controls.)
+    const three = fileChunks().filter((chunk) => chunk.text.includes('__THREE__'));
+    expect(three.length).toBeGreaterThanOrEqual(1);
+    expect(three.every((chunk) => chunk.packed)).toBe(true);
     const { page, context, errors, network } = await openOffline('view=check&lang=en');
-    const threeUrls = await threeChunkUrls(page);
     const parsed = await parsedScripts(page);
     // (A module graph is parsed before it runs: once the view is up, its imports are all parsed.)
     await page.waitForSelector('[data-testid="check-task"]', { timeout: 20_000 });
-    expect(parsed.filter((url) => threeUrls.includes(url))).toEqual([]);
-    expect(parsed.length).toBeGreaterThan(2); // the entry and the check view's chunks
+    expect(await parsed.three()).toEqual([]);
+    expect(parsed.scripts.length).toBeGreaterThan(2); // the entry and the check view's chunks
     await page.locator('nav a[href*="view=rotation"]').click();
     await waitForDrawnCanvas(page, '[data-testid="scene"] canvas', { timeout: 20_000 });
-    expect(parsed.filter((url) => threeUrls.includes(url))).toEqual(threeUrls);
+    const threeUrls = await parsed.three();
+    expect(threeUrls.length).toBe(three.length);
+    // From the blob: URL the loader made when it unpacked the chunk, not one of the import map.
+    const mapped = await page.evaluate(
+      () => document.querySelector('script[type="importmap"]')?.textContent ?? '',
+    );
+    for (const url of threeUrls) {
+      expect(url).toMatch(/^blob:/);
+      expect(mapped).not.toContain(url);
+    }
     expect(network).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('keeps plain only what the first derivation runs, in ASCII', () => {
+    const html = readFileSync(join(outDir, OFFLINE_FILE_NAME), 'latin1');
+    // Chromium decodes an ASCII page into one-byte text (faster); the escapes mean the same.
+    expect([...html].filter((char) => char.charCodeAt(0) > 0x7f).slice(0, 5)).toEqual([]);
+    const chunks = fileChunks();
+    const plain = chunks
+      .filter((chunk) => !chunk.packed)
+      .map((chunk) => chunk.file.replace(/-[\w-]{8}\.js$/, ''));
+    expect(plain.sort()).toEqual(['calculator-view', 'derivation-list', 'index', 'katex', 'limited-math']);
+    // The loader knows every ?view= (read from the view registry at build time).
+    const data = JSON.parse(/\}\)\((\{"preload".*\})\);<\/script>/.exec(html)![1]!);
+    expect(Object.keys(data.preload).sort()).toEqual([...VIEWS].sort());
+    expect(data.defaultView).toBe(DEFAULT_STATE.view);
+  });
+
+  it('says so where the browser cannot unpack, and calculates all the same', async () => {
+    // Firefox 108-112 has import maps but no DecompressionStream.
+    const context = await chromium.browser.newContext();
+    await context.addInitScript(() => {
+      delete (window as { DecompressionStream?: unknown }).DecompressionStream;
+    });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (error) => errors.push(String(error)));
+    await page.goto(`${fileUrl}?view=calc&lang=de&expr=${encodeURIComponent(ROTATION_3_3)}`);
+    await expectTypesetDerivation(page);
+    await page.goto(`${fileUrl}?view=rotation&lang=en`);
+    await expect.poll(() => page.locator('.load-error').count(), { timeout: 20_000 }).toBe(1);
+    const alerts = await page.getByRole('alert').allTextContents();
+    expect(alerts.some((text) => /cannot unpack.*Firefox 113/.test(text))).toBe(true);
+    await saveScreenshot(page, 'offline-no-unpacking');
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -1,7 +1,9 @@
 // The single file from file:// against another build of it: opens §3.3 in each HTML file in turn
 // (interleaved, so that a busy machine hurts both alike), RUNS times, each in a fresh context, and
 // prints per file the navigation → derivation painted and → painted with KaTeX's fonts (min, median,
-// max). With TRACE=1 also the last run's main-thread work before the paint by kind (thread time).
+// max), and the CPU time of the page's main thread until that paint (its top-level tasks' thread
+// time from a trace: robust on a busy machine, where the wall times are not). With TRACE=1 also
+// one more run's main-thread work before the paint by kind.
 // `npx tsx tests/perf/offline-compare.ts A.html,B.html [runs]`
 import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -40,35 +42,51 @@ interface TraceEvent {
 const KINDS =
   /^(v8\.compileModule|v8\.evaluateModule|v8\.compile|v8\.parseOnBackground|FunctionCall|EvaluateScript|Layout|UpdateLayoutTree|Paint|ParseHTML|ParseAuthorStyleSheet|RunMicrotasks|MajorGC|MinorGC|BlobRegistryImpl|.*Decode.*|ResourceFetcher::requestResource)$/;
 
+/** The main thread's CPU time before the paint: its top-level tasks (which do not nest). */
+function mainThreadCpu(events: TraceEvent[]): number {
+  const main = events.find((e) => e.name === 'ParseHTML');
+  const shown = events.find((e) => e.name === 'qlab-shown');
+  if (!main || !shown) return NaN;
+  const tasks = events
+    .filter((e) => e.tid === main.tid && e.pid === main.pid && e.ph === 'X' && e.ts < shown.ts)
+    .filter((e) => e.name === 'ThreadControllerImpl::RunTask' || e.name === 'RunTask')
+    .sort((a, b) => a.ts - b.ts);
+  let end = -1;
+  let cpu = 0;
+  for (const task of tasks) {
+    if (task.ts < end) continue; // inside a task already counted
+    end = task.ts + ((task as TraceEvent & { dur?: number }).dur ?? 0);
+    cpu += (task.tdur ?? 0) / 1000;
+  }
+  return cpu;
+}
+
 /** The main thread's CPU time before the paint by kind of work (kinds nest). */
 function printTrace(events: TraceEvent[]): void {
   const main = events.find((e) => e.name === 'ParseHTML');
   const shown = events.find((e) => e.name === 'qlab-shown');
   if (!main || !shown) return console.log('  (no trace)');
   const sum = new Map<string, number>();
-  let total = 0;
   for (const e of events) {
     if (e.tid !== main.tid || e.pid !== main.pid || e.ph !== 'X' || e.ts > shown.ts) continue;
-    if (e.name === 'ThreadControllerImpl::RunTask') total += (e.tdur ?? 0) / 1000;
     if (!KINDS.test(e.name)) continue;
     const url = e.name.startsWith('v8.') ? ` ${(e.args?.data?.url ?? '').slice(-12)}` : '';
     sum.set(e.name + url, (sum.get(e.name + url) ?? 0) + (e.tdur ?? 0) / 1000);
   }
-  console.log(`  main thread, all tasks: ${total.toFixed(1)} ms`);
   for (const [key, ms] of [...sum.entries()].sort((x, y) => y[1] - x[1]).slice(0, 16))
     console.log(`  ${ms.toFixed(1).padStart(7)} ${key}`);
 }
 
 const chromium = await launchChromium();
 
-async function visit(file: string, trace: boolean): Promise<[number, number]> {
+async function visit(file: string, detail: boolean): Promise<[number, number, number]> {
   const context = await chromium.browser.newContext();
   await context.addInitScript({ content: RECORD });
   const page = await context.newPage();
   page.on('pageerror', (error) => console.log('page error', error.message));
   const events: TraceEvent[] = [];
-  const cdp = trace ? await context.newCDPSession(page) : undefined;
-  if (cdp) {
+  const cdp = await context.newCDPSession(page);
+  {
     cdp.on('Tracing.dataCollected', ({ value }) => events.push(...(value as unknown as TraceEvent[])));
     await cdp.send('Tracing.start', {
       categories: 'devtools.timeline,disabled-by-default-devtools.timeline,v8,v8.execute,blink.user_timing',
@@ -79,24 +97,23 @@ async function visit(file: string, trace: boolean): Promise<[number, number]> {
     waitUntil: 'commit',
   });
   await page.waitForFunction('window.__visible > 0', undefined, { timeout: 30_000 });
-  const times = await page.evaluate<[number, number]>('[window.__shown, window.__visible]');
-  if (cdp) {
-    const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
-    await cdp.send('Tracing.end');
-    await done;
-    printTrace(events);
-  }
+  const [shown, visible] = await page.evaluate<[number, number]>('[window.__shown, window.__visible]');
+  const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+  await cdp.send('Tracing.end');
+  await done;
+  if (detail) printTrace(events);
   await context.close();
-  return times;
+  return [shown, visible, mainThreadCpu(events)];
 }
 
-const results = files.map(() => ({ shown: [] as number[], visible: [] as number[] }));
+const results = files.map(() => ({ shown: [] as number[], visible: [] as number[], cpu: [] as number[] }));
 await visit(files[0]!, false); // warms the browser process (not counted)
 for (let run = 0; run < runs; run++)
   for (const [i, file] of files.entries()) {
-    const [shown, visible] = await visit(file, false);
+    const [shown, visible, cpu] = await visit(file, false);
     results[i]!.shown.push(shown);
     results[i]!.visible.push(visible);
+    results[i]!.cpu.push(cpu);
   }
 const spread = (values: number[]) => {
   const sorted = [...values].sort((a, b) => a - b);
@@ -105,7 +122,9 @@ const spread = (values: number[]) => {
 };
 for (const [i, file] of files.entries()) {
   console.log(`${file}: ${(statSync(file).size / 1024).toFixed(0)} KiB`);
-  console.log(`  → derivation painted ${spread(results[i]!.shown)}, with fonts ${spread(results[i]!.visible)}`);
+  console.log(
+    `  → derivation painted ${spread(results[i]!.shown)}, with fonts ${spread(results[i]!.visible)}`,
+  );
   if (process.env.TRACE) await visit(file, true);
 }
 await chromium.close();
