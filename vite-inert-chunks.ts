@@ -11,6 +11,14 @@
 // compiles it there, a blob: module it streams to a background compile. Measured from file:// (trace
 // thread time of the page's main thread to the §3.3 derivation, a heavily loaded 2-core machine):
 // one bundled script ≈ 500 ms, blob: chunks ≈ 475 ms, data: chunks ≈ 550 ms.
+//
+// Every byte of the page is decoded and tokenized before the first module runs (module scripts
+// wait for the whole document), so the chunks the default view's first paint does not run (three.js,
+// the engine worker, the other views: two thirds of the script text) are stored packed, gzip and
+// base64 (≈ 35 % of their size), and unpacked with DecompressionStream when first imported.
+// Where it is missing (Firefox 108-112 has import maps but not it), the calculator still works and
+// a note says why the rest does not load. Which `?view=` opens which chunk is read from the view
+// registry at build time, so a new view cannot be forgotten here.
 import { gzipSync } from 'node:zlib';
 import { parseAst, type Plugin, type Rolldown } from 'vite';
 import { asciiScript, nodes } from './vite-ascii-page';

@@ -16,3 +16,29 @@ export function katexWoff2Only(): Plugin {
     },
   };
 }
+
+/**
+ * The single file inlines every font it keeps (base64 in the style sheet, all of it read before
+ * the first paint), so it keeps only the KaTeX families that the app's formulas use: these five
+ * are chosen by commands (\mathcal, \mathfrak, \mathsf, \mathscr, \texttt and their kin) that no
+ * formula of the app or of the course text uses; their 10 faces were ≈ 136 KB of the file. The
+ * offline test checks that no typeset formula asks for them.
+ */
+export const KATEX_FAMILIES_UNUSED = ['Caligraphic', 'Fraktur', 'SansSerif', 'Script', 'Typewriter'];
+
+export function katexWithoutFamilies(families: readonly string[]): Plugin {
+  const unused = new RegExp(
+    `@font-face\\s*\\{[^}]*font-family:\\s*["']?KaTeX_(${families.join('|')})\\b[^}]*\\}`,
+    'g',
+  );
+  return {
+    name: 'qlab:katex-without-families',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/katex(\.min)?\.css($|\?)/.test(id)) return null;
+      const kept = code.replace(unused, '');
+      if (kept === code) throw new Error('qlab:katex-without-families: no @font-face rule matched');
+      return kept;
+    },
+  };
+}

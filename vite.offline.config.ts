@@ -2,13 +2,16 @@
 // from a USB stick by double-click (file://, no server, no network). Styles and the KaTeX fonts are
 // inlined (vite-plugin-singlefile); the script chunks are inlined as inert text that the page maps
 // to blob: URLs (vite-inert-chunks.ts), since a file:// page may not load module scripts from other
-// files, and a chunk the first view does not import (three.js, the 3D views) is then never parsed.
+// files, and a chunk the first view does not import (three.js, the 3D views) is then never parsed;
+// such chunks are stored gzip-packed, the page is written in ASCII (vite-ascii-page.ts), and only
+// the KaTeX font families the app's formulas use are kept (vite-katex-fonts.ts).
 import { defineConfig, mergeConfig, type Plugin, type PluginOption } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config.ts';
 import { asciiPage } from './vite-ascii-page.ts';
 import { DEFAULT_STATE, VIEWS } from './src/ui/url-state.ts';
 import { inertChunks } from './vite-inert-chunks.ts';
+import { KATEX_FAMILIES_UNUSED, katexWithoutFamilies } from './vite-katex-fonts.ts';
 
 /** Where the single file goes; the offline browser test builds into a temporary folder instead. */
 export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
@@ -42,6 +45,7 @@ export default mergeConfig(
     publicDir: false,
     base: './',
     plugins: [
+      katexWithoutFamilies(KATEX_FAMILIES_UNUSED),
       inlineEngineWorker(),
       inertChunks({
         viewRegistry: /\/src\/ui\/shell\/view-registry\.ts$/,

@@ -12,6 +12,7 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_STATE, VIEWS } from '../../src/ui/url-state';
 import { OFFLINE_FILE_NAME } from '../../vite.offline.config';
+import { KATEX_FAMILIES_UNUSED } from '../../vite-katex-fonts';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, saveScreenshot, waitForDrawnCanvas } from './page';
 
@@ -99,6 +100,25 @@ async function expectTypesetDerivation(page: Page): Promise<void> {
   expect(fonts.check).toBe(true);
   expect(fonts.failed).toEqual([]);
   expect(fonts.loaded).toBeGreaterThan(1); // Main and at least the math italic of the variables
+  await expectKeptKatexFamilies(page);
+}
+
+/** The KaTeX families the page's typeset formulas ask for: none of those the file leaves out. */
+async function expectKeptKatexFamilies(page: Page): Promise<void> {
+  await page.waitForFunction(() => document.querySelectorAll('.katex').length > 0, undefined, {
+    timeout: 20_000,
+  });
+  const asked = await page.evaluate(() => [
+    ...new Set(
+      [...document.querySelectorAll('.katex, .katex *')].map((el) =>
+        (getComputedStyle(el).fontFamily.split(',')[0] ?? '').trim().replace(/^["']|["']$/g, ''),
+      ),
+    ),
+  ]);
+  expect(asked).toContain('KaTeX_Main');
+  expect(asked.filter((family) => KATEX_FAMILIES_UNUSED.some((left) => family === `KaTeX_${left}`))).toEqual(
+    [],
+  );
 }
 
 /**
@@ -212,6 +232,7 @@ describe('single-file offline build', () => {
         },
       );
       expect(await page.locator('.load-error').count()).toBe(0);
+      await expectKeptKatexFamilies(page);
     }
     await saveScreenshot(page, 'offline-chapter-5');
     expect(network).toEqual([]);

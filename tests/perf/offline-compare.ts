@@ -125,6 +125,7 @@ for (const [i, file] of files.entries()) {
   console.log(
     `  → derivation painted ${spread(results[i]!.shown)}, with fonts ${spread(results[i]!.visible)}`,
   );
+  console.log(`  main thread CPU until painted ${spread(results[i]!.cpu)}`);
   if (process.env.TRACE) await visit(file, true);
 }
 await chromium.close();
