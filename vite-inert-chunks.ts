@@ -79,6 +79,7 @@ const loader = (data: LoaderData) => `(function (d) {
       if (!told && document.body) {
         var note = document.createElement('p');
         note.setAttribute('role', 'alert');
+        note.style.cssText = 'margin:0;padding:.75rem 1rem;font:1rem/1.5 system-ui,sans-serif';
         // In both languages, as the page's boot line: the app may not have chosen one yet.
         ['de', 'en'].forEach(function (lang) {
           var line = document.createElement('span');
