@@ -79,7 +79,7 @@ function printTrace(events: TraceEvent[]): void {
 
 const chromium = await launchChromium();
 
-async function visit(file: string, detail: boolean): Promise<[number, number, number]> {
+async function visit(file: string, detail: boolean): Promise<[number, number, number, number, number]> {
   const context = await chromium.browser.newContext();
   await context.addInitScript({ content: RECORD });
   const page = await context.newPage();
@@ -96,21 +96,35 @@ async function visit(file: string, detail: boolean): Promise<[number, number, nu
   await page.goto(`${pathToFileURL(resolve(file)).href}?view=calc&lang=de&expr=${encodeURIComponent(EXPR)}`, {
     waitUntil: 'commit',
   });
-  await page.waitForFunction('window.__visible > 0', undefined, { timeout: 30_000 });
+  await cdp.send('Performance.enable', { timeDomain: 'threadTicks' });
+  await page.waitForFunction('window.__shown > 0', undefined, { timeout: 60_000, polling: 10 });
+  // CPU time so far (the page idles once painted): the main thread's, and all threads' of the page's process.
+  const metrics = Object.fromEntries(
+    (await cdp.send('Performance.getMetrics')).metrics.map(({ name, value }) => [name, value]),
+  );
+  await page.waitForFunction('window.__visible > 0', undefined, { timeout: 60_000 });
   const [shown, visible] = await page.evaluate<[number, number]>('[window.__shown, window.__visible]');
   const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
   await cdp.send('Tracing.end');
   await done;
   if (detail) printTrace(events);
   await context.close();
-  return [shown, visible, mainThreadCpu(events)];
+  return [shown, visible, mainThreadCpu(events), metrics.ThreadTime! * 1000, metrics.ProcessTime! * 1000];
 }
 
-const results = files.map(() => ({ shown: [] as number[], visible: [] as number[], cpu: [] as number[] }));
+const results = files.map(() => ({
+  shown: [] as number[],
+  visible: [] as number[],
+  cpu: [] as number[],
+  thread: [] as number[],
+  process: [] as number[],
+}));
 await visit(files[0]!, false); // warms the browser process (not counted)
 for (let run = 0; run < runs; run++)
   for (const [i, file] of files.entries()) {
-    const [shown, visible, cpu] = await visit(file, false);
+    const [shown, visible, cpu, thread, process] = await visit(file, false);
+    results[i]!.thread.push(thread);
+    results[i]!.process.push(process);
     results[i]!.shown.push(shown);
     results[i]!.visible.push(visible);
     results[i]!.cpu.push(cpu);
@@ -125,7 +139,9 @@ for (const [i, file] of files.entries()) {
   console.log(
     `  → derivation painted ${spread(results[i]!.shown)}, with fonts ${spread(results[i]!.visible)}`,
   );
-  console.log(`  main thread CPU until painted ${spread(results[i]!.cpu)}`);
+  console.log(`  main thread CPU until painted ${spread(results[i]!.cpu)} (trace)`);
+  console.log(`  main thread CPU until painted ${spread(results[i]!.thread)} (Performance.getMetrics)`);
+  console.log(`  renderer process CPU, all threads ${spread(results[i]!.process)}`);
   if (process.env.TRACE) await visit(file, true);
 }
 await chromium.close();
