@@ -190,7 +190,7 @@ function fileChunks(): { file: string; packed: boolean; text: string }[] {
 describe('single-file offline build', () => {
   it('is one file, with everything inside', () => {
     const size = statSync(join(outDir, OFFLINE_FILE_NAME)).size;
-    expect(size).toBeGreaterThan(500_000); // KaTeX, three.js and 20 woff2 fonts: not a stub page
+    expect(size).toBeGreaterThan(500_000); // KaTeX, three.js (packed) and 11 woff2 fonts: not a stub page
   });
 
   it('works a derivation out, typeset with the KaTeX fonts of the file', async () => {
