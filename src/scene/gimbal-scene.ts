@@ -14,6 +14,7 @@ import { createRendererHost, type RendererHost } from './renderer-host';
 import {
   COLORS,
   addLights,
+  aimArrow,
   attachOrbit,
   disposeTree,
   makeAirplane,
@@ -68,6 +69,47 @@ function ring(
   return group;
 }
 
+/**
+ * The three axes the angles turn about, each an arrow through the centre with its label; in the
+ * lock the two that coincide are drawn thick and highlighted. The arrows keep their length, so
+ * `show` turns them in place (each axis has its plain and its highlighted arrow, one shown).
+ */
+function gimbalAxes(parent: THREE.Object3D, ink: string) {
+  const axes = (
+    [
+      ['γ', COLORS.x, 3.5, true],
+      ['β', COLORS.y, 3.2, false],
+      ['α', COLORS.z, 2.9, true],
+    ] as const
+  ).map(([name, color, reach, locks]) => {
+    const arrow = (hot: boolean) => {
+      const made = makeArrow(
+        vec3(0, -reach, 0),
+        vec3(0, reach, 0),
+        hot ? COLORS.highlight : color,
+        hot ? 0.05 : 0.025,
+      );
+      parent.add(made);
+      return made;
+    };
+    const label = makeLabel(name, ink, 0.45);
+    parent.add(label);
+    return { name, reach, locks, plain: arrow(false), hot: locks ? arrow(true) : null, label };
+  });
+  return (m: GimbalModel) => {
+    const aligned = m.state !== 'free';
+    [m.axisGamma, m.axisBeta, m.axisAlpha].forEach((axis, k) => {
+      const { name, reach, plain, hot, label } = axes[k]!;
+      const tip = vec3(axis.x * reach, axis.y * reach, axis.z * reach);
+      const shown = hot && aligned ? hot : plain;
+      plain.visible = shown === plain;
+      if (hot) hot.visible = shown === hot;
+      aimArrow(shown, vec3(-tip.x, -tip.y, -tip.z), tip);
+      toThreeVector3(vec3(tip.x * 1.1, tip.y * 1.1, tip.z * 1.1 + (name === 'α' ? 0.35 : 0)), label.position);
+    });
+  };
+}
+
 export function createGimbalScene(
   container: HTMLElement,
   model: GimbalModel,
@@ -118,36 +160,13 @@ export function createGimbalScene(
       )
     : null;
 
-  const axisGroup = new THREE.Group();
-  scene.add(axisGroup);
-  const drawAxes = (m: GimbalModel) => {
-    scene.remove(axisGroup);
-    disposeTree(axisGroup);
-    axisGroup.clear();
-    const aligned = m.state !== 'free';
-    const entries: [string, Vec3, number, boolean, number][] = [
-      ['γ', m.axisGamma, COLORS.x, aligned, 3.5],
-      ['β', m.axisBeta, COLORS.y, false, 3.2],
-      ['α', m.axisAlpha, COLORS.z, aligned, 2.9],
-    ];
-    for (const [name, axis, color, hot, reach] of entries) {
-      const tip = vec3(axis.x * reach, axis.y * reach, axis.z * reach);
-      axisGroup.add(
-        makeArrow(vec3(-tip.x, -tip.y, -tip.z), tip, hot ? COLORS.highlight : color, hot ? 0.05 : 0.025),
-      );
-      const label = makeLabel(name, ink, 0.45);
-      toThreeVector3(vec3(tip.x * 1.1, tip.y * 1.1, tip.z * 1.1 + (name === 'α' ? 0.35 : 0)), label.position);
-      axisGroup.add(label);
-    }
-    scene.add(axisGroup);
-  };
-
+  const showAxes = gimbalAxes(scene, ink);
   const apply = (m: GimbalModel) => {
     current = m;
     toThreeQuaternion(m.outer, outer.quaternion);
     toThreeQuaternion(m.middle, middle.quaternion);
     toThreeQuaternion(m.inner, inner.quaternion);
-    drawAxes(m);
+    showAxes(m);
     host.requestRender();
   };
   apply(model);

@@ -6,12 +6,11 @@
  * (three.js restores its own state on `webglcontextrestored`; we show a note meanwhile and draw again).
  */
 import * as THREE from 'three';
-import { MIN_FRAME_INTERVAL_MS, createInputYield, createResolutionGovernor } from './frame-budget';
+import { createFrameLoop, type AnimationStep } from './frame-loop';
 import { WebglUnavailableError, probeGraphics } from './graphics-probe';
 import { forgetHost, registerHost } from './host-registry';
 
-/** One animation step: gets the milliseconds since the last frame, returns whether to keep animating. */
-export type AnimationStep = (deltaMs: number) => boolean;
+export type { AnimationStep };
 
 export interface RendererHost {
   readonly renderer: THREE.WebGLRenderer;
@@ -35,126 +34,6 @@ export interface HostOptions {
   readonly lostMessage: string;
   /** Called after a size change, before the frame is drawn. */
   readonly onResize?: (width: number, height: number) => void;
-}
-
-/** Discrete input: its answer should be painted before the scene's next frame (see `InputYield`). */
-const DISCRETE_INPUT = ['pointerdown', 'pointerup', 'keydown', 'keyup'] as const;
-
-/** Chromium's `navigator.scheduling.isInputPending` where there is one (it is not in the DOM types). */
-function inputPending(): boolean {
-  const scheduling = (navigator as { scheduling?: { isInputPending?: () => boolean } }).scheduling;
-  return scheduling?.isInputPending?.() ?? false;
-}
-
-/** Calls `noteInput` on every discrete input of the page; returns the function that stops it. */
-function watchInput(noteInput: () => void): () => void {
-  const options = { capture: true, passive: true };
-  for (const type of DISCRETE_INPUT) window.addEventListener(type, noteInput, options);
-  return () => {
-    for (const type of DISCRETE_INPUT) window.removeEventListener(type, noteInput, options);
-  };
-}
-
-/**
- * The canvas' frame loop: draws on demand (`request`) and, while an animation runs, once per frame
- * at most {@link MAX_FPS} times a second. The pixel ratio follows the measured frame intervals (see
- * `frame-budget.ts`); the frame after a click or a key is skipped, so that the page paints its
- * answer without waiting for a frame of the scene (under software WebGL the main thread waits for
- * every drawn frame to be rasterized); and after a frame whose own work took longer than a frame
- * interval the loop waits as long again before asking for the next one. Stopping the animation
- * draws nothing more unless something changed. Counts its frames in `data-frames` on the canvas
- * and shows the current pixel ratio in `data-pixel-ratio` (tests read both).
- */
-function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
-  const canvas = renderer.domElement;
-  const governor = createResolutionGovernor();
-  const yieldToInput = createInputYield();
-  const stopWatchingInput = watchInput(() => yieldToInput.noteInput(performance.now()));
-  let frame = 0;
-  let pause = 0;
-  /** Something changed since the last frame (not only the animation's next step is due). */
-  let changed = false;
-  let animation: AnimationStep | null = null;
-  let lastStep: number | null = null;
-  let lastDraw = -Infinity;
-  /** The last frame was skipped for input: the interval since the last draw is not a frame's. */
-  let yielded = false;
-  let drawn = 0;
-  let stopped = false;
-
-  const pixelRatio = () => Math.min(window.devicePixelRatio, 2) * governor.scale;
-  const schedule = () => {
-    if (!frame && !pause && !stopped) frame = requestAnimationFrame(tick);
-  };
-  const request = () => {
-    changed = true;
-    schedule();
-  };
-  const step = (time: number) => {
-    const current = animation!;
-    const delta = lastStep === null ? 0 : time - lastStep;
-    if (lastStep !== null && !yielded && governor.record(time - lastDraw))
-      renderer.setPixelRatio(pixelRatio());
-    yielded = false;
-    lastStep = time;
-    if (!current(delta) && animation === current) animation = null;
-  };
-  const tick = (time: number) => {
-    frame = 0;
-    if (!animation && !changed) return;
-    if (time - lastDraw < MIN_FRAME_INTERVAL_MS) return schedule();
-    if (yieldToInput.skip(inputPending(), time)) return void ((yielded = true), schedule());
-    const started = performance.now();
-    if (animation) step(time);
-    lastDraw = time;
-    draw();
-    // A request made by the step (scenes call requestRender when they change) is served by this
-    // draw; dropping it keeps exactly one frame scheduled and lets the pause below take effect.
-    cancelAnimationFrame(frame);
-    frame = 0;
-    changed = false;
-    canvas.dataset.frames = String(++drawn);
-    canvas.dataset.pixelRatio = String(renderer.getPixelRatio());
-    if (!animation) return void (lastStep = null);
-    const work = performance.now() - started;
-    if (work < MIN_FRAME_INTERVAL_MS) return schedule();
-    pause = window.setTimeout(() => {
-      pause = 0;
-      schedule();
-    }, work);
-  };
-  const cancel = () => {
-    cancelAnimationFrame(frame);
-    clearTimeout(pause);
-    frame = 0;
-    pause = 0;
-  };
-  return {
-    request,
-    pixelRatio,
-    setAnimation: (next: AnimationStep | null) => {
-      animation = next;
-      lastStep = null;
-      governor.reset();
-      if (next) schedule();
-    },
-    /** Stops drawing until `resume` (while the WebGL context is lost). */
-    stop() {
-      stopped = true;
-      cancel();
-    },
-    resume() {
-      stopped = false;
-      lastStep = null;
-      request();
-    },
-    /** Stops drawing for good. */
-    dispose() {
-      stopped = true;
-      cancel();
-      stopWatchingInput();
-    },
-  };
 }
 
 /** The note shown over the scene while the WebGL context is lost. */

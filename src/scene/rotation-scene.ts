@@ -23,7 +23,9 @@ import { attachRotationDrag, type RotationDragCallbacks } from './rotation-drag'
 import {
   COLORS,
   addLights,
+  aimArrow,
   attachOrbit,
+  beforeNextRender,
   disposeTree,
   makeAxes,
   makeCamera,
@@ -31,6 +33,7 @@ import {
   makeLabel,
   makeTube,
   material,
+  setTubePoints,
   showTubePrefix,
   textColor,
 } from './scene-kit';
@@ -64,6 +67,96 @@ function axisReach(m: RotationModel): number {
   return Math.max(AXIS_LENGTH * 1.15, lengthVec3(m.point) * 1.15);
 }
 
+/** A dot with a label above it, moved by `show`. */
+function labelledPoint(
+  parent: THREE.Object3D,
+  sphere: THREE.BufferGeometry,
+  color: number,
+  name: string,
+  ink: string,
+) {
+  const mesh = new THREE.Mesh(sphere, material(color));
+  mesh.scale.setScalar(0.15);
+  const label = makeLabel(name, ink, 0.55);
+  parent.add(mesh, label);
+  return (p: Vec3) => {
+    toThreeVector3(p, mesh.position);
+    toThreeVector3(addVec3(p, vec3(0, 0, 0.45)), label.position);
+  };
+}
+
+/**
+ * What changes with the model, built once and moved by `show`: the rotation axis, p and p′ with
+ * their vectors, the circle p runs on, the arc with its angle, and the arc traced while playing.
+ * Only the tubes get new geometry; the dashed axis is built again only when its length changed.
+ */
+function dynamicPart(parent: THREE.Object3D, ink: string, formatAngle: (degrees: number) => string) {
+  const sphere = new THREE.SphereGeometry(1, 24, 16);
+  const tube = (color: number, radius: number, opacity = 1) => {
+    const mesh = makeTube([vec3(0, 0, 0), vec3(1, 0, 0)], color, radius, opacity);
+    parent.add(mesh);
+    return mesh;
+  };
+  let axis: { arrow: THREE.Group; reach: number } | null = null;
+  const nLabel = makeLabel('n', ink, 0.55);
+  parent.add(nLabel);
+  const showPoint = labelledPoint(parent, sphere, COLORS.point, 'p', ink);
+  const showImage = labelledPoint(parent, sphere, COLORS.image, 'p′', ink);
+  // Faint lines from the origin: the vectors p and p′ (equal length, §3.3).
+  const [toPoint, toImage] = [tube(COLORS.point, 0.018, 0.45), tube(COLORS.image, 0.018, 0.45)];
+  // The whole circle p runs on (faint), the arc of this turn (strong), the arc traced so far while
+  // playing (the whole arc, shown up to t by its draw range), the radii from the circle's centre.
+  const circle = [tube(COLORS.arc, 0.012, 0.35), tube(COLORS.arc, 0.04), tube(COLORS.highlight, 0.06)];
+  const [fullCircle, arc, traced] = circle as [THREE.Mesh, THREE.Mesh, THREE.Mesh];
+  const radii = [tube(COLORS.arc, 0.015, 0.6), tube(COLORS.arc, 0.015, 0.6)];
+  const angleLabel = makeLabel('', ink, 0.5);
+  parent.add(angleLabel);
+  traced.visible = false;
+
+  /** The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand). */
+  const showAxis = (m: RotationModel) => {
+    const reach = axisReach(m);
+    if (axis?.reach !== reach) {
+      if (axis) {
+        parent.remove(axis.arrow);
+        disposeTree(axis.arrow);
+      }
+      // dashed, thinner than the coordinate axes and longer, so a coordinate arrow along it stays in sight
+      const arrow = makeDashedArrow(vec3(0, -reach, 0), vec3(0, reach, 0), COLORS.axis);
+      axis = { arrow, reach };
+      parent.add(arrow);
+    }
+    aimArrow(axis.arrow, scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach));
+    toThreeVector3(scaleVec3(m.axis, reach * 1.07), nLabel.position);
+  };
+  const showCircle = (m: RotationModel) => {
+    setTubePoints(fullCircle, arcPoints({ ...m, angle: 2 * Math.PI }, 96));
+    const arcAt = arcPoints(m, 64);
+    setTubePoints(arc, arcAt);
+    setTubePoints(traced, arcAt);
+    setTubePoints(radii[0]!, [m.centre, m.point]);
+    setTubePoints(radii[1]!, [m.centre, m.image]);
+    // the angle at the arc's middle
+    const middle = rotateVector(turnAt(m, 0.5), m.point);
+    const outward = normalizeVec3(subVec3(middle, m.centre));
+    angleLabel.setText(formatAngle((m.angle * 180) / Math.PI));
+    toThreeVector3(addVec3(middle, scaleVec3(outward, 0.7)), angleLabel.position);
+  };
+  return {
+    traced,
+    show(m: RotationModel) {
+      showAxis(m);
+      showPoint(m.point);
+      showImage(m.image);
+      setTubePoints(toPoint, [vec3(0, 0, 0), m.point]);
+      setTubePoints(toImage, [vec3(0, 0, 0), m.image]);
+      const turns = m.radius > 1e-9;
+      for (const mesh of [fullCircle, arc, ...radii, angleLabel]) mesh.visible = turns;
+      if (turns) showCircle(m);
+    },
+  };
+}
+
 export function createRotationScene(
   container: HTMLElement,
   model: RotationModel,
@@ -80,16 +173,12 @@ export function createRotationScene(
   const orbit = attachOrbit(host, camera, options.saveCamera, vec3(0, 0, 2.5));
 
   scene.add(makeAxes(AXIS_LENGTH, ink));
-  // Things that change with the model live in this group and are rebuilt on update.
-  let dynamic = new THREE.Group();
-  scene.add(dynamic);
+  const dynamic = dynamicPart(scene, ink, options.formatAngle);
   const sphere = new THREE.SphereGeometry(1, 24, 16);
   const moving = new THREE.Mesh(sphere, material(COLORS.highlight, { emissive: 0x553c00 }));
   moving.scale.setScalar(0.17);
   moving.visible = false;
   scene.add(moving);
-  // The arc travelled so far while playing: the whole arc, shown up to t by its draw range.
-  let traced = new THREE.Mesh();
   let current = model;
   const drag = options.drag
     ? attachRotationDrag(host, camera, options.drag, {
@@ -98,52 +187,11 @@ export function createRotationScene(
       })
     : null;
 
-  const point = (p: Vec3, color: number, name: string) => {
-    const mesh = new THREE.Mesh(sphere, material(color));
-    mesh.scale.setScalar(0.15);
-    toThreeVector3(p, mesh.position);
-    const label = makeLabel(name, ink, 0.55);
-    toThreeVector3(addVec3(p, vec3(0, 0, 0.45)), label.position);
-    return [mesh, label];
-  };
-
-  const build = (m: RotationModel) => {
-    scene.remove(dynamic);
-    disposeTree(dynamic);
-    dynamic = new THREE.Group();
-    const reach = axisReach(m);
-    // The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand): dashed,
-    // thinner than the coordinate axes and longer, so a coordinate arrow along it stays in sight.
-    dynamic.add(makeDashedArrow(scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach), COLORS.axis));
-    const nLabel = makeLabel('n', ink, 0.55);
-    toThreeVector3(scaleVec3(m.axis, reach * 1.07), nLabel.position);
-    dynamic.add(nLabel);
-    dynamic.add(...point(m.point, COLORS.point, 'p'), ...point(m.image, COLORS.image, 'p′'));
-    // Faint lines from the origin: the vectors p and p′ (equal length, §3.3).
-    dynamic.add(makeTube([vec3(0, 0, 0), m.point], COLORS.point, 0.018, 0.45));
-    dynamic.add(makeTube([vec3(0, 0, 0), m.image], COLORS.image, 0.018, 0.45));
-    if (m.radius > 1e-9) {
-      // The whole circle p runs on (faint) and the arc of this turn (strong).
-      const circle = arcPoints({ ...m, angle: 2 * Math.PI }, 96);
-      dynamic.add(makeTube(circle, COLORS.arc, 0.012, 0.35));
-      dynamic.add(makeTube(arcPoints(m, 64), COLORS.arc, 0.04));
-      traced = makeTube(arcPoints(m, 64), COLORS.highlight, 0.06);
-      traced.visible = false;
-      dynamic.add(traced);
-      // Radii from the circle's centre on the axis to p and p′, and the angle at the arc's middle.
-      dynamic.add(makeTube([m.centre, m.point], COLORS.arc, 0.015, 0.6));
-      dynamic.add(makeTube([m.centre, m.image], COLORS.arc, 0.015, 0.6));
-      const middle = rotateVector(turnAt(m, 0.5), m.point);
-      const outward = normalizeVec3(subVec3(middle, m.centre));
-      const angleLabel = makeLabel(options.formatAngle((m.angle * 180) / Math.PI), ink, 0.5);
-      toThreeVector3(addVec3(middle, scaleVec3(outward, 0.7)), angleLabel.position);
-      dynamic.add(angleLabel);
-    }
-    scene.add(dynamic);
-  };
-
-  build(model);
+  dynamic.show(model);
   drag?.update(model);
+  // A new model is drawn just before the next frame: several inputs in one frame (or moves of a
+  // drag) cost one update, and the page paints an input's answer before the scene follows.
+  const showModel = beforeNextRender(scene, (m: RotationModel) => dynamic.show(m));
   const movingAt = createVec3(); // the moving point's position, reused every frame
   const turning = createQuat(); // the turn so far, reused every frame
   return {
@@ -151,13 +199,14 @@ export function createRotationScene(
     update(m) {
       current = m;
       moving.visible = false;
-      traced.visible = false;
-      build(m);
+      dynamic.traced.visible = false;
+      showModel(m);
       drag?.update(m);
       host.requestRender();
     },
     showTurn(t) {
       const done = t >= 1;
+      const traced = dynamic.traced;
       moving.visible = !done;
       traced.visible = !done && t > 0 && current.radius > 1e-9;
       // turnAt is a unit quaternion, so the cheaper rotation formula applies

@@ -5,14 +5,15 @@
  * only draws, on demand (the renderer host draws when asked or while "Play" runs).
  */
 import * as THREE from 'three';
-import { addVec3, createVec3, scaleVec3, vec3 } from '../math';
+import { addVec3, createVec3, exactEquals, scaleVec3, vec3 } from '../math';
 import type { Quat, Vec3 } from '../math';
 import { createRendererHost, type RendererHost } from './renderer-host';
-import { VIEW_RADIUS, movingPointsTo, type DrawnPoint, type S3Model } from './s3-model';
+import { VIEW_RADIUS, movingPointsTo, type DrawnPoint, type S3Model, type S3Path } from './s3-model';
 import {
   COLORS,
   addLights,
   attachOrbit,
+  beforeNextRender,
   disposeTree,
   makeAirplane,
   makeAxes,
@@ -20,7 +21,9 @@ import {
   makeLabel,
   makeTube,
   material,
+  setTubePoints,
   textColor,
+  tubeSet,
 } from './scene-kit';
 import { METHOD_COLORS } from './interpolation-scene';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
@@ -72,18 +75,31 @@ function inkOf(container: HTMLElement): string {
 const sphereGeometry = () => new THREE.SphereGeometry(1, 16, 11);
 const THIN_SIDES = 4;
 
-/** A point marker with a label; a point beyond the drawn region is a wire ring-like ball. */
-function marker(point: DrawnPoint, color: number, name: string, ink: string, size = 0.09): THREE.Object3D[] {
-  if (!point.at) return [];
-  const mesh = new THREE.Mesh(
-    sphereGeometry(),
-    point.clamped ? new THREE.MeshBasicMaterial({ color, wireframe: true }) : material(color),
-  );
-  mesh.scale.setScalar(point.clamped ? size * 1.6 : size);
-  toThreeVector3(point.at, mesh.position);
-  const label = makeLabel(point.clamped ? `${name} ⋯` : name, ink, LABEL_HEIGHT);
-  toThreeVector3(addVec3(point.at, vec3(0, 0, 0.2)), label.position);
-  return [mesh, label];
+/**
+ * A point marker with a label, moved in place by `show`: a point beyond the drawn region is a wire
+ * ball with "⋯" after its name, a point that is not drawn at all is hidden.
+ */
+function marker(parent: THREE.Object3D, color: number, name: string, ink: string, size = 0.09) {
+  const solid = material(color);
+  const wire = new THREE.MeshBasicMaterial({ color, wireframe: true });
+  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(sphereGeometry(), solid);
+  const label = makeLabel(name, ink, LABEL_HEIGHT);
+  parent.add(mesh, label);
+  return {
+    show(point: DrawnPoint | null) {
+      mesh.visible = label.visible = !!point?.at;
+      if (!point?.at) return;
+      mesh.material = point.clamped ? wire : solid;
+      mesh.scale.setScalar(point.clamped ? size * 1.6 : size);
+      toThreeVector3(point.at, mesh.position);
+      label.setText(point.clamped ? `${name} ⋯` : name);
+      toThreeVector3(addVec3(point.at, vec3(0, 0, 0.2)), label.position);
+    },
+    dispose() {
+      // the material not in use is not under the scene, where disposeTree frees the rest
+      (mesh.material === solid ? wire : solid).dispose();
+    },
+  };
 }
 
 /** The unit sphere (translucent) with its three great circles in the coordinate planes. */
@@ -134,53 +150,87 @@ function fixedLabels(ink: string): THREE.Object3D[] {
   ];
 }
 
-/** Everything that depends on the model: q, −q, their circles, the path and its ticks. */
-function buildDynamic(m: S3Model, ink: string): THREE.Group {
-  const group = new THREE.Group();
-  // The great circle through 1, q, −1, −q (the turns about n̂) projects to the line along n̂.
-  group.add(
-    makeTube([scaleVec3(m.axis, -VIEW_RADIUS), scaleVec3(m.axis, VIEW_RADIUS)], S3_COLORS.axisCircle, 0.018),
-  );
-  const nLabel = makeLabel('n', ink, LABEL_HEIGHT);
-  toThreeVector3(scaleVec3(m.axis, AXIS_LENGTH * 1.05), nLabel.position);
-  group.add(nLabel);
-  const bodyColor = { x: COLORS.x, y: COLORS.y, z: COLORS.z };
-  for (const circle of m.bodyCircles) {
-    for (const run of circle.runs) group.add(makeTube(run, bodyColor[circle.axis], 0.01, 0.55, THIN_SIDES));
-  }
-  group.add(
-    ...marker(m.qPoint, S3_COLORS.q, 'q', ink, 0.1),
-    ...marker(m.minusQPoint, S3_COLORS.minusQ, '−q', ink, 0.1),
-  );
-
-  const path = m.path;
-  for (const run of path.runs) group.add(makeTube(run, S3_COLORS.path, 0.012, 0.8, THIN_SIDES));
-  // Ruler ticks: slerp's on the outer side of the path, nlerp's on the inner side.
-  const ball = sphereGeometry();
-  const octahedron = new THREE.OctahedronGeometry(1);
-  const tick = (
-    p: Vec3 | null,
-    side: Vec3 | null,
-    sign: number,
-    color: number,
-    shape: THREE.BufferGeometry,
-  ) => {
-    if (!p || !side) return;
-    const end = addVec3(p, scaleVec3(side, sign * TICK_LENGTH));
-    group.add(makeTube([p, end], color, 0.006, 1, THIN_SIDES));
-    const mesh = new THREE.Mesh(shape, material(color));
-    mesh.scale.setScalar(0.03);
-    toThreeVector3(end, mesh.position);
-    group.add(mesh);
+/** Ruler ticks along the path: a short stroke and a small solid at its end, shown or hidden by `show`. */
+function tickSet(parent: THREE.Object3D, color: number, shape: THREE.BufferGeometry, sign: number) {
+  const strokes: THREE.Mesh[] = [];
+  const ends: THREE.Mesh[] = [];
+  const solid = material(color);
+  return {
+    show(points: readonly (Vec3 | null)[], sides: readonly (Vec3 | null)[]) {
+      points.forEach((p, k) => {
+        const side = sides[k] ?? null;
+        if (k === strokes.length) {
+          strokes.push(makeTube([vec3(0, 0, 0), vec3(1, 0, 0)], color, 0.006, 1, THIN_SIDES));
+          ends.push(new THREE.Mesh(shape, solid));
+          ends[k]!.scale.setScalar(0.03);
+          parent.add(strokes[k]!, ends[k]!);
+        }
+        strokes[k]!.visible = ends[k]!.visible = !!p && !!side;
+        if (!p || !side) return;
+        const end = addVec3(p, scaleVec3(side, sign * TICK_LENGTH));
+        setTubePoints(strokes[k]!, [p, end]);
+        toThreeVector3(end, ends[k]!.position);
+      });
+      for (let k = points.length; k < strokes.length; k++) strokes[k]!.visible = ends[k]!.visible = false;
+    },
   };
-  path.slerpTicks.forEach((p, k) => tick(p, path.slerpSides[k]!, 1, S3_COLORS.slerp, ball));
-  path.nlerpTicks.forEach((p, k) => tick(p, path.nlerpSides[k]!, -1, S3_COLORS.nlerp, octahedron));
-  group.add(
-    ...marker(path.aPoint, S3_COLORS.path, 'a', ink, 0.07),
-    ...marker(path.bPoint, S3_COLORS.path, 'b', ink, 0.07),
-  );
-  if (path.flipped) group.add(...marker(path.minusBPoint, S3_COLORS.path, '−b', ink, 0.07));
-  return group;
+}
+
+/** The path from a to b with slerp's ticks on its outer side and nlerp's on the inner side. */
+function pathPart(parent: THREE.Object3D, ink: string) {
+  const runs = tubeSet(parent, S3_COLORS.path, 0.012, 0.8, THIN_SIDES);
+  const slerpTicks = tickSet(parent, S3_COLORS.slerp, sphereGeometry(), 1);
+  const nlerpTicks = tickSet(parent, S3_COLORS.nlerp, new THREE.OctahedronGeometry(1), -1);
+  const ends = (['a', 'b', '−b'] as const).map((name) => marker(parent, S3_COLORS.path, name, ink, 0.07));
+  return {
+    show(path: S3Path) {
+      runs.show(path.runs);
+      slerpTicks.show(path.slerpTicks, path.slerpSides);
+      nlerpTicks.show(path.nlerpTicks, path.nlerpSides);
+      ends[0]!.show(path.aPoint);
+      ends[1]!.show(path.bPoint);
+      ends[2]!.show(path.flipped ? path.minusBPoint : null);
+    },
+    dispose: () => ends.forEach((end) => end.dispose()),
+  };
+}
+
+/**
+ * Everything that depends on the model: q, −q, their circles, the path and its ticks. Built once
+ * and moved by `show` (a new rotation changes positions, not what is there); the path is drawn
+ * again only when a or b changed.
+ */
+function dynamicPart(parent: THREE.Object3D, ink: string) {
+  // The great circle through 1, q, −1, −q (the turns about n̂) projects to the line along n̂.
+  const axisLine = makeTube([vec3(-1, 0, 0), vec3(1, 0, 0)], S3_COLORS.axisCircle, 0.018);
+  const nLabel = makeLabel('n', ink, LABEL_HEIGHT);
+  parent.add(axisLine, nLabel);
+  const bodyCircles = {
+    x: tubeSet(parent, COLORS.x, 0.01, 0.55, THIN_SIDES),
+    y: tubeSet(parent, COLORS.y, 0.01, 0.55, THIN_SIDES),
+    z: tubeSet(parent, COLORS.z, 0.01, 0.55, THIN_SIDES),
+  };
+  const q = marker(parent, S3_COLORS.q, 'q', ink, 0.1);
+  const minusQ = marker(parent, S3_COLORS.minusQ, '−q', ink, 0.1);
+  const path = pathPart(parent, ink);
+  let shownPath: S3Path | null = null;
+  const samePath = (a: S3Path, b: S3Path) => exactEquals(a.a, b.a) && exactEquals(a.b, b.b);
+  return {
+    show(m: S3Model) {
+      setTubePoints(axisLine, [scaleVec3(m.axis, -VIEW_RADIUS), scaleVec3(m.axis, VIEW_RADIUS)]);
+      toThreeVector3(scaleVec3(m.axis, AXIS_LENGTH * 1.05), nLabel.position);
+      for (const circle of m.bodyCircles) bodyCircles[circle.axis].show(circle.runs);
+      q.show(m.qPoint);
+      minusQ.show(m.minusQPoint);
+      if (!shownPath || !samePath(shownPath, m.path)) path.show(m.path);
+      shownPath = m.path;
+    },
+    dispose() {
+      q.dispose();
+      minusQ.dispose();
+      path.dispose();
+    },
+  };
 }
 
 export function createS3Scene(container: HTMLElement, model: S3Model, options: S3SceneOptions): S3Scene {
@@ -195,9 +245,12 @@ export function createS3Scene(container: HTMLElement, model: S3Model, options: S
   const orbit = attachOrbit(host, camera, options.saveCamera);
   scene.add(makeAxes(AXIS_LENGTH, ink, 0.018), unitSphere(), ...fixedLabels(ink));
 
-  let dynamic = buildDynamic(model, ink);
-  scene.add(dynamic);
+  const dynamic = dynamicPart(scene, ink);
+  dynamic.show(model);
   let current = model;
+  // A new model is drawn just before the next frame: several inputs in one frame cost one update,
+  // and the page paints an input's answer before the scene is rebuilt for it.
+  const showModel = beforeNextRender(scene, (m: S3Model) => dynamic.show(m));
   // The moving points of "Play", positioned every frame from reused vectors (no allocation).
   const movingSlerp = new THREE.Mesh(sphereGeometry(), material(S3_COLORS.slerp, { emissive: 0x102a66 }));
   const movingNlerp = new THREE.Mesh(
@@ -215,10 +268,7 @@ export function createS3Scene(container: HTMLElement, model: S3Model, options: S
     host,
     update(m) {
       current = m;
-      scene.remove(dynamic);
-      disposeTree(dynamic);
-      dynamic = buildDynamic(m, ink);
-      scene.add(dynamic);
+      showModel(m);
       host.requestRender();
     },
     showMoving(t) {
@@ -236,6 +286,7 @@ export function createS3Scene(container: HTMLElement, model: S3Model, options: S
     dispose() {
       orbit.dispose();
       host.dispose();
+      dynamic.dispose();
       disposeTree(scene);
     },
   };

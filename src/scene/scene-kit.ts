@@ -64,10 +64,21 @@ export function makeArrow(from: Vec3, to: Vec3, color: number, radius = 0.04): T
   const cone = new THREE.Mesh(new THREE.ConeGeometry(radius * 2.6, head, 16), mat);
   cone.position.y = length - head / 2;
   group.add(shaft, cone);
+  return aimArrow(group, from, to);
+}
+
+/**
+ * Points an arrow built along +y from its foot (as {@link makeArrow} and {@link makeDashedArrow}
+ * build them) from `from` towards `to`, in place: a scene whose arrows keep their length turns
+ * them instead of building new ones.
+ */
+export function aimArrow<T extends THREE.Object3D>(arrow: T, from: Vec3, to: Vec3): T {
+  const d = vec3(to.x - from.x, to.y - from.y, to.z - from.z);
+  if (lengthVec3(d) === 0) return arrow;
   // Cylinders and cones stand along +y; turn +y onto the arrow's direction.
-  toThreeQuaternion(fromUnitVectors(UP, normalizeVec3(d)), group.quaternion);
-  toThreeVector3(from, group.position);
-  return group;
+  toThreeQuaternion(fromUnitVectors(UP, normalizeVec3(d)), arrow.quaternion);
+  toThreeVector3(from, arrow.position);
+  return arrow;
 }
 
 /**
@@ -82,12 +93,53 @@ export function makeTube(
   opacity = 1,
   sides = 8,
 ): THREE.Mesh {
+  const mat = material(color, opacity < 1 ? { transparent: true, opacity, depthWrite: false } : {});
+  return new THREE.Mesh(tubeGeometry(points, radius, sides), mat);
+}
+
+function tubeGeometry(points: readonly Vec3[], radius: number, sides: number): THREE.TubeGeometry {
   const curve = new THREE.CatmullRomCurve3(points.map((p) => toThreeVector3(p)));
   // a straight piece needs one segment; a curve through few points more, to be smooth
   const segments = points.length === 2 ? 1 : Math.max(8, points.length - 1);
-  const geometry = new THREE.TubeGeometry(curve, segments, radius, sides, false);
-  const mat = material(color, opacity < 1 ? { transparent: true, opacity, depthWrite: false } : {});
-  return new THREE.Mesh(geometry, mat);
+  return new THREE.TubeGeometry(curve, segments, radius, sides, false);
+}
+
+/**
+ * Moves a tube built by {@link makeTube} onto new `points`, keeping its radius, sides and
+ * material: only the geometry is made again (a new material would cost a shader compile when the
+ * old one was the last of its kind), and the same points give the same tube as a new one.
+ */
+export function setTubePoints(tube: THREE.Mesh, points: readonly Vec3[]): void {
+  const { radius, radialSegments } = (tube.geometry as THREE.TubeGeometry).parameters;
+  tube.geometry.dispose();
+  tube.geometry = tubeGeometry(points, radius, radialSegments);
+}
+
+/**
+ * Tubes of one look along a changing number of runs (a curve cut where it leaves the picture):
+ * `show` reuses the tubes it has, hides the ones not needed and makes more only when there are
+ * more runs than ever before. All share one material.
+ */
+export function tubeSet(parent: THREE.Object3D, color: number, radius: number, opacity = 1, sides = 8) {
+  const tubes: THREE.Mesh[] = [];
+  let shared: THREE.Material | null = null;
+  return {
+    show(runs: readonly (readonly Vec3[])[]) {
+      runs.forEach((run, k) => {
+        if (k < tubes.length) setTubePoints(tubes[k]!, run);
+        else {
+          const tube = makeTube(run, color, radius, opacity, sides);
+          if (shared) {
+            (tube.material as THREE.Material).dispose();
+            tube.material = shared;
+          } else shared = tube.material as THREE.Material;
+          tubes.push(tube);
+          parent.add(tube);
+        }
+      });
+      tubes.forEach((tube, k) => (tube.visible = k < runs.length));
+    },
+  };
 }
 
 /**
@@ -118,9 +170,7 @@ export function makeDashedArrow(
   const cone = new THREE.Mesh(new THREE.ConeGeometry(radius * 3.5, head, 16), mat);
   cone.position.y = length - head / 2;
   group.add(cone);
-  toThreeQuaternion(fromUnitVectors(UP, normalizeVec3(d)), group.quaternion);
-  toThreeVector3(from, group.position);
-  return group;
+  return aimArrow(group, from, to);
 }
 
 /**
@@ -145,35 +195,62 @@ export function showTubePrefix(tube: THREE.Mesh, fraction: number): void {
  * if that differs. So every scene's labels recolour live, also those a scene rebuilds later from the
  * colour it noted at its start.
  */
-export function makeLabel(text: string, color: string, height = 0.5): THREE.Sprite {
+export function makeLabel(text: string, color: string, height = 0.5): Label {
   const font = 64;
-  const canvas = document.createElement('canvas');
-  const ctx = canvas.getContext('2d');
-  const sprite = new THREE.Sprite();
+  const sprite = new THREE.Sprite() as Label;
+  sprite.setText = () => {};
+  const ctx = document.createElement('canvas').getContext('2d');
   if (!ctx) return sprite;
-  ctx.font = `600 ${font}px system-ui, sans-serif`;
-  const width = Math.ceil(ctx.measureText(text).width) + 24;
-  canvas.width = width;
-  canvas.height = font + 24;
-  const paint = (ink: string) => {
-    ctx.clearRect(0, 0, width, canvas.height);
+  const canvas = ctx.canvas;
+  const material = new THREE.SpriteMaterial({ depthTest: false, transparent: true });
+  sprite.material = material;
+  sprite.renderOrder = 10;
+  let shown = text;
+  let ink = color;
+  const paint = () => {
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
     ctx.font = `600 ${font}px system-ui, sans-serif`;
     ctx.textBaseline = 'middle';
     ctx.textAlign = 'center';
     ctx.fillStyle = ink;
-    ctx.fillText(text, width / 2, canvas.height / 2 + 2);
+    ctx.fillText(shown, canvas.width / 2, canvas.height / 2 + 2);
+    if (material.map) material.map.needsUpdate = true;
   };
-  paint(color);
-  const texture = new THREE.CanvasTexture(canvas);
-  texture.colorSpace = THREE.SRGBColorSpace;
-  sprite.material = new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true });
-  sprite.scale.set((height * width) / canvas.height, height, 1);
-  sprite.renderOrder = 10;
-  followInk(sprite, color, (ink) => {
-    paint(ink);
-    texture.needsUpdate = true;
+  /** Sizes the canvas to the text; a new size needs a new texture (a texture's size is fixed). */
+  const layout = () => {
+    ctx.font = `600 ${font}px system-ui, sans-serif`;
+    const width = Math.ceil(ctx.measureText(shown).width) + 24;
+    const resized = width !== canvas.width || !material.map;
+    if (resized) {
+      material.map?.dispose();
+      canvas.width = width;
+      canvas.height = font + 24;
+    }
+    paint();
+    if (resized) {
+      const texture = new THREE.CanvasTexture(canvas);
+      texture.colorSpace = THREE.SRGBColorSpace;
+      material.map = texture;
+      material.needsUpdate = true;
+    }
+    sprite.scale.set((height * width) / canvas.height, height, 1);
+  };
+  layout();
+  sprite.setText = (next) => {
+    if (next === shown) return;
+    shown = next;
+    layout();
+  };
+  followInk(sprite, color, (now) => {
+    ink = now;
+    paint();
   });
   return sprite;
+}
+
+/** A text label that can change its text: it repaints only when the text is a new one. */
+export interface Label extends THREE.Sprite {
+  setText(text: string): void;
 }
 
 /** Bumped whenever the theme may have changed; a label compares it with the one it last checked. */
@@ -383,4 +460,27 @@ export function makeAirplane(nose = 1.2, bodyColor = 0xe8e4dc, accent: number = 
   fin.position.set(-0.85 * k, 0, 0.24 * k);
   plane.add(fuselage, cone, wings, tail, fin);
   return plane;
+}
+
+/**
+ * Defers `apply` to just before `scene` is next rendered (by the frame loop, after a resize or for
+ * a PNG export alike) and keeps only the last value given meanwhile: several inputs in one frame
+ * cost one rebuild, and an input's own paint does not wait for it (the host skips the frame after
+ * an input, see frame-budget.ts). Returns the function that hands over a value.
+ */
+export function beforeNextRender<T>(scene: THREE.Scene, apply: (value: T) => void): (value: T) => void {
+  let pending: { readonly value: T } | null = null;
+  const previous = scene.onBeforeRender.bind(scene);
+  scene.onBeforeRender = (...args) => {
+    previous(...args);
+    if (!pending) return;
+    const { value } = pending;
+    pending = null;
+    apply(value);
+    // the renderer brought the world matrices up to date before it called this
+    scene.updateMatrixWorld();
+  };
+  return (value) => {
+    pending = { value };
+  };
 }

@@ -3,6 +3,8 @@
 // at 1280×800 and 1920×1080, measured while it plays: frames per second once the resolution
 // governor has settled, the pixel ratio it settled at, a click on Pause → painted and a keypress in
 // one of the view's fields → painted (both from Event Timing, as browser-speed.ts measures a click),
+// then, paused, an arrow key on the view's slider → painted and a drag of one of its handles
+// (ten mouse moves, then until the canvas has drawn the last: input must not queue behind frames),
 // and the CPU time a frame costs the GPU process (SwiftShader rasterizes there) and the page's
 // renderer: on a loaded machine the frame rate is the machine's, the CPU time per frame stays the
 // page's. Prints a table; asserts nothing.
@@ -42,6 +44,10 @@ interface ViewCase {
   readonly field: string;
   /** Two values typed into it by turns (each must be valid, so that the scene changes). */
   readonly values: readonly [string, string];
+  /** `data-testid` of a range slider stepped with the arrow keys (none: not measured). */
+  readonly slider?: string;
+  /** A handle in the canvas' `data-handles` dragged ten steps (none: the view has no drag). */
+  readonly drag?: { readonly canvas: string; readonly handle: string };
 }
 
 const VIEWS: readonly ViewCase[] = [
@@ -52,9 +58,32 @@ const VIEWS: readonly ViewCase[] = [
     field: 'keyframe-alpha',
     values: ['5', '7'],
   },
-  { name: 'rotation', query: 'view=rotation', mode: 'once', field: 'angle-number', values: ['50', '70'] },
-  { name: 'S³', query: 'view=s3', mode: 'once', field: 'angle-number', values: ['50', '70'] },
-  { name: 'gimbal', query: 'view=gimbal', mode: 'still', field: 'alpha-number', values: ['5', '7'] },
+  {
+    name: 'rotation',
+    query: 'view=rotation',
+    mode: 'once',
+    field: 'angle-number',
+    values: ['50', '70'],
+    slider: 'angle',
+    drag: { canvas: '.rotation-scene canvas', handle: 'p' },
+  },
+  {
+    name: 'S³',
+    query: 'view=s3',
+    mode: 'once',
+    field: 'angle-number',
+    values: ['50', '70'],
+    slider: 'angle',
+  },
+  {
+    name: 'gimbal',
+    query: 'view=gimbal',
+    mode: 'still',
+    field: 'alpha-number',
+    values: ['5', '7'],
+    slider: 'alpha',
+    drag: { canvas: '.gimbal-euler canvas', handle: 'gamma' },
+  },
 ];
 
 interface Figures {
@@ -69,6 +98,10 @@ interface Figures {
   click: number;
   /** Keypress in the field → painted, ms. */
   key: number;
+  /** Arrow key on the slider → painted, ms, the longer of two (NaN: no slider). */
+  slider: number;
+  /** Ten mouse moves dragging a handle, until the canvas has drawn the last, ms (NaN: no drag). */
+  drag: number;
 }
 
 /**
@@ -137,6 +170,46 @@ async function keyLatency(page: Page, view: ViewCase, turn: number): Promise<num
   await page.evaluate(`document.querySelector('[data-testid="${view.field}"]').select()`);
   const text = view.values[turn % 2]!;
   return interactionLatency(page, () => page.keyboard.type(text));
+}
+
+/** The longer of two arrow keys on the view's slider (one up, one down) → painted. */
+async function sliderLatency(page: Page, view: ViewCase): Promise<number> {
+  if (!view.slider) return NaN;
+  await page.getByTestId(view.slider).focus();
+  const up = await interactionLatency(page, () => page.keyboard.press('ArrowRight'));
+  return Math.max(up, await interactionLatency(page, () => page.keyboard.press('ArrowLeft')));
+}
+
+/**
+ * A mouse drag of the view's handle (its screen position from the canvas' `data-handles`, as
+ * tests/browser/drag.test.ts finds it) in ten moves, timed until the canvas has drawn once after
+ * the last: a move reaches the page only when its main thread is free, so frames that block it
+ * make the drag lag behind the hand.
+ */
+async function dragLatency(page: Page, view: ViewCase): Promise<number> {
+  if (!view.drag) return NaN;
+  const selector = view.drag.canvas;
+  await page.waitForSelector(`${selector}[data-handles]`, { timeout: CAP_MS });
+  const at = await page.evaluate(`(() => {
+    const canvas = document.querySelector('${selector}');
+    const box = canvas.getBoundingClientRect();
+    const handle = JSON.parse(canvas.dataset.handles)['${view.drag.handle}'];
+    return { x: handle.x + box.left, y: handle.y + box.top };
+  })()`);
+  const { x, y } = at as { x: number; y: number };
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  const started = Date.now();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(x + i * 4, y + i * 3);
+  await page.evaluate(`new Promise((done) => {
+    const canvas = document.querySelector('${selector}');
+    const seen = Number(canvas.dataset.frames);
+    const wait = () => (Number(canvas.dataset.frames) > seen ? done() : requestAnimationFrame(wait));
+    requestAnimationFrame(wait);
+  })`);
+  const elapsed = Date.now() - started;
+  await page.mouse.up();
+  return elapsed;
 }
 
 type Playing = Pick<Figures, 'fps' | 'ratio' | 'gpuCpu' | 'rendererCpu'>;
@@ -235,14 +308,16 @@ async function measure(
     if (view.mode === 'still') {
       const key = Math.max(await keyLatency(page, view, 0), await keyLatency(page, view, 1));
       const { ratio } = await canvasState(page);
-      return { fps: NaN, ratio, gpuCpu: NaN, rendererCpu: NaN, click: NaN, key };
+      const [slider, drag] = [await sliderLatency(page, view), await dragLatency(page, view)];
+      return { fps: NaN, ratio, gpuCpu: NaN, rendererCpu: NaN, click: NaN, key, slider, drag };
     }
     const played = view.mode === 'loop' ? await settledLoop(page, cdp) : await settledRun(page, cdp);
     // While it plays: a keypress (once-views are started again first), then a click on Pause.
     // (one frame in: a run lasts only two or three seconds, a frame may take one under SwiftShader)
     const key = await whilePlaying(page, view, () => keyLatency(page, view, 0));
     const click = await pauseLatency(page, view);
-    return { ...played, click, key };
+    const [slider, drag] = [await sliderLatency(page, view), await dragLatency(page, view)];
+    return { ...played, click, key, slider, drag };
   } finally {
     await context.close();
   }
@@ -271,6 +346,8 @@ function row(runs: Figures[]): Record<string, string> {
     ),
     'click Pause → painted, ms': cell(all('click'), ms),
     'keypress → painted, ms': cell(all('key'), ms),
+    'slider step → painted, ms': cell(all('slider'), ms),
+    'drag 10 moves → drawn, ms': cell(all('drag'), (v) => v.toFixed(0)),
   };
 }
 
