@@ -256,13 +256,17 @@ export interface S3Model {
 export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat): S3Model {
   const q = fromAxisAngle(axis, angle);
   const minusQ = negate(q);
+  let circles: BodyCircle[] | null = null;
   return {
     axis: scaleVec3(axis, 1 / lengthVec3(axis)),
     q,
     minusQ,
     qPoint: drawnPoint(q),
     minusQPoint: drawnPoint(minusQ),
-    bodyCircles: bodyCircles(q),
+    // 3 × 720 samples, only for the scene: computed when it draws them, not when a field changes
+    get bodyCircles() {
+      return (circles ??= bodyCircles(q));
+    },
     path: interpolationPath(a, b),
   };
 }

@@ -67,11 +67,28 @@ export function cameraChange(param: CameraParam, position: string): ParamChanges
   return { [param]: position };
 }
 
-export interface RotationSettings {
+/** A turn as the axis–angle views (rotation, S³) keep it: `axis=x,y,z&angle=degrees`. */
+export interface TurnSettings {
   /** Rotation axis (not necessarily unit length, never zero). */
   readonly axis: Vec3;
   /** Angle in degrees, counter-clockwise about the axis by the right-hand rule. */
   readonly angleDeg: number;
+}
+
+/** `axis` and `angle`, each falling back to `fallback`'s on its own. */
+function readTurn(params: URLSearchParams, fallback: TurnSettings): TurnSettings {
+  return {
+    axis: parseAxis(params.get('axis')) ?? fallback.axis,
+    angleDeg: readRanged(params, 'angle', fallback.angleDeg),
+  };
+}
+
+const turnChanges = (t: TurnSettings): ParamChanges => ({
+  axis: formatVec3(t.axis),
+  angle: formatNumber(t.angleDeg),
+});
+
+export interface RotationSettings extends TurnSettings {
   readonly point: Vec3;
   /** Run the turn once when opened (`play=1`). */
   readonly play: boolean;
@@ -80,15 +97,14 @@ export interface RotationSettings {
 /** The rotation view: `axis=0,0,-1&angle=60&point=0,2,6&play=1`. */
 export function readRotationParams(params: URLSearchParams): RotationSettings {
   return {
-    axis: parseAxis(params.get('axis')) ?? DEFAULT_ROTATION.axis,
-    angleDeg: readRanged(params, 'angle', DEFAULT_ROTATION.angleDeg),
+    ...readTurn(params, DEFAULT_ROTATION),
     point: parseVec3(params.get('point')) ?? DEFAULT_ROTATION.point,
     play: params.get('play') === '1',
   };
 }
 
 export function rotationChanges(r: Omit<RotationSettings, 'play'>): ParamChanges {
-  return { axis: formatVec3(r.axis), angle: formatNumber(r.angleDeg), point: formatVec3(r.point) };
+  return { ...turnChanges(r), point: formatVec3(r.point) };
 }
 
 /** The gimbal view: `alpha=…&beta=…&gamma=…`, clamped to the sliders' ranges. */
@@ -167,11 +183,8 @@ export function hamiltonChanges(h: HamiltonSettings): ParamChanges {
   return { a: formatUnit(h.a), b: formatUnit(h.b) };
 }
 
-export interface S3Settings {
-  /** The turn q about `axis` (never zero) by `angleDeg` degrees, as in the rotation view. */
-  readonly axis: Vec3;
-  readonly angleDeg: number;
-  /** The ends of the interpolation path, unit quaternions. */
+export interface S3Settings extends TurnSettings {
+  /** The ends of the interpolation path, unit quaternions (q is the turn, as in the rotation view). */
   readonly a: Quat;
   readonly b: Quat;
 }
@@ -179,20 +192,14 @@ export interface S3Settings {
 /** The S³ view: `axis=1,1,1&angle=120` (q, as the rotation view has it), `a=w,x,y,z&b=w,x,y,z`. */
 export function readS3Params(params: URLSearchParams): S3Settings {
   return {
-    axis: parseAxis(params.get('axis')) ?? DEFAULT_S3.axis,
-    angleDeg: readRanged(params, 'angle', DEFAULT_S3.angleDeg),
+    ...readTurn(params, DEFAULT_S3),
     a: parseUnitQuat(params.get('a')) ?? DEFAULT_S3.a,
     b: parseUnitQuat(params.get('b')) ?? DEFAULT_S3.b,
   };
 }
 
 export function s3Changes(s: S3Settings): ParamChanges {
-  return {
-    axis: formatVec3(s.axis),
-    angle: formatNumber(s.angleDeg),
-    a: formatQuat(s.a),
-    b: formatQuat(s.b),
-  };
+  return { ...turnChanges(s), a: formatQuat(s.a), b: formatQuat(s.b) };
 }
 
 // ---- Which of a view's parameters could not be used as given ----
