@@ -200,11 +200,12 @@ export function createRotationScene(
       current = m;
       moving.visible = false;
       dynamic.traced.visible = false;
-      showModel(m);
+      showModel.set(m);
       drag?.update(m);
       host.requestRender();
     },
     showTurn(t) {
+      showModel.flush(); // the traced arc below must be the current model's
       const done = t >= 1;
       const traced = dynamic.traced;
       moving.visible = !done;

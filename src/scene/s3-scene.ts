@@ -268,7 +268,7 @@ export function createS3Scene(container: HTMLElement, model: S3Model, options: S
     host,
     update(m) {
       current = m;
-      showModel(m);
+      showModel.set(m);
       host.requestRender();
     },
     showMoving(t) {

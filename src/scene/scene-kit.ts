@@ -466,21 +466,28 @@ export function makeAirplane(nose = 1.2, bodyColor = 0xe8e4dc, accent: number = 
  * Defers `apply` to just before `scene` is next rendered (by the frame loop, after a resize or for
  * a PNG export alike) and keeps only the last value given meanwhile: several inputs in one frame
  * cost one rebuild, and an input's own paint does not wait for it (the host skips the frame after
- * an input, see frame-budget.ts). Returns the function that hands over a value.
+ * an input, see frame-budget.ts). `flush` applies a waiting value at once (before an animation
+ * step that builds on what is shown).
  */
-export function beforeNextRender<T>(scene: THREE.Scene, apply: (value: T) => void): (value: T) => void {
+export function beforeNextRender<T>(scene: THREE.Scene, apply: (value: T) => void) {
   let pending: { readonly value: T } | null = null;
-  const previous = scene.onBeforeRender.bind(scene);
-  scene.onBeforeRender = (...args) => {
-    previous(...args);
-    if (!pending) return;
+  const flush = () => {
+    if (!pending) return false;
     const { value } = pending;
     pending = null;
     apply(value);
-    // the renderer brought the world matrices up to date before it called this
-    scene.updateMatrixWorld();
+    return true;
   };
-  return (value) => {
-    pending = { value };
+  const previous = scene.onBeforeRender.bind(scene);
+  scene.onBeforeRender = (...args) => {
+    previous(...args);
+    // the renderer brought the world matrices up to date before it called this
+    if (flush()) scene.updateMatrixWorld();
+  };
+  return {
+    set(value: T) {
+      pending = { value };
+    },
+    flush,
   };
 }
