@@ -14,7 +14,7 @@
 // ROUNDS (default 1; 3 when comparing) runs per build, view and size; the median is printed, and
 // the range when there are several. "< 16" ms: quicker than Event Timing reports; "—": not
 // measured (a still view, or every run of a once-view ended before the click on Pause). ONLY=s3 (part of
-// the view's URL) measures one view.
+// the view's URL) measures one view, WIDTH=1280 one of the sizes.
 import { existsSync } from 'node:fs';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { build, preview } from 'vite';
@@ -375,7 +375,8 @@ async function main(): Promise<void> {
   const chromium = await launchChromium();
   const cdp = await chromium.browser.newBrowserCDPSession();
   const views = VIEWS.filter((view) => view.query.includes(process.env.ONLY ?? ''));
-  const cases = views.flatMap((view) => SIZES.map((size) => ({ view, size })));
+  const sizes = SIZES.filter(([width]) => String(width) === (process.env.WIDTH ?? String(width)));
+  const cases = views.flatMap((view) => sizes.map((size) => ({ view, size })));
   const runs = dirs.map(() => cases.map((): Figures[] => []));
   try {
     for (let round = 0; round < rounds; round++)
