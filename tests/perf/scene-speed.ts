@@ -4,7 +4,7 @@
 // governor has settled, the pixel ratio it settled at, a click on Pause → painted and a keypress in
 // one of the view's fields → painted (both from Event Timing, as browser-speed.ts measures a click),
 // then, paused, an arrow key on the view's slider → painted and a drag of one of its handles
-// (ten mouse moves, then until the canvas has drawn the last: input must not queue behind frames),
+// (ten mouse moves, until the canvas has caught up with them: input must not queue behind frames),
 // and the CPU time a frame costs the GPU process (SwiftShader rasterizes there) and the page's
 // renderer: on a loaded machine the frame rate is the machine's, the CPU time per frame stays the
 // page's. Prints a table; asserts nothing.
@@ -100,7 +100,7 @@ interface Figures {
   key: number;
   /** Arrow key on the slider → painted, ms, the longer of two (NaN: no slider). */
   slider: number;
-  /** Ten mouse moves dragging a handle, until the canvas has drawn the last, ms (NaN: no drag). */
+  /** Ten mouse moves dragging a handle, until the canvas has caught up, ms (NaN: no drag). */
   drag: number;
 }
 
@@ -182,9 +182,10 @@ async function sliderLatency(page: Page, view: ViewCase): Promise<number> {
 
 /**
  * A mouse drag of the view's handle (its screen position from the canvas' `data-handles`, as
- * tests/browser/drag.test.ts finds it) in ten moves, timed until the canvas has drawn once after
- * the last: a move reaches the page only when its main thread is free, so frames that block it
- * make the drag lag behind the hand.
+ * tests/browser/drag.test.ts finds it) in ten moves, timed until the canvas has drawn since and
+ * then three animation frames passed without a draw (the last three rAF intervals are in the
+ * figure, the same for both builds): a move reaches the page only when its main thread is free,
+ * so frames that block it make the drag lag behind the hand.
  */
 async function dragLatency(page: Page, view: ViewCase): Promise<number> {
   if (!view.drag) return NaN;
@@ -199,14 +200,20 @@ async function dragLatency(page: Page, view: ViewCase): Promise<number> {
   const { x, y } = at as { x: number; y: number };
   await page.mouse.move(x, y);
   await page.mouse.down();
+  const { frames } = await canvasState(page);
   const started = Date.now();
   for (let i = 1; i <= 10; i++) await page.mouse.move(x + i * 4, y + i * 3);
-  await page.evaluate(`new Promise((done) => {
-    const canvas = document.querySelector('${selector}');
-    const seen = Number(canvas.dataset.frames);
-    const wait = () => (Number(canvas.dataset.frames) > seen ? done() : requestAnimationFrame(wait));
-    requestAnimationFrame(wait);
-  })`);
+  // caught up: it has drawn since the drag began, and three animation frames in a row drew nothing
+  await page.waitForFunction(
+    `(() => {
+      const now = Number(document.querySelector('${selector}').dataset.frames);
+      const still = now === window.__dragFrames ? (window.__dragStill ?? 0) + 1 : 0;
+      [window.__dragFrames, window.__dragStill] = [now, still];
+      return now > ${frames} && still >= 3;
+    })()`,
+    undefined,
+    { timeout: CAP_MS, polling: 'raf' },
+  );
   const elapsed = Date.now() - started;
   await page.mouse.up();
   return elapsed;
@@ -347,7 +354,7 @@ function row(runs: Figures[]): Record<string, string> {
     'click Pause → painted, ms': cell(all('click'), ms),
     'keypress → painted, ms': cell(all('key'), ms),
     'slider step → painted, ms': cell(all('slider'), ms),
-    'drag 10 moves → drawn, ms': cell(all('drag'), (v) => v.toFixed(0)),
+    'drag 10 moves → caught up, ms': cell(all('drag'), (v) => v.toFixed(0)),
   };
 }
 
