@@ -1,5 +1,4 @@
-// A build plugin for vite.config.ts: KaTeX's font metrics table in a denser form, decoded at load.
-import type { Plugin } from 'vite';
+// KaTeX's font metrics table in a denser form, decoded at load (applied by vite-katex-trim.ts).
 
 /** Font name → character code → [depth, height, italic correction, skew, width] in em. */
 type FontMetrics = Record<string, Record<string, number[]>>;
@@ -58,10 +57,10 @@ const HEAD = 'var fontMetricsData = {';
 
 /**
  * katex.mjs with `var fontMetricsData = {…};` (a JSON object literal, exactly once) replaced by
- * the decoder and the packed table; blank lines keep the rest of the file on its lines, so KaTeX's
- * source map still holds.
+ * the decoder and the packed table (of the `fonts` given, else all); blank lines keep the rest of
+ * the file on its lines, so KaTeX's source map still holds.
  */
-export function packKatexMetrics(code: string): string {
+export function packKatexMetrics(code: string, fonts?: readonly string[]): string {
   const at = code.indexOf(HEAD);
   if (at < 0 || code.indexOf(HEAD, at + 1) >= 0) {
     throw new Error('vite-katex-metrics: expected one `var fontMetricsData = {` in katex.mjs; KaTeX changed');
@@ -70,20 +69,13 @@ export function packKatexMetrics(code: string): string {
   const end = code.indexOf('\n};\n', start) + 2;
   const literal = code.slice(start, end);
   const metrics = JSON.parse(literal) as FontMetrics;
-  const packed = packFontMetrics(metrics);
+  const missing = fonts?.filter((font) => metrics[font] === undefined) ?? [];
+  if (missing.length > 0) {
+    throw new Error(`vite-katex-metrics: katex.mjs has no metrics for ${missing.join(', ')}; KaTeX changed`);
+  }
+  const kept = fonts ? Object.fromEntries(fonts.map((font) => [font, metrics[font]!])) : metrics;
+  const packed = packFontMetrics(kept);
   const replacement = `${UNPACK_JS.replace(/\n\s*/g, ' ')} var fontMetricsData = unpackFontMetrics(${JSON.stringify(packed)})`;
   const lines = literal.split('\n').length - 1;
   return code.slice(0, at) + replacement + '\n'.repeat(lines) + code.slice(end);
-}
-
-/** The plugin: {@link packKatexMetrics} on KaTeX's ES module, in the production build only. */
-export function katexMetricsPacked(): Plugin {
-  return {
-    name: 'qlab:katex-metrics-packed',
-    apply: 'build',
-    transform(code, id) {
-      if (!/node_modules\/katex\/dist\/katex\.mjs$/.test(id.split('?')[0]!)) return null;
-      return { code: packKatexMetrics(code), map: null };
-    },
-  };
 }

@@ -1,9 +1,10 @@
 // The build's edits of third-party code, one entry in vite.config.ts' plugin list: three.js without
-// the renderer features the scenes never use, KaTeX's font metrics in a denser form.
+// the renderer features the scenes never use, KaTeX without what our LaTeX never reaches and with its
+// font metrics in a denser form.
 import type { Plugin } from 'vite';
-import { katexMetricsPacked } from './vite-katex-metrics.ts';
+import { katexTrim } from './vite-katex-trim.ts';
 import { threeTrim } from './vite-three-trim.ts';
 
 export function trims(): Plugin[] {
-  return [threeTrim(), katexMetricsPacked()];
+  return [threeTrim(), katexTrim()];
 }

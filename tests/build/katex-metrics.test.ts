@@ -1,12 +1,11 @@
 // vite-katex-metrics.ts on the installed KaTeX: the packed table decodes to exactly the original
 // numbers, and the packed module lays out formulas in every font exactly as the original does.
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { packKatexMetrics } from '../../vite-katex-metrics';
+import { importFile, importTransformed, type TransformedModule } from './transformed-module';
 
 const katexPath = join(createRequire(import.meta.url).resolve('katex'), '../katex.mjs');
 const original = readFileSync(katexPath, 'utf8');
@@ -22,17 +21,20 @@ const CORPUS = [
 ];
 
 describe('vite-katex-metrics on the installed KaTeX', () => {
-  let dir: string;
+  let transformed: TransformedModule<{ default: Katex }>;
   let packed: Katex;
   let before: Katex;
 
   beforeAll(async () => {
-    dir = mkdtempSync(join(tmpdir(), 'qlab-katex-metrics-'));
-    writeFileSync(join(dir, 'katex.mjs'), packKatexMetrics(original));
-    packed = ((await import(pathToFileURL(join(dir, 'katex.mjs')).href)) as { default: Katex }).default;
-    before = ((await import(pathToFileURL(katexPath).href)) as { default: Katex }).default;
+    transformed = await importTransformed<{ default: Katex }>(
+      'katex-metrics',
+      { 'katex.mjs': packKatexMetrics(original) },
+      'katex.mjs',
+    );
+    packed = transformed.module.default;
+    before = (await importFile<{ default: Katex }>(katexPath)).default;
   });
-  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+  afterAll(() => transformed.remove());
 
   it('decodes to exactly the numbers of KaTeX’s own table', () => {
     const start = original.indexOf('var fontMetricsData = {') + 'var fontMetricsData = '.length;

@@ -1,12 +1,11 @@
 // vite-three-trim.ts on the installed three.js: every edit still applies, the trimmed build still
 // loads and compiles the shaders the scenes use, and the scenes use nothing the trim removes.
-import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { readFileSync, readdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
-import { pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { KEPT_SHADERS, trimThree } from '../../vite-three-trim';
+import { importFile, importTransformed, type TransformedModule } from './transformed-module';
 
 const buildDir = dirname(createRequire(import.meta.url).resolve('three'));
 const original = (file: string) => readFileSync(join(buildDir, file), 'utf8');
@@ -24,20 +23,23 @@ type Three = typeof import('three');
 const chunksOf = (three: Three) => three.ShaderChunk as unknown as Record<string, string>;
 
 describe('vite-three-trim on the installed three.js', () => {
+  let trimmed: TransformedModule<Three>;
   let dir: string;
   let three: Three;
   let untrimmed: Three;
 
   beforeAll(async () => {
     // The trimmed pair of build files, loaded as a module like the bundle would.
-    dir = mkdtempSync(join(tmpdir(), 'qlab-three-trim-'));
-    for (const file of ['three.core.js', 'three.module.js']) {
-      writeFileSync(join(dir, file), trimThree(original(file), file));
-    }
-    three = (await import(pathToFileURL(join(dir, 'three.module.js')).href)) as Three;
-    untrimmed = (await import(pathToFileURL(join(buildDir, 'three.module.js')).href)) as Three;
+    const files = ['three.core.js', 'three.module.js'];
+    trimmed = await importTransformed<Three>(
+      'three-trim',
+      Object.fromEntries(files.map((file) => [file, trimThree(original(file), file)])),
+      'three.module.js',
+    );
+    ({ dir, module: three } = trimmed);
+    untrimmed = await importFile<Three>(join(buildDir, 'three.module.js'));
   });
-  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+  afterAll(() => trimmed.remove());
 
   it('fails loudly when a snippet it edits is gone', () => {
     const module = original('three.module.js');

@@ -1,0 +1,256 @@
+// A build plugin for vite.config.ts: KaTeX without what Quaternion Lab's LaTeX can never reach. The
+// app typesets only LaTeX of its own making (src/render, src/algebra's printers, the chapter texts of
+// src/i18n, src/ui), never LaTeX a person types; so the commands, environments, fonts and SVG paths
+// below are a closed set. Everything else goes: its command is then an "undefined control sequence"
+// that names this file, as a missing environment, font or path does. tests/build/katex-trim.test.ts
+// renders the app's LaTeX with both builds (byte-identical) and fails when src/ starts using a
+// command this list lacks.
+import type { Plugin } from 'vite';
+import { packKatexMetrics } from './vite-katex-metrics.ts';
+
+/**
+ * The commands (functions and macros) that stay: those of our LaTeX and those KaTeX's definitions of
+ * them reach (`\ne` → `\not`, `\mathrlap`, `\html@mathml`, `\@char`; `\,` → `\tmspace`,
+ * `\TextOrMath`, `\kern`; `\operatorname` → `\@ifstar`, `\operatorname@`). A definition with several
+ * names (`\bigl` … `\Biggr`, `\cos` … `\tanh`) stays whole when one of them stays.
+ */
+export const KEPT_COMMANDS: readonly string[] = [
+  // structure
+  '\\begin',
+  '\\end',
+  '\\\\',
+  '\\left',
+  '\\right',
+  '\\bigl',
+  '\\relax',
+  '$',
+  // fractions, roots, scripts, accents
+  '\\frac',
+  '\\tfrac',
+  '\\sqrt',
+  '\\hat',
+  '\\overline',
+  // operators and relations (the trig atoms of src/algebra, LATEX_OPERATORS of src/render/latex.ts)
+  '\\cos',
+  '\\det',
+  '\\sum',
+  '\\ne',
+  '\\neq',
+  '\\not',
+  '\\mathrel',
+  '\\mathrlap',
+  '\\html@mathml',
+  '\\@char',
+  '\\char',
+  '\\operatorname',
+  '\\operatorname@',
+  '\\@ifstar',
+  '\\@ifnextchar',
+  // fonts, text, styles
+  '\\mathbf',
+  '\\text',
+  '\\textbf',
+  '\\displaystyle',
+  // spaces
+  '\\,',
+  '\\;',
+  '\\quad',
+  '\\qquad',
+  '\\tmspace',
+  '\\TextOrMath',
+  '\\kern',
+  // marks (the one trusted command, src/render/katex-settings.ts)
+  '\\htmlClass',
+];
+
+/** The environments of our LaTeX: derivations (`aligned`) and vectors, matrices (`pmatrix`). */
+export const KEPT_ENVIRONMENTS: readonly string[] = ['aligned', 'pmatrix'];
+
+/**
+ * The fonts our LaTeX sets: Main (regular; bold for `\mathbf`, `\textbf`), Math-Italic (letters),
+ * AMS (`\mathbb`), Size1–4 (big operators and growing delimiters).
+ */
+export const KEPT_FONTS: readonly string[] = [
+  'Main-Regular',
+  'Main-Bold',
+  'Math-Italic',
+  'AMS-Regular',
+  'Size1-Regular',
+  'Size2-Regular',
+  'Size3-Regular',
+  'Size4-Regular',
+];
+
+const TRIM_NOTE = '(KaTeX is trimmed to the LaTeX Quaternion Lab writes: vite-katex-trim.ts)';
+
+function countOf(code: string, find: string): number {
+  return code.split(find).length - 1;
+}
+
+/** One exact edit: `find` must occur `count` times, or KaTeX changed and the build fails. */
+function replaceExactly(code: string, find: string, replace: string, count = 1): string {
+  const found = countOf(code, find);
+  if (found !== count) {
+    throw new Error(
+      `vite-katex-trim: expected ${count}× \`${find.trim()}\` in katex.mjs, found ${found}; KaTeX changed`,
+    );
+  }
+  return code.split(find).join(replace);
+}
+
+/** A line without a trailing `// comment` (one with no quote in it). */
+const withoutComment = (line: string) => line.replace(/\s*\/\/[^"'`]*$/, '').trimEnd();
+
+/** A top-level statement of katex.mjs: its first and last line (inclusive). */
+interface Statement {
+  readonly first: number;
+  readonly last: number;
+  readonly text: string;
+}
+
+/**
+ * The top-level statements whose first line starts with `head` (`defineFunction({`): each ends at the
+ * last line ending in `;` before the next line that starts a statement at column 0.
+ */
+function statements(lines: readonly string[], head: string): Statement[] {
+  const found: Statement[] = [];
+  lines.forEach((line, first) => {
+    if (!line.startsWith(head)) return;
+    let next = first + 1;
+    while (next < lines.length && !/^[^\s})\]]/.test(lines[next]!)) next++;
+    let last = next - 1;
+    while (last > first && !withoutComment(lines[last]!).endsWith(';')) last--;
+    const text = lines.slice(first, last + 1).join('\n');
+    if (!withoutComment(lines[last]!).endsWith(');')) {
+      throw new Error(`vite-katex-trim: \`${line.trim()}\` does not end in \`);\`; KaTeX changed`);
+    }
+    found.push({ first, last, text });
+  });
+  return found;
+}
+
+/** Blank lines in place of a statement, so that KaTeX's source map still holds line by line. */
+function blank(lines: string[], { first, last }: Statement): void {
+  for (let i = first; i <= last; i++) lines[i] = '';
+}
+
+/** `names: [ … ]` of a definition (or `names: someArray`, looked up in the module), and `type`. */
+function definitionNames(text: string, code: string): { type: string; names: string[] } {
+  const type = /^\s*type: "([^"]+)"/m.exec(text)?.[1];
+  const list = /^\s*names: (\[[\s\S]*?\]|\w+),?$/m.exec(text)?.[1];
+  if (type === undefined || list === undefined) {
+    throw new Error(
+      `vite-katex-trim: a definition without \`type\` or \`names\` (${text.slice(0, 60)}); KaTeX changed`,
+    );
+  }
+  const literal = list.startsWith('[')
+    ? list
+    : new RegExp(`^var ${list} = (\\[[^\\]]*\\]);$`, 'm').exec(code)?.[1];
+  if (literal === undefined) throw new Error(`vite-katex-trim: no \`var ${list} = [ … ];\`; KaTeX changed`);
+  const names = new Function(`return ${literal};`)() as string[];
+  return { type, names };
+}
+
+/**
+ * `defineFunction({ … })` or `defineEnvironment({ … })` statements: one with a kept name stays; one
+ * without goes, unless another of its `type` stays (then it keeps its HTML and MathML builders, which
+ * may be the ones registered for that type, with `names: []`).
+ */
+function trimDefinitions(
+  code: string,
+  head: string,
+  kept: ReadonlySet<string>,
+  least: number,
+): { code: string; names: string[] } {
+  const lines = code.split('\n');
+  const defs = statements(lines, head).map((s) => ({ ...s, ...definitionNames(s.text, code) }));
+  if (defs.length < least) {
+    throw new Error(`vite-katex-trim: only ${defs.length} \`${head}\` statements; KaTeX changed`);
+  }
+  const keeps = (d: (typeof defs)[number]) => d.names.some((name) => kept.has(name));
+  const keptTypes = new Set(defs.filter(keeps).map((d) => d.type));
+  for (const def of defs) {
+    if (keeps(def)) continue;
+    if (!keptTypes.has(def.type)) {
+      blank(lines, def);
+      continue;
+    }
+    const emptied = def.text.replace(
+      /^(\s*names: )(\[[\s\S]*?\]|\w+)(,?)$/m,
+      (_, a: string, list: string, c: string) => `${a}[]${c}${'\n'.repeat(countOf(list, '\n'))}`,
+    );
+    lines.splice(def.first, def.last - def.first + 1, ...emptied.split('\n'));
+  }
+  return { code: lines.join('\n'), names: defs.flatMap((d) => d.names) };
+}
+
+/** Every `defineMacro("\\name", …);` at top level whose name is not kept, blanked. */
+function trimMacros(code: string, kept: ReadonlySet<string>): { code: string; names: string[] } {
+  const lines = code.split('\n');
+  const macros = statements(lines, 'defineMacro(');
+  if (macros.length < 300) throw new Error(`vite-katex-trim: only ${macros.length} macros; KaTeX changed`);
+  const names: string[] = [];
+  for (const macro of macros) {
+    const name = JSON.parse(/^defineMacro\(("(?:[^"\\]|\\.)*")/.exec(macro.text)?.[1] ?? '""') as string;
+    names.push(name);
+    if (!kept.has(name)) blank(lines, macro);
+  }
+  return { code: lines.join('\n'), names };
+}
+
+/**
+ * The SVG paths of stretchy arrows, braces, wide accents and `\vec` (`var path = { … };`): none of
+ * our LaTeX draws one (`\sqrt` and growing delimiters build their paths in code). A PathNode that
+ * asks for one after all throws.
+ */
+function trimPaths(code: string): string {
+  const head = '\nvar path = {\n';
+  if (countOf(code, head) !== 1)
+    throw new Error('vite-katex-trim: expected one `var path = {`; KaTeX changed');
+  const start = code.indexOf(head) + head.length - 2;
+  const end = code.indexOf('\n};\n', start) + 2;
+  const stub = `{}; function trimmedPath(name) { throw new Error("KaTeX: the SVG path " + name + " is trimmed ${TRIM_NOTE}"); }`;
+  const withStub =
+    code.slice(0, start) + stub + '\n'.repeat(countOf(code.slice(start, end), '\n')) + code.slice(end);
+  return replaceExactly(withStub, 'path[this.pathName]', 'trimmedPath(this.pathName)', 2);
+}
+
+/** The error messages of a command, environment or font that is not there say why. */
+function trimMessages(code: string): string {
+  const edits: [string, string, number][] = [
+    ['"Undefined control sequence: " + name)', `"Undefined control sequence: " + name + " ${TRIM_NOTE}")`, 1],
+    ['"Undefined control sequence: " + text,', `"Undefined control sequence: " + text + " ${TRIM_NOTE}",`, 1],
+    ['"No such environment: " + envName,', `"No such environment: " + envName + " ${TRIM_NOTE}",`, 1],
+    [
+      '"Font metrics not found for font: " + font + "."',
+      `"Font metrics not found for font: " + font + ". ${TRIM_NOTE}"`,
+      1,
+    ],
+  ];
+  return edits.reduce((text, [find, replace, count]) => replaceExactly(text, find, replace, count), code);
+}
+
+/** katex.mjs trimmed (and its font metrics packed, vite-katex-metrics.ts); lines stay where they were. */
+export function trimKatex(code: string): string {
+  const functions = trimDefinitions(code, 'defineFunction({', new Set(KEPT_COMMANDS), 60);
+  const environments = trimDefinitions(functions.code, 'defineEnvironment({', new Set(KEPT_ENVIRONMENTS), 10);
+  const macros = trimMacros(environments.code, new Set(KEPT_COMMANDS));
+  const defined = new Set([...functions.names, ...environments.names, ...macros.names]);
+  const unknown = [...KEPT_COMMANDS, ...KEPT_ENVIRONMENTS].filter((name) => !defined.has(name));
+  if (unknown.length > 0) {
+    throw new Error(`vite-katex-trim: KaTeX defines no ${unknown.join(', ')} any more; KaTeX changed`);
+  }
+  return packKatexMetrics(trimMessages(trimPaths(macros.code)), KEPT_FONTS);
+}
+
+/** The plugin: {@link trimKatex} on KaTeX's ES module, in the production build only. */
+export function katexTrim(): Plugin {
+  return {
+    name: 'qlab:katex-trim',
+    apply: 'build',
+    transform(code, id) {
+      if (!/node_modules\/katex\/dist\/katex\.mjs$/.test(id.split('?')[0]!)) return null;
+      return { code: trimKatex(code), map: null };
+    },
+  };
+}
