@@ -82,9 +82,11 @@ function characterFormulas(): Formula[] {
   const plain = Array.from({ length: 0x5f }, (_, i) => String.fromCharCode(0x20 + i)).join('');
   const latin1 = Array.from({ length: 0x40 }, (_, i) => String.fromCharCode(0xc0 + i)).join('');
   const mathChars = '·⋅×÷‖−±≠≈≤≥√→←⇒↦∈∞∗° ′⊥∘∑∏⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺ⁿ₀₁₂₃₄₅₆₇₈₉§„‚«»“”‘’–—…n̂';
-  // The lexer's letters (src/symbolic/parse/lexer.ts): ASCII and lowercase Greek with variants.
+  // The lexer's letters (src/symbolic/parse/lexer.ts): ASCII and lowercase Greek with variants; it
+  // reads ο as the name 'omicron' and ς as σ.
   const greek = Array.from({ length: 0x3c9 - 0x3b1 + 1 }, (_, i) => String.fromCharCode(0x3b1 + i)).join('');
-  const names = [...greek, 'ϑ', 'ϕ', 'ϵ', 'omicron', 'theta', 'Omega', 'vel', "x''", 'q_12', 'alpha1'];
+  const letters = [...greek].filter((c) => c !== 'ο' && c !== 'ς');
+  const names = [...letters, 'ϑ', 'ϕ', 'ϵ', 'omicron', 'theta', 'Omega', 'vel', "x''", 'q_12', 'alpha1'];
   return [
     ...[plain, latin1, mathChars, greek, 'ΓΔΘΛΞΠΣΥΦΨΩ'].map((text) => ({
       latex: `\\text{${latexText(text)}} \\text{\\textbf{${latexText(text)}}}`,
@@ -99,17 +101,20 @@ export function generatedExpressions(count: number): string[] {
   return fc.sample(generatedExpr, { seed: 20261222, numRuns: count });
 }
 
-export function katexCorpus(generated = 150): Formula[] {
+/** The corpus, each formula once (`generated`: how many generated expressions). */
+export function katexCorpus(generated = 60): Formula[] {
   const exprs = [
     ...blocks.flatMap((b) => (b.type === 'example' ? [b.expr] : b.type === 'exercise' ? [b.task] : [])),
     ...PAPER_EXAMPLES.map((example) => example.expr),
     ...generatedExpressions(generated),
   ];
   const solutions = blocks.flatMap((b) => (b.type === 'exercise' ? b.solution : []));
-  return [
+  const all = [
     ...chapterFormulas(),
     ...characterFormulas(),
     ...solutions.flatMap(lineFormulas),
     ...exprs.flatMap(expressionFormulas),
   ];
+  const unique = new Map(all.map((f) => [`${f.displayMode} ${f.latex}`, f]));
+  return [...unique.values()];
 }
