@@ -11,8 +11,8 @@ import { packKatexMetrics } from './vite-katex-metrics.ts';
 /**
  * The commands (functions and macros) that stay: those of our LaTeX and those KaTeX's definitions of
  * them reach (`\ne` → `\not`, `\mathrlap`, `\html@mathml`, `\@char`; `\,` → `\tmspace`,
- * `\TextOrMath`, `\kern`; `\operatorname` → `\@ifstar`, `\operatorname@`). A definition with several
- * names (`\bigl` … `\Biggr`, `\cos` … `\tanh`) stays whole when one of them stays.
+ * `\TextOrMath`, `\kern`, `\mskip`; `\quad` → `\hskip`; `\operatorname` → `\@ifstar`,
+ * `\operatorname@`).
  */
 export const KEPT_COMMANDS: readonly string[] = [
   // structure
@@ -22,18 +22,33 @@ export const KEPT_COMMANDS: readonly string[] = [
   '\\left',
   '\\right',
   '\\bigl',
+  '\\bigr',
+  '\\Bigl',
+  '\\Bigr',
   '\\relax',
   '$',
-  // fractions, roots, scripts, accents
+  // fractions, roots, accents
   '\\frac',
   '\\tfrac',
   '\\sqrt',
   '\\hat',
   '\\overline',
-  // operators and relations (the trig atoms of src/algebra, LATEX_OPERATORS of src/render/latex.ts)
+  // operators: the trig atoms of src/algebra (TrigFunction), LATEX_OPERATORS of src/render/latex.ts
   '\\cos',
+  '\\sin',
+  '\\tan',
+  '\\arccos',
+  '\\exp',
+  '\\ln',
+  '\\log',
   '\\det',
   '\\sum',
+  '\\prod',
+  '\\operatorname',
+  '\\operatorname@',
+  '\\@ifstar',
+  '\\@ifnextchar',
+  // relations
   '\\ne',
   '\\neq',
   '\\not',
@@ -42,14 +57,13 @@ export const KEPT_COMMANDS: readonly string[] = [
   '\\html@mathml',
   '\\@char',
   '\\char',
-  '\\operatorname',
-  '\\operatorname@',
-  '\\@ifstar',
-  '\\@ifnextchar',
   // fonts, text, styles
+  '\\mathrm',
   '\\mathbf',
+  '\\mathbb',
   '\\text',
   '\\textbf',
+  '\\textmd',
   '\\displaystyle',
   // spaces
   '\\,',
@@ -59,6 +73,8 @@ export const KEPT_COMMANDS: readonly string[] = [
   '\\tmspace',
   '\\TextOrMath',
   '\\kern',
+  '\\mskip',
+  '\\hskip',
   // marks (the one trusted command, src/render/katex-settings.ts)
   '\\htmlClass',
 ];
@@ -79,6 +95,84 @@ export const KEPT_FONTS: readonly string[] = [
   'Size2-Regular',
   'Size3-Regular',
   'Size4-Regular',
+];
+
+/** The Greek letters of src/algebra/print/latex.ts (GREEK_NAMES: spelled or typed, θ and theta). */
+const GREEK = [
+  'alpha',
+  'beta',
+  'gamma',
+  'delta',
+  'epsilon',
+  'varepsilon',
+  'zeta',
+  'eta',
+  'theta',
+  'vartheta',
+  'iota',
+  'kappa',
+  'lambda',
+  'mu',
+  'nu',
+  'xi',
+  'pi',
+  'rho',
+  'sigma',
+  'tau',
+  'upsilon',
+  'phi',
+  'varphi',
+  'chi',
+  'psi',
+  'omega',
+  'Gamma',
+  'Delta',
+  'Theta',
+  'Lambda',
+  'Xi',
+  'Pi',
+  'Sigma',
+  'Upsilon',
+  'Phi',
+  'Psi',
+  'Omega',
+].map((name) => `\\${name}`);
+
+/**
+ * The math-mode symbol commands that stay: Greek letters, the operators and relations of
+ * src/render (latex.ts, latex-text.ts' MATH table) and the chapter texts, the norm bars, and what
+ * KaTeX reaches from them (`\ne` → `\@not`, `\nobreak`; `'` → `\prime`). Raw characters up to
+ * U+00FF stay too; text mode stays whole (accents, quotes and dashes for German prose).
+ */
+export const KEPT_MATH_SYMBOLS: readonly string[] = [
+  ...GREEK,
+  '\\cdot',
+  '\\times',
+  '\\div',
+  '\\pm',
+  '\\circ',
+  '\\perp',
+  '\\infty',
+  '\\surd',
+  '\\prime',
+  '\\approx',
+  '\\le',
+  '\\leq',
+  '\\geq',
+  '\\in',
+  '\\@not',
+  '\\nobreak',
+  '\\to',
+  '\\gets',
+  '\\Rightarrow',
+  '\\mapsto',
+  '\\Vert',
+  '\\|',
+  '\\lVert',
+  '\\rVert',
+  '\\hat',
+  '\\sum',
+  '\\prod',
 ];
 
 const TRIM_NOTE = '(KaTeX is trimmed to the LaTeX Quaternion Lab writes: vite-katex-trim.ts)';
@@ -152,9 +246,10 @@ function definitionNames(text: string, code: string): { type: string; names: str
 }
 
 /**
- * `defineFunction({ … })` or `defineEnvironment({ … })` statements: one with a kept name stays; one
- * without goes, unless another of its `type` stays (then it keeps its HTML and MathML builders, which
- * may be the ones registered for that type, with `names: []`).
+ * `defineFunction({ … })` or `defineEnvironment({ … })` statements: one with kept names stays with
+ * those names only (`\\cos` of the `\\arcsin` … `\\tanh` list); one without goes, unless another of its
+ * `type` stays (then it keeps its HTML and MathML builders, which may be the ones registered for that
+ * type, with `names: []`).
  */
 function trimDefinitions(
   code: string,
@@ -167,19 +262,21 @@ function trimDefinitions(
   if (defs.length < least) {
     throw new Error(`vite-katex-trim: only ${defs.length} \`${head}\` statements; KaTeX changed`);
   }
-  const keeps = (d: (typeof defs)[number]) => d.names.some((name) => kept.has(name));
-  const keptTypes = new Set(defs.filter(keeps).map((d) => d.type));
+  const keptNames = (d: (typeof defs)[number]) => d.names.filter((name) => kept.has(name));
+  const keptTypes = new Set(defs.filter((d) => keptNames(d).length > 0).map((d) => d.type));
   for (const def of defs) {
-    if (keeps(def)) continue;
+    const names = keptNames(def);
+    if (names.length === def.names.length) continue;
     if (!keptTypes.has(def.type)) {
       blank(lines, def);
       continue;
     }
-    const emptied = def.text.replace(
+    const narrowed = def.text.replace(
       /^(\s*names: )(\[[\s\S]*?\]|\w+)(,?)$/m,
-      (_, a: string, list: string, c: string) => `${a}[]${c}${'\n'.repeat(countOf(list, '\n'))}`,
+      (_, head: string, list: string, comma: string) =>
+        `${head}${JSON.stringify(names)}${comma}${'\n'.repeat(countOf(list, '\n'))}`,
     );
-    lines.splice(def.first, def.last - def.first + 1, ...emptied.split('\n'));
+    lines.splice(def.first, def.last - def.first + 1, ...narrowed.split('\n'));
   }
   return { code: lines.join('\n'), names: defs.flatMap((d) => d.names) };
 }
@@ -196,6 +293,66 @@ function trimMacros(code: string, kept: ReadonlySet<string>): { code: string; na
     if (!kept.has(name)) blank(lines, macro);
   }
   return { code: lines.join('\n'), names };
+}
+
+/** `defineSymbol(mode, font, group, "replace", "name"[, true]);` with its parts, or null. */
+const SYMBOL =
+  /^defineSymbol\((math|text), (main|ams), (\w+), ("(?:[^"\\]|\\.)*"|null), ("(?:[^"\\]|\\.)*"|'(?:[^'\\]|\\.)*')(, true)?\);(?: \/\/.*)?$/;
+
+/**
+ * The math-mode `defineSymbol(…)` lines of KaTeX's symbol table whose command is not kept (a raw
+ * character up to U+00FF always is), blanked; text-mode lines and the loops that define letters and
+ * digits stay.
+ */
+function trimSymbols(code: string, kept: ReadonlySet<string>): string {
+  const mathNames = new Set<string>();
+  const lines = code.split('\n').map((line) => {
+    const symbol = SYMBOL.exec(line);
+    if (!symbol || symbol[1] === 'text') return line;
+    const [name, replace] = [symbol[5], symbol[4]].map((literal) => new Function(`return ${literal};`)()) as [
+      string,
+      string | null,
+    ];
+    mathNames.add(name);
+    // the characters typed as they are: the name, or the replacement that the line also accepts
+    const typed = symbol[6] && replace !== null ? [name, replace] : [name];
+    const raw = typed.some((t) => !t.startsWith('\\') && [...t].every((c) => c.codePointAt(0)! <= 0xff));
+    return raw || kept.has(name) ? line : '';
+  });
+  if (mathNames.size < 400) {
+    throw new Error(`vite-katex-trim: only ${mathNames.size} math \`defineSymbol(…)\` lines; KaTeX changed`);
+  }
+  const missing = [...kept].filter((name) => !mathNames.has(name));
+  if (missing.length > 0) {
+    throw new Error(
+      `vite-katex-trim: KaTeX has no math symbol ${missing.join(', ')} any more; KaTeX changed`,
+    );
+  }
+  return lines.join('\n');
+}
+
+/**
+ * KaTeX's table of accented letters (`"ä": "a\u0308"`, decomposed into accent and base) down to
+ * Latin-1, the accented letters of German and of the text latexText lets through (src/render).
+ */
+function trimAccentedLetters(code: string): string {
+  const head = '\nvar unicodeSymbols = {\n';
+  if (countOf(code, head) !== 1) {
+    throw new Error('vite-katex-trim: expected one `var unicodeSymbols = {`; KaTeX changed');
+  }
+  const start = code.indexOf(head) + head.length;
+  const end = code.indexOf('\n};\n', start);
+  const entries = code.slice(start, end).split('\n');
+  const trimmed = entries.map((line) => {
+    const key = /^ {2}"(.)": "[^"]+",?$/u.exec(line)?.[1];
+    if (key === undefined)
+      throw new Error(`vite-katex-trim: unexpected unicodeSymbols line \`${line}\`; KaTeX changed`);
+    return key.codePointAt(0)! <= 0xff ? line : '';
+  });
+  if (trimmed.filter((line) => line !== '').length < 50) {
+    throw new Error('vite-katex-trim: fewer than 50 Latin-1 letters in unicodeSymbols; KaTeX changed');
+  }
+  return code.slice(0, start) + trimmed.join('\n') + code.slice(end);
 }
 
 /**
@@ -240,7 +397,8 @@ export function trimKatex(code: string): string {
   if (unknown.length > 0) {
     throw new Error(`vite-katex-trim: KaTeX defines no ${unknown.join(', ')} any more; KaTeX changed`);
   }
-  return packKatexMetrics(trimMessages(trimPaths(macros.code)), KEPT_FONTS);
+  const symbols = trimAccentedLetters(trimSymbols(macros.code, new Set(KEPT_MATH_SYMBOLS)));
+  return packKatexMetrics(trimMessages(trimPaths(symbols)), KEPT_FONTS);
 }
 
 /** The plugin: {@link trimKatex} on KaTeX's ES module, in the production build only. */

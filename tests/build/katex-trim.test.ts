@@ -146,9 +146,17 @@ describe('vite-katex-trim on the installed KaTeX', () => {
       /Undefined control sequence: \\xrightarrow.*vite-katex-trim/,
     );
     expect(fails(String.raw`\begin{CD} A @>>> B \end{CD}`)).toThrow(/No such environment: CD/);
-    expect(fails(String.raw`\mathcal{A}`)).toThrow(/Font metrics not found for font: Caligraphic-Regular/);
-    expect(fails(String.raw`\widehat{abc}`)).toThrow(/the SVG path widehat\d is trimmed/);
-    for (const latex of [String.raw`\xrightarrow{f}`, String.raw`\mathcal{A}`, String.raw`\widehat{abc}`]) {
+    expect(fails(String.raw`\mathcal{A}`)).toThrow(/Undefined control sequence: \\mathcal/);
+    expect(fails(String.raw`\widehat{abc}`)).toThrow(/Undefined control sequence: \\widehat/);
+    expect(fails(String.raw`\aleph`)).toThrow(/Undefined control sequence: \\aleph/);
+    expect(fails(String.raw`\bigcup_i A`)).toThrow(/Undefined control sequence: \\bigcup/);
+    for (const latex of [
+      String.raw`\xrightarrow{f}`,
+      String.raw`\mathcal{A}`,
+      String.raw`\widehat{abc}`,
+      String.raw`\aleph`,
+      String.raw`\bigcup_i A`,
+    ]) {
       expect(fails(latex)).toThrow(note);
       expect(() => untrimmed.renderToString(latex, katexOptions(true))).not.toThrow();
     }
@@ -163,8 +171,13 @@ describe('vite-katex-trim on the installed KaTeX', () => {
       expect(original).toContain(gone);
       expect(code).not.toContain(gone);
     }
+    // no kept command draws a stretchy SVG path; should one ever, it says the path is trimmed
     expect(code).not.toContain('widehat1:');
+    expect(code.match(/trimmedPath\(this\.pathName\)/g)).toHaveLength(2);
+    expect(code).not.toContain('path[this.pathName]');
     expect(code).toContain('Size4-Regular|');
+    // no kept command sets a dropped font; should one ever, the message says why it has no metrics
+    expect(code).toMatch(/"Font metrics not found for font: " \+ font \+ "\. \(KaTeX is trimmed/);
     expect(code).not.toContain('Fraktur-Regular|');
   });
 
@@ -181,6 +194,10 @@ describe('vite-katex-trim on the installed KaTeX', () => {
     expect(() => trimKatex(message)).toThrow(/`"No such environment: " \+ envName,`.*KaTeX changed/);
     const macros = original.replace(/^defineMacro\(/gm, 'defineMacro2(');
     expect(() => trimKatex(macros)).toThrow(/only 0 macros; KaTeX changed/);
+    const symbol = original.replace(String.raw`"\u22c5", "\\cdot"`, String.raw`"\u22c5", "\\centerdot"`);
+    expect(() => trimKatex(symbol)).toThrow(/no math symbol \\cdot any more; KaTeX changed/);
+    const accents = original.replace('var unicodeSymbols = {\n', 'var unicodeSymbols = {\n  ä: "a",\n');
+    expect(() => trimKatex(accents)).toThrow(/unexpected unicodeSymbols line ` {2}ä: "a",`; KaTeX changed/);
     expect(KEPT_COMMANDS).toContain('\\htmlClass');
   });
 });
