@@ -372,6 +372,30 @@ function trimPaths(code: string): string {
   return replaceExactly(withStub, 'path[this.pathName]', 'trimmedPath(this.pathName)', 2);
 }
 
+/** A help-text property of KaTeX's settings schema, on one line of its own. */
+const SETTINGS_HELP =
+  /^ {4}(?:description|cli|cliDescription|cliDefault|cliProcessor): (?:"(?:[^"\\]|\\.)*"(?: \+ "(?:[^"\\]|\\.)*")*|false|\[\]|parseFloat|parseInt|[^\n{]*=>[^\n{]*),?$/;
+
+/**
+ * SETTINGS_SCHEMA without the help texts and flags of KaTeX's command-line tool (`description`,
+ * `cli…`): the settings read only `type`, `default` and `processor`.
+ */
+function trimSettingsHelp(code: string): string {
+  const head = '\nvar SETTINGS_SCHEMA = {\n';
+  if (countOf(code, head) !== 1) {
+    throw new Error('vite-katex-trim: expected one `var SETTINGS_SCHEMA = {`; KaTeX changed');
+  }
+  const start = code.indexOf(head) + head.length;
+  const end = code.indexOf('\n};\n', start);
+  const lines = code.slice(start, end).split('\n');
+  const trimmed = lines.map((line) => (SETTINGS_HELP.test(line) ? '' : line));
+  const dropped = trimmed.filter((line, i) => line !== lines[i]).length;
+  if (dropped < 30) {
+    throw new Error(`vite-katex-trim: only ${dropped} help texts in SETTINGS_SCHEMA; KaTeX changed`);
+  }
+  return code.slice(0, start) + trimmed.join('\n') + code.slice(end);
+}
+
 /** The error messages of a command, environment or font that is not there say why. */
 function trimMessages(code: string): string {
   const edits: [string, string, number][] = [
@@ -398,7 +422,7 @@ export function trimKatex(code: string): string {
     throw new Error(`vite-katex-trim: KaTeX defines no ${unknown.join(', ')} any more; KaTeX changed`);
   }
   const symbols = trimAccentedLetters(trimSymbols(macros.code, new Set(KEPT_MATH_SYMBOLS)));
-  return packKatexMetrics(trimMessages(trimPaths(symbols)), KEPT_FONTS);
+  return packKatexMetrics(trimMessages(trimSettingsHelp(trimPaths(symbols))), KEPT_FONTS);
 }
 
 /** The plugin: {@link trimKatex} on KaTeX's ES module, in the production build only. */

@@ -181,6 +181,16 @@ describe('vite-katex-trim on the installed KaTeX', () => {
     expect(code).not.toContain('Fraktur-Regular|');
   });
 
+  it('keeps the settings’ types, defaults and processors, not the help of KaTeX’s command line', () => {
+    const schema = (
+      transformed.module as unknown as { SETTINGS_SCHEMA: Record<string, Record<string, unknown>> }
+    ).SETTINGS_SCHEMA;
+    expect(schema.maxExpand).toMatchObject({ type: 'number', default: 1000 });
+    expect(schema.maxExpand).not.toHaveProperty('description');
+    expect(schema.displayMode).toEqual({ type: 'boolean' });
+    expect(typeof schema.maxSize!.processor).toBe('function');
+  });
+
   it('fails loudly when KaTeX’s source changed', () => {
     const sqrt = original.replace('names: ["\\\\sqrt"]', 'names: ["\\\\root"]');
     expect(sqrt).not.toBe(original);
@@ -198,6 +208,8 @@ describe('vite-katex-trim on the installed KaTeX', () => {
     expect(() => trimKatex(symbol)).toThrow(/no math symbol \\cdot any more; KaTeX changed/);
     const accents = original.replace('var unicodeSymbols = {\n', 'var unicodeSymbols = {\n  ä: "a",\n');
     expect(() => trimKatex(accents)).toThrow(/unexpected unicodeSymbols line ` {2}ä: "a",`; KaTeX changed/);
+    const help = original.replace(/^ {4}description: /gm, '    summary: ');
+    expect(() => trimKatex(help)).toThrow(/only \d+ help texts in SETTINGS_SCHEMA; KaTeX changed/);
     expect(KEPT_COMMANDS).toContain('\\htmlClass');
   });
 });
