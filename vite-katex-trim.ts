@@ -247,7 +247,7 @@ function definitionNames(text: string, code: string): { type: string; names: str
 
 /**
  * `defineFunction({ … })` or `defineEnvironment({ … })` statements: one with kept names stays with
- * those names only (`\\cos` of the `\\arcsin` … `\\tanh` list); one without goes, unless another of its
+ * those names only (`\cos` of the `\arcsin` … `\tanh` list); one without goes, unless another of its
  * `type` stays (then it keeps its HTML and MathML builders, which may be the ones registered for that
  * type, with `names: []`).
  */
