@@ -139,3 +139,38 @@ const forced = events.filter(
   (e) => (e.name === 'Layout' || e.name === 'UpdateLayoutTree') && e.args?.data?.stackTrace && inKey(e.ts),
 );
 console.log(`\nforced by script (style/layout with a stack): ${(forced.length / KEYS).toFixed(1)} per key`);
+// TIMELINE=N: key N's main-thread tasks in order (start after the key's mark, wall and CPU), each
+// with its costliest children: which task of the keystroke (input, answer, frame, idle) costs what.
+if (process.env.TIMELINE) {
+  const n = Number(process.env.TIMELINE);
+  const [from, to] = [starts[n] ?? 0, ends[n] ?? 0];
+  const main = events
+    .filter((e) => e.ph === 'X' && e.dur !== undefined && e.ts >= from && e.ts <= to)
+    .filter((e) => /CrRendererMain/.test(threadName.get(`${e.pid}:${e.tid}`) ?? ''))
+    .sort((a, b) => a.ts - b.ts || b.dur! - a.dur!);
+  console.log(`\nkey ${n}: ${((to - from) / 1000).toFixed(1)} ms`);
+  let end = -1;
+  for (const task of main) {
+    if (task.ts < end) continue;
+    end = task.ts + task.dur!;
+    if ((task.tdur ?? 0) < 100) continue;
+    const inside = main.filter((e) => e !== task && e.ts >= task.ts && e.ts + e.dur! <= end);
+    const byName = new Map<string, number>();
+    for (const e of inside) byName.set(e.name, Math.max(byName.get(e.name) ?? 0, 0) + (e.tdur ?? 0));
+    const top = [...byName.entries()]
+      .filter(([name]) => !/RunTask|ThreadController|mojo/.test(name))
+      .sort((a, b) => b[1] - a[1])
+      .slice(0, 6)
+      .map(([name, us]) => `${name} ${(us / 1000).toFixed(1)}`)
+      .join(', ');
+    const fn = inside.find((e) => e.name === 'FunctionCall')?.args?.data?.functionName ?? '';
+    console.log(
+      `  +${((task.ts - from) / 1000).toFixed(1).padStart(5)} ${(task.tdur! / 1000).toFixed(1).padStart(5)} ms ${fn} | ${top}`,
+    );
+    if (process.env.DETAIL)
+      for (const e of inside.filter((e) => (e.tdur ?? 0) > 50))
+        console.log(
+          `      ${((e.tdur ?? 0) / 1000).toFixed(2)} ${e.name} ${JSON.stringify(e.args ?? {}).slice(0, 160)}`,
+        );
+  }
+}

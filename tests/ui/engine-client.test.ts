@@ -42,4 +42,14 @@ describe('the engine client', () => {
     await answerTo(createEngineClient(OPTIONS), '1 + i');
     expect(answered).toEqual([]);
   });
+
+  it('calculates on this thread at once, and drops the answer to a request still out', async () => {
+    const client = createEngineClient(OPTIONS);
+    const answered: string[] = [];
+    client.request('1 + i', () => answered.push('1 + i'));
+    expect(client.calculateHere('2 + j')).toEqual(calculate('2 + j'));
+    await answerTo(createEngineClient(OPTIONS), '1 + i');
+    expect(answered).toEqual([]);
+    client.dispose();
+  });
 });

@@ -33,7 +33,7 @@ class FakeWorker {
   /** Answers the last request posted to it, as the engine would: with its own result. */
   reply(): void {
     const last = this.posted.at(-1)!;
-    this.onmessage?.({ data: { id: last.id, result: `worker:${last.request}` } });
+    this.onmessage?.({ data: { id: last.id, result: `worker:${last.request}`, ms: 1 } });
   }
   /** The script failed to load (or threw). */
   fail(): void {
@@ -109,7 +109,7 @@ describe('the latest-wins client, newest request wins', () => {
     worker().ready();
     expect(postedTo()).toEqual(['a']);
     worker().reply();
-    expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a' }]]);
+    expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a', ms: 1 }]]);
   });
 
   it('keeps only the newest waiting request and drops the answer a newer one made stale', () => {
@@ -123,7 +123,7 @@ describe('the latest-wins client, newest request wins', () => {
     expect(log.answers).toEqual([]);
     expect(postedTo()).toEqual(['a', 'c']);
     worker().reply();
-    expect(log.answers).toEqual([['c', { kind: 'done', result: 'worker:c' }]]);
+    expect(log.answers).toEqual([['c', { kind: 'done', result: 'worker:c', ms: 1 }]]);
     expect(workers).toHaveLength(1);
   });
 
@@ -133,7 +133,7 @@ describe('the latest-wins client, newest request wins', () => {
     worker().onmessage?.({ data: { id: 999, result: 'from elsewhere' } });
     expect(log.answers).toEqual([]);
     worker().reply();
-    expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a' }]]);
+    expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a', ms: 1 }]]);
   });
 
   it('restarts the worker for a newer request when the running one is stale', () => {
@@ -151,7 +151,7 @@ describe('the latest-wins client, newest request wins', () => {
     expect(postedTo()).toEqual(['c']);
     worker().ready();
     worker().reply();
-    expect(log.answers).toEqual([['c', { kind: 'done', result: 'worker:c' }]]);
+    expect(log.answers).toEqual([['c', { kind: 'done', result: 'worker:c', ms: 1 }]]);
   });
 
   it('never restarts without staleAfterMs: a newer request waits', () => {
@@ -162,7 +162,7 @@ describe('the latest-wins client, newest request wins', () => {
     expect(workers).toHaveLength(1);
     worker().reply();
     worker().reply();
-    expect(log.answers).toEqual([['b', { kind: 'done', result: 'worker:b' }]]);
+    expect(log.answers).toEqual([['b', { kind: 'done', result: 'worker:b', ms: 1 }]]);
   });
 });
 
@@ -180,7 +180,7 @@ describe('the latest-wins client, time budget', () => {
     ask('next');
     worker().ready();
     worker().reply();
-    expect(log.answers.at(-1)).toEqual(['next', { kind: 'done', result: 'worker:next' }]);
+    expect(log.answers.at(-1)).toEqual(['next', { kind: 'done', result: 'worker:next', ms: 1 }]);
   });
 
   it('counts the budget from the worker ready message, not while its script loads', () => {
@@ -191,7 +191,7 @@ describe('the latest-wins client, time budget', () => {
     worker().ready();
     vi.advanceTimersByTime(BUDGET - 1);
     worker().reply();
-    expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a' }]]);
+    expect(log.answers).toEqual([['a', { kind: 'done', result: 'worker:a', ms: 1 }]]);
   });
 
   it('answers the newer request, not too-long, when the stale one runs out of time', () => {
@@ -203,7 +203,7 @@ describe('the latest-wins client, time budget', () => {
     expect(postedTo()).toEqual(['b']);
     worker().ready();
     worker().reply();
-    expect(log.answers).toEqual([['b', { kind: 'done', result: 'worker:b' }]]);
+    expect(log.answers).toEqual([['b', { kind: 'done', result: 'worker:b', ms: 1 }]]);
   });
 });
 
@@ -212,7 +212,7 @@ describe('the latest-wins client, on the page thread', () => {
     vi.stubGlobal('Worker', undefined);
     const { log, ask } = setUp();
     ask('a');
-    expect(log.answers).toEqual([['a', { kind: 'done', result: 'thread:a' }]]);
+    expect(log.answers).toEqual([['a', { kind: 'done', result: 'thread:a', ms: expect.any(Number) }]]);
     expect(workers).toHaveLength(0);
   });
 
@@ -225,8 +225,8 @@ describe('the latest-wins client, on the page thread', () => {
     ask('a');
     ask('b');
     expect(log.answers.map(([, answer]) => answer)).toEqual([
-      { kind: 'done', result: 'thread:a' },
-      { kind: 'done', result: 'thread:b' },
+      { kind: 'done', result: 'thread:a', ms: expect.any(Number) },
+      { kind: 'done', result: 'thread:b', ms: expect.any(Number) },
     ]);
   });
 
@@ -234,10 +234,10 @@ describe('the latest-wins client, on the page thread', () => {
     const { log, ask } = setUp();
     ask('a');
     worker().fail();
-    expect(log.answers).toEqual([['a', { kind: 'done', result: 'thread:a' }]]);
+    expect(log.answers).toEqual([['a', { kind: 'done', result: 'thread:a', ms: expect.any(Number) }]]);
     expect(workers[0]!.terminated).toBe(true);
     ask('b');
-    expect(log.answers.at(-1)).toEqual(['b', { kind: 'done', result: 'thread:b' }]);
+    expect(log.answers.at(-1)).toEqual(['b', { kind: 'done', result: 'thread:b', ms: expect.any(Number) }]);
     expect(workers).toHaveLength(1);
   });
 
@@ -246,7 +246,7 @@ describe('the latest-wins client, on the page thread', () => {
     ask('a');
     ask('b');
     worker().fail();
-    expect(log.answers).toEqual([['b', { kind: 'done', result: 'thread:b' }]]);
+    expect(log.answers).toEqual([['b', { kind: 'done', result: 'thread:b', ms: expect.any(Number) }]]);
   });
 });
 
@@ -327,8 +327,8 @@ describe('the worker side, serveLatestWins', () => {
     );
     expect(posted).toEqual([{ ready: true }]);
     scope.onmessage!({ data: { id: 4, request: 'abc' } });
-    expect(posted.at(-1)).toEqual({ id: 4, result: 'ABC' });
+    expect(posted.at(-1)).toEqual({ id: 4, result: 'ABC', ms: expect.any(Number) });
     scope.onmessage!({ data: { id: 5, request: 'later' } });
-    await vi.waitFor(() => expect(posted.at(-1)).toEqual({ id: 5, result: 'async' }));
+    await vi.waitFor(() => expect(posted.at(-1)).toEqual({ id: 5, result: 'async', ms: expect.any(Number) }));
   });
 });

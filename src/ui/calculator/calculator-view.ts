@@ -6,7 +6,7 @@ import { calc } from '../../i18n/calc-strings';
 import { ui } from '../../i18n/ui-strings';
 import type { MessageApi } from '../../embed/message-api';
 import { speed } from '../../i18n/speed-strings';
-import { calculate, type Calculation } from '../../symbolic';
+import type { Calculation } from '../../symbolic';
 import { h } from '../dom';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import { readEmbedOrigins, readState, stateChanges, type AppState } from '../url-state';
@@ -134,22 +134,29 @@ function createBehaviour(
   const engine = createEngineClient({ budgetMs: ENGINE_BUDGET_MS, staleAfterMs: 50 });
   let busy = 0;
   /**
-   * `now`: on this thread, answered before returning: the first derivation is then on screen with
-   * the page (no wait for the worker to start), and a hosting deck hears one state per command.
+   * `first`: the page's first derivation, on this thread, answered before returning: it is then on
+   * screen with the page (no wait for the worker to start), and a hosting deck hears one state per
+   * command. A keystroke is answered here too when its expression is of a kind that was cheap
+   * (thread-cost.ts): the worker's round trip would cost more than the calculation.
    */
-  function update(now = false): void {
+  function update(first = false): void {
     const text = input.textarea.value;
     // An embed is someone else's page: it neither shows nor overwrites what the student typed last
     // (a framing site could otherwise read it through the message API).
     const remember = !context.embedded;
+    // Written with the key, not after the frame: a reload right after the key reads the text from
+    // the URL.
     const save = () => {
       context.setParams(stateChanges({ expr: text }));
       if (remember) safeStorageSet(EXPR_KEY, text);
     };
-    if (now && !(remember && safeStorageGet(PENDING_KEY) === text)) {
+    const frozeBefore = remember && safeStorageGet(PENDING_KEY) === text;
+    if ((first || engine.cheap(text)) && !frozeBefore) {
+      clearTimeout(busy);
+      status.hidden = true;
       save();
       if (remember) safeStorageSet(PENDING_KEY, text);
-      show(calculate(text));
+      show(engine.calculateHere(text));
       if (remember) forgetPending();
       return;
     }
@@ -165,7 +172,6 @@ function createBehaviour(
       else stopped();
     });
     // After the request, so that the worker (once loaded) calculates while this thread writes.
-    // Written now, not after the frame: a reload right after the key reads the text from the URL.
     save();
   }
 

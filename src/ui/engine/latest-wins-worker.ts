@@ -11,9 +11,12 @@
 // - without workers (none in this browser, the constructor throws, or the script fails to load,
 //   e.g. under a strict page policy) every request runs on the page's thread instead.
 
-/** What a request ends in: the worker's result, or `too-long` when it ran out of time. */
+/**
+ * What a request ends in: the worker's result and the time the work took where it ran (ms, without
+ * the messages), or `too-long` when it ran out of time.
+ */
 export type LatestWinsAnswer<Result> =
-  { readonly kind: 'done'; readonly result: Result } | { readonly kind: 'too-long' };
+  { readonly kind: 'done'; readonly result: Result; readonly ms: number } | { readonly kind: 'too-long' };
 
 export interface LatestWinsOptions<Request, Result> {
   /** Starts the worker (a script that calls `serveLatestWins`); may throw. */
@@ -40,7 +43,8 @@ interface Posted<Request> {
   readonly id: number;
   readonly request: Request;
 }
-type Reply<Result> = { readonly ready: true } | { readonly id: number; readonly result: Result };
+type Reply<Result> =
+  { readonly ready: true } | { readonly id: number; readonly result: Result; readonly ms: number };
 
 interface Job<Request, Result> {
   readonly id: number;
@@ -58,10 +62,11 @@ export function serveLatestWins<Request, Result>(
   const post = (reply: Reply<Result>) => self.postMessage(reply);
   self.onmessage = (event: MessageEvent<Posted<Request>>) => {
     const { id, request } = event.data;
+    const start = performance.now();
     const result = handle(request);
-    if (!(result instanceof Promise)) return post({ id, result });
+    if (!(result instanceof Promise)) return post({ id, result, ms: performance.now() - start });
     result.then(
-      (value) => post({ id, result: value }),
+      (value) => post({ id, result: value, ms: performance.now() - start }),
       (error: unknown) =>
         setTimeout(() => {
           throw error;
@@ -142,7 +147,7 @@ export function createLatestWinsClient<Request, Result>(
       running.startedAt = performance.now();
       startBudget();
     } else if (reply.id === running?.id) {
-      finish({ kind: 'done', result: reply.result });
+      finish({ kind: 'done', result: reply.result, ms: reply.ms });
     }
   }
 
@@ -152,7 +157,9 @@ export function createLatestWinsClient<Request, Result>(
     waiting = null;
     startWorker();
     if (!worker) {
-      job.answer({ kind: 'done', result: options.runOnThread(job.request) });
+      const start = performance.now();
+      const result = options.runOnThread(job.request);
+      job.answer({ kind: 'done', result, ms: performance.now() - start });
       return;
     }
     running = { ...job, startedAt: performance.now() };

@@ -9,6 +9,7 @@
 import { calculate, type Calculation } from '../../../symbolic';
 import type { EngineJob } from '../../engine/engine-worker';
 import type { LatestWinsAnswer, LatestWinsClient } from '../../engine/latest-wins-worker';
+import { createThreadCost } from './thread-cost';
 
 /** What a request ends in: the calculation, or `too-long` when the engine ran out of time. */
 export type EngineAnswer =
@@ -24,6 +25,10 @@ export interface EngineOptions {
 export interface EngineClient {
   /** Calculates `text`; `answer` is called once, unless a newer request supersedes this one. */
   request(text: string, answer: (result: EngineAnswer) => void): void;
+  /** Whether `text` is of a kind the page's thread calculated (or the worker answered) quickly. */
+  cheap(text: string): boolean;
+  /** Calculates `text` on the page's thread now; supersedes any request still out. */
+  calculateHere(text: string): Calculation;
   /** Starts the worker ahead of the first request. */
   warm(): void;
   dispose(): void;
@@ -50,7 +55,11 @@ async function loadClient(options: EngineOptions): Promise<Client> {
 
 /** The client on the page's thread alone, for when the worker's client cannot load. */
 const onThread: Client = {
-  request: (job, answer) => answer({ kind: 'done', result: calculate(job.text) }),
+  request(job, answer) {
+    const start = performance.now();
+    const result = calculate(job.text);
+    answer({ kind: 'done', result, ms: performance.now() - start });
+  },
   warm() {},
   dispose() {},
 };
@@ -60,8 +69,9 @@ export function createEngineClient(options: EngineOptions): EngineClient {
   let disposed = false;
   /** The client once loaded: a request then goes to the worker before `request` returns. */
   let loaded: Client | null = null;
-  /** The newest request made while the client loads: the only one it is then given. */
+  /** The newest request: the only one answered (an older answer is stale). */
   let newest = 0;
+  const costs = createThreadCost();
   const ready = () =>
     (client ??= loadClient(options)
       .catch(() => onThread)
@@ -70,12 +80,24 @@ export function createEngineClient(options: EngineOptions): EngineClient {
     request(text, answer) {
       if (disposed) return;
       const job = { kind: 'calculate', text } as const;
-      const reply = (result: LatestWinsAnswer<Calculation>) => answer(answerOf(result));
-      if (loaded) return loaded.request(job, reply);
       const mine = ++newest;
+      const reply = (result: LatestWinsAnswer<Calculation>) => {
+        if (mine !== newest) return; // answered on this thread since
+        if (result.kind === 'done') costs.took(text, result.ms);
+        answer(answerOf(result));
+      };
+      if (loaded) return loaded.request(job, reply);
       void ready().then((c) => {
         if (!disposed && mine === newest) c.request(job, reply); // else a newer request came
       });
+    },
+    cheap: (text) => costs.cheap(text),
+    calculateHere(text) {
+      newest++;
+      const start = performance.now();
+      const calculation = calculate(text);
+      costs.took(text, performance.now() - start);
+      return calculation;
     },
     warm() {
       if (!disposed) void ready().then((c) => !disposed && c.warm());

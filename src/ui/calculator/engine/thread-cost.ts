@@ -1,0 +1,55 @@
+// Which expressions the page's thread may calculate itself, judged by what the same kind of
+// expression took before. The worker's round trip (two messages, the answer copied, a frame drawn
+// in between) costs more than a small calculation, so a keystroke that changes only a coefficient
+// is answered on the page, in the frame of the key. Everything else goes to the worker: an
+// expression of a kind not seen yet, or one that was not cheap, can never freeze the page.
+import { tokenize, type Token } from '../../../symbolic';
+
+/** A calculation that took at most this long (ms) may run on the page's thread next time. */
+export const CHEAP_MS = 8;
+
+/**
+ * Numbers of up to this many digits are one kind (`7k` and `26k` cost the same); longer ones
+ * keep their value, since exact arithmetic on them (a radicand to factor) costs more as they grow.
+ */
+const SHAPE_DIGITS = 3;
+
+/** Kinds remembered; beyond, the memory starts afresh (a kind not known goes to the worker). */
+const KINDS_LIMIT = 200;
+
+const growsWithValue = (t: Token) =>
+  t.kind === 'superscript' || (t.kind === 'op' && t.op === '^') || t.kind === 'error';
+
+/**
+ * The kind of `text`: its tokens, with short numbers as `#`; null for an input whose cost grows
+ * with a number's value however short (a power: each unit of the exponent multiplies the work) or
+ * that does not tokenize (its error message comes from the worker just as fast).
+ */
+export function shapeOf(text: string): string | null {
+  const tokens = tokenize(text);
+  if (tokens.some(growsWithValue)) return null;
+  return tokens.map((t) => (t.kind === 'number' && t.value.length <= SHAPE_DIGITS ? '#' : t.text)).join(' ');
+}
+
+export interface ThreadCost {
+  /** Whether `text` is of a kind that took at most CHEAP_MS last time. */
+  cheap(text: string): boolean;
+  /** Remembers that calculating `text` took `ms` (on this thread, or the worker's round trip). */
+  took(text: string, ms: number): void;
+}
+
+export function createThreadCost(): ThreadCost {
+  const last = new Map<string, number>();
+  return {
+    cheap(text) {
+      const shape = shapeOf(text);
+      return shape !== null && (last.get(shape) ?? Infinity) <= CHEAP_MS;
+    },
+    took(text, ms) {
+      const shape = shapeOf(text);
+      if (shape === null) return;
+      if (last.size >= KINDS_LIMIT) last.clear();
+      last.set(shape, ms);
+    },
+  };
+}

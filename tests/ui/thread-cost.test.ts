@@ -1,0 +1,42 @@
+// Which keystrokes the calculator answers on the page's thread (src/ui/calculator/engine/thread-cost.ts).
+import { describe, expect, it } from 'vitest';
+import { CHEAP_MS, createThreadCost, shapeOf } from '../../src/ui/calculator/engine/thread-cost';
+
+describe('the kind of an expression', () => {
+  it('is the same when only a short number changed', () => {
+    expect(shapeOf('(1 + j + 7k)(1 + i)')).toBe(shapeOf('(1 + j + 26k)(1 + i)'));
+    expect(shapeOf('q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*')).toBe(
+      shapeOf('q = cos(45°) - 0,5k; p = 2j + 123k; q · p · q*'),
+    );
+  });
+
+  it('differs when anything else changed, or a long number', () => {
+    expect(shapeOf('(1 + j + 7k)(1 + i)')).not.toBe(shapeOf('(1 + j + 7k)(1 + j)'));
+    expect(shapeOf('(1 + j + 7k)(1 + i)')).not.toBe(shapeOf('(1 + j + 7k)(1 + i)(1 + i)'));
+    expect(shapeOf('√1234')).not.toBe(shapeOf('√1235'));
+  });
+
+  it('is none for a power (its cost grows with the exponent) or input that does not read', () => {
+    expect(shapeOf('(1 + i)^3')).toBeNull();
+    expect(shapeOf('(a + b)²')).toBeNull();
+    expect(shapeOf('1 + $')).toBeNull();
+  });
+});
+
+describe('the memory of costs', () => {
+  it('calls an expression cheap only when its kind took at most CHEAP_MS last time', () => {
+    const costs = createThreadCost();
+    expect(costs.cheap('(1 + j + 7k)(1 + i)')).toBe(false);
+    costs.took('(1 + j + 7k)(1 + i)', CHEAP_MS / 2);
+    expect(costs.cheap('(1 + j + 8k)(1 + i)')).toBe(true);
+    expect(costs.cheap('(1 + j + 8k)(1 + j)')).toBe(false);
+    costs.took('(1 + j + 9k)(1 + i)', CHEAP_MS * 2);
+    expect(costs.cheap('(1 + j + 7k)(1 + i)')).toBe(false);
+  });
+
+  it('never calls a power cheap, however fast it was', () => {
+    const costs = createThreadCost();
+    costs.took('(1 + i)^2', 0.1);
+    expect(costs.cheap('(1 + i)^3')).toBe(false);
+  });
+});
