@@ -12,15 +12,23 @@
 import { cancelIdle, whenIdle } from './idle';
 
 export interface OverflowWatch {
-  /** Rechecks `boxes` (the ones just put in), or every box when none are given. */
-  update(boxes?: Iterable<HTMLElement>): void;
+  /** Rechecks every box now (the column's width changed). */
+  update(): void;
   /**
-   * Makes `boxes` tab stops until `update` measures them: for boxes put in now and measured later,
-   * so that no wide box is out of the keyboard's reach meanwhile.
+   * Boxes just put in: tab stops until measured once their frame is painted and the page is idle
+   * (measured right after the change, their widths would make the browser lay the page out before
+   * it can paint, and a key typed meanwhile goes first). A box that `content-visibility` skips
+   * then is measured when it comes into sight, or one at a time in idle time.
    */
-  assumeWide(boxes: Iterable<HTMLElement>): void;
+  measureLater(boxes: Iterable<HTMLElement>): void;
   dispose(): void;
 }
+
+/** Put-in boxes are measured within this time even when the page is never idle (an animation). */
+const MEASURE_TIMEOUT_MS = 300;
+
+/** Idle time left below which the next skipped box waits for another idle period. */
+const IDLE_SLACK_MS = 5;
 
 /** Makes `box` a labelled tab stop exactly when `overflows`. */
 function mark(box: HTMLElement, overflows: boolean, label: string): void {
@@ -43,8 +51,12 @@ function skipped(box: HTMLElement): boolean {
 /** Watches the boxes matching `selector` inside `root`; `label` names a focusable box for screen readers. */
 export function watchOverflow(root: HTMLElement, selector: string, label: string): OverflowWatch {
   const all = () => root.querySelectorAll<HTMLElement>(selector);
-  /** Skipped boxes not measured yet. */
+  /**
+   * Boxes to measure, each a tab stop meanwhile: a tab stop too many is harmless, a scrolling box
+   * out of the keyboard's reach is not.
+   */
   const later = new Set<HTMLElement>();
+  let frame = 0;
   let idle = 0;
 
   /** Reads every width first, then marks: a mark between two reads would force a layout each. */
@@ -53,30 +65,40 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     for (const box of boxes) if (box.isConnected) read.push([box, box.scrollWidth > box.clientWidth + 1]);
     for (const [box, overflows] of read) mark(box, overflows, label);
   };
-  /** A tab stop too many is harmless; a scrolling box out of the keyboard's reach is not. */
-  const assumeWide = (boxes: Iterable<HTMLElement>) => {
-    for (const box of boxes) mark(box, true, label);
-  };
-  /** The skipped boxes, one at a time while the page has nothing else to do. */
+  /** The boxes laid out in one batch, then the skipped ones one at a time while the page is idle. */
   const drain = (deadline?: IdleDeadline) => {
     idle = 0;
+    const now = [...later].filter((box) => !box.isConnected || !skipped(box));
+    for (const box of now) later.delete(box);
+    measure(now);
+    for (const box of later) mark(box, true, label);
     for (const box of later) {
       later.delete(box);
-      if (box.isConnected) measure([box]);
-      if (!deadline || deadline.timeRemaining() < 5) break;
+      measure([box]);
+      if (!deadline || deadline.timeRemaining() < IDLE_SLACK_MS) break;
     }
     if (later.size > 0) idle = whenIdle(drain);
   };
-  const update = (boxes: Iterable<HTMLElement> = all()) => {
-    const now: HTMLElement[] = [];
+  const cancel = () => {
+    cancelAnimationFrame(frame);
+    cancelIdle(idle);
+    frame = idle = 0;
+  };
+  const measureLater = (boxes: Iterable<HTMLElement>) => {
     for (const box of boxes) {
-      if (skipped(box)) later.add(box);
-      else now.push(box);
+      later.add(box);
+      mark(box, true, label);
     }
-    measure(now);
-    // Until measured, a skipped box counts as wide (axe, which lays it out, would find it).
-    assumeWide(later);
-    if (later.size > 0 && idle === 0) idle = whenIdle(drain);
+    cancel();
+    frame = requestAnimationFrame(() => {
+      frame = 0;
+      idle = whenIdle(drain, MEASURE_TIMEOUT_MS);
+    });
+  };
+  const update = () => {
+    for (const box of all()) later.add(box);
+    cancel();
+    drain();
   };
   // A skipped step scrolled into sight is laid out anyway: its boxes are measured then, at no cost.
   const shown = (event: Event) => {
@@ -89,14 +111,13 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   };
   root.addEventListener('contentvisibilityautostatechange', shown, { capture: true });
   const stop = () => {
-    cancelIdle(idle);
-    idle = 0;
+    cancel();
     later.clear();
     root.removeEventListener('contentvisibilityautostatechange', shown, { capture: true });
   };
   if (typeof ResizeObserver === 'undefined') {
     update();
-    return { update, assumeWide, dispose: stop };
+    return { update, measureLater, dispose: stop };
   }
   let width = -1;
   const observer = new ResizeObserver(([entry]) => {
@@ -110,7 +131,7 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   void document.fonts?.ready.then(() => update());
   return {
     update,
-    assumeWide,
+    measureLater,
     dispose() {
       observer.disconnect();
       stop();

@@ -74,20 +74,53 @@ export function inViewport(element: Element): boolean {
 const measured = (box: HTMLElement) => inViewport(box.parentElement ?? box);
 
 /**
+ * Calls `run` for each added line when the page is idle: one idle callback per line, all asked for
+ * at once, so that they run in the same idle period, each its own task, and the next keystroke's
+ * answer (a higher priority) goes between two lines instead of waiting for all of them. A line that
+ * waits for a longer idle period still comes within IDLE_TIMEOUT_MS of being added: each new
+ * request is given only the time left, not a fresh timeout.
+ */
+function idleLines(run: (box: HTMLElement) => void) {
+  const idle = new Map<HTMLElement, number>();
+  const request = (box: HTMLElement, since: number) => {
+    const left = Math.max(1, IDLE_TIMEOUT_MS - (performance.now() - since));
+    idle.set(
+      box,
+      whenIdle((deadline) => {
+        idle.delete(box);
+        const late = deadline && !deadline.didTimeout && deadline.timeRemaining() < IDLE_SLACK_MS;
+        if (late && left > 1) request(box, since);
+        else run(box);
+      }, left),
+    );
+  };
+  return {
+    add(box: HTMLElement): void {
+      if (!idle.has(box)) request(box, performance.now());
+    },
+    remove(box: HTMLElement): void {
+      const id = idle.get(box);
+      if (id !== undefined) cancelIdle(id);
+      idle.delete(box);
+    },
+  };
+}
+
+/** Calls `run` with the observed lines that scroll within SCROLL_NEAR of the viewport. */
+function nearLines(run: (boxes: HTMLElement[]) => void): IntersectionObserver | null {
+  if (typeof IntersectionObserver === 'undefined') return null;
+  return new IntersectionObserver(
+    (entries) => run(entries.filter((e) => e.isIntersecting).map((e) => e.target as HTMLElement)),
+    { rootMargin: `${SCROLL_NEAR * 100}% 0px` },
+  );
+}
+
+/**
  * `typesetDone`: told of the lines typeset, once they are in the document (their width can then be
  * checked). A line waiting is marked `aria-busy` and is kept in the order of the document.
  */
 export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void): LineTypesetter {
   const waiting = new Map<HTMLElement, { readonly latex: string; readonly lang: Lang }>();
-  /** Each waiting line's idle callback. */
-  const idle = new Map<HTMLElement, number>();
-  const forget = (box: HTMLElement) => {
-    waiting.delete(box);
-    observer?.unobserve(box);
-    const id = idle.get(box);
-    if (id !== undefined) cancelIdle(id);
-    idle.delete(box);
-  };
   const run = (boxes: HTMLElement[]) => {
     for (const box of boxes) {
       const job = waiting.get(box);
@@ -98,33 +131,12 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     }
     if (boxes.length) typesetDone(boxes);
   };
-  /** Forgets the lines no longer in the document (a newer keystroke replaced them). */
-  const prune = () => {
-    for (const box of waiting.keys()) if (!box.isConnected) forget(box);
-  };
-  const observer =
-    typeof IntersectionObserver === 'undefined'
-      ? null
-      : new IntersectionObserver(
-          (entries) => run(entries.filter((e) => e.isIntersecting).map((e) => e.target as HTMLElement)),
-          { rootMargin: `${SCROLL_NEAR * 100}% 0px` },
-        );
-  // One idle callback per line, all asked for at once: they run in the same idle period, each its
-  // own task, so that the next keystroke's answer (a higher priority) goes between two lines
-  // instead of waiting for all of them.
-  // A line that waits for a longer idle period still comes within IDLE_TIMEOUT_MS of being queued:
-  // each new request is given only the time left, not a fresh timeout.
-  const typesetWhenIdle = (box: HTMLElement, since = performance.now()) => {
-    const left = Math.max(1, IDLE_TIMEOUT_MS - (performance.now() - since));
-    idle.set(
-      box,
-      whenIdle((deadline) => {
-        idle.delete(box);
-        const late = deadline && !deadline.didTimeout && deadline.timeRemaining() < IDLE_SLACK_MS;
-        if (late && left > 1) typesetWhenIdle(box, since);
-        else run([box]);
-      }, left),
-    );
+  const near = nearLines(run);
+  const idle = idleLines((box) => run([box]));
+  const forget = (box: HTMLElement) => {
+    waiting.delete(box);
+    near?.unobserve(box);
+    idle.remove(box);
   };
   // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.
   const all = () => run([...waiting.keys()].filter((box) => box.isConnected));
@@ -139,17 +151,18 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       waiting.set(math, { latex, lang });
     },
     flush(inSight = measured) {
-      prune();
+      // The lines no longer in the document were replaced by a newer keystroke.
+      for (const box of waiting.keys()) if (!box.isConnected) forget(box);
       run([...waiting.keys()].filter(inSight));
       for (const box of waiting.keys()) {
-        observer?.observe(box);
-        if (!idle.has(box)) typesetWhenIdle(box);
+        near?.observe(box);
+        idle.add(box);
       }
     },
     dispose() {
       removeEventListener('beforeprint', all);
       for (const box of [...waiting.keys()]) forget(box);
-      observer?.disconnect();
+      near?.disconnect();
     },
   };
 }

@@ -4,7 +4,6 @@ import type { Lang } from '../../i18n/lang';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
 import { h } from '../dom';
-import { cancelIdle, whenIdle } from '../idle';
 import { watchOverflow } from '../overflow';
 import { renderDerivationList } from './derivation-list';
 import { createLineTypesetter, inViewport } from './derivation-typeset';
@@ -46,23 +45,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
   const overflow = watchOverflow(steps, '.step-math', calc.wideLine[lang]);
   const player = createStepPlayer(lang, move);
-  let check = 0;
-  let idle = 0;
-  /** Lines typeset since the last overflow check. */
-  const fresh: HTMLElement[] = [];
-  // Once the new lines are painted and the page is idle: measured now, right after the change,
-  // their widths would force the browser to lay the page out before it can paint, and a key typed
-  // meanwhile goes first. Only the new lines: the kept ones have not changed their width.
-  const checkLater = (boxes: HTMLElement[]) => {
-    overflow.assumeWide(boxes);
-    fresh.push(...boxes);
-    cancelAnimationFrame(check);
-    cancelIdle(idle);
-    check = requestAnimationFrame(() => {
-      idle = whenIdle(() => overflow.update(fresh.splice(0)), 300);
-    });
-  };
-  const typesetter = createLineTypesetter(checkLater);
+  const typesetter = createLineTypesetter((boxes) => overflow.measureLater(boxes));
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
@@ -71,7 +54,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
       const made = renderDerivationList(steps, derivation, { ...render, shown, context }, typesetter);
       const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
       // (A line still waiting is checked once the typesetter has put it in.)
-      checkLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
+      overflow.measureLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
       typesetter.flush(inSight);
       player.element.hidden = shown === undefined;
@@ -79,8 +62,6 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
     },
     dispose() {
       typesetter.dispose();
-      cancelAnimationFrame(check);
-      cancelIdle(idle);
       overflow.dispose();
     },
   };
