@@ -101,6 +101,54 @@ describe('calculator: working and stepping', () => {
     expect(errors).toEqual([]);
   });
 
+  it('refills the lines a keystroke changed in place, as a fresh page shows them', async () => {
+    // A changed coefficient changes the lines at the same positions: their items are reused (a new
+    // item under content-visibility costs a second layout), and must then show exactly what a page
+    // opened on the new expression shows.
+    const open = async (expr: string) => {
+      const opened = await openPage(chromium.browser, `/?view=calc&lang=en&expr=${encodeURIComponent(expr)}`);
+      await opened.page.waitForSelector('[data-testid="result"][data-components]');
+      return opened;
+    };
+    const steps = (page: Page) =>
+      page
+        .waitForFunction(() => !document.querySelector('.steps [aria-busy]'))
+        .then(() =>
+          page.locator('.steps > li').evaluateAll((all) =>
+            all.map((li) => ({
+              className: li.className,
+              rule: li.getAttribute('data-rule'),
+              current: li.getAttribute('aria-current'),
+              text: li.textContent,
+            })),
+          ),
+        );
+    const { page, errors } = await open('(1 + j + k)(1 + i)');
+    await expectComponents(page, ['1', '1', '2', '0']);
+    await steps(page);
+    await page.evaluate(() => {
+      const items = [...document.querySelectorAll('.steps > li')];
+      (window as unknown as { before: [Element, string | null][] }).before = items.map((li) => [
+        li,
+        li.textContent,
+      ]);
+    });
+    await typeExpression(page, '(1 + j + 3k)(1 + i)');
+    await expectComponents(page, ['1', '1', '4', '2']);
+    const typed = await steps(page);
+    const refilled = await page.evaluate(
+      () =>
+        (window as unknown as { before: [Element, string | null][] }).before.filter(
+          ([li, text]) => li.isConnected && li.textContent !== text,
+        ).length,
+    );
+    expect(refilled).toBeGreaterThan(0);
+    const fresh = await open('(1 + j + 3k)(1 + i)');
+    expect(typed).toEqual(await steps(fresh.page));
+    expect([...errors, ...fresh.errors]).toEqual([]);
+    await fresh.page.context().close();
+  });
+
   it('steps through the derivation with the keyboard and keeps the step in the URL', async () => {
     const { page, errors } = await openPage(
       chromium.browser,

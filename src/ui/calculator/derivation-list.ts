@@ -26,6 +26,13 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
  */
 const previousItems = new WeakMap<HTMLElement, Map<string, HTMLElement>>();
 
+/** One item of a rendering: what it shows (`key`), and how to fill an item to show it. */
+interface Entry {
+  readonly key: string;
+  readonly kind: 'stage' | 'step';
+  fill(item: HTMLElement): void;
+}
+
 /** Makes `list`'s children exactly `items`, touching only the positions that differ. */
 function reconcile(list: HTMLElement, items: readonly HTMLElement[]): void {
   items.forEach((item, index) => {
@@ -36,10 +43,55 @@ function reconcile(list: HTMLElement, items: readonly HTMLElement[]): void {
 }
 
 /**
+ * The items for `entries`: the last rendering's item that showed the same, else the old item at
+ * the same position refilled (a changed coefficient changes the lines in place), else a new one.
+ * A refilled item keeps what the browser knows of it: a new item under `content-visibility: auto`
+ * (lazy-steps.css) costs its frame a second layout of the page, to find out that it is in sight.
+ * Returns the items and those filled now.
+ */
+function placeItems(list: HTMLElement, entries: readonly Entry[]) {
+  const previous = previousItems.get(list) ?? new Map<string, HTMLElement>();
+  const old = [...list.children] as HTMLElement[];
+  const items: (HTMLElement | undefined)[] = entries.map((entry) => {
+    const item = previous.get(entry.key);
+    previous.delete(entry.key);
+    return item;
+  });
+  const free = new Set(previous.values());
+  const filled: HTMLElement[] = [];
+  const kept = new Map<string, HTMLElement>();
+  entries.forEach((entry, index) => {
+    let item = items[index];
+    if (!item) {
+      const there = old[index];
+      const same = there && free.has(there) && there.classList.contains('stage') === (entry.kind === 'stage');
+      item = same ? there : h('li');
+      free.delete(item);
+      entry.fill(item);
+      filled.push(item);
+    }
+    kept.set(entry.key, item);
+    items[index] = item;
+  });
+  previousItems.set(list, kept);
+  return { items: items as HTMLElement[], filled };
+}
+
+/** Fills `item` with a step: its line of working in `math`, and its explanation. */
+function fillStep(item: HTMLElement, math: HTMLElement, rule: string, explanation: string, current: boolean) {
+  item.className = current ? 'step current' : 'step';
+  item.dataset.testid = 'step';
+  item.dataset.rule = rule;
+  if (current) item.setAttribute('aria-current', 'step');
+  else item.removeAttribute('aria-current');
+  item.replaceChildren(math, h('p', { class: 'step-explanation' }, explanation));
+}
+
+/**
  * Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current.
- * Returns the items that are new in this rendering (the others were kept from the last one).
- * With `typesetter`, new lines other than the current one wait for it (call its `flush` once the
- * list is in the document); without, every line is typeset before this returns.
+ * Returns the items that are new or changed in this rendering (the others were kept from the last
+ * one). With `typesetter`, new lines other than the current one wait for it (call its `flush` once
+ * the list is in the document); without, every line is typeset before this returns.
  */
 export function renderDerivationList(
   list: HTMLElement,
@@ -49,18 +101,7 @@ export function renderDerivationList(
 ): HTMLElement[] {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);
-  const items: HTMLElement[] = [];
-  const previous = previousItems.get(list) ?? new Map<string, HTMLElement>();
-  const kept = new Map<string, HTMLElement>();
-  const made: HTMLElement[] = [];
-  /** The previous rendering's element for `key`, or a new one from `make`. */
-  const item = (key: string, make: () => HTMLElement) => {
-    let element = previous.get(key);
-    if (!element) made.push((element = make()));
-    previous.delete(key);
-    kept.set(key, element);
-    items.push(element);
-  };
+  const entries: Entry[] = [];
   // The same lines as the exported aligned block; typeset inline with \displaystyle, because KaTeX
   // breaks inline math after top-level + and =, so the 16 products of a distribution wrap.
   const lines = derivationStepLines(derivation, renderOptions);
@@ -73,31 +114,32 @@ export function renderDerivationList(
       return;
     }
     if (stageTitle && stageTitle !== stage) {
-      item(`stage ${index} ${stageTitle}`, () => h('li', { class: 'stage' }, stageTitle));
+      entries.push({
+        key: `stage ${index} ${stageTitle}`,
+        kind: 'stage',
+        fill: (item) => {
+          item.className = 'stage';
+          item.textContent = stageTitle;
+        },
+      });
     }
     stage = stageTitle ?? stage;
     const latex = `\\displaystyle ${lines[index] ?? ''}`;
     const explanation = step.explanation[options.lang];
     // Only the one-step reading has a current step; the all-steps reading shows every step alike.
     const current = options.shown !== undefined && index === shown - 1;
-    item(`${current} ${step.rule} ${explanation} ${latex}`, () => {
-      const math = h('div', { class: 'step-math' });
-      if (typesetter) typesetter.line(math, latex, options.lang, current);
-      else typesetLine(math, latex, options.lang);
-      return h(
-        'li',
-        {
-          class: current ? 'step current' : 'step',
-          'data-testid': 'step',
-          'data-rule': step.rule,
-          'aria-current': current ? 'step' : undefined,
-        },
-        math,
-        h('p', { class: 'step-explanation' }, explanation),
-      );
+    entries.push({
+      key: `${current} ${step.rule} ${explanation} ${latex}`,
+      kind: 'step',
+      fill: (item) => {
+        const math = h('div', { class: 'step-math' });
+        if (typesetter) typesetter.line(math, latex, options.lang, current);
+        else typesetLine(math, latex, options.lang);
+        fillStep(item, math, step.rule, explanation, current);
+      },
     });
   });
-  previousItems.set(list, kept);
+  const { items, filled } = placeItems(list, entries);
   reconcile(list, items);
-  return made;
+  return filled;
 }

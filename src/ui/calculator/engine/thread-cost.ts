@@ -5,8 +5,12 @@
 // expression of a kind not seen yet, or one that was not cheap, can never freeze the page.
 import { tokenize, type Token } from '../../../symbolic';
 
-/** A calculation that took at most this long (ms) may run on the page's thread next time. */
-export const CHEAP_MS = 8;
+/**
+ * A calculation that took at most this long (ms) may run on the page's thread next time: a frame,
+ * about what the worker's round trip costs the answer anyway. (Measured as wall time, it is longer
+ * on a loaded machine, which only sends more to the worker.)
+ */
+export const CHEAP_MS = 16;
 
 /**
  * Numbers of up to this many digits are one kind (`7k` and `26k` cost the same); longer ones
