@@ -65,13 +65,17 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     for (const box of boxes) if (box.isConnected) read.push([box, box.scrollWidth > box.clientWidth + 1]);
     for (const [box, overflows] of read) mark(box, overflows, label);
   };
-  /** The boxes laid out in one batch, then the skipped ones one at a time while the page is idle. */
-  const drain = (deadline?: IdleDeadline) => {
-    idle = 0;
+  /** Measures the boxes laid out now in one batch; the skipped ones stay tab stops, for later. */
+  const measureLaidOut = () => {
     const now = [...later].filter((box) => !box.isConnected || !skipped(box));
     for (const box of now) later.delete(box);
     measure(now);
     for (const box of later) mark(box, true, label);
+  };
+  /** Then the skipped boxes one at a time, while the page is idle. */
+  const drain = (deadline?: IdleDeadline) => {
+    idle = 0;
+    measureLaidOut();
     for (const box of later) {
       later.delete(box);
       measure([box]);
@@ -98,7 +102,8 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   const update = () => {
     for (const box of all()) later.add(box);
     cancel();
-    drain();
+    measureLaidOut();
+    if (later.size > 0) idle = whenIdle(drain);
   };
   // A skipped step scrolled into sight is laid out anyway: its boxes are measured then, at no cost.
   const shown = (event: Event) => {

@@ -3,7 +3,8 @@
 // kind of trace event on the page's main thread between the marks around the keys (script, style,
 // layout, paint, commit …), the layouts forced by script, and the worker's time.
 // A diagnostic for speed work: `npx tsx tests/perf/trace-keystroke.ts DIST [rotation|product]`
-// (STILL=1: reduced motion, no animated preview).
+// (STILL=1: reduced motion, no animated preview; TIMELINE=N: key N's tasks in order, DETAIL=1 with
+// their costliest events).
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 import { keystrokeScript } from './keystroke-script';
