@@ -6,7 +6,7 @@ import { parse as parseWith } from './parse/parser';
 import { tokenize as tokenizeWith, type Token } from './parse/lexer';
 import { GRAMMAR } from './functions';
 
-export { calculate, type Calculation, type EngineError } from './engine';
+export { calculate, calculateWithin, type Calculation, type EngineError } from './engine';
 export type { Warning } from './derive/warnings';
 export type { Derivation, RuleId, Step } from './derive/derivation';
 export type { Display, Unit } from './display/display';

@@ -47,9 +47,21 @@ describe('the engine client', () => {
     const client = createEngineClient(OPTIONS);
     const answered: string[] = [];
     client.request('1 + i', () => answered.push('1 + i'));
-    expect(client.calculateHere('2 + j')).toEqual(calculate('2 + j'));
+    expect(client.calculateHere('2 + j', Infinity)).toEqual(calculate('2 + j'));
     await answerTo(createEngineClient(OPTIONS), '1 + i');
     expect(answered).toEqual([]);
+    client.dispose();
+  });
+
+  it('calculates here only within the work allowed, and answers null beyond', () => {
+    const client = createEngineClient(OPTIONS);
+    const text = '(a + bi)(c + dj)';
+    // the least bound that holds it: at least the expansion's 2 × 2 term products
+    let needed = 0;
+    while (client.calculateHere(text, needed) === null) needed++;
+    expect(needed).toBeGreaterThanOrEqual(4);
+    expect(client.calculateHere(text, needed)).toEqual(calculate(text));
+    expect(client.calculateHere(text, needed - 1)).toBeNull();
     client.dispose();
   });
 });

@@ -1,6 +1,7 @@
 // Which keystrokes the calculator answers on the page's thread (src/ui/calculator/engine/thread-cost.ts).
 import { describe, expect, it } from 'vitest';
-import { CHEAP_MS, createThreadCost, shapeOf } from '../../src/ui/calculator/engine/thread-cost';
+import { calculateWithin } from '../../src/symbolic';
+import { CHEAP_MS, CHEAP_WORK, createThreadCost, shapeOf } from '../../src/ui/calculator/engine/thread-cost';
 
 describe('the kind of an expression', () => {
   it('is the same when only a short number changed', () => {
@@ -16,7 +17,13 @@ describe('the kind of an expression', () => {
     expect(shapeOf('√1234')).not.toBe(shapeOf('√1235'));
   });
 
+  it('keeps a zero, which makes a product vanish', () => {
+    expect(shapeOf('0(a + bi)(c + dj)')).not.toBe(shapeOf('1(a + bi)(c + dj)'));
+    expect(shapeOf('0,0(a + bi)')).toBe(shapeOf('0(a + bi)'));
+  });
+
   it('is none for a power (its cost grows with the exponent) or input that does not read', () => {
+    expect(shapeOf('q^*')).not.toBeNull(); // the conjugate, no power
     expect(shapeOf('(1 + i)^3')).toBeNull();
     expect(shapeOf('(a + b)²')).toBeNull();
     expect(shapeOf('1 + $')).toBeNull();
@@ -38,5 +45,22 @@ describe('the memory of costs', () => {
     const costs = createThreadCost();
     costs.took('(1 + i)^2', 0.1);
     expect(costs.cheap('(1 + i)^3')).toBe(false);
+  });
+});
+
+describe('the work the page’s thread may do', () => {
+  // Five general quaternions multiplied: 9,109 term products, a kind that is cheap when one factor
+  // is (5 − 5) and not when it is (5 − 4).
+  const five = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(r+si+tj+uk)(v+wi+xj+yk)';
+
+  it('holds the two examples of the bench and a product of four quaternions', () => {
+    for (const text of ['(1 + j + k)(1 + i)', 'q = cos(30°) + sin(30°)k\np = i\nq·p·q*', five.slice(0, -13)])
+      expect(calculateWithin(text, CHEAP_WORK)).not.toBeNull();
+  });
+
+  it('stops an expansion of the same kind as a vanishing one', () => {
+    expect(shapeOf(`(5-5)${five}`)).toBe(shapeOf(`(5-4)${five}`));
+    expect(calculateWithin(`(5-5)${five}`, CHEAP_WORK)).not.toBeNull();
+    expect(calculateWithin(`(5-4)${five}`, CHEAP_WORK)).toBeNull();
   });
 });

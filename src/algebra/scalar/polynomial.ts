@@ -10,6 +10,7 @@ import * as Q from '../number/rational';
 import { compareAtoms } from './atom';
 import { AlgebraError } from '../number/errors';
 import { MAX_TERMS, MAX_TERM_PRODUCTS } from '../number/limits';
+import { spendWork } from './work-meter';
 
 export function makeTerm(coef: Rational, radical: bigint, factors: readonly Factor[]): Term {
   let key = radical === 1n ? '' : radical.toString();
@@ -175,6 +176,7 @@ export function polyMul(a: Polynomial, b: Polynomial): Polynomial {
   if (a.length === 0 || b.length === 0) return POLY_ZERO;
   if (a.length * b.length > MAX_TERM_PRODUCTS)
     throw new AlgebraError('too-many-terms', { limit: MAX_TERMS, products: a.length * b.length });
+  spendWork(a.length * b.length);
   if (a.length === 1 && polyIsOne(a)) return b;
   if (b.length === 1 && polyIsOne(b)) return a;
   const acc = new TermAccumulator();

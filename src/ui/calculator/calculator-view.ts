@@ -28,6 +28,7 @@ import { createResultPanel, type ResultPanel } from './result-panel';
 import { attachStepKeys, type StepMove } from './step-player';
 import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine/engine-client';
+import { CHEAP_WORK } from './engine/thread-cost';
 
 const EXPR_KEY = 'qlab.expr';
 /**
@@ -156,10 +157,20 @@ function createBehaviour(
       status.hidden = true;
       save();
       if (remember) safeStorageSet(PENDING_KEY, text);
-      show(engine.calculateHere(text));
+      const here = engine.calculateHere(text, first ? Infinity : CHEAP_WORK);
       if (remember) forgetPending();
+      // More work than a frame's worth (cheap as a kind, not for these values): the worker's.
+      if (here) show(here);
+      else ask(text);
       return;
     }
+    ask(text);
+    // After the request, so that the worker (once loaded) calculates while this thread writes.
+    save();
+  }
+
+  /** Has the worker calculate `text`, with the busy note if it takes a while. */
+  function ask(text: string): void {
     clearTimeout(busy);
     busy = window.setTimeout(() => {
       status.textContent = speed.calculating[context.lang];
@@ -171,8 +182,6 @@ function createBehaviour(
       if (answer.kind === 'done') show(answer.calculation);
       else stopped();
     });
-    // After the request, so that the worker (once loaded) calculates while this thread writes.
-    save();
   }
 
   // The worker's script loads once the first derivation is on screen and the page is idle.

@@ -6,7 +6,7 @@
 // The worker's client is loaded with the first request or warm-up, not with the page: the first
 // derivation is calculated on the page's thread (calculator-view.ts), so its paint need not wait
 // for these scripts.
-import { calculate, type Calculation } from '../../../symbolic';
+import { calculate, calculateWithin, type Calculation } from '../../../symbolic';
 import type { EngineJob } from '../../engine/engine-worker';
 import type { LatestWinsAnswer, LatestWinsClient } from '../../engine/latest-wins-worker';
 import { createThreadCost } from './thread-cost';
@@ -27,8 +27,11 @@ export interface EngineClient {
   request(text: string, answer: (result: EngineAnswer) => void): void;
   /** Whether `text` is of a kind the page's thread calculated (or the worker answered) quickly. */
   cheap(text: string): boolean;
-  /** Calculates `text` on the page's thread now; supersedes any request still out. */
-  calculateHere(text: string): Calculation;
+  /**
+   * Calculates `text` on the page's thread now, within `workLimit` term products of the algebra
+   * (null if it needs more: then the kind counts as costly); supersedes any request still out.
+   */
+  calculateHere(text: string, workLimit: number): Calculation | null;
   /** Starts the worker ahead of the first request. */
   warm(): void;
   dispose(): void;
@@ -92,11 +95,11 @@ export function createEngineClient(options: EngineOptions): EngineClient {
       });
     },
     cheap: (text) => costs.cheap(text),
-    calculateHere(text) {
+    calculateHere(text, workLimit) {
       newest++;
       const start = performance.now();
-      const calculation = calculate(text);
-      costs.took(text, performance.now() - start);
+      const calculation = calculateWithin(text, workLimit);
+      costs.took(text, calculation ? performance.now() - start : Infinity);
       return calculation;
     },
     warm() {

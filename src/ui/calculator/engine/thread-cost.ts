@@ -2,7 +2,9 @@
 // expression took before. The worker's round trip (two messages, the answer copied, a frame drawn
 // in between) costs more than a small calculation, so a keystroke that changes only a coefficient
 // is answered on the page, in the frame of the key. Everything else goes to the worker: an
-// expression of a kind not seen yet, or one that was not cheap, can never freeze the page.
+// expression of a kind not seen yet, or one that was not cheap. A kind is no promise (`(5−5)(…)`
+// is cheaper than `(5−4)(…)`), so the page's own run is also bounded in work (`CHEAP_WORK`) and
+// handed to the worker when it needs more.
 import { tokenize, type Token } from '../../../symbolic';
 
 /**
@@ -13,6 +15,12 @@ import { tokenize, type Token } from '../../../symbolic';
 export const CHEAP_MS = 16;
 
 /**
+ * Most term products of the exact algebra a calculation on the page's thread may take (about 10 ms
+ * here; the §3.3 rotation takes 37, a product of four general quaternions 2,102).
+ */
+export const CHEAP_WORK = 4000;
+
+/**
  * Numbers of up to this many digits are one kind (`7k` and `26k` cost the same); longer ones
  * keep their value, since exact arithmetic on them (a radicand to factor) costs more as they grow.
  */
@@ -21,8 +29,16 @@ const SHAPE_DIGITS = 3;
 /** Kinds remembered; beyond, the memory starts afresh (a kind not known goes to the worker). */
 const KINDS_LIMIT = 200;
 
-const growsWithValue = (t: Token) =>
-  t.kind === 'superscript' || (t.kind === 'op' && t.op === '^') || t.kind === 'error';
+/** A power's exponent (not `^*`, the conjugate), or a token that did not lex. */
+const growsWithValue = (t: Token, i: number, tokens: readonly Token[]) => {
+  const next = tokens[i + 1];
+  const conjugate = next?.kind === 'op' && next.op === '*';
+  return t.kind === 'superscript' || (t.kind === 'op' && t.op === '^' && !conjugate) || t.kind === 'error';
+};
+
+/** A short number's place in a kind; 0 keeps its value, since it makes a product vanish. */
+const shapeOfNumber = (value: string, text: string) =>
+  Number(value) === 0 ? '0' : value.length <= SHAPE_DIGITS ? '#' : text;
 
 /**
  * The kind of `text`: its tokens, with short numbers as `#`; null for an input whose cost grows
@@ -32,7 +48,7 @@ const growsWithValue = (t: Token) =>
 export function shapeOf(text: string): string | null {
   const tokens = tokenize(text);
   if (tokens.some(growsWithValue)) return null;
-  return tokens.map((t) => (t.kind === 'number' && t.value.length <= SHAPE_DIGITS ? '#' : t.text)).join(' ');
+  return tokens.map((t) => (t.kind === 'number' ? shapeOfNumber(t.value, t.text) : t.text)).join(' ');
 }
 
 export interface ThreadCost {
