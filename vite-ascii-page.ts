@@ -85,7 +85,8 @@ const RUN = /(?<!\\)((?:\\\\)*)(\\?)([\u0080-\uffff]+)/g;
  */
 export function asciiScript(code: string, file: string): string {
   if (!NON_ASCII.test(code)) return code;
-  const quasis = taggedQuasis(code);
+  // by position: a tagged template inside another's `${…}` comes after the outer one in the AST
+  const quasis = taggedQuasis(code).sort((a, b) => a.start - b.start);
   let out = '';
   let last = 0;
   for (const quasi of quasis) {

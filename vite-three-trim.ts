@@ -278,13 +278,22 @@ function trimShaderChunk(code: string): string {
   );
   const strings = new Map([...reached].map(([chunk, text]) => [chunkVariable.get(chunk)!, text]));
   // Each string is one line `const|var name = "…";`: rewritten in place, the line count stays.
+  const rewritten = new Set<string>();
   const rewrite = (text: string) =>
     text.replace(
       /^((?:const|var) ([\w$]+) = )("(?:[^"\\\n]|\\.)*");$/gm,
-      (line, head: string, name: string) =>
-        strings.has(name) ? `${head}${JSON.stringify(strings.get(name))};` : line,
+      (line, head: string, name: string) => {
+        if (!strings.has(name)) return line;
+        rewritten.add(name);
+        return `${head}${JSON.stringify(strings.get(name))};`;
+      },
     );
-  return rewrite(code.slice(0, start)) + trimmed + rewrite(code.slice(end));
+  const out = rewrite(code.slice(0, start)) + trimmed + rewrite(code.slice(end));
+  // A chunk left as it was would still #include chunks dropped above: fail here, not in a shader.
+  const missed = [...strings.keys()].filter((name) => !rewritten.has(name));
+  if (missed.length > 0)
+    throw new Error(`vite-three-trim: GLSL of ${missed.join(', ')} not rewritten; three.js changed`);
+  return out;
 }
 
 /**

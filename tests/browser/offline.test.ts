@@ -278,7 +278,15 @@ describe('single-file offline build', () => {
     const plain = chunks
       .filter((chunk) => !chunk.packed)
       .map((chunk) => chunk.file.replace(/-[\w-]{8}\.js$/, ''));
-    expect(plain.sort()).toEqual(['calculator-view', 'derivation-list', 'index', 'katex', 'limited-math']);
+    expect(plain.sort()).toEqual([
+      'calculator-view',
+      'derivation-list',
+      'engine',
+      'index',
+      'katex',
+      'limited-math',
+      'limits',
+    ]);
     // The loader knows every ?view= (read from the view registry at build time).
     const data = JSON.parse(/\}\)\((\{"preload".*\})\);<\/script>/.exec(html)![1]!);
     expect(Object.keys(data.preload).sort()).toEqual([...VIEWS].sort());

@@ -35,12 +35,12 @@ async function pixelHash(page: Page, selector: string): Promise<number> {
   });
 }
 
-async function opened(query: string, canvas: string): Promise<Page> {
+async function opened(query: string, canvas: string): Promise<{ page: Page; errors: string[] }> {
   const { page, errors } = await openPage(chromium.browser, `/?${query}&lang=en`);
   await page.waitForSelector(canvas, { timeout: 30_000 });
   await waitForDrawnCanvas(page, canvas, { minColors: 20, timeout: 30_000 });
   expect(errors).toEqual([]);
-  return page;
+  return { page, errors };
 }
 
 /** Types `value` over the number field `testId` (its text selected first, as a person would). */
@@ -81,11 +81,12 @@ const CASES = [
 describe('a scene changed by its fields', () => {
   for (const c of CASES)
     it(`draws what the view opened at the new state draws (${c.name})`, async () => {
-      const fresh = await pixelHash(await opened(c.after, c.canvas), c.canvas);
-      const page = await opened(c.view, c.canvas);
+      const fresh = await pixelHash((await opened(c.after, c.canvas)).page, c.canvas);
+      const { page, errors } = await opened(c.view, c.canvas);
       const before = await pixelHash(page, c.canvas);
       expect(before).not.toBe(fresh); // the change is one the picture shows
       for (const [testId, value] of c.edits) await typeInto(page, testId, value);
       await expect.poll(() => pixelHash(page, c.canvas), { timeout: 30_000, interval: 200 }).toBe(fresh);
+      expect(errors).toEqual([]); // the updates in place threw nothing
     });
 });

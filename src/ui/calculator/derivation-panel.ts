@@ -34,10 +34,17 @@ export function mountDerivationPanel(container: HTMLElement, options: PanelOptio
   const link = h('a', { class: 'panel-link', href: calculatorLink(expr, lang) }, calc.openInCalculator[lang]);
   if (!calculation.ok) {
     // Our own examples are tested to calculate; this only guards against a future regression.
-    withErrorMessage(calculation.error, lang, (message) =>
-      container.replaceChildren(source, h('p', { class: 'error-message', role: 'alert' }, message)),
-    );
-    return { dispose() {} };
+    // (the message may come after the panel was taken down: then it is not shown)
+    let disposed = false;
+    withErrorMessage(calculation.error, lang, (message) => {
+      if (!disposed)
+        container.replaceChildren(source, h('p', { class: 'error-message', role: 'alert' }, message));
+    });
+    return {
+      dispose() {
+        disposed = true;
+      },
+    };
   }
   const steps = h('ol', { class: 'steps', 'aria-label': calc.derivation[lang] });
   renderDerivationList(steps, calculation.derivation, render);
