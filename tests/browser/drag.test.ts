@@ -186,12 +186,13 @@ describe('gimbal view: dragging a ring', () => {
     const dy = gamma!.y - gamma!.cy!;
     const len = Math.hypot(dx, dy);
     await mouseDrag(page, gamma!, { x: gamma!.x - (dy / len) * 50, y: gamma!.y + (dx / len) * 50 });
-    await poll(() => param(page, 'gamma')).not.toBeNull();
-    expect(param(page, 'gamma')).not.toBe('20');
-    expect(Number(await page.getByTestId('gamma-number').inputValue())).toBeCloseTo(
-      Number(param(page, 'gamma')),
-      3,
+    // The URL is written in batches and Playwright hears of each write a little later: wait until
+    // it has caught up with the field, which follows the ring at once.
+    const field = () => page.getByTestId('gamma-number').inputValue();
+    await poll(async () => Math.abs(Number(await field()) - Number(param(page, 'gamma') ?? NaN)) < 5e-4).toBe(
+      true,
     );
+    expect(param(page, 'gamma')).not.toBe('20');
     expect(param(page, 'alpha')).toBe('30');
     expect(param(page, 'beta')).toBe('20');
     await saveScreenshot(page, 'drag-gimbal-ring-1280');
