@@ -19,26 +19,27 @@ export function katexWoff2Only(): Plugin {
 
 /**
  * The single file inlines every font it keeps (base64 in the style sheet, all of it read before
- * the first paint), so it keeps only the KaTeX families that the app's formulas use: these five
- * are chosen by commands (\mathcal, \mathfrak, \mathsf, \mathscr, \texttt and their kin) that no
- * formula of the app or of the course text uses; their 10 faces were ≈ 136 KB of the file. The
- * offline test checks that no typeset formula asks for them.
+ * the first paint), so it keeps only the faces the trimmed KaTeX has metrics for (`KEPT_FONTS` in
+ * vite-katex-trim.ts: a formula in any other face would not typeset). A face is named by its file,
+ * `KaTeX_Main-Italic.woff2` → `Main-Italic`. The offline test checks that no typeset formula asks
+ * for a dropped face.
  */
-export const KATEX_FAMILIES_UNUSED = ['Caligraphic', 'Fraktur', 'SansSerif', 'Script', 'Typewriter'];
-
-export function katexWithoutFamilies(families: readonly string[]): Plugin {
-  const unused = new RegExp(
-    `@font-face\\s*\\{[^}]*font-family:\\s*["']?KaTeX_(${families.join('|')})\\b[^}]*\\}`,
-    'g',
-  );
+export function katexOnlyFaces(kept: readonly string[]): Plugin {
+  const face = /@font-face\s*\{[^}]*url\([^)]*KaTeX_([\w-]+)\.woff2\)[^}]*\}/g;
   return {
-    name: 'qlab:katex-without-families',
+    name: 'qlab:katex-only-faces',
     enforce: 'pre',
     transform(code, id) {
       if (!/katex(\.min)?\.css($|\?)/.test(id)) return null;
-      const kept = code.replace(unused, '');
-      if (kept === code) throw new Error('qlab:katex-without-families: no @font-face rule matched');
-      return kept;
+      const found = new Set<string>();
+      const out = code.replace(
+        face,
+        (rule, name: string) => (found.add(name), kept.includes(name) ? rule : ''),
+      );
+      const missing = kept.filter((name) => !found.has(name));
+      if (missing.length > 0)
+        throw new Error(`qlab:katex-only-faces: no @font-face for ${missing.join(', ')}; KaTeX changed`);
+      return out;
     },
   };
 }

@@ -4,14 +4,15 @@
 // to blob: URLs (vite-inert-chunks.ts), since a file:// page may not load module scripts from other
 // files, and a chunk the first view does not import (three.js, the 3D views) is then never parsed;
 // such chunks are stored gzip-packed, the page is written in ASCII (vite-ascii-page.ts), and only
-// the KaTeX font families the app's formulas use are kept (vite-katex-fonts.ts).
+// only the KaTeX faces the trimmed KaTeX can typeset are kept (vite-katex-fonts.ts).
 import { defineConfig, mergeConfig, type Plugin, type PluginOption } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config.ts';
 import { asciiPage } from './vite-ascii-page.ts';
 import { DEFAULT_STATE, VIEWS } from './src/ui/url-state.ts';
 import { inertChunks } from './vite-inert-chunks.ts';
-import { KATEX_FAMILIES_UNUSED, katexWithoutFamilies } from './vite-katex-fonts.ts';
+import { katexOnlyFaces } from './vite-katex-fonts.ts';
+import { KEPT_FONTS } from './vite-katex-trim.ts';
 
 /** Where the single file goes; the offline browser test builds into a temporary folder instead. */
 export const OFFLINE_FILE_NAME = 'quaternion-lab.html';
@@ -45,7 +46,7 @@ export default mergeConfig(
     publicDir: false,
     base: './',
     plugins: [
-      katexWithoutFamilies(KATEX_FAMILIES_UNUSED),
+      katexOnlyFaces(KEPT_FONTS),
       inlineEngineWorker(),
       inertChunks({
         viewRegistry: /\/src\/ui\/shell\/view-registry\.ts$/,

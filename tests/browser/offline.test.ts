@@ -12,7 +12,7 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_STATE, VIEWS } from '../../src/ui/url-state';
 import { OFFLINE_FILE_NAME } from '../../vite.offline.config';
-import { KATEX_FAMILIES_UNUSED } from '../../vite-katex-fonts';
+import { KEPT_FONTS } from '../../vite-katex-trim';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, saveScreenshot, waitForDrawnCanvas } from './page';
 
@@ -103,22 +103,30 @@ async function expectTypesetDerivation(page: Page): Promise<void> {
   await expectKeptKatexFamilies(page);
 }
 
-/** The KaTeX families the page's typeset formulas ask for: none of those the file leaves out. */
+/**
+ * The KaTeX faces the page's typeset text is drawn in (`Main-Italic` for KaTeX_Main in italic): only
+ * those the file keeps. Read from the elements that hold text themselves, in their computed style.
+ */
 async function expectKeptKatexFamilies(page: Page): Promise<void> {
   await page.waitForFunction(() => document.querySelectorAll('.katex').length > 0, undefined, {
     timeout: 20_000,
   });
   const asked = await page.evaluate(() => [
     ...new Set(
-      [...document.querySelectorAll('.katex, .katex *')].map((el) =>
-        (getComputedStyle(el).fontFamily.split(',')[0] ?? '').trim().replace(/^["']|["']$/g, ''),
-      ),
+      [...document.querySelectorAll<HTMLElement>('.katex, .katex *')]
+        .filter((el) => [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent!.trim() !== ''))
+        .map((el) => {
+          const style = getComputedStyle(el);
+          const family = (style.fontFamily.split(',')[0] ?? '').trim().replace(/^["']|["']$/g, '');
+          const bold = Number(style.fontWeight) >= 600 ? 'Bold' : '';
+          const italic = style.fontStyle === 'italic' ? 'Italic' : '';
+          return `${family}-${bold + italic || 'Regular'}`;
+        }),
     ),
   ]);
-  expect(asked).toContain('KaTeX_Main');
-  expect(asked.filter((family) => KATEX_FAMILIES_UNUSED.some((left) => family === `KaTeX_${left}`))).toEqual(
-    [],
-  );
+  expect(asked).toContain('KaTeX_Main-Regular');
+  const katexFaces = asked.filter((face) => face.startsWith('KaTeX_')).map((face) => face.slice(6));
+  expect(katexFaces.filter((face) => !KEPT_FONTS.includes(face))).toEqual([]);
 }
 
 /**
