@@ -261,6 +261,26 @@ describe('demo deck: message API', () => {
   );
 });
 
+/**
+ * Moves the deck to slide `index` by its URL hash and waits until the slide with `view` is the
+ * present one. CI once saw the hash change go unanswered while the scenes of the slides nearby
+ * started (their iframes load ahead), so an unanswered change is announced again.
+ */
+async function goToSlide(page: Page, index: number, view: string): Promise<void> {
+  await expect
+    .poll(
+      async () => {
+        await page.evaluate((i) => {
+          if (location.hash === `#/${i}`) window.dispatchEvent(new HashChangeEvent('hashchange'));
+          else location.hash = `#/${i}`;
+        }, index);
+        return page.locator(`section[data-qlab-view="${view}"].present`).isVisible();
+      },
+      { timeout: SCENE_TIMEOUT, interval: 1000 },
+    )
+    .toBe(true);
+}
+
 describe('demo deck: scene slides', () => {
   it(
     'shows the scene slides: rotation and gimbal lock draw, the Hamilton triangle is there',
@@ -269,7 +289,7 @@ describe('demo deck: scene slides', () => {
         [3, 'rotation'],
         [4, 'gimbal'],
       ] as const) {
-        await page.evaluate((i) => (location.hash = `#/${i}`), index);
+        await goToSlide(page, index, view);
         // Software WebGL: starting a scene beside others can hold the page's thread for half a minute.
         const handle = await page.waitForSelector(`section[data-qlab-view="${view}"] iframe`, {
           state: 'attached',
@@ -291,7 +311,6 @@ describe('demo deck: scene slides', () => {
             { timeout: 15_000, interval: 200 },
           )
           .toBeGreaterThan(0.005);
-        await page.waitForSelector(`section[data-qlab-view="${view}"].present`, { state: 'visible' });
         await saveScreenshot(page, `deck-${view}`);
       }
       await page.evaluate(() => (location.hash = '#/5'));
