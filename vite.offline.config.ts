@@ -4,7 +4,7 @@
 // to blob: URLs (vite-inert-chunks.ts), since a file:// page may not load module scripts from other
 // files, and a chunk the first view does not import (three.js, the 3D views) is then never parsed;
 // such chunks are stored gzip-packed, the page is written in ASCII (vite-ascii-page.ts), and only
-// only the KaTeX faces the trimmed KaTeX can typeset are kept (vite-katex-fonts.ts).
+// the KaTeX faces the trimmed KaTeX can typeset are kept (vite-katex-fonts.ts).
 import { defineConfig, mergeConfig, type Plugin, type PluginOption } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config.ts';
