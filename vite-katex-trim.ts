@@ -5,6 +5,7 @@
 // that names this file, as a missing environment, font or path does. tests/build/katex-trim.test.ts
 // renders the app's LaTeX with both builds (byte-identical) and fails when src/ starts using a
 // command this list lacks.
+import { GREEK_NAMES } from './src/algebra/print/latex.ts';
 import type { Plugin } from 'vite';
 import { packKatexMetrics } from './vite-katex-metrics.ts';
 
@@ -97,46 +98,8 @@ export const KEPT_FONTS: readonly string[] = [
   'Size4-Regular',
 ];
 
-/** The Greek letters of src/algebra/print/latex.ts (GREEK_NAMES: spelled or typed, θ and theta). */
-const GREEK = [
-  'alpha',
-  'beta',
-  'gamma',
-  'delta',
-  'epsilon',
-  'varepsilon',
-  'zeta',
-  'eta',
-  'theta',
-  'vartheta',
-  'iota',
-  'kappa',
-  'lambda',
-  'mu',
-  'nu',
-  'xi',
-  'pi',
-  'rho',
-  'sigma',
-  'tau',
-  'upsilon',
-  'phi',
-  'varphi',
-  'chi',
-  'psi',
-  'omega',
-  'Gamma',
-  'Delta',
-  'Theta',
-  'Lambda',
-  'Xi',
-  'Pi',
-  'Sigma',
-  'Upsilon',
-  'Phi',
-  'Psi',
-  'Omega',
-].map((name) => `\\${name}`);
+/** The Greek letters src/algebra/print/latex.ts writes (one list: a letter added there is kept here). */
+const GREEK = GREEK_NAMES.map((name) => `\\${name}`);
 
 /**
  * The math-mode symbol commands that stay: Greek letters, the operators and relations of

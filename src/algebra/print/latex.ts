@@ -10,7 +10,8 @@ import { layoutScalar } from '../scalar/layout';
 import { isAngleFunction, toDegreesIfNice } from '../scalar/trig';
 import { degreesText } from './degrees';
 
-const GREEK_NAMES = [
+/** The Greek letters written as `\\name` (spelled or typed: θ and theta); the KaTeX trim keeps them. */
+export const GREEK_NAMES = [
   'alpha',
   'beta',
   'gamma',
