@@ -126,49 +126,57 @@ export function fromMat3(m: Mat3, tolerance: number = DEFAULT_MATRIX_TOLERANCE):
  * {@link fromMat3} (s ≥ 0) but WITHOUT its checks and its final normalization: m must be a rotation
  * to rounding (per-frame code that built m itself), then q is unit to rounding. A matrix that is
  * not a rotation gives some quaternion, not an error.
+ *
+ * Shepperd's candidates 4s², 4x², 4y², 4z² and the sums 4sx, …, 4yz (see {@link fromMat3}) are the
+ * entries of the symmetric matrix 4·q·qᵀ (rows and columns s, x, y, z), whose row c is 4c·q.
+ * The branches only pick the row of the chosen component c and its diagonal entry d = 4c²; one tail
+ * divides the row by 4c (c = ±√d/2). So the function is 348 bytes of V8 bytecode, under V8's limit
+ * for inlining into a caller (460, `--max-inlined-bytecode-size`). The earlier form, with a root in
+ * each branch, was 544: every call was a real call, which is why it was no faster than three.js's
+ * `setFromRotationMatrix` (also over the limit); with the limit raised, both forms take the same time.
+ * The other three components are bit for bit those of the earlier form; c itself, d·(±0.5/√d)
+ * instead of ±√d/2, is within 2 ulp of 1 of it (tests/math/fast-formulas.test.ts).
  */
 export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
   // indexed reads, not array destructuring (which goes through the iterator protocol)
   // prettier-ignore
   const m00 = m[0], m01 = m[1], m02 = m[2], m10 = m[3], m11 = m[4], m12 = m[5], m20 = m[6], m21 = m[7], m22 = m[8];
   const trace = m00 + m11 + m22;
-  // q and −q are the same rotation: s ≥ 0. Where s comes from its root it is ≥ 0; elsewhere the
-  // root's component takes the sign of 4s·(that component), so s = (…)·k is ≥ 0 and the other
-  // components follow. (A sign fix at the end instead would be a branch that random rotations
-  // mispredict half the time.)
-  let s: number, x: number, y: number, z: number;
+  // d = 4c² and the row (rs, rx, ry, rz) = 4c·(s, x, y, z) of the component c that Shepperd picks
+  let d: number, rs: number, rx: number, ry: number, rz: number;
   if (trace > 0) {
-    s = 0.5 * Math.sqrt(1 + trace);
-    const k = 0.25 / s;
-    x = (m21 - m12) * k;
-    y = (m02 - m20) * k;
-    z = (m10 - m01) * k;
+    d = 1 + trace;
+    rs = d;
+    rx = m21 - m12;
+    ry = m02 - m20;
+    rz = m10 - m01;
   } else if (m00 >= m11 && m00 >= m22) {
-    const sx = m21 - m12; // 4sx
-    x = (sx < 0 ? -0.5 : 0.5) * Math.sqrt(1 + m00 - m11 - m22);
-    const k = 0.25 / x;
-    s = sx * k;
-    y = (m01 + m10) * k;
-    z = (m02 + m20) * k;
+    d = 1 + m00 - m11 - m22;
+    rs = m21 - m12;
+    rx = d;
+    ry = m01 + m10;
+    rz = m02 + m20;
   } else if (m11 >= m22) {
-    const sy = m02 - m20; // 4sy
-    y = (sy < 0 ? -0.5 : 0.5) * Math.sqrt(1 - m00 + m11 - m22);
-    const k = 0.25 / y;
-    s = sy * k;
-    x = (m01 + m10) * k;
-    z = (m12 + m21) * k;
+    d = 1 - m00 + m11 - m22;
+    rs = m02 - m20;
+    rx = m01 + m10;
+    ry = d;
+    rz = m12 + m21;
   } else {
-    const sz = m10 - m01; // 4sz
-    z = (sz < 0 ? -0.5 : 0.5) * Math.sqrt(1 - m00 - m11 + m22);
-    const k = 0.25 / z;
-    s = sz * k;
-    x = (m02 + m20) * k;
-    y = (m12 + m21) * k;
+    d = 1 - m00 - m11 + m22;
+    rs = m10 - m01;
+    rx = m02 + m20;
+    ry = m12 + m21;
+    rz = d;
   }
-  out.s = s;
-  out.x = x;
-  out.y = y;
-  out.z = z;
+  // k = 1/(4c). q and −q are the same rotation: s ≥ 0, so c takes the sign of rs = 4sc (rs = d > 0
+  // where c = s). One sign choice for all four cases, where a sign fix at the end would be a second
+  // branch that random rotations mispredict half the time.
+  const k = (rs < 0 ? -0.5 : 0.5) / Math.sqrt(d);
+  out.s = rs * k;
+  out.x = rx * k;
+  out.y = ry * k;
+  out.z = rz * k;
   return out;
 }
 
