@@ -56,12 +56,16 @@ export interface BenchCase {
 /** A case as source: the expression evaluated for input i, over the names of {@link SCOPE}. */
 interface CaseSource {
   readonly op: string;
+  /** The library and the label, "three.js setFromRotationMatrix". */
   readonly name: string;
   readonly library: Library;
   readonly expression: string;
   /** Noise check: the same code as the case `copyOf`, compiled from a second module instance. */
   readonly copyOf?: string;
 }
+
+/** One contender of an operation: library, label, expression, and for a module copy the original's label. */
+type Contender = readonly [library: Library, label: string, expression: string, copyOf?: string];
 
 export const N = 1024;
 const rng = seededRandom(42);
@@ -120,166 +124,69 @@ const SCOPE = {
   glFromEuler: glQuat.fromEuler,
 };
 
-const SOURCES: readonly CaseSource[] = [
-  { op: 'mul', name: 'src/math mul', library: 'src/math', expression: 'mul(qs[i], rs[i])' },
-  { op: 'mul', name: 'src/math mulTo', library: 'src/math', expression: 'mulTo(outQ, qs[i], rs[i])' },
-  {
-    op: 'mul',
-    name: 'three.js multiplyQuaternions',
-    library: 'three.js',
-    expression: 'threeOutQ.multiplyQuaternions(threeQ[i], threeR[i])',
-  },
-  {
-    op: 'mul',
-    name: 'gl-matrix quat.multiply',
-    library: 'gl-matrix',
-    expression: 'glMultiply(glOutQ, glQ[i], glR[i])',
-  },
-
-  {
-    op: 'rotate vector',
-    name: 'src/math rotateVectorFast',
-    library: 'src/math',
-    expression: 'rotateVectorFast(qs[i], vs[i])',
-  },
-  {
-    op: 'rotate vector',
-    name: 'src/math rotateVectorFastTo',
-    library: 'src/math',
-    expression: 'rotateVectorFastTo(outV, qs[i], vs[i])',
-  },
-  {
-    op: 'rotate vector',
-    name: 'src/math rotateVector (q·p·q⁻¹)',
-    library: 'src/math',
-    expression: 'rotateVector(qs[i], vs[i])',
-  },
-  {
-    op: 'rotate vector',
-    name: 'three.js applyQuaternion',
-    library: 'three.js',
-    expression: 'threeOutV.copy(threeV[i]).applyQuaternion(threeQ[i])',
-  },
-  {
-    op: 'rotate vector',
-    name: 'gl-matrix vec3.transformQuat',
-    library: 'gl-matrix',
-    expression: 'glTransformQuat(glOutV, glV[i], glQ[i])',
-  },
-
-  { op: 'slerp', name: 'src/math slerp', library: 'src/math', expression: 'slerp(qs[i], rs[i], ts[i])' },
-  {
-    op: 'slerp',
-    name: 'src/math slerpTo',
-    library: 'src/math',
-    expression: 'slerpTo(outQ, qs[i], rs[i], ts[i])',
-  },
-  {
-    op: 'slerp',
-    name: 'three.js slerpQuaternions',
-    library: 'three.js',
-    expression: 'threeOutQ.slerpQuaternions(threeQ[i], threeR[i], ts[i])',
-  },
-  {
-    op: 'slerp',
-    name: 'gl-matrix quat.slerp',
-    library: 'gl-matrix',
-    expression: 'glSlerp(glOutQ, glQ[i], glR[i], ts[i])',
-  },
-
-  { op: 'toMat3', name: 'src/math toMat3', library: 'src/math', expression: 'toMat3(qs[i])' },
-  { op: 'toMat3', name: 'src/math toMat3To', library: 'src/math', expression: 'toMat3To(outM3, qs[i])' },
-  {
-    op: 'toMat3',
-    name: 'three.js makeRotationFromQuaternion',
-    library: 'three.js',
-    expression: 'threeOutM.makeRotationFromQuaternion(threeQ[i])',
-  },
-  {
-    op: 'toMat3',
-    name: 'gl-matrix mat3.fromQuat',
-    library: 'gl-matrix',
-    expression: 'glFromQuat(glOutM, glQ[i])',
-  },
-
+/** The operations and their contenders, the rows of the table in this order. */
+const CONTENDERS: Readonly<Record<string, readonly Contender[]>> = {
+  mul: [
+    ['src/math', 'mul', 'mul(qs[i], rs[i])'],
+    ['src/math', 'mulTo', 'mulTo(outQ, qs[i], rs[i])'],
+    ['three.js', 'multiplyQuaternions', 'threeOutQ.multiplyQuaternions(threeQ[i], threeR[i])'],
+    ['gl-matrix', 'quat.multiply', 'glMultiply(glOutQ, glQ[i], glR[i])'],
+  ],
+  'rotate vector': [
+    ['src/math', 'rotateVectorFast', 'rotateVectorFast(qs[i], vs[i])'],
+    ['src/math', 'rotateVectorFastTo', 'rotateVectorFastTo(outV, qs[i], vs[i])'],
+    ['src/math', 'rotateVector (q·p·q⁻¹)', 'rotateVector(qs[i], vs[i])'],
+    ['three.js', 'applyQuaternion', 'threeOutV.copy(threeV[i]).applyQuaternion(threeQ[i])'],
+    ['gl-matrix', 'vec3.transformQuat', 'glTransformQuat(glOutV, glV[i], glQ[i])'],
+  ],
+  slerp: [
+    ['src/math', 'slerp', 'slerp(qs[i], rs[i], ts[i])'],
+    ['src/math', 'slerpTo', 'slerpTo(outQ, qs[i], rs[i], ts[i])'],
+    ['three.js', 'slerpQuaternions', 'threeOutQ.slerpQuaternions(threeQ[i], threeR[i], ts[i])'],
+    ['gl-matrix', 'quat.slerp', 'glSlerp(glOutQ, glQ[i], glR[i], ts[i])'],
+  ],
+  toMat3: [
+    ['src/math', 'toMat3', 'toMat3(qs[i])'],
+    ['src/math', 'toMat3To', 'toMat3To(outM3, qs[i])'],
+    ['three.js', 'makeRotationFromQuaternion', 'threeOutM.makeRotationFromQuaternion(threeQ[i])'],
+    ['gl-matrix', 'mat3.fromQuat', 'glFromQuat(glOutM, glQ[i])'],
+  ],
   // three.js has one rotation matrix type (Matrix4), so it is the reference for both sizes.
-  { op: 'toMat4', name: 'src/math toMat4', library: 'src/math', expression: 'toMat4(qs[i])' },
-  { op: 'toMat4', name: 'src/math toMat4To', library: 'src/math', expression: 'toMat4To(outM4, qs[i])' },
-  {
-    op: 'toMat4',
-    name: 'three.js makeRotationFromQuaternion',
-    library: 'three.js',
-    expression: 'threeOutM.makeRotationFromQuaternion(threeQ[i])',
-  },
+  toMat4: [
+    ['src/math', 'toMat4', 'toMat4(qs[i])'],
+    ['src/math', 'toMat4To', 'toMat4To(outM4, qs[i])'],
+    ['three.js', 'makeRotationFromQuaternion', 'threeOutM.makeRotationFromQuaternion(threeQ[i])'],
+  ],
+  fromMat3: [
+    ['src/math', 'fromMat3 (checked)', 'fromMat3(ms[i])'],
+    ['src/math', 'fromMat3To (unchecked)', 'fromMat3To(outQ, ms[i])'],
+    ['three.js', 'setFromRotationMatrix', 'threeOutQ.setFromRotationMatrix(threeM[i])'],
+    ['gl-matrix', 'quat.fromMat3', 'glFromMat3(glOutQ, glM[i])'],
+  ],
+  toEuler: [
+    ['src/math', 'toEuler XYZ', "toEuler(qs[i], 'XYZ')"],
+    ['src/math', 'toEulerTo XYZ', "toEulerTo(outE, qs[i], 'XYZ')"],
+    ['src/math', 'toEulerTo XYZ (module copy)', "toEulerToCopy(outE, qs[i], 'XYZ')", 'toEulerTo XYZ'],
+    ['three.js', 'Euler.setFromQuaternion', "threeOutE.setFromQuaternion(threeQ[i], 'XYZ')"],
+  ],
+  fromEuler: [
+    ['src/math', 'fromEuler XYZ', 'fromEuler(es[i])'],
+    ['src/math', 'fromEulerTo XYZ', 'fromEulerTo(outQ, es[i])'],
+    ['src/math', 'fromEulerTo XYZ (module copy)', 'fromEulerToCopy(outQ, es[i])', 'fromEulerTo XYZ'],
+    ['three.js', 'Quaternion.setFromEuler', 'threeOutQ.setFromEuler(threeE[i])'],
+    ['gl-matrix', 'quat.fromEuler', "glFromEuler(glOutQ, glE[i][0], glE[i][1], glE[i][2], 'xyz')"],
+  ],
+};
 
-  { op: 'fromMat3', name: 'src/math fromMat3 (checked)', library: 'src/math', expression: 'fromMat3(ms[i])' },
-  {
-    op: 'fromMat3',
-    name: 'src/math fromMat3To (unchecked)',
-    library: 'src/math',
-    expression: 'fromMat3To(outQ, ms[i])',
-  },
-  {
-    op: 'fromMat3',
-    name: 'three.js setFromRotationMatrix',
-    library: 'three.js',
-    expression: 'threeOutQ.setFromRotationMatrix(threeM[i])',
-  },
-  {
-    op: 'fromMat3',
-    name: 'gl-matrix quat.fromMat3',
-    library: 'gl-matrix',
-    expression: 'glFromMat3(glOutQ, glM[i])',
-  },
-
-  { op: 'toEuler', name: 'src/math toEuler XYZ', library: 'src/math', expression: "toEuler(qs[i], 'XYZ')" },
-  {
-    op: 'toEuler',
-    name: 'src/math toEulerTo XYZ',
-    library: 'src/math',
-    expression: "toEulerTo(outE, qs[i], 'XYZ')",
-  },
-  {
-    op: 'toEuler',
-    name: 'src/math toEulerTo XYZ (module copy)',
-    library: 'src/math',
-    expression: "toEulerToCopy(outE, qs[i], 'XYZ')",
-    copyOf: 'src/math toEulerTo XYZ',
-  },
-  {
-    op: 'toEuler',
-    name: 'three.js Euler.setFromQuaternion',
-    library: 'three.js',
-    expression: "threeOutE.setFromQuaternion(threeQ[i], 'XYZ')",
-  },
-
-  { op: 'fromEuler', name: 'src/math fromEuler XYZ', library: 'src/math', expression: 'fromEuler(es[i])' },
-  {
-    op: 'fromEuler',
-    name: 'src/math fromEulerTo XYZ',
-    library: 'src/math',
-    expression: 'fromEulerTo(outQ, es[i])',
-  },
-  {
-    op: 'fromEuler',
-    name: 'src/math fromEulerTo XYZ (module copy)',
-    library: 'src/math',
-    expression: 'fromEulerToCopy(outQ, es[i])',
-    copyOf: 'src/math fromEulerTo XYZ',
-  },
-  {
-    op: 'fromEuler',
-    name: 'three.js Quaternion.setFromEuler',
-    library: 'three.js',
-    expression: 'threeOutQ.setFromEuler(threeE[i])',
-  },
-  {
-    op: 'fromEuler',
-    name: 'gl-matrix quat.fromEuler',
-    library: 'gl-matrix',
-    expression: "glFromEuler(glOutQ, glE[i][0], glE[i][1], glE[i][2], 'xyz')",
-  },
-];
+const SOURCES: readonly CaseSource[] = Object.entries(CONTENDERS).flatMap(([op, contenders]) =>
+  contenders.map(([library, label, expression, copyOf]) => ({
+    op,
+    name: `${library} ${label}`,
+    library,
+    expression,
+    ...(copyOf === undefined ? {} : { copyOf: `${library} ${copyOf}` }),
+  })),
+);
 
 let compiled = 0;
 
