@@ -73,6 +73,8 @@ interface SequenceSpec {
   readonly proper: boolean;
   /** Levi-Civita sign ε_ijk: +1 when (i, j, k) is cyclic (X→Y→Z), −1 otherwise. */
   readonly sigma: 1 | -1;
+  /** ε of the reversed sequence, the order extrinsic angles multiply in: −ε Tait–Bryan, ε proper. */
+  readonly reversedSigma: 1 | -1;
   // The differences between proper and Tait–Bryan sequences in toEuler as numbers, not branches
   // (see extrinsicAngles): the 45° turn's weight (0 proper, 1 Tait–Bryan), the middle angle's offset
   // from θ₂ − π/2 (π/2, 0) and the sign of the third angle (1, ε).
@@ -97,6 +99,7 @@ function specOf(sequence: EulerSequence): SequenceSpec {
     k,
     proper,
     sigma,
+    reversedSigma: proper ? sigma : sigma === 1 ? -1 : 1,
     turn: proper ? 0 : 1,
     offset: proper ? Math.PI / 2 : 0,
     thirdSign: proper ? 1 : sigma,
@@ -122,14 +125,18 @@ export function fromEuler(e: EulerAngles): Quat {
 /**
  * {@link fromEuler} written into `out` (returned). The product of the three elementary rotations
  * about axes f, m, l (f, m, l = i, j, third intrinsic; third, j, i extrinsic, with the angles in
- * that order) written out, with cₙ, sₙ = cos, sin of half the n-th angle and ε = ε of the axes:
- * Tait–Bryan (l = the third axis o ≠ f, m):
- *   [c₁c₂c₃ − ε·s₁s₂s₃, (s₁c₂c₃ + ε·c₁s₂s₃)·e_f + (c₁s₂c₃ − ε·s₁c₂s₃)·e_m + (c₁c₂s₃ + ε·s₁s₂c₃)·e_o],
- * proper (l = f):
- *   [c₁c₂c₃ − s₁c₂s₃, (s₁c₂c₃ + c₁c₂s₃)·e_f + (c₁s₂c₃ + s₁s₂s₃)·e_m + ε·(s₁s₂c₃ − c₁s₂s₃)·e_o].
+ * that order) written out, with cₙ, sₙ = cos, sin of half the n-th angle, o the axis not in {f, m}
+ * and ε = ε_fmo: q₁·q₂ = [c₁c₂, s₁c₂·e_f + c₁s₂·e_m + ε·s₁s₂·e_o] =: [w, v], then ·(c₃ + s₃·e_l)
+ * with l = f (proper) or o (Tait–Bryan). In the axes (l, a, b) = (f, m, o) resp. (o, f, m), a cyclic
+ * shift of (f, m, o) and so of the same ε, that last product is one formula for both kinds:
+ *   [w·c₃ − s₃·v_l, (v_l·c₃ + w·s₃)·e_l + (v_a·c₃ + ε·v_b·s₃)·e_a + (v_b·c₃ − ε·v_a·s₃)·e_b].
  * Each product is grouped as the Hamilton products q₁·q₂, then ·q₃, would round it, so the result is
  * theirs bit for bit (zeros aside, whose sign may differ); computed in local numbers and written
- * once, where the products one factor at a time read and wrote `out` three times.
+ * once. One formula rather than one per kind, and `cos`, `sin` read once, keep the function at 445
+ * bytes of V8 bytecode, under the 460 up to which TurboFan inlines a function into its caller
+ * (`--max-inlined-bytecode-size`; it was 521, a real call each time, as three.js's `setFromEuler`
+ * is). While it has been called with one sequence only, TurboFan folds `SPECS[e.sequence]` to a
+ * constant, and with it the kind, the axes and ε, so the selections below cost nothing then.
  */
 export function fromEulerTo(out: MutableQuat, e: EulerAngles): MutableQuat {
   const spec = SPECS[e.sequence];
@@ -138,40 +145,34 @@ export function fromEulerTo(out: MutableQuat, e: EulerAngles): MutableQuat {
   const h1 = (intrinsic ? angles[0] : angles[2]) / 2,
     h2 = angles[1] / 2,
     h3 = (intrinsic ? angles[2] : angles[0]) / 2;
-  const c1 = Math.cos(h1),
-    s1 = Math.sin(h1),
-    c2 = Math.cos(h2),
-    s2 = Math.sin(h2),
-    c3 = Math.cos(h3),
-    s3 = Math.sin(h3);
-  // first and middle axis (o is the remaining one), and ε of (f, m, o): reversing a Tait–Bryan
-  // sequence flips ε, a proper one (same first and last axis) keeps it
-  const f = intrinsic ? spec.i : spec.third,
+  const cos = Math.cos,
+    sin = Math.sin;
+  const c1 = cos(h1),
+    s1 = sin(h1),
+    c2 = cos(h2),
+    s2 = sin(h2),
+    c3 = cos(h3),
+    s3 = sin(h3);
+  const proper = spec.proper,
+    f = intrinsic ? spec.i : spec.third,
     m = spec.j,
-    sigma = intrinsic || spec.proper ? spec.sigma : -spec.sigma;
-  // q₁·q₂ = [c₁c₂, s₁c₂·e_f + c₁s₂·e_m + ε·s₁s₂·e_o], then ·q₃
-  const w2 = c1 * c2,
+    sigma = intrinsic ? spec.sigma : spec.reversedSigma;
+  const w = c1 * c2,
     vf = s1 * c2,
     vm = c1 * s2,
     vo = sigma * (s1 * s2);
-  let w: number, qf: number, qm: number, qo: number;
-  if (spec.proper) {
-    // ·(c₃ + s₃·e_f)
-    w = w2 * c3 - s3 * vf;
-    qf = vf * c3 + w2 * s3;
-    qm = vm * c3 + sigma * (vo * s3);
-    qo = vo * c3 - sigma * (vm * s3);
-  } else {
-    // ·(c₃ + s₃·e_o)
-    w = w2 * c3 - s3 * vo;
-    qf = vf * c3 + sigma * (vm * s3);
-    qm = vm * c3 - sigma * (vf * s3);
-    qo = vo * c3 + w2 * s3;
-  }
-  out.s = w;
-  out.x = f === 0 ? qf : m === 0 ? qm : qo;
-  out.y = f === 1 ? qf : m === 1 ? qm : qo;
-  out.z = f === 2 ? qf : m === 2 ? qm : qo;
+  const vl = proper ? vf : vo,
+    va = proper ? vm : vf,
+    vb = proper ? vo : vm;
+  const l = proper ? f : 3 - f - m,
+    a = proper ? m : f;
+  const ql = vl * c3 + w * s3,
+    qa = va * c3 + sigma * (vb * s3),
+    qb = vb * c3 - sigma * (va * s3);
+  out.s = w * c3 - s3 * vl;
+  out.x = l === 0 ? ql : a === 0 ? qa : qb;
+  out.y = l === 1 ? ql : a === 1 ? qa : qb;
+  out.z = l === 2 ? ql : a === 2 ? qa : qb;
   return out;
 }
 
