@@ -133,10 +133,11 @@ export function fromEuler(e: EulerAngles): Quat {
  * Each product is grouped as the Hamilton products q₁·q₂, then ·q₃, would round it, so the result is
  * theirs bit for bit (zeros aside, whose sign may differ); computed in local numbers and written
  * once. One formula rather than one per kind, and `cos`, `sin` read once, keep the function at 445
- * bytes of V8 bytecode, under the 460 up to which TurboFan inlines a function into its caller
- * (`--max-inlined-bytecode-size`; it was 521, a real call each time, as three.js's `setFromEuler`
- * is). While it has been called with one sequence only, TurboFan folds `SPECS[e.sequence]` to a
- * constant, and with it the kind, the axes and ε, so the selections below cost nothing then.
+ * bytes of V8 bytecode (443 in Chromium 156), under the 460 up to which TurboFan inlines a function
+ * into its caller (`--max-inlined-bytecode-size`); it was 521, a real call each time, as three.js's
+ * `setFromEuler` is. While it has been called with one sequence only, TurboFan folds
+ * `SPECS[e.sequence]` to a constant, and with it the kind, the axes and ε, so the selections below
+ * cost nothing then.
  */
 export function fromEulerTo(out: MutableQuat, e: EulerAngles): MutableQuat {
   const spec = SPECS[e.sequence];

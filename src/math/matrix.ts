@@ -130,10 +130,11 @@ export function fromMat3(m: Mat3, tolerance: number = DEFAULT_MATRIX_TOLERANCE):
  * Shepperd's candidates 4s², 4x², 4y², 4z² and the sums 4sx, …, 4yz (see {@link fromMat3}) are the
  * entries of the symmetric matrix 4·q·qᵀ (rows and columns s, x, y, z), whose row c is 4c·q.
  * The branches only pick the row of the chosen component c and its diagonal entry d = 4c²; one tail
- * divides the row by 4c (c = ±√d/2). So the function is 348 bytes of V8 bytecode, under V8's limit
- * for inlining into a caller (460, `--max-inlined-bytecode-size`). The earlier form, with a root in
- * each branch, was 544: every call was a real call, which is why it was no faster than three.js's
- * `setFromRotationMatrix` (also over the limit); with the limit raised, both forms take the same time.
+ * divides the row by 4c (c = ±√d/2). So the function is 348 bytes of V8 bytecode (Node 20 and
+ * Chromium 156 alike), under V8's limit for inlining into a caller (460,
+ * `--max-inlined-bytecode-size`). The earlier form, with a root in each branch, was 544: every call
+ * was a real call, which is why it was no faster than three.js's `setFromRotationMatrix` (also over
+ * the limit); with the limit raised, both forms take the same time.
  * The other three components are bit for bit those of the earlier form; c itself, d·(±0.5/√d)
  * instead of ±√d/2, is within 2 ulp of 1 of it (tests/math/fast-formulas.test.ts).
  */
@@ -169,9 +170,9 @@ export function fromMat3To(out: MutableQuat, m: Mat3): MutableQuat {
     ry = m12 + m21;
     rz = d;
   }
-  // k = 1/(4c). q and −q are the same rotation: s ≥ 0, so c takes the sign of rs = 4sc (rs = d > 0
-  // where c = s). One sign choice for all four cases, where a sign fix at the end would be a second
-  // branch that random rotations mispredict half the time.
+  // k = 1/(4c). q and −q are the same rotation: s ≥ 0, so c, and with it k, takes the sign of
+  // rs = 4sc (rs = d > 0 where c = s); then s = rs·k ≥ 0 and the other components follow. One
+  // choice of a constant for all four cases, no sign fix of four components at the end.
   const k = (rs < 0 ? -0.5 : 0.5) / Math.sqrt(d);
   out.s = rs * k;
   out.x = rx * k;
