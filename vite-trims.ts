@@ -3,8 +3,9 @@
 // font metrics in a denser form.
 import type { Plugin } from 'vite';
 import { katexTrim } from './vite-katex-trim.ts';
+import { revealTrim } from './vite-reveal-trim.ts';
 import { threeTrim } from './vite-three-trim.ts';
 
 export function trims(): Plugin[] {
-  return [threeTrim(), katexTrim()];
+  return [threeTrim(), katexTrim(), revealTrim()];
 }

@@ -105,6 +105,8 @@ function loadNear(current: HTMLElement): void {
 
 const deck = new Reveal({
   hash: true,
+  // No "jump to slide" field on G (the build trims it: vite-reveal-trim.ts).
+  jumpToSlide: false,
   slideNumber: 'c/t',
   transition: 'none',
   width: 1280,
