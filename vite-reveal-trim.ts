@@ -99,7 +99,8 @@ const PLAYBACK_STUB = `export class Playback { constructor() { ${TRIMMED('auto-s
 /** fitty sizes `.r-fit-text` elements; the deck has none (and reveal's bundled copy of fitty goes). */
 const FITTY_STUB = `export function fitty() { ${TRIMMED('r-fit-text')}; }`;
 
-function stubsModule(): string {
+/** The stand-ins' module, as the plugin serves it. */
+export function revealStubs(): string {
   const classes = STUBBED_CONTROLLERS.map(({ name, methods }) => {
     const body = Object.entries(methods)
       .map(([method, code]) => `  ${method}() { ${code} }`)
@@ -145,7 +146,17 @@ function trimCore(code: string): string {
     ]),
     [`import Playback from './components/playback'\n`, `import { Playback } from '${STUBS_ID}'\n`],
   ];
-  return imports.reduce((text, [find, replace]) => replaceExactly(text, find, replace, 'js/reveal.js'), code);
+  const stubbed = imports.reduce(
+    (text, [find, replace]) => replaceExactly(text, find, replace, 'js/reveal.js'),
+    code,
+  );
+  // Without autoSlide and data-autoslide there is nothing to cue (the timer is only cancelled).
+  return stubMethod(
+    stubbed,
+    'js/reveal.js',
+    '\tfunction cueAutoSlide() {',
+    `cancelAutoSlide(); if( config.autoSlide || dom.slides.querySelector( '[data-autoslide]' ) ) ${TRIMMED('auto-slide')};`,
+  );
 }
 
 /**
@@ -206,6 +217,7 @@ function stubLines(
 }
 
 const MEDIA = 'video, audio and their autoplay';
+const VIDEO_PLAYERS = 'iframe[src*="youtube.com/embed/"], iframe[src*="player.vimeo.com/"]';
 
 /**
  * js/controllers/slidecontent.js without fitty and without media: the deck's slides hold no video,
@@ -239,6 +251,25 @@ function trimSlideContent(code: string): string {
     expected: ["queryAll( element, 'video, audio' ).forEach( el => {"],
     replace: `\t\t\tif( queryAll( element, 'video, audio' ).length > 0 ) ${TRIMMED(MEDIA)};`,
   });
+  out = stubLines(out, file, {
+    after: '\tstopEmbeddedContent( element, options = {} ) {',
+    from: '\t\t\t// HTML5 media elements',
+    to: '\t\t\t// Generic postMessage API for non-lazy loaded iframes',
+    heads: /^\t\t\tqueryAll\(/,
+    expected: ["queryAll( element, 'video, audio' ).forEach( el => {"],
+    replace: `\t\t\tif( queryAll( element, 'video, audio' ).length > 0 ) ${TRIMMED(MEDIA)};`,
+  });
+  out = stubLines(out, file, {
+    after: '\tstopEmbeddedContent( element, options = {} ) {',
+    from: '\t\t\t// YouTube postMessage API',
+    to: '\t\t\tif( options.unloadIframes === true ) {',
+    heads: /^\t\t\tqueryAll\(/,
+    expected: [
+      'queryAll( element, \'iframe[src*="youtube.com/embed/"]\' ).forEach( el => {',
+      'queryAll( element, \'iframe[src*="player.vimeo.com/"]\' ).forEach( el => {',
+    ],
+    replace: `\t\t\tif( queryAll( element, ${JSON.stringify(VIDEO_PLAYERS)} ).length > 0 ) ${TRIMMED('YouTube and Vimeo players')};`,
+  });
   // Only media reach these; the play button is made for them (clearMediaPlaybackErrors allows none).
   out = stubMethod(out, file, '\trenderMediaPlayButton() {', '');
   for (const head of [
@@ -254,7 +285,13 @@ function trimSlideContent(code: string): string {
 /** js/controllers/overlay.js without the lightboxes of data-preview-link (the help overlay stays). */
 function trimOverlay(code: string): string {
   const file = 'js/controllers/overlay.js';
-  return ['\tpreviewIframe( url ) {', '\tpreviewMedia( url, mediaType, fitMode ) {'].reduce(
+  // update() listens for clicks only when a slide has a preview trigger; the deck's have none.
+  const heads = [
+    '\tpreviewIframe( url ) {',
+    '\tpreviewMedia( url, mediaType, fitMode ) {',
+    '\tonSlidesClicked( event ) {',
+  ];
+  return heads.reduce(
     (text, head) => stubMethod(text, file, head, `${TRIMMED('the preview lightbox')};`),
     code,
   );
@@ -289,13 +326,13 @@ const TRIMS: Readonly<Record<string, (code: string) => string>> = {
   'controllers/keyboard.js': trimKeyboard,
 };
 
+/** The source files of reveal.js (relative to js/) that the trim edits. */
+export const TRIMMED_FILES: readonly string[] = Object.keys(TRIMS);
+
 /** A source file of reveal.js (`file` relative to js/), trimmed; any other file unchanged. */
 export function trimReveal(code: string, file: string): string {
   return TRIMS[file]?.(code) ?? code;
 }
-
-/** The stand-ins' module, as the plugin serves it. */
-export const revealStubs = stubsModule;
 
 /** The plugin: the deck's `reveal.js` from the trimmed sources, in the production build only. */
 export function revealTrim(): Plugin {
@@ -310,7 +347,7 @@ export function revealTrim(): Plugin {
       return null;
     },
     load(id) {
-      return id === `\0${STUBS_ID}` ? stubsModule() : null;
+      return id === `\0${STUBS_ID}` ? revealStubs() : null;
     },
     transform(code, id) {
       const path = id.split('?')[0]!;

@@ -9,6 +9,7 @@ import 'reveal.js/theme/white.css';
 import './deck.css';
 import { connectEmbed, type EmbedConnection } from '../embed/host';
 import { applyChanges, readState, stateChanges } from '../ui/url-state';
+import { DECK_CONFIG } from './reveal-config';
 
 type Lang = 'de' | 'en';
 
@@ -103,16 +104,7 @@ function loadNear(current: HTMLElement): void {
   }
 }
 
-const deck = new Reveal({
-  hash: true,
-  // No "jump to slide" field on G (the build trims it: vite-reveal-trim.ts).
-  jumpToSlide: false,
-  slideNumber: 'c/t',
-  transition: 'none',
-  width: 1280,
-  height: 860,
-  margin: 0.03,
-});
+const deck = new Reveal(DECK_CONFIG);
 
 /** Gives the slide one fragment per step after the first (again when the expression changed). */
 function matchFragments(slide: SteppedSlide, total: number): void {

@@ -1,0 +1,14 @@
+// The demo deck's reveal.js configuration, on its own so that the build's reveal.js trim
+// (vite-reveal-trim.ts, tests/build/reveal-trim.test.ts) can check it asks for nothing trimmed.
+import type { RevealConfig } from 'reveal.js';
+
+export const DECK_CONFIG = {
+  hash: true,
+  // No "jump to slide" field on G: the build trims it.
+  jumpToSlide: false,
+  slideNumber: 'c/t',
+  transition: 'none',
+  width: 1280,
+  height: 860,
+  margin: 0.03,
+} as const satisfies RevealConfig;
