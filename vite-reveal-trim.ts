@@ -63,6 +63,21 @@ export const STUBBED_CONTROLLERS: readonly StubbedController[] = [
     methods: { isActive: 'return false;', activate: TRIMMED('the print view (?print-pdf)') },
   },
   {
+    // Speaker notes: the deck has none (no data-notes, aside.notes, showNotes or notes plugin).
+    file: 'notes',
+    name: 'Notes',
+    variable: 'notes',
+    methods: {
+      render: '',
+      configure: `if (arguments[0].showNotes) ${TRIMMED('showNotes')};`,
+      update: '',
+      updateVisibility: '',
+      isSpeakerNotesWindow: 'return !!window.location.search.match(/receiver/gi);',
+      getSlideNotes: TRIMMED('speaker notes'),
+      destroy: '',
+    },
+  },
+  {
     // The deck registers no plugins and loads no dependencies.
     file: 'plugins',
     name: 'Plugins',
@@ -150,9 +165,16 @@ function trimCore(code: string): string {
     (text, [find, replace]) => replaceExactly(text, find, replace, 'js/reveal.js'),
     code,
   );
+  // shuffle only runs with config.shuffle.
+  const unshuffled = stubMethod(
+    stubbed,
+    'js/reveal.js',
+    '\tfunction shuffle( slides = getHorizontalSlides() ) {',
+    `${TRIMMED('shuffle')};`,
+  );
   // Without autoSlide and data-autoslide there is nothing to cue (the timer is only cancelled).
   return stubMethod(
-    stubbed,
+    unshuffled,
     'js/reveal.js',
     '\tfunction cueAutoSlide() {',
     `cancelAutoSlide(); if( config.autoSlide || dom.slides.querySelector( '[data-autoslide]' ) ) ${TRIMMED('auto-slide')};`,
@@ -270,6 +292,22 @@ function trimSlideContent(code: string): string {
     ],
     replace: `\t\t\tif( queryAll( element, ${JSON.stringify(VIDEO_PLAYERS)} ).length > 0 ) ${TRIMMED('YouTube and Vimeo players')};`,
   });
+  out = stubLines(out, file, {
+    after: '\tload( slide, options = {} ) {',
+    from: '\t\t// Media elements with <source> children',
+    to: '\t\t// Show the corresponding background element',
+    heads: /^\t\tqueryAll\(/,
+    expected: ["queryAll( slide, 'video, audio' ).forEach( media => {"],
+    replace: `\t\tif( queryAll( slide, 'video, audio' ).length > 0 ) ${TRIMMED(MEDIA)};`,
+  });
+  // YouTube and Vimeo frames get their API parameters here; the deck's frames are its own.
+  const players = VIDEO_PLAYERS.replace(/iframe\[src(\*="[^"]+")\]/g, 'iframe[src$1], iframe[data-src$1]');
+  out = stubMethod(
+    out,
+    file,
+    '\tformatEmbeddedContent() {',
+    `if( queryAll( this.Reveal.getSlidesElement(), ${JSON.stringify(players)} ).length > 0 ) ${TRIMMED('YouTube and Vimeo players')};`,
+  );
   // Only media reach these; the play button is made for them (clearMediaPlaybackErrors allows none).
   out = stubMethod(out, file, '\trenderMediaPlayButton() {', '');
   for (const head of [
@@ -277,6 +315,9 @@ function trimSlideContent(code: string): string {
     '\tstartEmbeddedMedia( event ) {',
     '\tplayMediaElement( mediaElement ) {',
     '\tshowPlayOrUnmuteButton() {',
+    '\tonAudioPlaybackNotAllowed( target ) {',
+    '\tonVideoPlaybackNotAllowed( target ) {',
+    '\tonMutedVideoPlaybackNotAllowed( target ) {',
   ])
     out = stubMethod(out, file, head, `${TRIMMED(MEDIA)};`);
   return out;
@@ -297,13 +338,35 @@ function trimOverlay(code: string): string {
   );
 }
 
-/** js/controllers/backgrounds.js without the parallax background (no parallaxBackgroundImage). */
+/**
+ * js/controllers/backgrounds.js without slide backgrounds and the parallax background: no slide of
+ * the deck has a data-background… attribute, so each slide's background element stays as created,
+ * transparent (the theme's), which gives no contrast class either.
+ */
 function trimBackgrounds(code: string): string {
+  const file = 'js/controllers/backgrounds.js';
+  const backgrounds = TRIMMED('slide backgrounds (data-background…)');
+  const stubs: [string, string][] = [
+    [
+      '\tsync( slide ) {',
+      `if( slide.getAttributeNames().some( name => /^data-(background|preload)/.test( name ) ) ) ${backgrounds};`,
+    ],
+    ['\tgetContrastClass( slide ) {', `${backgrounds};`],
+    [
+      '\tupdateParallax() {',
+      `if( this.Reveal.getConfig().parallaxBackgroundImage ) ${TRIMMED('the parallax background')};`,
+    ],
+  ];
+  return stubs.reduce((text, [head, body]) => stubMethod(text, file, head, body), code);
+}
+
+/** js/controllers/scrollview.js without the scroll triggers of auto-animate steps (there are none). */
+function trimScrollView(code: string): string {
   return stubMethod(
     code,
-    'js/controllers/backgrounds.js',
-    '\tupdateParallax() {',
-    `if( this.Reveal.getConfig().parallaxBackgroundImage ) ${TRIMMED('the parallax background')};`,
+    'js/controllers/scrollview.js',
+    '\tcreateAutoAnimateTriggersForPage( page ) {',
+    `${TRIMMED('auto-animate')};`,
   );
 }
 
@@ -324,6 +387,7 @@ const TRIMS: Readonly<Record<string, (code: string) => string>> = {
   'controllers/overlay.js': trimOverlay,
   'controllers/backgrounds.js': trimBackgrounds,
   'controllers/keyboard.js': trimKeyboard,
+  'controllers/scrollview.js': trimScrollView,
 };
 
 /** The source files of reveal.js (relative to js/) that the trim edits. */

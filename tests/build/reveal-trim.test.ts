@@ -62,8 +62,10 @@ describe('vite-reveal-trim on the installed reveal.js', () => {
   });
 
   it('leaves the files it does not name as they are', () => {
-    const scroll = original('controllers/scrollview.js');
-    expect(trimReveal(scroll, 'controllers/scrollview.js')).toBe(scroll);
+    for (const file of ['controllers/fragments.js', 'controllers/overview.js', 'controllers/touch.js']) {
+      expect(TRIMMED_FILES).not.toContain(file);
+      expect(trimReveal(original(file), file)).toBe(original(file));
+    }
   });
 });
 
@@ -72,6 +74,7 @@ interface Stubs {
   readonly Plugins: new (reveal: unknown) => { load(plugins: unknown[], deps: unknown[]): Promise<void> };
   readonly Focus: new (reveal: unknown) => { configure(config: object): void; isFocused(): boolean };
   readonly PrintView: new (reveal: unknown) => { isActive(): boolean; activate(): void };
+  readonly Notes: new (reveal: unknown) => { isSpeakerNotesWindow(): boolean; getSlideNotes(): string };
   readonly Playback: new () => unknown;
   readonly fitty: () => void;
 }
@@ -97,13 +100,14 @@ describe('the stand-ins', () => {
   });
 
   it('throw, naming the trim, where a trimmed feature is reached', () => {
-    const { AutoAnimate, Plugins, Focus, PrintView, Playback, fitty } = stubs.module;
+    const { AutoAnimate, Plugins, Focus, PrintView, Notes, Playback, fitty } = stubs.module;
     const named = /reveal\.js: .* is trimmed from the demo deck \(vite-reveal-trim\.ts\)/;
     expect(() => new AutoAnimate({}).run()).toThrow(named);
     expect(() => new Plugins({}).load([{ id: 'notes' }], [])).toThrow(named);
     expect(() => new Focus({}).configure({ embedded: true })).toThrow(named);
     expect(() => new PrintView({}).activate()).toThrow(/print view \(\?print-pdf\) is trimmed/);
     expect(() => new Playback()).toThrow(/auto-slide is trimmed/);
+    expect(() => new Notes({}).getSlideNotes()).toThrow(/speaker notes is trimmed/);
     expect(() => fitty()).toThrow(/r-fit-text is trimmed/);
   });
 });
@@ -121,6 +125,8 @@ describe('the demo deck', () => {
       'embedded',
       'view',
       'autoAnimate',
+      'showNotes',
+      'shuffle',
     ]) {
       expect(config[option], option).toBeUndefined();
     }
@@ -131,6 +137,9 @@ describe('the demo deck', () => {
       'data-autoslide',
       'data-background',
       'data-preview',
+      'data-preload',
+      'data-notes',
+      'class="notes"',
       'r-fit-text',
       '<video',
       '<audio',
@@ -174,6 +183,7 @@ describe('the built deck chunk', () => {
       'pauseVideo',
       'Play media',
       'r-overlay-preview',
+      'No notes on this slide',
     ])
       expect(deck, gone).not.toContain(gone);
     expect(deck).toContain('vite-reveal-trim.ts');
