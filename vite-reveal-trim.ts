@@ -1,13 +1,14 @@
 // A build plugin for vite.config.ts: the demo deck (src/deck) with reveal.js built from the modular
-// sources it ships (node_modules/reveal.js/js, of which dist/reveal.mjs is the bundle), less the
-// controllers the deck never reaches. The deck's slides have no auto-animate, no auto-slide, no
-// plugins, no jump-to-slide field, no speaker notes in print, no media and no preview links (the
-// deck's config and index.html are the whole of it). What a lecturer uses stays whole: slides and
-// fragments, the keys, the URL hash, the overview, the help and pause overlays, fullscreen, the
-// controls, progress bar and slide number, touch, and the scroll view a phone gets. A stubbed part,
-// reached after all, throws an error that names this file. The dev server and the reveal.js plugin
-// build (vite.reveal.config.ts, which does not bundle reveal.js) are untouched.
-// tests/build/reveal-trim.test.ts checks every edit against the installed reveal.js.
+// sources it ships (node_modules/reveal.js/js, of which dist/reveal.mjs is the bundle), less what
+// the deck never reaches. Its slides (index.html) and config (reveal-config.ts) have no auto-animate,
+// auto-slide, plugins, speaker notes, media, slide backgrounds, preview links or shuffle, and turn
+// the jump-to-slide field off; its print view (?print-pdf) had empty frames, since the embeds load
+// only near the present slide. What a lecturer uses stays whole: slides and fragments, the keys, the
+// URL hash, the overview, the help and pause overlays, fullscreen, the controls, progress bar and
+// slide number, touch, and the scroll view a phone gets. A stubbed part, reached after all, throws
+// an error that names this file. The dev server and the reveal.js plugin build (vite.reveal.config.ts,
+// which does not bundle reveal.js) are untouched. tests/build/reveal-trim.test.ts checks every edit
+// against the installed reveal.js; tests/browser/deck-built.test.ts runs the built deck.
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import type { Plugin } from 'vite';
