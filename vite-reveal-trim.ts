@@ -1,11 +1,10 @@
 // A build plugin for vite.config.ts: the demo deck (src/deck) with reveal.js built from the modular
 // sources it ships (node_modules/reveal.js/js, of which dist/reveal.mjs is the bundle), less what
 // the deck never reaches. Its slides (index.html) and config (reveal-config.ts) have no auto-animate,
-// auto-slide, plugins, speaker notes, media, slide backgrounds, preview links or shuffle, and turn
-// the jump-to-slide field off; its print view (?print-pdf) had empty frames, since the embeds load
-// only near the present slide. What a lecturer uses stays whole: slides and fragments, the keys, the
-// URL hash, the overview, the help and pause overlays, fullscreen, the controls, progress bar and
-// slide number, touch, and the scroll view a phone gets. A stubbed part, reached after all, throws
+// auto-slide, plugins, speaker notes, media, slide backgrounds, preview links or shuffle. What a
+// lecturer uses stays whole: slides and fragments, the keys (G jumps to a slide), the URL hash, the
+// overview, the help and pause overlays, fullscreen, the controls, progress bar and slide number,
+// touch, the print view (?print-pdf, for handouts) and the scroll view a phone gets. A stubbed part, reached after all, throws
 // an error that names this file. The dev server and the reveal.js plugin build (vite.reveal.config.ts,
 // which does not bundle reveal.js) are untouched. tests/build/reveal-trim.test.ts checks every edit
 // against the installed reveal.js; tests/browser/deck-built.test.ts runs the built deck.
@@ -42,26 +41,6 @@ export const STUBBED_CONTROLLERS: readonly StubbedController[] = [
     name: 'AutoAnimate',
     variable: 'autoAnimate',
     methods: { reset: '', run: TRIMMED('auto-animate') },
-  },
-  {
-    // The G key's "jump to slide" field: the deck's config turns it off (jumpToSlide: false).
-    file: 'jumptoslide',
-    name: 'JumpToSlide',
-    variable: 'jumpToSlide',
-    methods: {
-      render: '',
-      destroy: '',
-      hide: '',
-      isVisible: 'return false;',
-      show: TRIMMED('jump-to-slide'),
-    },
-  },
-  {
-    // ?print-pdf: the deck's embeds load only near the present slide, so its print had empty frames.
-    file: 'printview',
-    name: 'PrintView',
-    variable: 'printView',
-    methods: { isActive: 'return false;', activate: TRIMMED('the print view (?print-pdf)') },
   },
   {
     // Speaker notes: the deck has none (no data-notes, aside.notes, showNotes or notes plugin).
@@ -371,23 +350,12 @@ function trimScrollView(code: string): string {
   );
 }
 
-/** js/controllers/keyboard.js: the help overlay lists no G, which the deck's config turns off. */
-function trimKeyboard(code: string): string {
-  return replaceExactly(
-    code,
-    "\t\tthis.shortcuts['G']                             = 'Jump to slide';\n",
-    '\n',
-    'js/controllers/keyboard.js',
-  );
-}
-
 /** The edits by file of reveal.js's sources (relative to js/). */
 const TRIMS: Readonly<Record<string, (code: string) => string>> = {
   'reveal.js': trimCore,
   'controllers/slidecontent.js': trimSlideContent,
   'controllers/overlay.js': trimOverlay,
   'controllers/backgrounds.js': trimBackgrounds,
-  'controllers/keyboard.js': trimKeyboard,
   'controllers/scrollview.js': trimScrollView,
 };
 

@@ -4,8 +4,6 @@ import type { RevealConfig } from 'reveal.js';
 
 export const DECK_CONFIG = {
   hash: true,
-  // No "jump to slide" field on G: the build trims it.
-  jumpToSlide: false,
   slideNumber: 'c/t',
   transition: 'none',
   width: 1280,

@@ -87,12 +87,12 @@ describe('the built demo deck', () => {
     await page.keyboard.press('Escape');
     await page.waitForSelector('.reveal:not(.overview)');
 
-    // reveal's help lists the keys; G (jump to slide) is off in this deck and not listed
+    // reveal's help lists the keys, G (jump to slide) among them
     await page.keyboard.press('Shift+Slash');
     const help = page.locator('.r-overlay-help .r-overlay-help-content');
     await help.waitFor();
     expect(await help.textContent()).toContain('Slide overview');
-    expect(await help.textContent()).not.toContain('Jump to slide');
+    expect(await help.textContent()).toContain('Jump to slide');
     await page.keyboard.press('Escape');
     await help.waitFor({ state: 'detached' });
 
@@ -106,9 +106,23 @@ describe('the built demo deck', () => {
     await page.waitForSelector('.slides > section:nth-child(7).present');
     await page.keyboard.press('ArrowLeft');
     await page.waitForFunction(() => location.hash === '#/5');
+
+    // G opens reveal's "jump to slide" field: 3 and Enter go to the third slide.
+    await page.keyboard.press('g');
+    await page.waitForSelector('.jump-to-slide-input');
+    await page.keyboard.type('3');
+    await page.keyboard.press('Enter');
+    await page.waitForSelector('.slides > section:nth-child(3).present');
     expect(errors).toEqual([]);
     await page.context().close();
   }, 240_000);
+
+  it('prints a page per slide for a handout (?print-pdf)', async () => {
+    const { page, errors } = await openDeck('?print-pdf', { width: 1280, height: 860 });
+    await page.waitForFunction(() => document.querySelectorAll('.pdf-page').length === 7);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  }, 120_000);
 
   it('gives a phone the scroll view', async () => {
     const { page, errors } = await openDeck('', { width: 390, height: 844 }, true);

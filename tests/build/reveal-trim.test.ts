@@ -41,8 +41,8 @@ describe('vite-reveal-trim on the installed reveal.js', () => {
       /calls autoAnimate\.clear, which the stand-in lacks; reveal\.js changed/,
     );
     expect(() =>
-      trimReveal(core.replace("'./controllers/printview'", "'./controllers/print-view'"), 'reveal.js'),
-    ).toThrow(/expected 1× `import PrintView from .*reveal\.js changed/);
+      trimReveal(core.replace("'./controllers/autoanimate'", "'./controllers/auto-animate'"), 'reveal.js'),
+    ).toThrow(/expected 1× `import AutoAnimate from .*reveal\.js changed/);
     const content = original('controllers/slidecontent.js');
     expect(() =>
       trimReveal(
@@ -50,8 +50,6 @@ describe('vite-reveal-trim on the installed reveal.js', () => {
         'controllers/slidecontent.js',
       ),
     ).toThrow(/`\/\/ Images` … .* is not as expected .*reveal\.js changed/);
-    const keyboard = original('controllers/keyboard.js').replace("'Jump to slide'", "'Go to slide'");
-    expect(() => trimReveal(keyboard, 'controllers/keyboard.js')).toThrow(/reveal\.js changed/);
     const overlay = original('controllers/overlay.js').replace(
       '\tpreviewIframe( url ) {',
       '\tpreviewIframe( href ) {',
@@ -73,7 +71,6 @@ interface Stubs {
   readonly AutoAnimate: new (reveal: unknown) => { reset(): void; run(): void };
   readonly Plugins: new (reveal: unknown) => { load(plugins: unknown[], deps: unknown[]): Promise<void> };
   readonly Focus: new (reveal: unknown) => { configure(config: object): void; isFocused(): boolean };
-  readonly PrintView: new (reveal: unknown) => { isActive(): boolean; activate(): void };
   readonly Notes: new (reveal: unknown) => { isSpeakerNotesWindow(): boolean; getSlideNotes(): string };
   readonly Playback: new () => unknown;
   readonly fitty: () => void;
@@ -87,10 +84,9 @@ describe('the stand-ins', () => {
   afterAll(() => stubs.remove());
 
   it('do what reveal.js asks of them for the deck', async () => {
-    const { AutoAnimate, Plugins, Focus, PrintView } = stubs.module;
+    const { AutoAnimate, Plugins, Focus } = stubs.module;
     expect(() => new AutoAnimate({}).reset()).not.toThrow();
     await expect(new Plugins({}).load([], [])).resolves.toBeUndefined();
-    expect(new PrintView({}).isActive()).toBe(false);
     const classes = new Set<string>();
     const reveal = { getRevealElement: () => ({ classList: { add: (name: string) => classes.add(name) } }) };
     const focus = new Focus(reveal);
@@ -100,12 +96,11 @@ describe('the stand-ins', () => {
   });
 
   it('throw, naming the trim, where a trimmed feature is reached', () => {
-    const { AutoAnimate, Plugins, Focus, PrintView, Notes, Playback, fitty } = stubs.module;
+    const { AutoAnimate, Plugins, Focus, Notes, Playback, fitty } = stubs.module;
     const named = /reveal\.js: .* is trimmed from the demo deck \(vite-reveal-trim\.ts\)/;
     expect(() => new AutoAnimate({}).run()).toThrow(named);
     expect(() => new Plugins({}).load([{ id: 'notes' }], [])).toThrow(named);
     expect(() => new Focus({}).configure({ embedded: true })).toThrow(named);
-    expect(() => new PrintView({}).activate()).toThrow(/print view \(\?print-pdf\) is trimmed/);
     expect(() => new Playback()).toThrow(/auto-slide is trimmed/);
     expect(() => new Notes({}).getSlideNotes()).toThrow(/speaker notes is trimmed/);
     expect(() => fitty()).toThrow(/r-fit-text is trimmed/);
@@ -115,7 +110,6 @@ describe('the stand-ins', () => {
 describe('the demo deck', () => {
   it('asks for none of what is trimmed', () => {
     const config: Record<string, unknown> = DECK_CONFIG;
-    expect(config.jumpToSlide).toBe(false);
     for (const option of [
       'autoSlide',
       'plugins',
@@ -170,16 +164,21 @@ describe('the built deck chunk', () => {
 
   it('holds reveal.js without the trimmed controllers', () => {
     // what reveal's core, fragments, overview and scroll view say stays
-    for (const kept of ['slidechanged', 'fragmentshown', 'overview', 'reveal-scroll', 'Keyboard Shortcuts'])
+    for (const kept of [
+      'slidechanged',
+      'fragmentshown',
+      'overview',
+      'reveal-scroll',
+      'Keyboard Shortcuts',
+      'Jump to slide',
+      'pdf-page',
+    ])
       expect(deck, kept).toContain(kept);
     // what only the trimmed parts said is gone
     for (const gone of [
       'data-auto-animate-target',
-      'jump-to-slide-input',
-      'Jump to slide',
       'playback',
       'r-media-play-button',
-      'pdf-page',
       'pauseVideo',
       'Play media',
       'r-overlay-preview',
