@@ -41,6 +41,8 @@ const NO_UNPACKING = {
 };
 
 interface LoaderData {
+  /** The packed chunks' files (their elements follow the loader's, parsed after it ran). */
+  readonly packed: string[];
   /** Per `?view=`: the chunks its first paint imports statically (the entry's too). */
   readonly preload: Record<string, string[]>;
   /** The view of a URL without (or with an unknown) `?view=`. */
@@ -63,12 +65,20 @@ const loader = (data: LoaderData) => `(function (d) {
   var script = function (text) {
     return URL.createObjectURL(new Blob([text], { type: 'text/javascript' }));
   };
-  var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]');
-  for (var i = 0; i < chunks.length; i++) {
-    var file = chunks[i].getAttribute('data-file');
-    if (chunks[i].hasAttribute('data-gzip')) packed[file] = chunks[i];
-    else imports['${SPECIFIER_PREFIX}' + file] = script(chunks[i].textContent);
-  }
+  // The plain chunks come before this script, the packed ones after it (read once parsed).
+  var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]:not([data-gzip])');
+  for (var i = 0; i < chunks.length; i++)
+    imports['${SPECIFIER_PREFIX}' + chunks[i].getAttribute('data-file')] = script(chunks[i].textContent);
+  for (var p = 0; p < d.packed.length; p++) packed[d.packed[p]] = true;
+  var parsed = new Promise(function (done) {
+    if (document.readyState !== 'loading') done();
+    else document.addEventListener('DOMContentLoaded', function () { done(); });
+  });
+  var packedText = function (file) {
+    return parsed.then(function () {
+      return document.querySelector('script[data-gzip][data-file="' + file + '"]').textContent;
+    });
+  };
   var map = document.createElement('script');
   map.type = 'importmap';
   map.textContent = JSON.stringify({ imports: imports });
@@ -97,7 +107,7 @@ const loader = (data: LoaderData) => `(function (d) {
     return new Response(stream).text();
   };
   var unpack = function (file) {
-    if (!unpacked[file]) unpacked[file] = inflate(packed[file].textContent).then(function (code) {
+    if (!unpacked[file]) unpacked[file] = packedText(file).then(inflate).then(function (code) {
       var needs = (code.match(/${PACKED_PREFIX.replaceAll('/', '\\/')}[\\w.-]+/g) || []).filter(function (dep, k, all) {
         return all.indexOf(dep) === k;
       });
@@ -125,21 +135,12 @@ const loader = (data: LoaderData) => `(function (d) {
 })(${JSON.stringify(data)});`;
 
 /**
- * Text inside a `<script>` element: the HTML parser must not see it end (nor a comment open; both
- * only occur in strings, where \x3C is the same `<`), and would turn a NUL into U+FFFD.
+ * Text inside a `<script>` element: in ASCII, and the HTML parser must not see it end (nor a comment
+ * open), which asciiScript sees to; the parser would turn a NUL into U+FFFD.
  */
 function scriptText(code: string, file: string): string {
   if (code.includes('\0')) throw new Error(`qlab:inert-chunks: ${file} contains a NUL character`);
-  const escaped = asciiScript(code, file).replace(/<(\/script|!--)/gi, '\\x3C$1');
-  // Outside a literal (`a<!--b`, or String.raw) the escape is not the same code: it must still parse.
-  if (/<(\/script|!--)/i.test(code)) {
-    try {
-      parseAst(escaped);
-    } catch (error) {
-      throw new Error(`qlab:inert-chunks: ${file} has </script or <!-- outside a string`, { cause: error });
-    }
-  }
-  return escaped;
+  return asciiScript(code, file);
 }
 
 /**
@@ -198,9 +199,18 @@ function plainChunks(bundle: OutputBundle, entry: OutputChunk, defaultView: Outp
   return plain;
 }
 
+/**
+ * V8's explicit compile hint (Chromium 136 on; others ignore the comment): compile every function
+ * of the script eagerly, with the script, on a background thread. A first-paint chunk's functions
+ * are mostly called before the paint, and else V8 compiles each lazily on the main thread at its
+ * first call (≈ 800 functions, ≈ 50 ms of the main thread to the §3.3 derivation). It must stand
+ * at the very top of the script.
+ */
+export const EAGER_COMPILE_HINT = '//# allFunctionsCalledOnLoad\n';
+
 function chunkScript(file: string, code: string, packed: boolean): string {
   const text = scriptText(code, file);
-  const body = packed ? gzipSync(text, { level: 9 }).toString('base64') : text;
+  const body = packed ? gzipSync(text, { level: 9 }).toString('base64') : EAGER_COMPILE_HINT + text;
   return `<script type="${CHUNK_TYPE}" data-file="${file}"${packed ? ' data-gzip' : ''}>${body}</script>`;
 }
 
@@ -219,20 +229,22 @@ function inlineChunks(html: string, bundle: OutputBundle, views: ViewChunks): st
   const plain = plainChunks(bundle, entry, views.chunks[views.defaultView]!);
   const packed = new Set(chunks.map((chunk) => chunk.fileName).filter((file) => !plain.has(file)));
   const files = chunks.map((chunk) => chunk.fileName);
-  const texts = chunks.map((chunk) =>
-    chunkScript(chunk.fileName, rewriteImports(chunk, files, packed), packed.has(chunk.fileName)),
-  );
-  const start = `<script type="module">import ${JSON.stringify(SPECIFIER_PREFIX + entry.fileName)};</script>`;
+  const texts = (pack: boolean) =>
+    chunks
+      .filter((chunk) => packed.has(chunk.fileName) === pack)
+      .map((chunk) => chunkScript(chunk.fileName, rewriteImports(chunk, files, packed), pack));
+  // async: the app starts once its chunks are compiled, while the packed chunks are still parsed.
+  const start = `<script type="module" async>import ${JSON.stringify(SPECIFIER_PREFIX + entry.fileName)};</script>`;
   const withoutEntry = html
     .replace(entryScriptTag(html, entry.fileName), '')
     .replace(/<link rel="modulepreload"[^>]*>\s*/g, '');
   const loaderText = asciiScript(
-    loader({ preload, defaultView: views.defaultView, message: NO_UNPACKING }),
+    loader({ preload, packed: [...packed], defaultView: views.defaultView, message: NO_UNPACKING }),
     'the loader',
   );
-  // At the end of the body: the page's markup and styles come first; a module script runs after
-  // parsing anyway.
-  const tail = `${texts.join('\n')}\n<script>${loaderText}</script>\n${start}\n`;
+  // At the end of the body: the page's markup and styles come first. The packed chunks last: the
+  // loader and the app's start need not wait for the parser to read through them.
+  const tail = [...texts(false), `<script>${loaderText}</script>`, start, ...texts(true), ''].join('\n');
   const result = withoutEntry.replace(/<\/body>/, () => `${tail}</body>`);
   const leftover = files.find((file) => result.includes(`./${file}`));
   if (leftover) throw new Error(`qlab:inert-chunks: the HTML still loads ${leftover} from a file`);

@@ -4,7 +4,8 @@
 // max), and the CPU time of the page's main thread until that paint (its top-level tasks' thread
 // time from a trace: robust on a busy machine, where the wall times are not). With TRACE=1 also
 // one more run's main-thread work before the paint by kind.
-// `npx tsx tests/perf/offline-compare.ts A.html,B.html [runs]`
+// An http(s) address in the list is the served app, measured as browser-speed.ts does (warm cache).
+// `npx tsx tests/perf/offline-compare.ts A.html,B.html[,http://localhost:4173/] [runs]`
 import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -82,6 +83,15 @@ const chromium = await launchChromium();
 async function visit(file: string, detail: boolean): Promise<[number, number, number, number, number]> {
   const context = await chromium.browser.newContext();
   await context.addInitScript({ content: RECORD });
+  const served = /^https?:/.test(file);
+  const url = `${served ? file : pathToFileURL(resolve(file)).href}?view=calc&lang=de&expr=${encodeURIComponent(EXPR)}`;
+  if (served) {
+    // As browser-speed.ts measures the served app: warm cache, a first visit fills it.
+    const first = await context.newPage();
+    await first.goto(url);
+    await first.waitForFunction('window.__visible > 0', undefined, { timeout: 60_000 });
+    await first.close();
+  }
   const page = await context.newPage();
   page.on('pageerror', (error) => console.log('page error', error.message));
   const events: TraceEvent[] = [];
@@ -93,9 +103,7 @@ async function visit(file: string, detail: boolean): Promise<[number, number, nu
       transferMode: 'ReportEvents',
     });
   }
-  await page.goto(`${pathToFileURL(resolve(file)).href}?view=calc&lang=de&expr=${encodeURIComponent(EXPR)}`, {
-    waitUntil: 'commit',
-  });
+  await page.goto(url, { waitUntil: 'commit' });
   await cdp.send('Performance.enable', { timeDomain: 'threadTicks' });
   await page.waitForFunction('window.__shown > 0', undefined, { timeout: 60_000, polling: 10 });
   // CPU time so far (the page idles once painted): the main thread's, and all threads' of the page's process.
@@ -135,7 +143,11 @@ const spread = (values: number[]) => {
   return `${median.toFixed(0)} ms (${sorted[0]!.toFixed(0)}–${sorted.at(-1)!.toFixed(0)})`;
 };
 for (const [i, file] of files.entries()) {
-  console.log(`${file}: ${(statSync(file).size / 1024).toFixed(0)} KiB`);
+  console.log(
+    /^https?:/.test(file)
+      ? `${file} (served, warm)`
+      : `${file}: ${(statSync(file).size / 1024).toFixed(0)} KiB`,
+  );
   console.log(
     `  → derivation painted ${spread(results[i]!.shown)}, with fonts ${spread(results[i]!.visible)}`,
   );
