@@ -12,6 +12,7 @@ import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_STATE, VIEWS } from '../../src/ui/url-state';
 import { OFFLINE_FILE_NAME } from '../../vite.offline.config';
+import { EAGER_COMPILE_HINT } from '../../vite-inert-chunks';
 import { KEPT_FONTS } from '../../vite-katex-trim';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { canvasPixelStats, saveScreenshot, waitForDrawnCanvas } from './page';
@@ -299,6 +300,28 @@ describe('single-file offline build', () => {
     const data = JSON.parse(/\}\)\((\{"preload".*\})\);<\/script>/.exec(html)![1]!);
     expect(Object.keys(data.preload).sort()).toEqual([...VIEWS].sort());
     expect(data.defaultView).toBe(DEFAULT_STATE.view);
+  });
+
+  it('asks V8 to compile the first paint eagerly, and starts it before the packed text', () => {
+    const html = readFileSync(join(outDir, OFFLINE_FILE_NAME), 'latin1');
+    // The compile hint must open the script; the packed chunks (not run by the first paint) have none.
+    for (const chunk of fileChunks())
+      expect(chunk.text.startsWith(EAGER_COMPILE_HINT), chunk.file).toBe(!chunk.packed);
+    // Plain chunks, the loader, the app's start (async: it need not wait for the end of the
+    // document), then the packed chunks, which the parser reads while the first paint compiles.
+    const tags =
+      /<script type="text\/x-qlab-chunk"[^>]*>|<script>\(function \(d\)|<script type="module"[^>]*>/g;
+    const kind = ([tag]: RegExpExecArray) =>
+      /data-gzip/.test(tag)
+        ? 'packed'
+        : /x-qlab-chunk/.test(tag)
+          ? 'plain'
+          : /type="module"/.test(tag)
+            ? `entry${/ async/.test(tag) ? ', async' : ''}`
+            : 'loader';
+    const order = [...html.matchAll(tags)].map(kind);
+    const runs = order.filter((kind, i) => kind !== order[i - 1]);
+    expect(runs).toEqual(['plain', 'loader', 'entry, async', 'packed']);
   });
 
   it('says so where the browser cannot unpack, and calculates all the same', async () => {
