@@ -12,10 +12,11 @@
 // thread time of the page's main thread to the §3.3 derivation, a heavily loaded 2-core machine):
 // one bundled script ≈ 500 ms, blob: chunks ≈ 475 ms, data: chunks ≈ 550 ms.
 //
-// Every byte of the page is decoded and tokenized before the first module runs (module scripts
-// wait for the whole document), so the chunks the default view's first paint does not run (three.js,
-// the engine worker, the other views: two thirds of the script text) are stored packed, gzip and
-// base64 (≈ 35 % of their size), and unpacked with DecompressionStream when first imported.
+// The chunks the default view's first paint does not run (three.js, the engine worker, the other
+// views: two thirds of the script text) are stored packed, gzip and base64 (≈ 35 % of their size),
+// unpacked with DecompressionStream when first imported, and written after the app's start (an
+// async module script): the first paint's chunks compile while the parser still reads them. Those
+// chunks ask V8 to compile all their functions with the script, off the main thread.
 // Where it is missing (Firefox 108-112 has import maps but not it), the calculator still works and
 // a note says why the rest does not load. Which `?view=` opens which chunk is read from the view
 // registry at build time, so a new view cannot be forgotten here.
@@ -51,9 +52,10 @@ interface LoaderData {
 }
 
 /**
- * Runs before any module script (plain ES5-safe code): chunk texts → blob: URLs → an import map.
- * A packed chunk (gzip, base64) gets its blob: URL only when asked for (`__qlabUnpack`, which the
- * chunks' dynamic imports of it call), after the packed chunks it imports statically. Then, as
+ * Runs before any module script (plain ES5-safe code), after the plain chunks' texts and before the
+ * packed ones: plain chunk texts → blob: URLs → an import map. A packed chunk (gzip, base64) gets
+ * its blob: URL only when asked for (`__qlabUnpack`, which the chunks' dynamic imports of it call),
+ * once the document is parsed, after the packed chunks it imports statically. Then, as
  * vite-boot-preload.ts does for dist/, modulepreload links for the chunks the first view imports
  * statically (a packed one is unpacked ahead): else the browser learns of each level of imports
  * only once the level above is parsed, one trip to the blob store per level.
@@ -67,8 +69,13 @@ const loader = (data: LoaderData) => `(function (d) {
   };
   // The plain chunks come before this script, the packed ones after it (read once parsed).
   var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]:not([data-gzip])');
-  for (var i = 0; i < chunks.length; i++)
-    imports['${SPECIFIER_PREFIX}' + chunks[i].getAttribute('data-file')] = script(chunks[i].textContent);
+  var texts = [];
+  for (var i = 0; i < chunks.length; i++) texts.push(chunks[i].textContent);
+  // One Blob for all (each Blob costs its own round trip); in ASCII a character is a byte.
+  var all = new Blob(texts);
+  for (var at = 0, k = 0; k < chunks.length; at += texts[k++].length)
+    imports['${SPECIFIER_PREFIX}' + chunks[k].getAttribute('data-file')] =
+      URL.createObjectURL(all.slice(at, at + texts[k].length, 'text/javascript'));
   for (var p = 0; p < d.packed.length; p++) packed[d.packed[p]] = true;
   var parsed = new Promise(function (done) {
     if (document.readyState !== 'loading') done();
@@ -210,6 +217,9 @@ export const EAGER_COMPILE_HINT = '//# allFunctionsCalledOnLoad\n';
 
 function chunkScript(file: string, code: string, packed: boolean): string {
   const text = scriptText(code, file);
+  // The loader cuts the plain chunks out of one Blob by their lengths: a character must be a byte.
+  if (!packed && /[^\0-\x7f]/.test(text))
+    throw new Error(`qlab:inert-chunks: ${file} is not ASCII once escaped (a template of an unknown tag)`);
   const body = packed ? gzipSync(text, { level: 9 }).toString('base64') : EAGER_COMPILE_HINT + text;
   return `<script type="${CHUNK_TYPE}" data-file="${file}"${packed ? ' data-gzip' : ''}>${body}</script>`;
 }
