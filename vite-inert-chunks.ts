@@ -178,6 +178,9 @@ function rewriteImports(chunk: OutputChunk, files: readonly string[], packed: Re
   return code;
 }
 
+/** The app's style sheet links (vite writes them into the head). */
+const STYLE_SHEET = /<link rel="stylesheet"[^>]*>\s*/g;
+
 /** The entry's `<script type="module" src>`, and vite's modulepreload links of its imports. */
 function entryScriptTag(html: string, entry: string): RegExp {
   const tag = new RegExp(
@@ -245,16 +248,27 @@ function inlineChunks(html: string, bundle: OutputBundle, views: ViewChunks): st
       .map((chunk) => chunkScript(chunk.fileName, rewriteImports(chunk, files, packed), pack));
   // async: the app starts once its chunks are compiled, while the packed chunks are still parsed.
   const start = `<script type="module" async>import ${JSON.stringify(SPECIFIER_PREFIX + entry.fileName)};</script>`;
+  const styleSheets = html.match(STYLE_SHEET) ?? [];
   const withoutEntry = html
     .replace(entryScriptTag(html, entry.fileName), '')
-    .replace(/<link rel="modulepreload"[^>]*>\s*/g, '');
+    .replace(/<link rel="modulepreload"[^>]*>\s*/g, '')
+    .replace(STYLE_SHEET, '');
   const loaderText = asciiScript(
     loader({ preload, packed: [...packed], defaultView: views.defaultView, message: NO_UNPACKING }),
     'the loader',
   );
-  // At the end of the body: the page's markup and styles come first. The packed chunks last: the
-  // loader and the app's start need not wait for the parser to read through them.
-  const tail = [...texts(false), `<script>${loaderText}</script>`, start, ...texts(true), ''].join('\n');
+  // At the end of the body, after its markup (the boot note, styled by its own small sheet). The
+  // loader as early as it can be, right after the texts it reads: the first paint's chunks then
+  // compile while the parser reads on, through the style sheet (≈ 200 KB with its fonts, which
+  // viteSingleFile inlines where the link is, before the app's start) and the packed chunks.
+  const tail = [
+    ...texts(false),
+    `<script>${loaderText}</script>`,
+    ...styleSheets,
+    start,
+    ...texts(true),
+    '',
+  ].join('\n');
   const result = withoutEntry.replace(/<\/body>/, () => `${tail}</body>`);
   const leftover = files.find((file) => result.includes(`./${file}`));
   if (leftover) throw new Error(`qlab:inert-chunks: the HTML still loads ${leftover} from a file`);

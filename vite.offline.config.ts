@@ -3,8 +3,9 @@
 // inlined (vite-plugin-singlefile); the script chunks are inlined as inert text that the page maps
 // to blob: URLs (vite-inert-chunks.ts), since a file:// page may not load module scripts from other
 // files, and a chunk the first view does not import (three.js, the 3D views) is then never parsed;
-// such chunks are stored gzip-packed, the page is written in ASCII (vite-ascii-page.ts), and only
-// the KaTeX faces the trimmed KaTeX can typeset are kept (vite-katex-fonts.ts).
+// such chunks are stored gzip-packed (the first paint's carry V8's hint to compile them eagerly, off
+// the page's thread), the page is written in ASCII (vite-ascii-page.ts), and only the KaTeX faces
+// the trimmed KaTeX can typeset are kept (vite-katex-fonts.ts).
 import { defineConfig, mergeConfig, type Plugin, type PluginOption } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import base from './vite.config.ts';
