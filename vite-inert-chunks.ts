@@ -12,10 +12,11 @@
 // thread time of the page's main thread to the §3.3 derivation, a heavily loaded 2-core machine):
 // one bundled script ≈ 500 ms, blob: chunks ≈ 475 ms, data: chunks ≈ 550 ms.
 //
-// Every byte of the page is decoded and tokenized before the first module runs (module scripts
-// wait for the whole document), so the chunks the default view's first paint does not run (three.js,
-// the engine worker, the other views: two thirds of the script text) are stored packed, gzip and
-// base64 (≈ 35 % of their size), and unpacked with DecompressionStream when first imported.
+// The chunks the default view's first paint does not run (three.js, the engine worker, the other
+// views: two thirds of the script text) are stored packed, gzip and base64 (≈ 35 % of their size),
+// unpacked with DecompressionStream when first imported, and written after the app's start (an
+// async module script): the first paint's chunks compile while the parser still reads them. Those
+// chunks ask V8 to compile all their functions with the script, off the main thread.
 // Where it is missing (Firefox 108-112 has import maps but not it), the calculator still works and
 // a note says why the rest does not load. Which `?view=` opens which chunk is read from the view
 // registry at build time, so a new view cannot be forgotten here.
@@ -41,6 +42,8 @@ const NO_UNPACKING = {
 };
 
 interface LoaderData {
+  /** The packed chunks' files (their elements follow the loader's, parsed after it ran). */
+  readonly packed: string[];
   /** Per `?view=`: the chunks its first paint imports statically (the entry's too). */
   readonly preload: Record<string, string[]>;
   /** The view of a URL without (or with an unknown) `?view=`. */
@@ -49,9 +52,10 @@ interface LoaderData {
 }
 
 /**
- * Runs before any module script (plain ES5-safe code): chunk texts → blob: URLs → an import map.
- * A packed chunk (gzip, base64) gets its blob: URL only when asked for (`__qlabUnpack`, which the
- * chunks' dynamic imports of it call), after the packed chunks it imports statically. Then, as
+ * Runs before any module script (plain ES5-safe code), after the plain chunks' texts and before the
+ * packed ones: plain chunk texts → blob: URLs → an import map. A packed chunk (gzip, base64) gets
+ * its blob: URL only when asked for (`__qlabUnpack`, which the chunks' dynamic imports of it call),
+ * once the document is parsed, after the packed chunks it imports statically. Then, as
  * vite-boot-preload.ts does for dist/, modulepreload links for the chunks the first view imports
  * statically (a packed one is unpacked ahead): else the browser learns of each level of imports
  * only once the level above is parsed, one trip to the blob store per level.
@@ -63,12 +67,25 @@ const loader = (data: LoaderData) => `(function (d) {
   var script = function (text) {
     return URL.createObjectURL(new Blob([text], { type: 'text/javascript' }));
   };
-  var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]');
-  for (var i = 0; i < chunks.length; i++) {
-    var file = chunks[i].getAttribute('data-file');
-    if (chunks[i].hasAttribute('data-gzip')) packed[file] = chunks[i];
-    else imports['${SPECIFIER_PREFIX}' + file] = script(chunks[i].textContent);
-  }
+  // The plain chunks come before this script, the packed ones after it (read once parsed).
+  var chunks = document.querySelectorAll('script[type="${CHUNK_TYPE}"]:not([data-gzip])');
+  var texts = [];
+  for (var i = 0; i < chunks.length; i++) texts.push(chunks[i].textContent);
+  // One Blob for all (each Blob costs its own round trip); in ASCII a character is a byte.
+  var all = new Blob(texts);
+  for (var at = 0, k = 0; k < chunks.length; at += texts[k++].length)
+    imports['${SPECIFIER_PREFIX}' + chunks[k].getAttribute('data-file')] =
+      URL.createObjectURL(all.slice(at, at + texts[k].length, 'text/javascript'));
+  for (var p = 0; p < d.packed.length; p++) packed[d.packed[p]] = true;
+  var parsed = new Promise(function (done) {
+    if (document.readyState !== 'loading') done();
+    else document.addEventListener('DOMContentLoaded', function () { done(); });
+  });
+  var packedText = function (file) {
+    return parsed.then(function () {
+      return document.querySelector('script[data-gzip][data-file="' + file + '"]').textContent;
+    });
+  };
   var map = document.createElement('script');
   map.type = 'importmap';
   map.textContent = JSON.stringify({ imports: imports });
@@ -97,7 +114,7 @@ const loader = (data: LoaderData) => `(function (d) {
     return new Response(stream).text();
   };
   var unpack = function (file) {
-    if (!unpacked[file]) unpacked[file] = inflate(packed[file].textContent).then(function (code) {
+    if (!unpacked[file]) unpacked[file] = packedText(file).then(inflate).then(function (code) {
       var needs = (code.match(/${PACKED_PREFIX.replaceAll('/', '\\/')}[\\w.-]+/g) || []).filter(function (dep, k, all) {
         return all.indexOf(dep) === k;
       });
@@ -125,21 +142,12 @@ const loader = (data: LoaderData) => `(function (d) {
 })(${JSON.stringify(data)});`;
 
 /**
- * Text inside a `<script>` element: the HTML parser must not see it end (nor a comment open; both
- * only occur in strings, where \x3C is the same `<`), and would turn a NUL into U+FFFD.
+ * Text inside a `<script>` element: in ASCII, and the HTML parser must not see it end (nor a comment
+ * open), which asciiScript sees to; the parser would turn a NUL into U+FFFD.
  */
 function scriptText(code: string, file: string): string {
   if (code.includes('\0')) throw new Error(`qlab:inert-chunks: ${file} contains a NUL character`);
-  const escaped = asciiScript(code, file).replace(/<(\/script|!--)/gi, '\\x3C$1');
-  // Outside a literal (`a<!--b`, or String.raw) the escape is not the same code: it must still parse.
-  if (/<(\/script|!--)/i.test(code)) {
-    try {
-      parseAst(escaped);
-    } catch (error) {
-      throw new Error(`qlab:inert-chunks: ${file} has </script or <!-- outside a string`, { cause: error });
-    }
-  }
-  return escaped;
+  return asciiScript(code, file);
 }
 
 /**
@@ -170,6 +178,9 @@ function rewriteImports(chunk: OutputChunk, files: readonly string[], packed: Re
   return code;
 }
 
+/** The app's style sheet links (vite writes them into the head). */
+const STYLE_SHEET = /<link rel="stylesheet"[^>]*>\s*/g;
+
 /** The entry's `<script type="module" src>`, and vite's modulepreload links of its imports. */
 function entryScriptTag(html: string, entry: string): RegExp {
   const tag = new RegExp(
@@ -198,9 +209,21 @@ function plainChunks(bundle: OutputBundle, entry: OutputChunk, defaultView: Outp
   return plain;
 }
 
+/**
+ * V8's explicit compile hint (Chromium 136 on; others ignore the comment): compile every function
+ * of the script eagerly, with the script, on a background thread. A first-paint chunk's functions
+ * are mostly called before the paint, and else V8 compiles each lazily on the main thread at its
+ * first call (≈ 800 functions, ≈ 50 ms of the main thread to the §3.3 derivation). It must stand
+ * at the very top of the script.
+ */
+export const EAGER_COMPILE_HINT = '//# allFunctionsCalledOnLoad\n';
+
 function chunkScript(file: string, code: string, packed: boolean): string {
   const text = scriptText(code, file);
-  const body = packed ? gzipSync(text, { level: 9 }).toString('base64') : text;
+  // The loader cuts the plain chunks out of one Blob by their lengths: a character must be a byte.
+  if (!packed && /[^\0-\x7f]/.test(text))
+    throw new Error(`qlab:inert-chunks: ${file} is not ASCII once escaped (a template of an unknown tag)`);
+  const body = packed ? gzipSync(text, { level: 9 }).toString('base64') : EAGER_COMPILE_HINT + text;
   return `<script type="${CHUNK_TYPE}" data-file="${file}"${packed ? ' data-gzip' : ''}>${body}</script>`;
 }
 
@@ -219,20 +242,33 @@ function inlineChunks(html: string, bundle: OutputBundle, views: ViewChunks): st
   const plain = plainChunks(bundle, entry, views.chunks[views.defaultView]!);
   const packed = new Set(chunks.map((chunk) => chunk.fileName).filter((file) => !plain.has(file)));
   const files = chunks.map((chunk) => chunk.fileName);
-  const texts = chunks.map((chunk) =>
-    chunkScript(chunk.fileName, rewriteImports(chunk, files, packed), packed.has(chunk.fileName)),
-  );
-  const start = `<script type="module">import ${JSON.stringify(SPECIFIER_PREFIX + entry.fileName)};</script>`;
+  const texts = (pack: boolean) =>
+    chunks
+      .filter((chunk) => packed.has(chunk.fileName) === pack)
+      .map((chunk) => chunkScript(chunk.fileName, rewriteImports(chunk, files, packed), pack));
+  // async: the app starts once its chunks are compiled, while the packed chunks are still parsed.
+  const start = `<script type="module" async>import ${JSON.stringify(SPECIFIER_PREFIX + entry.fileName)};</script>`;
+  const styleSheets = html.match(STYLE_SHEET) ?? [];
   const withoutEntry = html
     .replace(entryScriptTag(html, entry.fileName), '')
-    .replace(/<link rel="modulepreload"[^>]*>\s*/g, '');
+    .replace(/<link rel="modulepreload"[^>]*>\s*/g, '')
+    .replace(STYLE_SHEET, '');
   const loaderText = asciiScript(
-    loader({ preload, defaultView: views.defaultView, message: NO_UNPACKING }),
+    loader({ preload, packed: [...packed], defaultView: views.defaultView, message: NO_UNPACKING }),
     'the loader',
   );
-  // At the end of the body: the page's markup and styles come first; a module script runs after
-  // parsing anyway.
-  const tail = `${texts.join('\n')}\n<script>${loaderText}</script>\n${start}\n`;
+  // At the end of the body, after its markup (the boot note, styled by its own small sheet). The
+  // loader as early as it can be, right after the texts it reads: the first paint's chunks then
+  // compile while the parser reads on, through the style sheet (≈ 200 KB with its fonts, which
+  // viteSingleFile inlines where the link is, before the app's start) and the packed chunks.
+  const tail = [
+    ...texts(false),
+    `<script>${loaderText}</script>`,
+    ...styleSheets,
+    start,
+    ...texts(true),
+    '',
+  ].join('\n');
   const result = withoutEntry.replace(/<\/body>/, () => `${tail}</body>`);
   const leftover = files.find((file) => result.includes(`./${file}`));
   if (leftover) throw new Error(`qlab:inert-chunks: the HTML still loads ${leftover} from a file`);
