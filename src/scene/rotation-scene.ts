@@ -27,6 +27,7 @@ import {
   attachOrbit,
   beforeNextRender,
   disposeTree,
+  labelledDot,
   makeAxes,
   makeCamera,
   makeDashedArrow,
@@ -67,61 +68,29 @@ function axisReach(m: RotationModel): number {
   return Math.max(AXIS_LENGTH * 1.15, lengthVec3(m.point) * 1.15);
 }
 
-/** A dot with a label above it, moved by `show`. */
-function labelledPoint(
-  parent: THREE.Object3D,
-  sphere: THREE.BufferGeometry,
-  color: number,
-  name: string,
-  ink: string,
-) {
-  const mesh = new THREE.Mesh(sphere, material(color));
-  mesh.scale.setScalar(0.15);
-  const label = makeLabel(name, ink, 0.55);
-  parent.add(mesh, label);
-  return (p: Vec3) => {
-    toThreeVector3(p, mesh.position);
-    toThreeVector3(addVec3(p, vec3(0, 0, 0.45)), label.position);
-  };
+/** A tube to be moved by `setTubePoints`, added to `parent`. */
+function addTube(parent: THREE.Object3D, color: number, radius: number, opacity = 1): THREE.Mesh {
+  const mesh = makeTube([vec3(0, 0, 0), vec3(1, 0, 0)], color, radius, opacity);
+  parent.add(mesh);
+  return mesh;
 }
 
 /**
- * What changes with the model, built once and moved by `show`: the rotation axis, p and p′ with
- * their vectors, the circle p runs on, the arc with its angle, and the arc traced while playing.
- * Only the tubes get new geometry; the dashed axis is built again only when its length changed.
+ * The rotation axis through the origin with the arrow along +n̂ (the thumb of the right hand) and
+ * its label: dashed, thinner than the coordinate axes and longer, so a coordinate arrow along it
+ * stays in sight. Turned in place; built again only when its length changed.
  */
-function dynamicPart(parent: THREE.Object3D, ink: string, formatAngle: (degrees: number) => string) {
-  const sphere = new THREE.SphereGeometry(1, 24, 16);
-  const tube = (color: number, radius: number, opacity = 1) => {
-    const mesh = makeTube([vec3(0, 0, 0), vec3(1, 0, 0)], color, radius, opacity);
-    parent.add(mesh);
-    return mesh;
-  };
+function axisPart(parent: THREE.Object3D, ink: string) {
   let axis: { arrow: THREE.Group; reach: number } | null = null;
   const nLabel = makeLabel('n', ink, 0.55);
   parent.add(nLabel);
-  const showPoint = labelledPoint(parent, sphere, COLORS.point, 'p', ink);
-  const showImage = labelledPoint(parent, sphere, COLORS.image, 'p′', ink);
-  // Faint lines from the origin: the vectors p and p′ (equal length, §3.3).
-  const [toPoint, toImage] = [tube(COLORS.point, 0.018, 0.45), tube(COLORS.image, 0.018, 0.45)];
-  // The whole circle p runs on (faint), the arc of this turn (strong), the arc traced so far while
-  // playing (the whole arc, shown up to t by its draw range), the radii from the circle's centre.
-  const circle = [tube(COLORS.arc, 0.012, 0.35), tube(COLORS.arc, 0.04), tube(COLORS.highlight, 0.06)];
-  const [fullCircle, arc, traced] = circle as [THREE.Mesh, THREE.Mesh, THREE.Mesh];
-  const radii = [tube(COLORS.arc, 0.015, 0.6), tube(COLORS.arc, 0.015, 0.6)];
-  const angleLabel = makeLabel('', ink, 0.5);
-  parent.add(angleLabel);
-  traced.visible = false;
-
-  /** The rotation axis through the origin, the arrow along +n̂ (the thumb of the right hand). */
-  const showAxis = (m: RotationModel) => {
+  return (m: RotationModel) => {
     const reach = axisReach(m);
     if (axis?.reach !== reach) {
       if (axis) {
         parent.remove(axis.arrow);
         disposeTree(axis.arrow);
       }
-      // dashed, thinner than the coordinate axes and longer, so a coordinate arrow along it stays in sight
       const arrow = makeDashedArrow(vec3(0, -reach, 0), vec3(0, reach, 0), COLORS.axis);
       axis = { arrow, reach };
       parent.add(arrow);
@@ -129,7 +98,39 @@ function dynamicPart(parent: THREE.Object3D, ink: string, formatAngle: (degrees:
     aimArrow(axis.arrow, scaleVec3(m.axis, -reach), scaleVec3(m.axis, reach));
     toThreeVector3(scaleVec3(m.axis, reach * 1.07), nLabel.position);
   };
-  const showCircle = (m: RotationModel) => {
+}
+
+/** p and p′ with their labels, and faint lines from the origin: the vectors p and p′ (equal length, §3.3). */
+function pointsPart(parent: THREE.Object3D, ink: string, sphere: THREE.BufferGeometry) {
+  const dot = (color: number, name: string) =>
+    labelledDot(parent, { shape: sphere, color, size: 0.15, name, ink, labelHeight: 0.55, lift: 0.45 });
+  const [point, image] = [dot(COLORS.point, 'p'), dot(COLORS.image, 'p′')];
+  const [toPoint, toImage] = [
+    addTube(parent, COLORS.point, 0.018, 0.45),
+    addTube(parent, COLORS.image, 0.018, 0.45),
+  ];
+  return (m: RotationModel) => {
+    point.show(m.point);
+    image.show(m.image);
+    setTubePoints(toPoint, [vec3(0, 0, 0), m.point]);
+    setTubePoints(toImage, [vec3(0, 0, 0), m.image]);
+  };
+}
+
+/**
+ * The whole circle p runs on (faint), the arc of this turn (strong) with the radii from the
+ * circle's centre and the angle, and the arc traced while playing (the whole arc, shown up to t by
+ * its draw range; hidden until then). Nothing of it is shown for a turn that leaves p in place.
+ */
+function circlePart(parent: THREE.Object3D, ink: string, formatAngle: (degrees: number) => string) {
+  const fullCircle = addTube(parent, COLORS.arc, 0.012, 0.35);
+  const arc = addTube(parent, COLORS.arc, 0.04);
+  const traced = addTube(parent, COLORS.highlight, 0.06);
+  const radii = [addTube(parent, COLORS.arc, 0.015, 0.6), addTube(parent, COLORS.arc, 0.015, 0.6)];
+  const angleLabel = makeLabel('', ink, 0.5);
+  parent.add(angleLabel);
+  traced.visible = false;
+  const draw = (m: RotationModel) => {
     setTubePoints(fullCircle, arcPoints({ ...m, angle: 2 * Math.PI }, 96));
     const arcAt = arcPoints(m, 64);
     setTubePoints(arc, arcAt);
@@ -145,14 +146,27 @@ function dynamicPart(parent: THREE.Object3D, ink: string, formatAngle: (degrees:
   return {
     traced,
     show(m: RotationModel) {
-      showAxis(m);
-      showPoint(m.point);
-      showImage(m.image);
-      setTubePoints(toPoint, [vec3(0, 0, 0), m.point]);
-      setTubePoints(toImage, [vec3(0, 0, 0), m.image]);
       const turns = m.radius > 1e-9;
       for (const mesh of [fullCircle, arc, ...radii, angleLabel]) mesh.visible = turns;
-      if (turns) showCircle(m);
+      if (turns) draw(m);
+    },
+  };
+}
+
+/**
+ * What changes with the model, built once and moved by `show`: the axis, p and p′, the circle.
+ * Only the tubes get new geometry.
+ */
+function dynamicPart(parent: THREE.Object3D, ink: string, formatAngle: (degrees: number) => string) {
+  const showAxis = axisPart(parent, ink);
+  const showPoints = pointsPart(parent, ink, new THREE.SphereGeometry(1, 24, 16));
+  const circle = circlePart(parent, ink, formatAngle);
+  return {
+    traced: circle.traced,
+    show(m: RotationModel) {
+      showAxis(m);
+      showPoints(m);
+      circle.show(m);
     },
   };
 }

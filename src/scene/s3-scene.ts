@@ -5,7 +5,7 @@
  * only draws, on demand (the renderer host draws when asked or while "Play" runs).
  */
 import * as THREE from 'three';
-import { addVec3, createVec3, exactEquals, scaleVec3, vec3 } from '../math';
+import { addVec3, createVec3, scaleVec3, vec3 } from '../math';
 import type { Quat, Vec3 } from '../math';
 import { createRendererHost, type RendererHost } from './renderer-host';
 import { VIEW_RADIUS, movingPointsTo, type DrawnPoint, type S3Model, type S3Path } from './s3-model';
@@ -23,6 +23,7 @@ import {
   material,
   setTubePoints,
   textColor,
+  labelledDot,
   tubeSet,
 } from './scene-kit';
 import { METHOD_COLORS } from './interpolation-scene';
@@ -74,31 +75,22 @@ function inkOf(container: HTMLElement): string {
  */
 const sphereGeometry = () => new THREE.SphereGeometry(1, 16, 11);
 const THIN_SIDES = 4;
+const BODY_CIRCLE = { radius: 0.01, opacity: 0.55, sides: THIN_SIDES } as const;
 
-/**
- * A point marker with a label, moved in place by `show`: a point beyond the drawn region is a wire
- * ball with "⋯" after its name, a point that is not drawn at all is hidden.
- */
-function marker(parent: THREE.Object3D, color: number, name: string, ink: string, size = 0.09) {
-  const solid = material(color);
-  const wire = new THREE.MeshBasicMaterial({ color, wireframe: true });
-  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(sphereGeometry(), solid);
-  const label = makeLabel(name, ink, LABEL_HEIGHT);
-  parent.add(mesh, label);
+/** A point with its label, drawn at a point of the model: clamped ones as a wire ball, "name ⋯". */
+function marker(parent: THREE.Object3D, color: number, name: string, ink: string, size: number) {
+  const dot = labelledDot(parent, {
+    shape: sphereGeometry(),
+    color,
+    size,
+    name,
+    ink,
+    labelHeight: LABEL_HEIGHT,
+    lift: 0.2,
+  });
   return {
-    show(point: DrawnPoint | null) {
-      mesh.visible = label.visible = !!point?.at;
-      if (!point?.at) return;
-      mesh.material = point.clamped ? wire : solid;
-      mesh.scale.setScalar(point.clamped ? size * 1.6 : size);
-      toThreeVector3(point.at, mesh.position);
-      label.setText(point.clamped ? `${name} ⋯` : name);
-      toThreeVector3(addVec3(point.at, vec3(0, 0, 0.2)), label.position);
-    },
-    dispose() {
-      // the material not in use is not under the scene, where disposeTree frees the rest
-      (mesh.material === solid ? wire : solid).dispose();
-    },
+    show: (point: DrawnPoint | null) => dot.show(point?.at ?? null, point?.clamped),
+    dispose: () => dot.dispose(),
   };
 }
 
@@ -150,35 +142,24 @@ function fixedLabels(ink: string): THREE.Object3D[] {
   ];
 }
 
-/** Ruler ticks along the path: a short stroke and a small solid at its end, shown or hidden by `show`. */
+/** Ruler ticks along the path: a short stroke across it, `sign` sets the side, and a small solid at its end. */
 function tickSet(parent: THREE.Object3D, color: number, shape: THREE.BufferGeometry, sign: number) {
-  const strokes: THREE.Mesh[] = [];
-  const ends: THREE.Mesh[] = [];
-  const solid = material(color);
+  const strokes = tubeSet(parent, color, { radius: 0.006, sides: THIN_SIDES, end: { shape, size: 0.03 } });
   return {
     show(points: readonly (Vec3 | null)[], sides: readonly (Vec3 | null)[]) {
-      points.forEach((p, k) => {
-        const side = sides[k] ?? null;
-        if (k === strokes.length) {
-          strokes.push(makeTube([vec3(0, 0, 0), vec3(1, 0, 0)], color, 0.006, 1, THIN_SIDES));
-          ends.push(new THREE.Mesh(shape, solid));
-          ends[k]!.scale.setScalar(0.03);
-          parent.add(strokes[k]!, ends[k]!);
-        }
-        strokes[k]!.visible = ends[k]!.visible = !!p && !!side;
-        if (!p || !side) return;
-        const end = addVec3(p, scaleVec3(side, sign * TICK_LENGTH));
-        setTubePoints(strokes[k]!, [p, end]);
-        toThreeVector3(end, ends[k]!.position);
-      });
-      for (let k = points.length; k < strokes.length; k++) strokes[k]!.visible = ends[k]!.visible = false;
+      strokes.show(
+        points.flatMap((p, k) => {
+          const side = sides[k];
+          return p && side ? [[p, addVec3(p, scaleVec3(side, sign * TICK_LENGTH))]] : [];
+        }),
+      );
     },
   };
 }
 
 /** The path from a to b with slerp's ticks on its outer side and nlerp's on the inner side. */
 function pathPart(parent: THREE.Object3D, ink: string) {
-  const runs = tubeSet(parent, S3_COLORS.path, 0.012, 0.8, THIN_SIDES);
+  const runs = tubeSet(parent, S3_COLORS.path, { radius: 0.012, opacity: 0.8, sides: THIN_SIDES });
   const slerpTicks = tickSet(parent, S3_COLORS.slerp, sphereGeometry(), 1);
   const nlerpTicks = tickSet(parent, S3_COLORS.nlerp, new THREE.OctahedronGeometry(1), -1);
   const ends = (['a', 'b', '−b'] as const).map((name) => marker(parent, S3_COLORS.path, name, ink, 0.07));
@@ -206,15 +187,14 @@ function dynamicPart(parent: THREE.Object3D, ink: string) {
   const nLabel = makeLabel('n', ink, LABEL_HEIGHT);
   parent.add(axisLine, nLabel);
   const bodyCircles = {
-    x: tubeSet(parent, COLORS.x, 0.01, 0.55, THIN_SIDES),
-    y: tubeSet(parent, COLORS.y, 0.01, 0.55, THIN_SIDES),
-    z: tubeSet(parent, COLORS.z, 0.01, 0.55, THIN_SIDES),
+    x: tubeSet(parent, COLORS.x, BODY_CIRCLE),
+    y: tubeSet(parent, COLORS.y, BODY_CIRCLE),
+    z: tubeSet(parent, COLORS.z, BODY_CIRCLE),
   };
   const q = marker(parent, S3_COLORS.q, 'q', ink, 0.1);
   const minusQ = marker(parent, S3_COLORS.minusQ, '−q', ink, 0.1);
   const path = pathPart(parent, ink);
   let shownPath: S3Path | null = null;
-  const samePath = (a: S3Path, b: S3Path) => exactEquals(a.a, b.a) && exactEquals(a.b, b.b);
   return {
     show(m: S3Model) {
       setTubePoints(axisLine, [scaleVec3(m.axis, -VIEW_RADIUS), scaleVec3(m.axis, VIEW_RADIUS)]);
@@ -222,7 +202,8 @@ function dynamicPart(parent: THREE.Object3D, ink: string) {
       for (const circle of m.bodyCircles) bodyCircles[circle.axis].show(circle.runs);
       q.show(m.qPoint);
       minusQ.show(m.minusQPoint);
-      if (!shownPath || !samePath(shownPath, m.path)) path.show(m.path);
+      // the model keeps its path while a and b stay (see s3Model)
+      if (m.path !== shownPath) path.show(m.path);
       shownPath = m.path;
     },
     dispose() {

@@ -115,29 +115,87 @@ export function setTubePoints(tube: THREE.Mesh, points: readonly Vec3[]): void {
   tube.geometry = tubeGeometry(points, radius, radialSegments);
 }
 
+/** How the tubes of a {@link tubeSet} look (as {@link makeTube}'s arguments). */
+export interface TubeLook {
+  readonly radius: number;
+  readonly opacity?: number;
+  readonly sides?: number;
+  /** A solid at each run's last point (a tick's head), `size` across, in the tubes' material. */
+  readonly end?: { readonly shape: THREE.BufferGeometry; readonly size: number };
+}
+
 /**
- * Tubes of one look along a changing number of runs (a curve cut where it leaves the picture):
- * `show` reuses the tubes it has, hides the ones not needed and makes more only when there are
- * more runs than ever before. All share one material.
+ * Tubes of one look along a changing number of runs (a curve cut where it leaves the picture, or
+ * the strokes of ruler ticks): `show` reuses the tubes it has, hides the ones not needed and makes
+ * more only when there are more runs than ever before. All share one material.
  */
-export function tubeSet(parent: THREE.Object3D, color: number, radius: number, opacity = 1, sides = 8) {
+export function tubeSet(parent: THREE.Object3D, color: number, look: TubeLook) {
   const tubes: THREE.Mesh[] = [];
   let shared: THREE.Material | null = null;
+  const makeOne = (run: readonly Vec3[]) => {
+    const tube = makeTube(run, color, look.radius, look.opacity, look.sides);
+    if (shared) {
+      (tube.material as THREE.Material).dispose();
+      tube.material = shared;
+    } else shared = tube.material as THREE.Material;
+    if (look.end) {
+      // a child of the tube (whose geometry is in its parent's coordinates), moved by `show`
+      const end = new THREE.Mesh(look.end.shape, shared);
+      end.scale.setScalar(look.end.size);
+      tube.add(end);
+    }
+    tubes.push(tube);
+    parent.add(tube);
+  };
   return {
     show(runs: readonly (readonly Vec3[])[]) {
       runs.forEach((run, k) => {
         if (k < tubes.length) setTubePoints(tubes[k]!, run);
-        else {
-          const tube = makeTube(run, color, radius, opacity, sides);
-          if (shared) {
-            (tube.material as THREE.Material).dispose();
-            tube.material = shared;
-          } else shared = tube.material as THREE.Material;
-          tubes.push(tube);
-          parent.add(tube);
-        }
+        else makeOne(run);
+        const end = tubes[k]!.children[0];
+        if (end) toThreeVector3(run[run.length - 1]!, end.position);
       });
       tubes.forEach((tube, k) => (tube.visible = k < runs.length));
+    },
+  };
+}
+
+/**
+ * A dot with its name above it (`lift` higher), moved in place by `show`: a dot `far` (beyond the
+ * drawn region) is a wire ball 1.6 times the size with "⋯" after its name, one at null is hidden.
+ */
+export function labelledDot(
+  parent: THREE.Object3D,
+  o: {
+    readonly shape: THREE.BufferGeometry;
+    readonly color: number;
+    readonly size: number;
+    readonly name: string;
+    readonly ink: string;
+    readonly labelHeight: number;
+    readonly lift: number;
+  },
+) {
+  const solid = material(o.color);
+  let wire: THREE.Material | null = null;
+  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(o.shape, solid);
+  const label = makeLabel(o.name, o.ink, o.labelHeight);
+  parent.add(mesh, label);
+  return {
+    show(at: Vec3 | null, far = false) {
+      mesh.visible = label.visible = at !== null;
+      if (!at) return;
+      mesh.material = far
+        ? (wire ??= new THREE.MeshBasicMaterial({ color: o.color, wireframe: true }))
+        : solid;
+      mesh.scale.setScalar(far ? o.size * 1.6 : o.size);
+      toThreeVector3(at, mesh.position);
+      label.setText(far ? `${o.name} ⋯` : o.name);
+      label.position.set(at.x, at.y, at.z + o.lift);
+    },
+    dispose() {
+      // the material not in use is not under the scene, where disposeTree frees the rest
+      (mesh.material === solid ? wire : solid)?.dispose();
     },
   };
 }
