@@ -18,6 +18,7 @@ import {
   createVec3,
   cross,
   dotVec3,
+  exactEquals,
   fromAxisAngle,
   lengthVec3,
   mul,
@@ -250,7 +251,20 @@ export interface S3Model {
   readonly qPoint: DrawnPoint;
   readonly minusQPoint: DrawnPoint;
   readonly bodyCircles: readonly BodyCircle[];
+  /** The same object as the previous model's while a and b are the same. */
   readonly path: S3Path;
+}
+
+/**
+ * The path of the last model made: a change of q alone (the usual field change) keeps the path, and
+ * its 241 slerps are computed again only when a or b changed.
+ */
+let lastPath: S3Path | null = null;
+
+function pathOf(a: Quat, b: Quat): S3Path {
+  if (!lastPath || !exactEquals(lastPath.a, a) || !exactEquals(lastPath.b, b))
+    lastPath = interpolationPath(a, b);
+  return lastPath;
 }
 
 export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat): S3Model {
@@ -267,7 +281,7 @@ export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat): S3Model {
     get bodyCircles() {
       return (circles ??= bodyCircles(q));
     },
-    path: interpolationPath(a, b),
+    path: pathOf(a, b),
   };
 }
 

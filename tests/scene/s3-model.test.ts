@@ -300,6 +300,16 @@ describe('the S³ model', () => {
     expectVec3Close(model.minusQPoint.at!, vec3(-1, -1, -1));
     expectVec3Close(model.axis, vec3(1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)));
   });
+
+  it('keeps its path while a and b stay, and computes a new one when one of them changes', () => {
+    const n = vec3(0, 0, 1);
+    const first = s3Model(n, 0.5, a0, b0);
+    const turned = s3Model(n, 1.5, quat(1, 0, 0, 0), quat(0, 1, 0, 0));
+    expect(turned.path).toBe(first.path);
+    const moved = s3Model(n, 1.5, a0, turn(vec3(1, 0, 0), 2));
+    expect(moved.path).not.toBe(first.path);
+    expect(moved.path).toEqual(interpolationPath(a0, turn(vec3(1, 0, 0), 2)));
+  });
 });
 
 const a0 = quat(1, 0, 0, 0);
