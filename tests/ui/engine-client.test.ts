@@ -1,11 +1,48 @@
 // The calculator's engine client (src/ui/calculator/engine/engine-client.ts) loads the worker's
 // client on first use. Node has no Worker, so its requests run on this thread, which is what makes
-// the answers here checkable against the engine itself.
-import { describe, expect, it } from 'vitest';
+// the answers here checkable against the engine itself; where the order of a worker's answer and
+// the page's own matters, a worker the test answers by hand stands in for the engine worker.
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { createEngineClient, type EngineAnswer } from '../../src/ui/calculator/engine/engine-client';
 import { calculate } from '../../src/symbolic';
 
 const OPTIONS = { budgetMs: 3000, staleAfterMs: 50 };
+
+/** The request posted to a worker (latest-wins-worker.ts's message). */
+interface Posted {
+  readonly id: number;
+  readonly request: { readonly text: string };
+}
+
+/** A worker that answers only when the test says so, with the engine's own calculation. */
+class FakeWorker {
+  readonly posted: Posted[] = [];
+  onmessage: ((event: { data: unknown }) => void) | null = null;
+  onerror: ((event: unknown) => void) | null = null;
+  postMessage(message: Posted): void {
+    this.posted.push(message);
+  }
+  terminate(): void {}
+  /** Says it has loaded its script, as the engine worker does first. */
+  ready(): void {
+    this.onmessage?.({ data: { ready: true } });
+  }
+  /** Answers the last request posted to it. */
+  reply(): void {
+    const { id, request } = this.posted.at(-1)!;
+    this.onmessage?.({ data: { id, result: calculate(request.text), ms: 1 } });
+  }
+}
+
+/** The fake workers started, newest last: the engine client's factory is replaced by one that starts them. */
+const workers = vi.hoisted(() => [] as FakeWorker[]);
+vi.mock('../../src/ui/engine/engine-worker-factory', () => ({
+  createEngineWorker: () => {
+    const worker = new FakeWorker();
+    workers.push(worker);
+    return worker;
+  },
+}));
 
 /** The answer to `text` (the test times out if it never comes). */
 function answerTo(client: ReturnType<typeof createEngineClient>, text: string) {
@@ -13,6 +50,42 @@ function answerTo(client: ReturnType<typeof createEngineClient>, text: string) {
 }
 
 describe('the engine client', () => {
+  afterEach(() => {
+    vi.unstubAllGlobals();
+    workers.length = 0;
+  });
+
+  /** A client whose worker (a fake one) has loaded; requests go to it from now on. */
+  async function withWorker() {
+    vi.stubGlobal('Worker', FakeWorker);
+    const client = createEngineClient(OPTIONS);
+    client.warm();
+    await vi.waitFor(() => expect(workers).toHaveLength(1));
+    const worker = workers[0]!;
+    worker.ready();
+    return { client, worker };
+  }
+
+  it('passes on the worker’s answer to the newest request', async () => {
+    const { client, worker } = await withWorker();
+    const answered: EngineAnswer[] = [];
+    client.request('(1 + i)(1 + j)', (answer) => answered.push(answer));
+    expect(worker.posted.map((p) => p.request.text)).toEqual(['(1 + i)(1 + j)']);
+    worker.reply();
+    expect(answered).toEqual([{ kind: 'done', calculation: calculate('(1 + i)(1 + j)') }]);
+    client.dispose();
+  });
+
+  it('drops a worker’s answer that comes after the page answered a newer input itself', async () => {
+    const { client, worker } = await withWorker();
+    const answered: string[] = [];
+    client.request('(1 + i)(1 + j)', () => answered.push('(1 + i)(1 + j)'));
+    expect(client.calculateHere('2 + k', Infinity)).toEqual(calculate('2 + k'));
+    worker.reply(); // late: the student sees 2 + k's answer, which must stay
+    expect(answered).toEqual([]);
+    client.dispose();
+  });
+
   it('answers a request with the engine’s calculation once its client has loaded', async () => {
     const client = createEngineClient(OPTIONS);
     const answer = await answerTo(client, '(1 + j + k)(1 + i)');
