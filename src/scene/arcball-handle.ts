@@ -4,7 +4,7 @@
  * arcball's turn, given in world coordinates through the camera's frame. The turn depends only on
  * where the drag started and where the pointer is now, so dragging back undoes it exactly.
  */
-import type * as THREE from 'three';
+import * as THREE from 'three';
 import { arcballRotation, frameTurnToWorld, mul, normalize, type Quat, type Vec3 } from '../math';
 import { arcballOnScreen, type DragHandle } from './scene-drag';
 
@@ -46,4 +46,27 @@ export function arcballHandle(o: ArcballHandleOptions): DragHandle {
       };
     },
   };
+}
+
+/** The arcball's visible part: its three great circles (thin tori, `tube` thick), to be turned by q. */
+export function arcballRings(o: {
+  readonly radius: number;
+  readonly tube: number;
+  readonly segments: number;
+  readonly color: number;
+  readonly opacity: number;
+}): THREE.Group {
+  const group = new THREE.Group();
+  const ink = new THREE.MeshBasicMaterial({ color: o.color, transparent: true, opacity: o.opacity });
+  const circle = new THREE.TorusGeometry(o.radius, o.tube, 6, o.segments);
+  for (const turn of [
+    (m: THREE.Mesh) => m,
+    (m: THREE.Mesh) => (m.rotation.x = Math.PI / 2),
+    (m: THREE.Mesh) => (m.rotation.y = Math.PI / 2),
+  ]) {
+    const ring = new THREE.Mesh(circle, ink);
+    turn(ring);
+    group.add(ring);
+  }
+  return group;
 }

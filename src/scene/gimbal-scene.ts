@@ -10,28 +10,22 @@ import { vec3 } from '../math';
 import type { Quat, Vec3 } from '../math';
 import type { GimbalModel } from './gimbal-model';
 import { attachGimbalDrag, type GimbalDragCallbacks } from './gimbal-drag';
-import { createRendererHost, type RendererHost } from './renderer-host';
+import type { RendererHost } from './renderer-host';
 import {
   COLORS,
-  addLights,
+  type StageOptions,
   aimArrow,
-  attachOrbit,
-  disposeTree,
+  createStage,
   makeAirplane,
   makeArrow,
   makeAxes,
-  makeCamera,
   makeLabel,
   material,
   textColor,
 } from './scene-kit';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
 
-export interface GimbalSceneOptions {
-  readonly label: string;
-  readonly lostMessage: string;
-  readonly camera: Vec3 | null;
-  readonly saveCamera: (cam: string) => void;
+export interface GimbalSceneOptions extends StageOptions {
   /** The gimbal scene only: dragging a ring reports its new angle here (none: no dragging). */
   readonly drag?: GimbalDragCallbacks;
 }
@@ -115,15 +109,9 @@ export function createGimbalScene(
   model: GimbalModel,
   options: GimbalSceneOptions,
 ): GimbalScene {
-  const scene = new THREE.Scene();
-  addLights(scene);
   const ink = textColor(container);
-  const camera = makeCamera(options.camera ?? vec3(10, -8.5, 5.5));
-  const host = createRendererHost(container, scene, camera, {
-    label: options.label,
-    lostMessage: options.lostMessage,
-  });
-  const orbit = attachOrbit(host, camera, options.saveCamera);
+  const stage = createStage(container, options, { position: vec3(10, -8.5, 5.5) });
+  const { scene, camera, host } = stage;
 
   const outer = ring(RADII.outer, COLORS.x, () => {}, vec3(1, 0, 0), RADII.outer + 0.45);
   const middle = ring(
@@ -175,9 +163,7 @@ export function createGimbalScene(
     update: apply,
     dispose() {
       drag?.dispose();
-      orbit.dispose();
-      host.dispose();
-      disposeTree(scene);
+      stage.dispose();
     },
   };
 }
@@ -194,14 +180,8 @@ export function createQuaternionScene(
   q: Quat,
   options: GimbalSceneOptions,
 ): QuaternionScene {
-  const scene = new THREE.Scene();
-  addLights(scene);
-  const camera = makeCamera(options.camera ?? vec3(7, -6, 4.2));
-  const host = createRendererHost(container, scene, camera, {
-    label: options.label,
-    lostMessage: options.lostMessage,
-  });
-  const orbit = attachOrbit(host, camera, options.saveCamera);
+  const stage = createStage(container, options, { position: vec3(7, -6, 4.2) });
+  const { scene, host } = stage;
   scene.add(makeAxes(2.3, textColor(container), 0.03));
   const plane = makeAirplane(1.2);
   scene.add(plane);
@@ -213,10 +193,6 @@ export function createQuaternionScene(
   return {
     host,
     update: apply,
-    dispose() {
-      orbit.dispose();
-      host.dispose();
-      disposeTree(scene);
-    },
+    dispose: stage.dispose,
   };
 }

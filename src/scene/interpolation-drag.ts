@@ -7,7 +7,7 @@
  */
 import * as THREE from 'three';
 import type { Quat, Vec3 } from '../math';
-import { arcballHandle } from './arcball-handle';
+import { arcballHandle, arcballRings } from './arcball-handle';
 import type { InterpolationMethod } from './interpolation-model';
 import type { RendererHost } from './renderer-host';
 import { attachSceneDrag } from './scene-drag';
@@ -29,23 +29,6 @@ export interface PoseLane {
   readonly color: number;
 }
 
-/** Three great circles of radius `radius`, the arcball's visible part. */
-function greatCircles(radius: number, color: number): THREE.Group {
-  const group = new THREE.Group();
-  const circle = new THREE.TorusGeometry(radius, 0.018, 6, 72);
-  const ink = new THREE.MeshBasicMaterial({ color, transparent: true, opacity: 0.6 });
-  for (const turn of [
-    (m: THREE.Mesh) => m,
-    (m: THREE.Mesh) => (m.rotation.x = Math.PI / 2),
-    (m: THREE.Mesh) => (m.rotation.y = Math.PI / 2),
-  ]) {
-    const ring = new THREE.Mesh(circle, ink);
-    turn(ring);
-    group.add(ring);
-  }
-  return group;
-}
-
 export function attachPoseDrag(
   host: RendererHost,
   lanes: readonly PoseLane[],
@@ -54,7 +37,7 @@ export function attachPoseDrag(
 ) {
   let posed: Quat | null = null;
   const balls = lanes.map((lane) => {
-    const rings = greatCircles(radius, lane.color);
+    const rings = arcballRings({ radius, tube: 0.018, segments: 72, color: lane.color, opacity: 0.6 });
     toThreeVector3(lane.centre, rings.position);
     rings.visible = false;
     host.scene.add(rings);

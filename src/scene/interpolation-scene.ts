@@ -14,13 +14,12 @@ import {
   type InterpolationMethod,
   type Keyframes,
 } from './interpolation-model';
-import { createRendererHost, type RendererHost } from './renderer-host';
+import type { RendererHost } from './renderer-host';
 import {
-  addLights,
-  attachOrbit,
+  type StageOptions,
+  createStage,
   disposeTree,
   makeAirplane,
-  makeCamera,
   makeLabel,
   makeTube,
   material,
@@ -53,11 +52,7 @@ const TICKS = 24;
 /** The shortest time between two rebuilds of the paths while the keys keep changing (a drag). */
 const PATH_REBUILD_MS = 100;
 
-export interface InterpolationSceneOptions {
-  readonly label: string;
-  readonly lostMessage: string;
-  readonly camera: Vec3 | null;
-  readonly saveCamera: (cam: string) => void;
+export interface InterpolationSceneOptions extends StageOptions {
   readonly names: Readonly<Record<InterpolationMethod, string>>;
   /** Posing a keyframe by dragging an aeroplane reports here (none: no posing). */
   readonly pose?: PoseDragCallbacks;
@@ -132,15 +127,13 @@ export function createInterpolationScene(
   frames: Keyframes,
   options: InterpolationSceneOptions,
 ): InterpolationScene {
-  const scene = new THREE.Scene();
-  addLights(scene);
   const ink = textColor(container);
-  const camera = makeCamera(options.camera ?? vec3(0, -15, 4), vec3(0, 0, -0.2), 38);
-  const host = createRendererHost(container, scene, camera, {
-    label: options.label,
-    lostMessage: options.lostMessage,
+  const stage = createStage(container, options, {
+    position: vec3(0, -15, 4),
+    target: vec3(0, 0, -0.2),
+    fov: 38,
   });
-  const orbit = attachOrbit(host, camera, options.saveCamera, vec3(0, 0, -0.2));
+  const { scene, host } = stage;
   const sphereGeometry = new THREE.SphereGeometry(1, 24, 16);
   const dot = new THREE.SphereGeometry(0.045, 8, 5);
   const key = new THREE.SphereGeometry(0.09, 10, 7);
@@ -238,9 +231,7 @@ export function createInterpolationScene(
       rebuildPaths.cancel();
       posing?.dispose();
       publish.dispose();
-      orbit.dispose();
-      host.dispose();
-      disposeTree(scene);
+      stage.dispose();
       sphereGeometry.dispose();
       dot.dispose();
       key.dispose();

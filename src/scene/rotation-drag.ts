@@ -9,7 +9,7 @@ import * as THREE from 'three';
 import { lengthVec3, normalizeVec3, scaleVec3, vec3, type Quat, type Vec3 } from '../math';
 import type { RotationModel } from './rotation-model';
 import type { RendererHost } from './renderer-host';
-import { arcballHandle } from './arcball-handle';
+import { arcballHandle, arcballRings } from './arcball-handle';
 import { attachSceneDrag, onViewPlane, type DragHandle } from './scene-drag';
 import { COLORS, disposeTree } from './scene-kit';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
@@ -35,23 +35,18 @@ const BALL_COLOR = 0x0e7490;
 
 /** The ball: a faint shell (what a press hits) and its three great circles, turned by q. */
 function makeBall(): { ball: THREE.Group; shell: THREE.Mesh } {
-  const ball = new THREE.Group();
   const shell = new THREE.Mesh(
     new THREE.SphereGeometry(BALL_RADIUS, 32, 16),
     new THREE.MeshBasicMaterial({ color: BALL_COLOR, transparent: true, opacity: 0.07, depthWrite: false }),
   );
+  const ball = arcballRings({
+    radius: BALL_RADIUS,
+    tube: 0.025,
+    segments: 96,
+    color: BALL_COLOR,
+    opacity: 0.55,
+  });
   ball.add(shell);
-  const ringMaterial = new THREE.MeshBasicMaterial({ color: BALL_COLOR, transparent: true, opacity: 0.55 });
-  const circle = new THREE.TorusGeometry(BALL_RADIUS, 0.025, 6, 96);
-  for (const turn of [
-    (m: THREE.Mesh) => m,
-    (m: THREE.Mesh) => (m.rotation.x = Math.PI / 2),
-    (m: THREE.Mesh) => (m.rotation.y = Math.PI / 2),
-  ]) {
-    const ring = new THREE.Mesh(circle, ringMaterial);
-    turn(ring);
-    ball.add(ring);
-  }
   return { ball, shell };
 }
 

@@ -16,20 +16,18 @@ import {
   subVec3,
   vec3,
 } from '../math';
-import type { Vec3 } from '../math';
 import { arcPoints, turnAt, turnAtTo, type RotationModel } from './rotation-model';
-import { createRendererHost, type RendererHost } from './renderer-host';
+import type { RendererHost } from './renderer-host';
 import { attachRotationDrag, type RotationDragCallbacks } from './rotation-drag';
 import {
   COLORS,
-  addLights,
+  type StageOptions,
   aimArrow,
-  attachOrbit,
   beforeNextRender,
+  createStage,
   disposeTree,
   labelledDot,
   makeAxes,
-  makeCamera,
   makeDashedArrow,
   makeLabel,
   makeTube,
@@ -40,12 +38,7 @@ import {
 } from './scene-kit';
 import { toThreeVector3 } from './three-adapter';
 
-export interface RotationSceneOptions {
-  readonly label: string;
-  readonly lostMessage: string;
-  /** Camera position from the URL, or null for the default view. */
-  readonly camera: Vec3 | null;
-  readonly saveCamera: (cam: string) => void;
+export interface RotationSceneOptions extends StageOptions {
   /** Formats the angle label, e.g. "60°". */
   readonly formatAngle: (degrees: number) => string;
   /** Direct manipulation: dragging the arcball, p or the axis' tip reports here (none: no dragging). */
@@ -176,15 +169,9 @@ export function createRotationScene(
   model: RotationModel,
   options: RotationSceneOptions,
 ): RotationScene {
-  const scene = new THREE.Scene();
-  addLights(scene);
   const ink = textColor(container);
-  const camera = makeCamera(options.camera ?? vec3(17, 12.5, 10), vec3(0, 0, 2.5));
-  const host = createRendererHost(container, scene, camera, {
-    label: options.label,
-    lostMessage: options.lostMessage,
-  });
-  const orbit = attachOrbit(host, camera, options.saveCamera, vec3(0, 0, 2.5));
+  const stage = createStage(container, options, { position: vec3(17, 12.5, 10), target: vec3(0, 0, 2.5) });
+  const { scene, camera, host } = stage;
 
   scene.add(makeAxes(AXIS_LENGTH, ink));
   const dynamic = dynamicPart(scene, ink, options.formatAngle);
@@ -234,9 +221,7 @@ export function createRotationScene(
     },
     dispose() {
       drag?.dispose();
-      orbit.dispose();
-      host.dispose();
-      disposeTree(scene);
+      stage.dispose();
     },
   };
 }

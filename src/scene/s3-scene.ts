@@ -7,23 +7,21 @@
 import * as THREE from 'three';
 import { addVec3, createVec3, scaleVec3, vec3 } from '../math';
 import type { Quat, Vec3 } from '../math';
-import { createRendererHost, type RendererHost } from './renderer-host';
+import type { RendererHost } from './renderer-host';
 import { VIEW_RADIUS, movingPointsTo, type DrawnPoint, type S3Model, type S3Path } from './s3-model';
 import {
   COLORS,
-  addLights,
-  attachOrbit,
+  type StageOptions,
   beforeNextRender,
-  disposeTree,
+  createStage,
+  labelledDot,
   makeAirplane,
   makeAxes,
-  makeCamera,
   makeLabel,
   makeTube,
   material,
   setTubePoints,
   textColor,
-  labelledDot,
   tubeSet,
 } from './scene-kit';
 import { METHOD_COLORS } from './interpolation-scene';
@@ -40,12 +38,7 @@ export const S3_COLORS = {
   nlerp: METHOD_COLORS.nlerp,
 } as const;
 
-export interface S3SceneOptions {
-  readonly label: string;
-  readonly lostMessage: string;
-  readonly camera: Vec3 | null;
-  readonly saveCamera: (cam: string) => void;
-}
+export type S3SceneOptions = StageOptions;
 
 export interface S3Scene {
   readonly host: RendererHost;
@@ -215,15 +208,9 @@ function dynamicPart(parent: THREE.Object3D, ink: string) {
 }
 
 export function createS3Scene(container: HTMLElement, model: S3Model, options: S3SceneOptions): S3Scene {
-  const scene = new THREE.Scene();
-  addLights(scene);
   const ink = inkOf(container);
-  const camera = makeCamera(options.camera ?? vec3(4.4, -3.6, 2));
-  const host = createRendererHost(container, scene, camera, {
-    label: options.label,
-    lostMessage: options.lostMessage,
-  });
-  const orbit = attachOrbit(host, camera, options.saveCamera);
+  const stage = createStage(container, options, { position: vec3(4.4, -3.6, 2) });
+  const { scene, host } = stage;
   scene.add(makeAxes(AXIS_LENGTH, ink, 0.018), unitSphere(), ...fixedLabels(ink));
 
   const dynamic = dynamicPart(scene, ink);
@@ -265,10 +252,8 @@ export function createS3Scene(container: HTMLElement, model: S3Model, options: S
       host.requestRender();
     },
     dispose() {
-      orbit.dispose();
-      host.dispose();
       dynamic.dispose();
-      disposeTree(scene);
+      stage.dispose();
     },
   };
 }
@@ -293,10 +278,7 @@ export function createDoubleCoverScene(
   q: Quat,
   options: S3SceneOptions,
 ): DoubleCoverScene {
-  const scene = new THREE.Scene();
-  addLights(scene);
   const ink = inkOf(container);
-  const camera = makeCamera(options.camera ?? vec3(9, 2.2, 3.8));
   const holders = ['q', '−q'].map((name) => {
     const holder = new THREE.Group();
     const plane = makeAirplane(1.1);
@@ -304,10 +286,9 @@ export function createDoubleCoverScene(
     const label = makeLabel(name, ink, 0.45);
     label.position.set(0, 0, 1.45);
     holder.add(label);
-    scene.add(holder);
     return { holder, plane };
   });
-  const layout = (width: number, height: number) => {
+  const layout = (width: number, height: number, camera: THREE.PerspectiveCamera) => {
     const aspect = width / height;
     const wide = aspect >= 1;
     holders.forEach(({ holder }, i) => {
@@ -323,12 +304,9 @@ export function createDoubleCoverScene(
     camera.fov = THREE.MathUtils.radToDeg(2 * Math.atan(halfHeight / distance));
     camera.updateProjectionMatrix();
   };
-  const host = createRendererHost(container, scene, camera, {
-    label: options.label,
-    lostMessage: options.lostMessage,
-    onResize: layout,
-  });
-  const orbit = attachOrbit(host, camera, options.saveCamera);
+  const stage = createStage(container, options, { position: vec3(9, 2.2, 3.8), onResize: layout });
+  const { host } = stage;
+  stage.scene.add(...holders.map(({ holder }) => holder));
   const show = (turn: Quat) => {
     toThreeQuaternion(turn, holders[0]!.plane.quaternion);
     // three.js is handed −q as it is: that it draws the same attitude is the double cover at work
@@ -339,10 +317,6 @@ export function createDoubleCoverScene(
   return {
     host,
     update: show,
-    dispose() {
-      orbit.dispose();
-      host.dispose();
-      disposeTree(scene);
-    },
+    dispose: stage.dispose,
   };
 }

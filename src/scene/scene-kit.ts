@@ -19,7 +19,7 @@ import {
 import type { Vec3 } from '../math';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
 import { hostOf } from './host-registry';
-import type { RendererHost } from './renderer-host';
+import { createRendererHost, type RendererHost } from './renderer-host';
 import { formatVec3 } from './view-params';
 
 /** Red, green, blue for x, y, z, as in every 3D tool; calm accents for the rest. */
@@ -490,6 +490,52 @@ export function attachOrbit(
       controls.removeEventListener('change', host.requestRender);
       controls.removeEventListener('end', save);
       controls.dispose();
+    },
+  };
+}
+
+/** What every scene view is given: its canvas' name, the lost-context note, the camera from the URL. */
+export interface StageOptions {
+  readonly label: string;
+  readonly lostMessage: string;
+  /** Camera position from the URL, or null for the view's default. */
+  readonly camera: Vec3 | null;
+  /** Writes the camera position (`cam`) to the URL when an orbit ends. */
+  readonly saveCamera: (cam: string) => void;
+}
+
+/** A view's own camera: where it stands by default, what it looks at (and orbits about), its field of view. */
+export interface StageView {
+  readonly position: Vec3;
+  readonly target?: Vec3;
+  readonly fov?: number;
+  /** Called after a size change, before the frame is drawn (see `HostOptions`). */
+  readonly onResize?: (width: number, height: number, camera: THREE.PerspectiveCamera) => void;
+}
+
+/**
+ * A scene view's stage: a lit scene, its z-up camera with the orbit controls, and the renderer host
+ * that draws them into `container`. `dispose` frees all of it, and whatever was added to the scene.
+ */
+export function createStage(container: HTMLElement, options: StageOptions, view: StageView) {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const camera = makeCamera(options.camera ?? view.position, view.target, view.fov);
+  const onResize = view.onResize;
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+    onResize: onResize && ((width, height) => onResize(width, height, camera)),
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera, view.target);
+  return {
+    scene,
+    camera,
+    host,
+    dispose: () => {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
     },
   };
 }
