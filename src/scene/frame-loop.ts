@@ -121,8 +121,9 @@ function followFrameTimes(renderer: THREE.WebGLRenderer) {
 
 /**
  * The loop of `renderer`'s canvas (see the file's comment). Stopping the animation draws nothing
- * more unless something changed. Counts its frames in `data-frames` on the canvas and shows the
- * current pixel ratio in `data-pixel-ratio` (tests read both).
+ * more unless something changed. Counts its frames in `data-frames` on the canvas, shows the
+ * current pixel ratio in `data-pixel-ratio`, and `data-settled` is "true" while no frame is to come
+ * (nothing asked for, no animation running; tests read all three).
  */
 export function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void) {
   const canvas = renderer.domElement;
@@ -137,13 +138,19 @@ export function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void)
   /** The last frame was skipped for input: the interval since the last draw is not a frame's. */
   let yielded = false;
   let drawn = 0;
+  let settled = false;
+  /** Notes in `data-settled` whether the loop is idle (written only when that changes). */
+  const settle = (now: boolean) => {
+    if (now !== settled) canvas.dataset.settled = String((settled = now));
+  };
 
   const request = () => {
     changed = true;
+    settle(false);
     pacer.schedule();
   };
   const tick = (time: number) => {
-    if (!animation.running && !changed) return;
+    if (!animation.running && !changed) return settle(true);
     if (time - lastDraw < MIN_FRAME_INTERVAL_MS) return pacer.schedule();
     if (yieldToInput.skip(inputPending(), time)) return void ((yielded = true), pacer.schedule());
     const started = performance.now();
@@ -160,7 +167,10 @@ export function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void)
     changed = false;
     canvas.dataset.frames = String(++drawn);
     canvas.dataset.pixelRatio = String(renderer.getPixelRatio());
-    if (!animation.running) return animation.rewind();
+    if (!animation.running) {
+      settle(true);
+      return animation.rewind();
+    }
     pacer.next(performance.now() - started);
   };
   return {
@@ -169,7 +179,10 @@ export function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void)
     setAnimation: (next: AnimationStep | null) => {
       animation.set(next);
       resolution.reset();
-      if (next) pacer.schedule();
+      if (next) {
+        settle(false);
+        pacer.schedule();
+      }
     },
     /** Stops drawing until `resume` (while the WebGL context is lost). */
     stop: () => pacer.stop(),

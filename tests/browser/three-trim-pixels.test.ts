@@ -8,7 +8,7 @@ import type { Page } from 'playwright-core';
 import { build, loadConfigFromFile, preview, type PluginOption, type PreviewServer } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { waitForDrawnCanvas } from './page';
+import { newPage, waitForDrawnCanvas } from './page';
 
 /** The views that draw with three.js, each in a state that stays still once drawn. */
 const VIEWS = [
@@ -65,22 +65,20 @@ async function serve(dir: string): Promise<Served> {
   return { dir, server, base };
 }
 
-/** Waits until no canvas has drawn a frame for a while (`data-frames` on each, see renderer-host.ts). */
-async function waitForStill(page: Page): Promise<void> {
-  const frames = () =>
-    page.$$eval('canvas[data-frames]', (all) => all.map((c) => (c as HTMLElement).dataset.frames).join());
-  let last = '';
-  await expect
-    .poll(
-      async () => {
-        const now = await frames();
-        const still = now === last && now !== '';
-        last = now;
-        return still;
-      },
-      { timeout: 30_000, interval: 500 },
-    )
-    .toBe(true);
+/**
+ * Waits until every canvas' frame loop is idle: no frame asked for and no animation running
+ * (`data-settled`, see src/scene/frame-loop.ts). The scenes draw only on demand, so the picture
+ * then stays as it is.
+ */
+async function waitForSettled(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () => {
+      const canvases = [...document.querySelectorAll('canvas')];
+      return canvases.length > 0 && canvases.every((c) => c.dataset.settled === 'true');
+    },
+    undefined,
+    { timeout: 30_000 },
+  );
 }
 
 interface Picture {
@@ -112,15 +110,7 @@ async function picture(
   url: string,
   colorScheme: 'light' | 'dark',
 ): Promise<Picture> {
-  const context = await chromium.browser.newContext({
-    viewport: { width: 1280, height: 800 },
-    colorScheme,
-    acceptDownloads: true,
-  });
-  const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('console', (m) => void (m.type() === 'error' && errors.push(m.text())));
-  page.on('pageerror', (e) => errors.push(String(e)));
+  const { page, errors } = await newPage(chromium.browser, { colorScheme, acceptDownloads: true });
   await page.addInitScript(recordShaders);
   try {
     await page.goto(url);
@@ -134,7 +124,7 @@ async function picture(
         });
       });
     }
-    await waitForStill(page);
+    await waitForSettled(page);
     const canvases = await page.$$eval('canvas', (all) =>
       all.map((c) => (c as HTMLCanvasElement).toDataURL()),
     );
@@ -147,7 +137,7 @@ async function picture(
     );
     return { canvases, exported: readFileSync(file).toString('base64'), shaders, errors };
   } finally {
-    await context.close();
+    await page.context().close();
   }
 }
 
