@@ -1,23 +1,13 @@
 // Direct manipulation in Chromium: dragging the rotation view's arcball, p and the axis tip (mouse
 // and touch), a gimbal ring, and the interpolation view's keyframe editor. Where to press comes
 // from the scene itself (the canvas' `data-handles`), never from fixed coordinates.
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type LaunchedBrowser } from './chromium';
-import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
+import { openPage, saveScreenshot, useChromium, waitForDrawnCanvas } from './page';
 
 const CANVAS = '[data-testid="scene"] canvas';
 
-let chromium: LaunchedBrowser;
-beforeAll(async () => {
-  chromium = await launchChromium();
-});
-afterAll(async () => {
-  await chromium?.close();
-});
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
-});
+const chromium = useChromium();
 
 interface Handle {
   /** Page coordinates (CSS pixels) of the handle's anchor. */

@@ -2,24 +2,14 @@
 // keyframe's fields, the text form and the URL's `keys` follow, and the four aeroplanes show exactly
 // that keyframe (compared as quaternions, from the scene's `data-orientations`, against the paper's
 // qx(γ)·qy(β)·qz(α) multiplied out here). Where to press comes from the canvas' `data-handles`.
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type LaunchedBrowser } from './chromium';
-import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
+import { openPage, saveScreenshot, useChromium, waitForDrawnCanvas } from './page';
 
 const CANVAS = '[data-testid="scene"] canvas';
 const METHODS = ['euler', 'nlerp', 'slerp', 'squad'] as const;
 
-let chromium: LaunchedBrowser;
-beforeAll(async () => {
-  chromium = await launchChromium();
-});
-afterAll(async () => {
-  await chromium?.close();
-});
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
-});
+const chromium = useChromium();
 
 const poll = <T>(read: () => T | Promise<T>) => expect.poll(read, { timeout: 15_000, interval: 100 });
 const param = (page: Page, name: string) => new URL(page.url()).searchParams.get(name);

@@ -1,22 +1,12 @@
 // The labels in every 3D view follow a theme change live, without a reload: the system's colour
 // scheme (emulated here) and the root's `data-theme` (what `?theme=` sets). Each scene box notes the
 // ink its labels were last drawn in (`data-label-ink`); the rotation view's pixels show it too.
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type LaunchedBrowser } from './chromium';
 import { contrastRatio, luminance } from './contrast';
-import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
+import { contrastingGreyPixels, openPage, saveScreenshot, useChromium, waitForDrawnCanvas } from './page';
 
-let chromium: LaunchedBrowser;
-beforeAll(async () => {
-  chromium = await launchChromium();
-});
-afterAll(async () => {
-  await chromium?.close();
-});
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
-});
+const chromium = useChromium();
 
 const BOXES = '[data-testid="scene"]';
 
@@ -77,27 +67,7 @@ describe('scene labels recolour when the theme changes', () => {
     // Grey pixels (no hue: not an arrow, the axis or the arc) at 4.5 : 1 or more against the scene's
     // background can only be the labels x, y, z, n, p, p′ and 60° (dark ones on the light scene, light
     // ones on the dark; dark labels left on the dark scene would give next to none).
-    const labelPixels = () =>
-      page.$eval(canvas, (source) => {
-        const c = source as HTMLCanvasElement;
-        const copy = document.createElement('canvas');
-        [copy.width, copy.height] = [c.width, c.height];
-        const ctx = copy.getContext('2d')!;
-        ctx.drawImage(c, 0, 0);
-        const { data } = ctx.getImageData(0, 0, c.width, c.height);
-        const lin = (v: number) =>
-          v / 255 <= 0.04045 ? v / 255 / 12.92 : ((v / 255 + 0.055) / 1.055) ** 2.4;
-        const back = getComputedStyle(c.parentElement!).backgroundColor.match(/\d+/g)!.map(Number);
-        const lb = 0.2126 * lin(back[0]!) + 0.7152 * lin(back[1]!) + 0.0722 * lin(back[2]!);
-        let count = 0;
-        for (let i = 0; i < data.length; i += 4) {
-          const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
-          if (data[i + 3]! < 200 || Math.max(r, g, b) - Math.min(r, g, b) > 24) continue;
-          const l = 0.2126 * lin(r) + 0.7152 * lin(g) + 0.0722 * lin(b);
-          if ((Math.max(l, lb) + 0.05) / (Math.min(l, lb) + 0.05) >= 4.5) count++;
-        }
-        return count;
-      });
+    const labelPixels = () => contrastingGreyPixels(page, canvas);
     await expect.poll(labelPixels, { timeout: 20_000 }).toBeGreaterThan(100);
     await page.emulateMedia({ colorScheme: 'dark' });
     await poll(() => readable(page, 'dark')).toBe(true);

@@ -2,25 +2,24 @@
 // carry q and the path, bad URL values give the notice instead of a crash; and every view's
 // container names its view in `data-view`.
 import { join } from 'node:path';
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
+import { launchChromium } from './chromium';
 import { VIEWS } from '../../src/ui/url-state';
-import { launchChromium, type LaunchedBrowser } from './chromium';
-import { canvasPixelStats, openPage, saveScreenshot, waitForDrawnCanvas, waitForUrlParam } from './page';
+import {
+  canvasPixelHash,
+  canvasPixelStats,
+  openPage,
+  saveScreenshot,
+  useChromium,
+  waitForDrawnCanvas,
+  waitForUrlParam,
+} from './page';
 
 const S3_CANVAS = '.s3-scene canvas';
 const PLANES_CANVAS = '.s3-planes canvas';
 
-let chromium: LaunchedBrowser;
-beforeAll(async () => {
-  chromium = await launchChromium();
-});
-afterAll(async () => {
-  await chromium?.close();
-});
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
-});
+const chromium = useChromium();
 
 async function open(query: string, options: Parameters<typeof openPage>[2] = {}) {
   const opened = await openPage(chromium.browser, `/?${query}`, options);
@@ -28,23 +27,6 @@ async function open(query: string, options: Parameters<typeof openPage>[2] = {})
   await opened.page.waitForSelector('main .view > *', { state: 'attached', timeout: 30_000 });
   if (query.includes('view=s3')) await opened.page.waitForSelector(S3_CANVAS, { timeout: 30_000 });
   return opened;
-}
-
-/** A fingerprint of the canvas' pixels, to see that a change reached the picture. */
-async function pixelHash(page: Page, selector: string): Promise<number> {
-  return page.$eval(selector, (source) => {
-    const canvas = source as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-    let hash = 0;
-    for (let i = 0; i < data.length; i += 4)
-      hash = (hash * 31 + data[i]! + 7 * data[i + 1]! + 13 * data[i + 2]!) | 0;
-    return hash;
-  });
 }
 
 const text = (page: Page, testId: string) => page.getByTestId(testId).textContent();
@@ -68,15 +50,15 @@ describe('S³ view', () => {
     await expect(text(page, 's3-point-minus-q')).resolves.toBe('P(−q) = (-1; -1; -1)');
     await saveScreenshot(page, 's3-en-1280');
 
-    const before = await pixelHash(page, S3_CANVAS);
-    const planesBefore = await pixelHash(page, PLANES_CANVAS);
+    const before = await canvasPixelHash(page, S3_CANVAS);
+    const planesBefore = await canvasPixelHash(page, PLANES_CANVAS);
     await page.getByTestId('angle-number').fill('180');
     // a half turn is a pure unit quaternion: P(q) = (1, 1, 1)/√3 on the unit sphere, and so is P(−q)
     await expect(text(page, 's3-point-q')).resolves.toBe('P(q) = (0.577; 0.577; 0.577)');
     await expect(text(page, 's3-point-minus-q')).resolves.toBe('P(−q) = (-0.577; -0.577; -0.577)');
     await waitForUrlParam(page, 'angle', '180', 30_000);
-    await expect.poll(() => pixelHash(page, S3_CANVAS), { timeout: 30_000 }).not.toBe(before);
-    await expect.poll(() => pixelHash(page, PLANES_CANVAS), { timeout: 30_000 }).not.toBe(planesBefore);
+    await expect.poll(() => canvasPixelHash(page, S3_CANVAS), { timeout: 30_000 }).not.toBe(before);
+    await expect.poll(() => canvasPixelHash(page, PLANES_CANVAS), { timeout: 30_000 }).not.toBe(planesBefore);
 
     const rotation = await href(page, 's3-link-rotation');
     expect(rotation.searchParams.get('view')).toBe('rotation');
@@ -124,13 +106,17 @@ describe('S³ view', () => {
     );
     // the last valid b stays (URL unchanged) and the play button still runs the path
     expect(new URL(page.url()).searchParams.get('b')).toBe('0,0,1,0');
-    const framesBefore = Number(await page.locator(S3_CANVAS).getAttribute('data-frames'));
+    const frames = async () => Number(await page.locator(S3_CANVAS).getAttribute('data-frames'));
+    const settled = () => page.locator(S3_CANVAS).getAttribute('data-settled');
+    const framesBefore = await frames();
     await page.getByTestId('play').click();
-    await expect
-      .poll(async () => Number(await page.locator(S3_CANVAS).getAttribute('data-frames')), {
-        timeout: 15_000,
-      })
-      .toBeGreaterThan(framesBefore + 3);
+    // while it plays (3 s) the frame loop is busy; once the path is run, it is idle and draws no more
+    await expect.poll(settled, { timeout: 15_000, interval: 50 }).toBe('false');
+    await expect.poll(frames, { timeout: 15_000 }).toBeGreaterThan(framesBefore + 3);
+    await expect.poll(settled, { timeout: 15_000 }).toBe('true');
+    const framesSettled = await frames();
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(await frames()).toBe(framesSettled);
     expect(errors).toEqual([]);
   });
 

@@ -2,38 +2,11 @@
 // geometry, labels repaint, arrows turn) instead of building the scene again. That must not show:
 // a view changed from state A to state B by its fields draws exactly the picture of the same view
 // opened at B, pixel for pixel (same build, same size, same software rasterizer).
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type LaunchedBrowser } from './chromium';
-import { openPage, waitForDrawnCanvas } from './page';
+import { canvasPixelHash, openPage, useChromium, waitForDrawnCanvas } from './page';
 
-let chromium: LaunchedBrowser;
-beforeAll(async () => {
-  chromium = await launchChromium();
-});
-afterAll(async () => {
-  await chromium?.close();
-});
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
-});
-
-/** A fingerprint of every pixel of the canvas (copied through a 2D canvas). */
-async function pixelHash(page: Page, selector: string): Promise<number> {
-  return page.$eval(selector, (source) => {
-    const canvas = source as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-    let hash = 0;
-    for (let i = 0; i < data.length; i += 4)
-      hash = (hash * 31 + data[i]! + 7 * data[i + 1]! + 13 * data[i + 2]! + 17 * data[i + 3]!) | 0;
-    return hash;
-  });
-}
+const chromium = useChromium();
 
 async function opened(query: string, canvas: string): Promise<{ page: Page; errors: string[] }> {
   const { page, errors } = await openPage(chromium.browser, `/?${query}&lang=en`);
@@ -81,12 +54,14 @@ const CASES = [
 describe('a scene changed by its fields', () => {
   for (const c of CASES)
     it(`draws what the view opened at the new state draws (${c.name})`, async () => {
-      const fresh = await pixelHash((await opened(c.after, c.canvas)).page, c.canvas);
+      const fresh = await canvasPixelHash((await opened(c.after, c.canvas)).page, c.canvas);
       const { page, errors } = await opened(c.view, c.canvas);
-      const before = await pixelHash(page, c.canvas);
+      const before = await canvasPixelHash(page, c.canvas);
       expect(before).not.toBe(fresh); // the change is one the picture shows
       for (const [testId, value] of c.edits) await typeInto(page, testId, value);
-      await expect.poll(() => pixelHash(page, c.canvas), { timeout: 30_000, interval: 200 }).toBe(fresh);
+      await expect
+        .poll(() => canvasPixelHash(page, c.canvas), { timeout: 30_000, interval: 200 })
+        .toBe(fresh);
       expect(errors).toEqual([]); // the updates in place threw nothing
     });
 });

@@ -1,28 +1,27 @@
 // The scene views and the Hamilton triangle in real Chromium: each draws, reacts to its controls,
 // survives a lost WebGL context, and explains itself without WebGL, with no console error.
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type LaunchedBrowser } from './chromium';
-import { canvasPixelStats, openPage, saveScreenshot, waitForUrlParam } from './page';
+import { launchChromium } from './chromium';
+import {
+  canvasPixelHash,
+  canvasPixelStats,
+  openPage,
+  saveScreenshot,
+  useChromium,
+  waitForUrlParam,
+} from './page';
 
 const APP = '/';
 const CANVAS = '[data-testid="scene"] canvas';
 
-let chromium: LaunchedBrowser;
-beforeAll(async () => {
-  chromium = await launchChromium();
-});
-afterAll(async () => {
-  await chromium?.close();
-});
-// Close each test's pages: a view still animating in the background slows software WebGL down.
-afterEach(async () => {
-  await Promise.all(chromium.browser.contexts().map((c) => c.close()));
-});
+const chromium = useChromium();
 
 /** Waits (up to 15 s: software WebGL draws slowly) until the canvas no longer shows `before`. */
 async function waitForNewPicture(page: Page, before: number, selector = CANVAS): Promise<void> {
-  await expect.poll(() => pixelHash(page, selector), { timeout: 15_000, interval: 200 }).not.toBe(before);
+  await expect
+    .poll(() => canvasPixelHash(page, selector), { timeout: 15_000, interval: 200 })
+    .not.toBe(before);
 }
 
 async function open(query: string) {
@@ -34,23 +33,6 @@ async function open(query: string) {
 /** Waits two animation frames, so a requested render has happened. */
 async function frames(page: Page): Promise<void> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-}
-
-/** A fingerprint of the canvas' pixels, to see that a control changed the picture. */
-async function pixelHash(page: Page, selector = CANVAS): Promise<number> {
-  return page.$eval(selector, (source) => {
-    const canvas = source as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-    let hash = 0;
-    for (let i = 0; i < data.length; i += 4)
-      hash = (hash * 31 + data[i]! + 7 * data[i + 1]! + 13 * data[i + 2]!) | 0;
-    return hash;
-  });
 }
 
 async function expectDrawn(page: Page, selector = CANVAS) {
@@ -71,12 +53,12 @@ describe('rotation view', () => {
     await expect(page.getByTestId('rotation-image').textContent()).resolves.toContain('(1.732; 1; 6)');
     await saveScreenshot(page, 'view-rotation-en');
 
-    const before = await pixelHash(page);
+    const before = await canvasPixelHash(page, CANVAS);
     await page.getByTestId('angle-number').fill('90');
     await frames(page);
     // 90° clockwise about z takes (0, 2, 6) to (2, 0, 6)
     await expect(page.getByTestId('rotation-image').textContent()).resolves.toContain('(2; 0; 6)');
-    expect(await pixelHash(page)).not.toBe(before);
+    expect(await canvasPixelHash(page, CANVAS)).not.toBe(before);
     expect(new URL(page.url()).searchParams.get('angle')).toBe('90');
 
     await page.getByRole('button', { name: 'Rotation axis n +x' }).click();
@@ -94,7 +76,7 @@ describe('rotation view', () => {
     const { page, errors } = await open('view=rotation&lang=de&axis=0,0,1&angle=120&point=3,0,1');
     await expectDrawn(page);
     await expect(page.getByTestId('rotation-q').textContent()).resolves.toBe('q = [0,5; (0; 0; 0,866)]');
-    const still = await pixelHash(page);
+    const still = await canvasPixelHash(page, CANVAS);
     await page.getByTestId('play').click();
     await waitForNewPicture(page, still);
     await saveScreenshot(page, 'view-rotation-de-playing');
@@ -105,7 +87,7 @@ describe('rotation view', () => {
     );
 
     await page.locator(CANVAS).focus();
-    const beforeOrbit = await pixelHash(page);
+    const beforeOrbit = await canvasPixelHash(page, CANVAS);
     await page.keyboard.press('ArrowLeft');
     await page.keyboard.press('ArrowLeft');
     await waitForNewPicture(page, beforeOrbit);
@@ -137,24 +119,24 @@ describe('gimbal view', () => {
     await expectDrawn(page, '.gimbal-euler canvas');
     await expectDrawn(page, '.gimbal-quat canvas');
     await expect(page.getByTestId('gimbal-status').getAttribute('data-state')).resolves.toBe('free');
-    const before = await pixelHash(page, '.gimbal-euler canvas');
+    const before = await canvasPixelHash(page, '.gimbal-euler canvas');
     await page.getByTestId('beta-number').fill('90');
     await frames(page);
     await expect(page.getByTestId('gimbal-status').textContent()).resolves.toContain(
       'α and γ now turn about the same axis',
     );
     await expect(page.getByTestId('gimbal-status').getAttribute('data-state')).resolves.toBe('locked');
-    expect(await pixelHash(page, '.gimbal-euler canvas')).not.toBe(before);
+    expect(await canvasPixelHash(page, '.gimbal-euler canvas')).not.toBe(before);
     await expect(page.getByTestId('gimbal-q-euler').textContent()).resolves.toContain('in gimbal lock');
     await saveScreenshot(page, 'view-gimbal-locked-en');
 
     // the quaternion still turns about world z, which no slider reaches now
     const q = await page.getByTestId('gimbal-q').textContent();
-    const quatBefore = await pixelHash(page, '.gimbal-quat canvas');
+    const quatBefore = await canvasPixelHash(page, '.gimbal-quat canvas');
     await page.getByTestId('turn-z+').click();
     await frames(page);
     expect(await page.getByTestId('gimbal-q').textContent()).not.toBe(q);
-    expect(await pixelHash(page, '.gimbal-quat canvas')).not.toBe(quatBefore);
+    expect(await canvasPixelHash(page, '.gimbal-quat canvas')).not.toBe(quatBefore);
     // The view writes its URL at most every 200 ms.
     await waitForUrlParam(page, 'beta', '90');
     expect(errors).toEqual([]);
@@ -175,10 +157,10 @@ describe('interpolation view', () => {
     const { page, errors } = await open('view=interpolation&lang=en&play=0&t=0.3');
     await expectDrawn(page);
     await saveScreenshot(page, 'view-interpolation-en');
-    const before = await pixelHash(page);
+    const before = await canvasPixelHash(page, CANVAS);
     await page.getByTestId('t-number').fill('0.8');
     await waitForNewPicture(page, before);
-    const a = await pixelHash(page);
+    const a = await canvasPixelHash(page, CANVAS);
     await page.getByTestId('play').click();
     await waitForNewPicture(page, a);
     // While it animates, software WebGL leaves few idle frames for Playwright's stability check.
