@@ -6,7 +6,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { contrastRatio } from './contrast';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { contrastingGreyPixels, openPage, saveScreenshot, waitForDrawnCanvas } from './page';
+import { openPage, saveScreenshot, waitForDrawnCanvas } from './page';
 
 const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
@@ -195,7 +195,25 @@ describe('scene labels follow the theme', () => {
     await waitForDrawnCanvas(page, canvas);
     // Grey pixels (no hue: not an arrow, the axis or the arc) at 4.5 : 1 or more against the scene's
     // background can only be the labels x, y, z, n, p, p′ and 60°; dark ink would give none.
-    const bright = await contrastingGreyPixels(page, canvas);
+    const bright = await page.$eval(canvas, (source) => {
+      const c = source as HTMLCanvasElement;
+      const copy = document.createElement('canvas');
+      [copy.width, copy.height] = [c.width, c.height];
+      const ctx = copy.getContext('2d')!;
+      ctx.drawImage(c, 0, 0);
+      const { data } = ctx.getImageData(0, 0, c.width, c.height);
+      const lin = (v: number) => (v / 255 <= 0.04045 ? v / 255 / 12.92 : ((v / 255 + 0.055) / 1.055) ** 2.4);
+      const back = getComputedStyle(c.parentElement!).backgroundColor.match(/\d+/g)!.map(Number);
+      const lb = 0.2126 * lin(back[0]!) + 0.7152 * lin(back[1]!) + 0.0722 * lin(back[2]!);
+      let count = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
+        if (Math.max(r, g, b) - Math.min(r, g, b) > 24) continue;
+        const l = 0.2126 * lin(r) + 0.7152 * lin(g) + 0.0722 * lin(b);
+        if ((l + 0.05) / (lb + 0.05) >= 4.5) count++;
+      }
+      return count;
+    });
     expect(bright).toBeGreaterThan(200);
     await page.context().close();
   });
