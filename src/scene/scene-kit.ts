@@ -19,7 +19,7 @@ import {
 import type { Vec3 } from '../math';
 import { toThreeQuaternion, toThreeVector3 } from './three-adapter';
 import { hostOf } from './host-registry';
-import type { RendererHost } from './renderer-host';
+import { createRendererHost, type RendererHost } from './renderer-host';
 import { formatVec3 } from './view-params';
 
 /** Red, green, blue for x, y, z, as in every 3D tool; calm accents for the rest. */
@@ -115,29 +115,87 @@ export function setTubePoints(tube: THREE.Mesh, points: readonly Vec3[]): void {
   tube.geometry = tubeGeometry(points, radius, radialSegments);
 }
 
+/** How the tubes of a {@link tubeSet} look (as {@link makeTube}'s arguments). */
+export interface TubeLook {
+  readonly radius: number;
+  readonly opacity?: number;
+  readonly sides?: number;
+  /** A solid at each run's last point (a tick's head), `size` across, in the tubes' material. */
+  readonly end?: { readonly shape: THREE.BufferGeometry; readonly size: number };
+}
+
 /**
- * Tubes of one look along a changing number of runs (a curve cut where it leaves the picture):
- * `show` reuses the tubes it has, hides the ones not needed and makes more only when there are
- * more runs than ever before. All share one material.
+ * Tubes of one look along a changing number of runs (a curve cut where it leaves the picture, or
+ * the strokes of ruler ticks): `show` reuses the tubes it has, hides the ones not needed and makes
+ * more only when there are more runs than ever before. All share one material.
  */
-export function tubeSet(parent: THREE.Object3D, color: number, radius: number, opacity = 1, sides = 8) {
+export function tubeSet(parent: THREE.Object3D, color: number, look: TubeLook) {
   const tubes: THREE.Mesh[] = [];
   let shared: THREE.Material | null = null;
+  const makeOne = (run: readonly Vec3[]) => {
+    const tube = makeTube(run, color, look.radius, look.opacity, look.sides);
+    if (shared) {
+      (tube.material as THREE.Material).dispose();
+      tube.material = shared;
+    } else shared = tube.material as THREE.Material;
+    if (look.end) {
+      // a child of the tube (whose geometry is in its parent's coordinates), moved by `show`
+      const end = new THREE.Mesh(look.end.shape, shared);
+      end.scale.setScalar(look.end.size);
+      tube.add(end);
+    }
+    tubes.push(tube);
+    parent.add(tube);
+  };
   return {
     show(runs: readonly (readonly Vec3[])[]) {
       runs.forEach((run, k) => {
         if (k < tubes.length) setTubePoints(tubes[k]!, run);
-        else {
-          const tube = makeTube(run, color, radius, opacity, sides);
-          if (shared) {
-            (tube.material as THREE.Material).dispose();
-            tube.material = shared;
-          } else shared = tube.material as THREE.Material;
-          tubes.push(tube);
-          parent.add(tube);
-        }
+        else makeOne(run);
+        const end = tubes[k]!.children[0];
+        if (end) toThreeVector3(run[run.length - 1]!, end.position);
       });
       tubes.forEach((tube, k) => (tube.visible = k < runs.length));
+    },
+  };
+}
+
+/**
+ * A dot with its name above it (`lift` higher), moved in place by `show`: a dot `far` (beyond the
+ * drawn region) is a wire ball 1.6 times the size with "⋯" after its name, one at null is hidden.
+ */
+export function labelledDot(
+  parent: THREE.Object3D,
+  o: {
+    readonly shape: THREE.BufferGeometry;
+    readonly color: number;
+    readonly size: number;
+    readonly name: string;
+    readonly ink: string;
+    readonly labelHeight: number;
+    readonly lift: number;
+  },
+) {
+  const solid = material(o.color);
+  let wire: THREE.Material | null = null;
+  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(o.shape, solid);
+  const label = makeLabel(o.name, o.ink, o.labelHeight);
+  parent.add(mesh, label);
+  return {
+    show(at: Vec3 | null, far = false) {
+      mesh.visible = label.visible = at !== null;
+      if (!at) return;
+      mesh.material = far
+        ? (wire ??= new THREE.MeshBasicMaterial({ color: o.color, wireframe: true }))
+        : solid;
+      mesh.scale.setScalar(far ? o.size * 1.6 : o.size);
+      toThreeVector3(at, mesh.position);
+      label.setText(far ? `${o.name} ⋯` : o.name);
+      label.position.set(at.x, at.y, at.z + o.lift);
+    },
+    dispose() {
+      // the material not in use is not under the scene, where disposeTree frees the rest
+      (mesh.material === solid ? wire : solid)?.dispose();
     },
   };
 }
@@ -432,6 +490,52 @@ export function attachOrbit(
       controls.removeEventListener('change', host.requestRender);
       controls.removeEventListener('end', save);
       controls.dispose();
+    },
+  };
+}
+
+/** What every scene view is given: its canvas' name, the lost-context note, the camera from the URL. */
+export interface StageOptions {
+  readonly label: string;
+  readonly lostMessage: string;
+  /** Camera position from the URL, or null for the view's default. */
+  readonly camera: Vec3 | null;
+  /** Writes the camera position (`cam`) to the URL when an orbit ends. */
+  readonly saveCamera: (cam: string) => void;
+}
+
+/** A view's own camera: where it stands by default, what it looks at (and orbits about), its field of view. */
+export interface StageView {
+  readonly position: Vec3;
+  readonly target?: Vec3;
+  readonly fov?: number;
+  /** Called after a size change, before the frame is drawn (see `HostOptions`). */
+  readonly onResize?: (width: number, height: number, camera: THREE.PerspectiveCamera) => void;
+}
+
+/**
+ * A scene view's stage: a lit scene, its z-up camera with the orbit controls, and the renderer host
+ * that draws them into `container`. `dispose` frees all of it, and whatever was added to the scene.
+ */
+export function createStage(container: HTMLElement, options: StageOptions, view: StageView) {
+  const scene = new THREE.Scene();
+  addLights(scene);
+  const camera = makeCamera(options.camera ?? view.position, view.target, view.fov);
+  const onResize = view.onResize;
+  const host = createRendererHost(container, scene, camera, {
+    label: options.label,
+    lostMessage: options.lostMessage,
+    onResize: onResize && ((width, height) => onResize(width, height, camera)),
+  });
+  const orbit = attachOrbit(host, camera, options.saveCamera, view.target);
+  return {
+    scene,
+    camera,
+    host,
+    dispose: () => {
+      orbit.dispose();
+      host.dispose();
+      disposeTree(scene);
     },
   };
 }
