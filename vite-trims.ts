@@ -1,10 +1,11 @@
 // The build's edits of third-party code, one entry in vite.config.ts' plugin list: three.js without
-// the renderer features the scenes never use, KaTeX without what our LaTeX never reaches and with its
+// the renderer features the scenes never use and without the members nothing calls, KaTeX without what our LaTeX never reaches and with its
 // font metrics in a denser form.
 import type { Plugin } from 'vite';
 import { katexTrim } from './vite-katex-trim.ts';
+import { threeMembers } from './vite-three-members.ts';
 import { threeTrim } from './vite-three-trim.ts';
 
 export function trims(): Plugin[] {
-  return [threeTrim(), katexTrim()];
+  return [threeTrim(), threeMembers(), katexTrim()];
 }

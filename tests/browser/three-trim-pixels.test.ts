@@ -1,6 +1,7 @@
-// vite-three-trim.ts changes no picture: every 3D view, built with and without the trim, draws the
-// same canvas pixels and exports the same PNG bytes, in the light and the dark theme, and the GPU
-// gets the same shaders (as translated after preprocessing: the trim removes only dead branches).
+// vite-three-trim.ts and vite-three-members.ts change no picture: every 3D view, built with and
+// without them, draws the same canvas pixels and exports the same PNG bytes, in the light and the
+// dark theme, and the GPU gets the same shaders (as translated after preprocessing: the trim removes
+// only dead branches, the members' pass only JavaScript).
 import { mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -19,6 +20,9 @@ const VIEWS = [
   'view=s3',
 ] as const;
 
+/** The build's edits of three.js: its trim, and the members nothing calls (vite-three-members.ts). */
+const THREE_TRIMS = ['qlab:three-trim', 'qlab:three-members'];
+
 const isPlugin = (p: unknown): p is { name: string } => typeof p === 'object' && p !== null && 'name' in p;
 
 /** The app built as vite.config.ts says, with or without three's trim, into a new folder. */
@@ -28,8 +32,9 @@ async function buildApp(trimThree: boolean): Promise<string> {
   if (!loaded) throw new Error('vite.config.ts not found');
   const plugins = (loaded.config.plugins ?? [])
     .flat(Infinity as 1)
-    .filter((p: PluginOption) => trimThree || !isPlugin(p) || p.name !== 'qlab:three-trim');
-  expect(plugins.length).toBe((loaded.config.plugins ?? []).flat(Infinity as 1).length - (trimThree ? 0 : 1));
+    .filter((p: PluginOption) => trimThree || !isPlugin(p) || !THREE_TRIMS.includes(p.name));
+  const all = (loaded.config.plugins ?? []).flat(Infinity as 1).length;
+  expect(plugins.length).toBe(all - (trimThree ? 0 : THREE_TRIMS.length));
   await build({
     ...loaded.config,
     configFile: false,
