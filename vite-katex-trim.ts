@@ -6,7 +6,7 @@
 // renders the app's LaTeX with both builds (byte-identical) and fails when src/ starts using a
 // command this list lacks.
 import { GREEK_NAMES } from './src/algebra/print/latex.ts';
-import type { Plugin } from 'vite';
+import { parseAst, type Plugin } from 'vite';
 import { packKatexMetrics } from './vite-katex-metrics.ts';
 
 /**
@@ -209,10 +209,34 @@ function definitionNames(text: string, code: string): { type: string; names: str
 }
 
 /**
+ * A definition none of whose names stays, as `defineFunctionBuilders({ type, htmlBuilder,
+ * mathmlBuilder })` (KaTeX's own form for builders without a command): with no name, its handler
+ * can never run, and what it alone calls (`\begin{CD}`'s parser, say) goes with it. As many lines as
+ * before, so that the lines after it keep their place in KaTeX's source map.
+ */
+function buildersOnly(text: string): string {
+  const statement = parseAst(text).body[0];
+  const call = statement?.type === 'ExpressionStatement' ? statement.expression : undefined;
+  const object = call?.type === 'CallExpression' ? call.arguments[0] : undefined;
+  if (object?.type !== 'ObjectExpression') {
+    throw new Error(`vite-katex-trim: \`${text.slice(0, 40)}\` is not a call with an object; KaTeX changed`);
+  }
+  const kept = object.properties.filter(
+    (p) =>
+      p.type === 'Property' &&
+      p.key.type === 'Identifier' &&
+      ['type', 'htmlBuilder', 'mathmlBuilder'].includes(p.key.name),
+  );
+  const body = kept.map((p) => text.slice(p.start, p.end)).join(', ');
+  const builders = `defineFunctionBuilders({ ${body} });`;
+  return builders + '\n'.repeat(countOf(text, '\n') - countOf(builders, '\n'));
+}
+
+/**
  * `defineFunction({ … })` or `defineEnvironment({ … })` statements: one with kept names stays with
  * those names only (`\cos` of the `\arcsin` … `\tanh` list); one without goes, unless another of its
  * `type` stays (then it keeps its HTML and MathML builders, which may be the ones registered for that
- * type, with `names: []`).
+ * type, as {@link buildersOnly}).
  */
 function trimDefinitions(
   code: string,
@@ -220,6 +244,9 @@ function trimDefinitions(
   kept: ReadonlySet<string>,
   least: number,
 ): { code: string; names: string[] } {
+  if (countOf(code, '\nfunction defineFunctionBuilders(') !== 1) {
+    throw new Error('vite-katex-trim: no `function defineFunctionBuilders(` in katex.mjs; KaTeX changed');
+  }
   const lines = code.split('\n');
   const defs = statements(lines, head).map((s) => ({ ...s, ...definitionNames(s.text, code) }));
   if (defs.length < least) {
@@ -234,11 +261,14 @@ function trimDefinitions(
       blank(lines, def);
       continue;
     }
-    const narrowed = def.text.replace(
-      /^(\s*names: )(\[[\s\S]*?\]|\w+)(,?)$/m,
-      (_, head: string, list: string, comma: string) =>
-        `${head}${JSON.stringify(names)}${comma}${'\n'.repeat(countOf(list, '\n'))}`,
-    );
+    const narrowed =
+      names.length === 0
+        ? buildersOnly(def.text)
+        : def.text.replace(
+            /^(\s*names: )(\[[\s\S]*?\]|\w+)(,?)$/m,
+            (_, head: string, list: string, comma: string) =>
+              `${head}${JSON.stringify(names)}${comma}${'\n'.repeat(countOf(list, '\n'))}`,
+          );
     lines.splice(def.first, def.last - def.first + 1, ...narrowed.split('\n'));
   }
   return { code: lines.join('\n'), names: defs.flatMap((d) => d.names) };

@@ -171,6 +171,11 @@ describe('vite-katex-trim on the installed KaTeX', () => {
       expect(original).toContain(gone);
       expect(code).not.toContain(gone);
     }
+    // a definition with no kept name keeps only its builders: its handler (here CD's parser) goes
+    expect(original).toContain('return parseCD(context.parser);');
+    expect(code).not.toContain('return parseCD(context.parser);');
+    expect(code).not.toMatch(/^\s*names: \[\],?$/m);
+    expect(code).toMatch(/^defineFunctionBuilders\(\{ type: "array", htmlBuilder: htmlBuilder\$\d+/m);
     // no kept command draws a stretchy SVG path; should one ever, it says the path is trimmed
     expect(code).not.toContain('widehat1:');
     expect(code.match(/trimmedPath\(this\.pathName\)/g)).toHaveLength(2);
@@ -210,6 +215,8 @@ describe('vite-katex-trim on the installed KaTeX', () => {
     expect(() => trimKatex(accents)).toThrow(/unexpected unicodeSymbols line ` {2}ä: "a",`; KaTeX changed/);
     const help = original.replace(/^ {4}description: /gm, '    summary: ');
     expect(() => trimKatex(help)).toThrow(/only \d+ help texts in SETTINGS_SCHEMA; KaTeX changed/);
+    const noBuilders = original.replace('\nfunction defineFunctionBuilders(', '\nfunction defineBuilders(');
+    expect(() => trimKatex(noBuilders)).toThrow(/no `function defineFunctionBuilders\(`.*KaTeX changed/);
     expect(KEPT_COMMANDS).toContain('\\htmlClass');
   });
 });
