@@ -180,12 +180,17 @@ function wrapClass(code: string, name: string): string {
  */
 export const KEPT_SHADERS = ['basic', 'standard', 'sprite'] as const;
 
+/** The UV channel parameters of the absent texture slots (`aoMapUv`: set only with an `aoMap`). */
+const ABSENT_UV_CHANNELS = Object.keys(ABSENT_PARAMETERS)
+  .filter((name) => name.endsWith('Map'))
+  .map((name) => `${name}Uv`);
+
 /**
  * Run by WebGLProgram before it builds a program: throws if the program needs any of the shader
  * code {@link ASSUMED} removed (one line: see MODULE_EDITS).
  */
 const PROGRAM_CHECK = `function trimmedProgram( parameters ) {
-	for ( const name of ${JSON.stringify(Object.keys(ABSENT_PARAMETERS))} ) if ( parameters[ name ] ) throw ${TRIMMED("the shader feature ' + name + '")};
+	for ( const name of ${JSON.stringify([...Object.keys(ABSENT_PARAMETERS), ...ABSENT_UV_CHANNELS])} ) if ( parameters[ name ] ) throw ${TRIMMED("the shader feature ' + name + '")};
 	for ( const name of ${JSON.stringify(Object.keys(ZERO_COUNTS))} ) if ( parameters[ name ] !== 0 ) throw ${TRIMMED("the shader feature ' + name + '")};
 	for ( const name in parameters.defines ) if ( ${JSON.stringify(ABSENT_DEFINES)}.includes( name ) || ${JSON.stringify(Object.values(ABSENT_PARAMETERS).flat())}.includes( name ) ) throw ${TRIMMED("the shader define ' + name + '")};
 }`;
@@ -202,6 +207,40 @@ const PROGRAM_EDITS: readonly Edit[] = [
     replace: "'',",
   },
 ];
+
+/**
+ * WebGLProgram's prefix lines for the features {@link PROGRAM_CHECK} rules out, as empty lines:
+ * `parameters.fog ? '#define USE_FOG' : '',` is `''` whenever the check passed, and the prefix
+ * arrays drop empty strings (`.filter( filterEmptyLine )`), so the shaders' text stays the same.
+ */
+function dropAbsentDefines(code: string, file: string): string {
+  const head = '\nfunction WebGLProgram( ';
+  const start = code.indexOf(head);
+  const end = code.indexOf('\n}\n', start);
+  if (
+    start < 0 ||
+    countOf(code, head) !== 1 ||
+    countOf(code.slice(start, end), '.filter( filterEmptyLine )') !== 4
+  )
+    throw new Error(
+      `vite-three-trim: WebGLProgram's prefix arrays are not as expected in ${file}; three.js changed`,
+    );
+  const absent = new Set([...Object.keys(ABSENT_PARAMETERS), ...ABSENT_UV_CHANNELS]);
+  const zero = new Set(Object.keys(ZERO_COUNTS));
+  // `parameters.x ? … : '',` (possibly after `parameters.useFog && `) or `parameters.numX > 0 ? … : '',`
+  const line = /^\t+(?:parameters\.useFog && )?parameters\.(\w+)( > 0)? \? [^:\n]+ : '',$/gm;
+  let dropped = 0;
+  const body = code.slice(start, end).replace(line, (text, name: string, positive?: string) => {
+    if (!(positive ? zero : absent).has(name)) return text;
+    dropped++;
+    return '';
+  });
+  if (dropped < 50)
+    throw new Error(
+      `vite-three-trim: only ${dropped} prefix lines of absent features in ${file}; three.js changed`,
+    );
+  return code.slice(0, start) + body + code.slice(end);
+}
 
 /** The text of an object literal `const Name = {` … `\n};` (three's formatting), with its bounds. */
 function objectLiteral(code: string, name: string): { start: number; end: number; body: string } {
@@ -553,7 +592,9 @@ export function trimThree(code: string, file: string): string {
     );
     const stubbed = REGIONS.reduce((text, region) => stubRegion(text, region, file), functions);
     return trimShaderChunk(
-      trimShaderLib(PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), stubbed)),
+      trimShaderLib(
+        PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), dropAbsentDefines(stubbed, file)),
+      ),
     );
   }
   if (file === 'three.core.js') {

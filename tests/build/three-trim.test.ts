@@ -133,12 +133,38 @@ describe('vite-three-trim on the installed three.js', () => {
       [{ numPointLights: 1 }, 'shader feature numPointLights'],
       [{ toneMapping: 4 }, 'shader feature toneMapping'],
       [{ numClippingPlanes: 2 }, 'shader feature numClippingPlanes'],
+      [{ aoMapUv: 'uv' }, 'shader feature aoMapUv'],
       [{ defines: { STANDARD: '', PHYSICAL: '' } }, 'shader define PHYSICAL'],
     ] as const) {
       expect(() => check({ ...ours, ...change })).toThrow(
         new RegExp(`three\\.js: the ${feature} is trimmed`),
       );
     }
+  });
+
+  it('leaves out the prefix lines of the features the check refuses, and no others', () => {
+    const program = (code: string) => {
+      const start = code.indexOf('function WebGLProgram( ');
+      return code.slice(start, code.indexOf('\n}\n', start));
+    };
+    const before = program(original('three.module.js'));
+    const after = program(readFileSync(join(dir, 'three.module.js'), 'utf8'));
+    const defines = (code: string) => code.split('\n').filter((line) => line.includes("? '#define"));
+    for (const gone of ["parameters.fog ? '#define USE_FOG'", "parameters.aoMapUv ? '#define AOMAP_UV '"]) {
+      expect(before).toContain(gone);
+      expect(after).not.toContain(gone);
+    }
+    for (const kept of [
+      "parameters.map ? '#define USE_MAP'",
+      "parameters.instancing ? '#define USE_INSTANCING'",
+    ])
+      expect(after).toContain(kept);
+    expect(defines(after).length).toBeLessThan(defines(before).length / 3);
+    expect(after.split('\n').length).toBe(before.split('\n').length);
+    const moved = original('three.module.js').replace(/\.filter\( filterEmptyLine \)/g, '.filter( Boolean )');
+    expect(() => trimThree(moved, 'three.module.js')).toThrow(
+      /WebGLProgram's prefix arrays.*three\.js changed/,
+    );
   });
 
   it('stubs three’s JSON scene format and unused renderer methods, and keeps value types’ JSON', () => {
