@@ -242,6 +242,37 @@ function dropAbsentDefines(code: string, file: string): string {
   return code.slice(0, start) + body + code.slice(end);
 }
 
+/**
+ * The DFG lookup table of physically based shading (512 half floats, written as hex numbers) as
+ * base64 of its low bytes then its high bytes, decoded once at load: the same Uint16Array in a
+ * third less gzip. The build checks that the decoder gives back every value.
+ */
+function packDfgTable(code: string, file: string): string {
+  const head = '\nconst DATA = new Uint16Array( [\n';
+  const start = code.indexOf(head);
+  const end = code.indexOf('\n] );\n', start);
+  if (countOf(code, head) !== 1 || end < 0)
+    throw new Error(
+      `vite-three-trim: expected one \`const DATA = new Uint16Array( [\` in ${file}; three.js changed`,
+    );
+  const literal = code.slice(start + head.length, end);
+  const values = literal
+    .split(',')
+    .map((v) => v.trim())
+    .filter((v) => v !== '');
+  if (values.length !== 512 || values.some((v) => !/^0x[0-9a-f]{1,4}$/.test(v)))
+    throw new Error(`vite-three-trim: the DFG table is not 512 hex numbers in ${file}; three.js changed`);
+  const numbers = values.map(Number);
+  const planes = Buffer.from([...numbers.map((v) => v & 255), ...numbers.map((v) => v >> 8)]);
+  const decoder = `/*@__PURE__*/ ( ( b ) => { const d = new Uint16Array( ${numbers.length} ); for ( let i = 0; i < d.length; i ++ ) d[ i ] = b.charCodeAt( i ) | b.charCodeAt( d.length + i ) << 8; return d; } )( atob( '${planes.toString('base64')}' ) )`;
+  const decoded = new Function(`return ${decoder};`)() as Uint16Array;
+  if (decoded.length !== numbers.length || numbers.some((v, i) => decoded[i] !== v))
+    throw new Error('vite-three-trim: the packed DFG table does not decode to three’s');
+  // One line for the table's lines, so that the lines after it keep their place.
+  const replaced = `\nconst DATA = ${decoder};${'\n'.repeat(countOf(literal, '\n') + 2)}`;
+  return code.slice(0, start) + replaced + code.slice(end + '\n] );'.length);
+}
+
 /** The text of an object literal `const Name = {` … `\n};` (three's formatting), with its bounds. */
 function objectLiteral(code: string, name: string): { start: number; end: number; body: string } {
   const head = `\nconst ${name} = {\n`;
@@ -593,7 +624,10 @@ export function trimThree(code: string, file: string): string {
     const stubbed = REGIONS.reduce((text, region) => stubRegion(text, region, file), functions);
     return trimShaderChunk(
       trimShaderLib(
-        PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), dropAbsentDefines(stubbed, file)),
+        PROGRAM_EDITS.reduce(
+          (text, edit) => applyEdit(text, edit, file),
+          dropAbsentDefines(packDfgTable(stubbed, file), file),
+        ),
       ),
     );
   }

@@ -142,6 +142,26 @@ describe('vite-three-trim on the installed three.js', () => {
     }
   });
 
+  it('packs the DFG table into base64, checked against three’s numbers', () => {
+    const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
+    expect(original('three.module.js')).toContain('\t0x30b5, 0x3ad1, 0x314c,');
+    expect(module).not.toContain('0x30b5');
+    const decoder = /^const DATA = (.*);$/m.exec(module)?.[1];
+    const table = new Function(`return ${decoder!};`)() as Uint16Array;
+    const literal = /const DATA = new Uint16Array\( \[([^\]]*)\] \);/.exec(original('three.module.js'))?.[1];
+    const numbers = literal!
+      .split(',')
+      .map((v) => v.trim())
+      .filter((v) => v !== '')
+      .map(Number);
+    expect(numbers).toHaveLength(512);
+    expect([...table]).toEqual(numbers);
+    const changed = original('three.module.js').replace('\t0x30b5, ', '\t12469, ');
+    expect(() => trimThree(changed, 'three.module.js')).toThrow(
+      /DFG table is not 512 hex numbers.*three\.js changed/,
+    );
+  });
+
   it('leaves out the prefix lines of the features the check refuses, and no others', () => {
     const program = (code: string) => {
       const start = code.indexOf('function WebGLProgram( ');
