@@ -23,7 +23,9 @@ export default defineConfig({
   optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex'] },
   build: {
     target: 'es2022',
-    sourcemap: true,
+    // The maps are written beside the scripts (tests/perf/chunk-costs.ts reads them) but not named
+    // at the end of every script: that comment is bytes every visitor downloads.
+    sourcemap: 'hidden',
     rolldownOptions: {
       input: { main: page('./index.html'), deck: page('./src/deck/index.html') },
       // The engine (the language and its exact scalars) as one chunk, which the page's first
