@@ -588,6 +588,67 @@ function stubSerialisation(code: string): string {
 }
 
 /**
+ * The copies of scene objects, materials, geometries, textures and curves: `clone()` of a mesh, a
+ * material or a geometry, which the app never calls (it builds every object new, and three clones
+ * only uniform values, vectors and boxes). Each stubbed method throws; value types keep theirs.
+ */
+const STUBBED_COPIES: Readonly<Record<string, readonly ('copy' | 'clone')[]>> = {
+  Object3D: ['copy'],
+  Mesh: ['copy'],
+  Sprite: ['copy'],
+  InstancedMesh: ['copy'],
+  Scene: ['copy'],
+  Light: ['copy'],
+  HemisphereLight: ['copy'],
+  DirectionalLight: ['copy'],
+  Camera: ['copy'],
+  PerspectiveCamera: ['copy'],
+  OrthographicCamera: ['copy'],
+  LightShadow: ['copy'],
+  Material: ['copy'],
+  MeshBasicMaterial: ['copy'],
+  MeshStandardMaterial: ['copy'],
+  SpriteMaterial: ['copy'],
+  BufferGeometry: ['copy'],
+  BoxGeometry: ['copy'],
+  CylinderGeometry: ['copy'],
+  PolyhedronGeometry: ['copy'],
+  SphereGeometry: ['copy'],
+  TorusGeometry: ['copy'],
+  TubeGeometry: ['copy'],
+  Texture: ['copy'],
+  InterleavedBuffer: ['copy', 'clone'],
+  InterleavedBufferAttribute: ['clone'],
+  Curve: ['copy'],
+  CatmullRomCurve3: ['copy'],
+  QuadraticBezierCurve3: ['copy'],
+  FrustumArray: ['copy'],
+};
+
+/** three.core.js with {@link STUBBED_COPIES} stubbed; each must be found once, or three changed. */
+function stubCopies(code: string, file: string): string {
+  const lines = code.split('\n');
+  let owner = '';
+  const stubbed: string[] = [];
+  lines.forEach((line, i) => {
+    owner = /^class (\w+)/.exec(line)?.[1] ?? owner;
+    const method = /^\t(copy|clone)\(/.exec(line)?.[1] as 'copy' | 'clone' | undefined;
+    if (!method || !STUBBED_COPIES[owner]?.includes(method)) return;
+    stubAt(lines, i, '\t}', `${owner}.${method}`);
+    stubbed.push(`${owner}.${method}`);
+  });
+  const expected = Object.entries(STUBBED_COPIES).flatMap(([name, methods]) =>
+    methods.map((m) => `${name}.${m}`),
+  );
+  const missing = expected.filter((name) => !stubbed.includes(name));
+  if (missing.length > 0 || stubbed.length !== expected.length)
+    throw new Error(
+      `vite-three-trim: ${missing.join(', ') || 'a method found twice'} not as expected in ${file}; three.js changed`,
+    );
+  return lines.join('\n');
+}
+
+/**
  * Colours by CSS name (`color.set( 'aliceblue' )`, `Color.NAMES`): the scenes give colours as
  * numbers, so the 148 names go and a name throws. `rgb()`, `hsl()` and `#hex` strings still work.
  */
@@ -632,7 +693,7 @@ export function trimThree(code: string, file: string): string {
     );
   }
   if (file === 'three.core.js') {
-    const wrapped = stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+    const wrapped = stubCopies(stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code)), file);
     return stubColourNames(wrapped, file);
   }
   return code;

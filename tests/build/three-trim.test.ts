@@ -187,6 +187,22 @@ describe('vite-three-trim on the installed three.js', () => {
     );
   });
 
+  it('stubs the copies of scene objects, materials and geometries, not of value types', () => {
+    expect(() => new three.Mesh().clone()).toThrow(/three\.js: Mesh\.copy is trimmed/);
+    expect(() => new three.MeshStandardMaterial().clone()).toThrow(/MeshStandardMaterial\.copy is trimmed/);
+    expect(() => new three.BoxGeometry().clone()).toThrow(/BoxGeometry\.copy is trimmed/);
+    expect(new untrimmed.Mesh().clone()).toBeInstanceOf(untrimmed.Mesh);
+    expect(new three.Vector3(1, 2, 3).clone().toArray()).toEqual([1, 2, 3]);
+    expect(new three.Ray().copy(new three.Ray(new three.Vector3(1, 0, 0))).origin.x).toBe(1);
+    const core = original('three.core.js').replace(
+      '\tcopy( source, recursive = true ) {',
+      '\tcopyFrom( source ) {',
+    );
+    expect(() => trimThree(core, 'three.core.js')).toThrow(
+      /Object3D\.copy not as expected.*three\.js changed/,
+    );
+  });
+
   it('stubs three’s JSON scene format and unused renderer methods, and keeps value types’ JSON', () => {
     expect(() => new three.Mesh().toJSON()).toThrow(/Object3D \(de\)serialisation is trimmed/);
     expect(() => new three.MeshStandardMaterial().toJSON()).toThrow(
@@ -290,6 +306,10 @@ describe('the scenes use only what the trim keeps', () => {
       /\b(?:ao|light|bump|normal|displacement|emissive|roughness|metalness|alpha|specular|gradient)Map\b|matcap/,
     ],
     ['tangents', /computeTangents|\btangent\b/],
+    [
+      'copies of scene objects, materials, geometries and textures',
+      /\b\w*(?:mesh|material|geometry|texture|object|scene|camera|light|sprite|group|curve)\w*\.(?:clone|copy)\(/i,
+    ],
   ];
 
   it.each(TRIMMED_FEATURES)('no scene uses %s (trimmed from the build)', (feature, pattern) => {
