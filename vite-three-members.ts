@@ -26,8 +26,8 @@ export interface Member {
   readonly end: number;
   /** the code that runs only through this member (its references die with it) */
   readonly body: Node;
-  /** whether its own key was counted as a read (`this.name =`, `{ name: … }`) */
-  readonly keyIsRead: boolean;
+  /** the member's own node (the method, the statement, the property), its key included */
+  readonly node: Node;
 }
 
 /**
@@ -148,7 +148,7 @@ export function membersOf(root: Node, code: string): Member[] {
       for (const m of node['body'] as Node[]) {
         const name = identifierName(m['key']);
         if (m.type === 'MethodDefinition' && !m['computed'] && m['kind'] !== 'constructor' && name)
-          members.push({ name, start: m.start, end: m.end, body: m['value'] as Node, keyIsRead: false });
+          members.push({ name, start: m.start, end: m.end, body: m['value'] as Node, node: m });
       }
     } else if (node.type === 'ExpressionStatement') {
       const e = node['expression'] as Node;
@@ -162,7 +162,7 @@ export function membersOf(root: Node, code: string): Member[] {
         name &&
         isRemovableValue(e['right'] as Node, functions)
       )
-        members.push({ name, start: node.start, end: node.end, body: e['right'] as Node, keyIsRead: true });
+        members.push({ name, start: node.start, end: node.end, body: e['right'] as Node, node });
     } else if (
       node.type === 'ReturnStatement' &&
       (node['argument'] as Node | null)?.type === 'ObjectExpression'
@@ -173,7 +173,7 @@ export function membersOf(root: Node, code: string): Member[] {
         if (p.type === 'Property' && !p['computed'] && name && isRemovableValue(value, functions)) {
           // with its comma, so that the object literal stays well-formed
           const end = code[p.end] === ',' ? p.end + 1 : p.end;
-          members.push({ name, start: p.start, end, body: value, keyIsRead: true });
+          members.push({ name, start: p.start, end, body: value, node: p });
         }
       }
     }
@@ -184,13 +184,15 @@ export function membersOf(root: Node, code: string): Member[] {
   return members;
 }
 
-/** Counts of the names read under `root`, not descending into `skip` nodes (members' own bodies). */
-function countReads(root: Node, counts: Map<string, number>, sign: 1 | -1, skip: ReadonlySet<Node>): void {
+/** The names read under `root`, not descending into the `skip` nodes (the members). */
+function readsUnder(root: Node, skip: ReadonlySet<Node>): Set<string> {
+  const names = new Set<string>();
   walk(root, (node) => {
     if (node !== root && skip.has(node)) return false;
     const name = nameRead(node);
-    if (name !== undefined) counts.set(name, (counts.get(name) ?? 0) + sign);
+    if (name !== undefined) names.add(name);
   });
+  return names;
 }
 
 /** Calls through a computed name (`x[k](…)`, `x[k].call/apply/bind(…)`) under `root`, as source text. */
@@ -212,39 +214,29 @@ export function computedCalls(root: Node, code: string): string[] {
 }
 
 /**
- * The members that nothing reads, to a fixed point (a member read only by dead members is dead):
- * `candidates` may go; `program` is all the chunk's code; `elsewhere` holds every word of the
- * build's other modules, read as names (a word there keeps a member of that name).
+ * The members that nothing reads, by marking: a name is live when code outside every member reads
+ * it, when it is a word of the build's other modules (`elsewhere`), when the platform calls it, or
+ * when a live member's body reads it; a member whose name is not live is dead. (Marking, not
+ * counting: two members that only call each other are dead together.)
  */
 export function deadMembers(
   program: Node,
   candidates: readonly Member[],
   elsewhere: ReadonlySet<string>,
 ): Member[] {
-  const reads = new Map<string, number>();
-  countReads(program, reads, 1, new Set());
-  // `this.name = …` and `{ name: … }` were counted as reads of their own name: they are not.
-  for (const m of candidates) if (m.keyIsRead) reads.set(m.name, reads.get(m.name)! - 1);
-  const dead = new Set<Member>();
-  const deadBodies = new Set<Node>();
-  for (let changed = true; changed;) {
-    changed = false;
-    for (const m of candidates) {
-      if (dead.has(m) || CALLED_BY_THE_PLATFORM.has(m.name) || elsewhere.has(m.name)) continue;
-      if ((reads.get(m.name) ?? 0) > 0) continue;
-      changed = true;
-      countReads(m.body, reads, -1, deadBodies);
-      // Members inside it go with its text (their reads are counted out above, or were before).
-      for (const inner of candidates) {
-        if (inner.start >= m.start && inner.end <= m.end && !dead.has(inner)) {
-          if (inner !== m && inner.keyIsRead) reads.set(inner.name, reads.get(inner.name)! + 1);
-          dead.add(inner);
-          deadBodies.add(inner.body);
-        }
-      }
-    }
+  const nodes = new Set(candidates.map((m) => m.node));
+  const byName = new Map<string, Member[]>();
+  for (const m of candidates) byName.set(m.name, [...(byName.get(m.name) ?? []), m]);
+  const live = new Set<string>();
+  const pending = [...readsUnder(program, nodes)];
+  for (const m of candidates)
+    if (elsewhere.has(m.name) || CALLED_BY_THE_PLATFORM.has(m.name)) pending.push(m.name);
+  for (let name = pending.pop(); name !== undefined; name = pending.pop()) {
+    if (live.has(name)) continue;
+    live.add(name);
+    for (const m of byName.get(name) ?? []) pending.push(...readsUnder(m.body, nodes));
   }
-  return [...dead];
+  return candidates.filter((m) => !live.has(m.name));
 }
 
 /**

@@ -12,7 +12,7 @@ class Vec {
 	set(x) { this.x = x; return this; }
 	length() { return helper(this); }
 	unusedA() { return this.unusedB(); }
-	unusedB() { return 1; }
+	unusedB() { return this.unusedA(); }
 	named() { return 2; }
 	get lengthSq() { return this.x * this.x; }
 	toJSON() { return { x: this.x }; }
@@ -51,7 +51,7 @@ const run = (code: string): unknown => new Function(`${code}\nreturn result;`)()
 describe('vite-three-members', () => {
   const trimmed = drop(CHUNK, ['const n = thing.fromElsewhere;']);
 
-  it('drops the members nothing reads, and those only dead members read', () => {
+  it('drops the members nothing reads, those only dead members read, and cycles of them', () => {
     for (const gone of [
       'unusedA()',
       'unusedB()',
