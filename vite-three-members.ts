@@ -1,4 +1,5 @@
-// A build plugin for vite.config.ts: three.js without the methods nothing in the build calls.
+// A build plugin for vite.config.ts: three.js without the methods nothing in the build calls, and
+// without the branches for the types (skinned meshes, render targets, …) the build never has.
 //
 // Tree-shaking drops whole classes and functions, never a method: `Vector3` comes with its forty
 // members when a scene calls five. Here, after the chunk is bundled and before it is minified, a
@@ -300,6 +301,75 @@ export function dropUnusedMembers(code: string, program: Node, elsewhere: Readon
   return blank(code, deadMembers(program, candidates, elsewhere));
 }
 
+/**
+ * three's type flags (`this.isSkinnedMesh = true`, `this.prototype.isMatrix2 = true`) as its
+ * modules declare them, before tree-shaking: three's own names, which no platform object has.
+ */
+export function typeFlagsOf(threeSource: string): Set<string> {
+  return new Set(
+    [...threeSource.matchAll(/\bthis(?:\.prototype)?\.(is[A-Z]\w*) = true\b/g)].map((m) => m[1]!),
+  );
+}
+
+/** Flags that stay in every build with a scene: a pass that took one of them for absent is wrong. */
+const PRESENT_FLAGS = ['isMesh', 'isMaterial', 'isBufferGeometry', 'isTexture', 'isCamera'];
+
+/**
+ * Reads of three's type flags that nothing in the build sets, as `void 0`: when tree-shaking
+ * dropped SkinnedMesh, no object has `isSkinnedMesh`, and `if ( object.isSkinnedMesh )` is dead.
+ * A flag counts as set when the chunk assigns it, names it as a key or a string, or when it is a
+ * word of another module; a read stays when its object is not a plain name or property path (a call
+ * might have effects). Spaces pad the `void 0`, so every column stays for the source map.
+ */
+export function voidAbsentFlags(
+  code: string,
+  program: Node,
+  flags: ReadonlySet<string>,
+  elsewhere: ReadonlySet<string>,
+): string {
+  if (flags.size < 50)
+    throw new Error(
+      `vite-three-members: only ${flags.size} type flags (this.isX = true) in three.js; three.js changed`,
+    );
+  const spans = threeSpans(code);
+  const inThree = (n: Node) => spans.some((s) => n.start >= s.start && n.end <= s.end);
+  const set = new Set<string>(elsewhere);
+  const reads: { node: Node; name: string }[] = [];
+  const path = (n: Node): boolean =>
+    n.type === 'Identifier' ||
+    n.type === 'ThisExpression' ||
+    (n.type === 'MemberExpression' && !n['computed'] && path(n['object'] as Node));
+  const visit = (node: Node, parent: Node | null): void => {
+    const name = nameRead(node);
+    if (node.type === 'MemberExpression' && name !== undefined) {
+      const p = parent?.type;
+      const written =
+        (p === 'AssignmentExpression' && parent!['left'] === node) ||
+        p === 'UpdateExpression' ||
+        (p === 'UnaryExpression' && parent!['operator'] === 'delete') ||
+        (p === 'CallExpression' && parent!['callee'] === node);
+      if (written || !path(node['object'] as Node)) set.add(name);
+      else reads.push({ node, name });
+    } else if (name !== undefined || node.type === 'MethodDefinition') {
+      set.add(name ?? identifierName(node['key']) ?? '');
+    }
+    for (const child of children(node)) visit(child, node);
+  };
+  visit(program, null);
+  const absent = new Set([...flags].filter((flag) => !set.has(flag)));
+  const wrong = PRESENT_FLAGS.filter((flag) => absent.has(flag) || !flags.has(flag));
+  if (wrong.length > 0)
+    throw new Error(
+      `vite-three-members: took ${wrong.join(', ')} for an absent flag; three.js or the bundle changed`,
+    );
+  let out = code;
+  const edits = reads.filter((r) => absent.has(r.name) && inThree(r.node) && r.node.end - r.node.start >= 6);
+  for (const { node } of edits.sort((a, b) => b.node.start - a.node.start)) {
+    out = out.slice(0, node.start) + 'void 0'.padEnd(node.end - node.start, ' ') + out.slice(node.end);
+  }
+  return out;
+}
+
 /** The plugin: {@link dropUnusedMembers} on the chunk that holds three.js, in the production build. */
 export function threeMembers(): Plugin {
   return {
@@ -312,8 +382,14 @@ export function threeMembers(): Plugin {
       const others = [...this.getModuleIds()]
         .filter((id) => !chunk.moduleIds.includes(id))
         .map((id) => this.getModuleInfo(id)?.code ?? '');
-      const trimmed = dropUnusedMembers(code, this.parse(code) as unknown as Node, wordsOf(others));
-      return { code: trimmed, map: null };
+      const elsewhere = wordsOf(others);
+      const trimmed = dropUnusedMembers(code, this.parse(code) as unknown as Node, elsewhere);
+      const threeSource = chunk.moduleIds.filter(isThree).map((id) => this.getModuleInfo(id)?.code ?? '');
+      const flags = typeFlagsOf(threeSource.join('\n'));
+      return {
+        code: voidAbsentFlags(trimmed, this.parse(trimmed) as unknown as Node, flags, elsewhere),
+        map: null,
+      };
     },
   };
 }

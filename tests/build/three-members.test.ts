@@ -1,9 +1,12 @@
 // vite-three-members.ts: a member of three's code goes only when no code reads its name, and the
 // code that stays keeps its place (the chunk's source map stays true). The real chunk is checked
 // picture by picture in tests/browser/three-trim-pixels.test.ts.
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
 import { parseAst } from 'vite';
 import { describe, expect, it } from 'vitest';
-import { dropUnusedMembers, wordsOf } from '../../vite-three-members';
+import { dropUnusedMembers, typeFlagsOf, voidAbsentFlags, wordsOf } from '../../vite-three-members';
 
 /** A chunk as the bundler renders it before minifying: a three.js module, then one of ours. */
 const CHUNK = `// ../node_modules/three/build/three.core.js
@@ -102,6 +105,59 @@ describe('vite-three-members', () => {
   it('fails the build when it finds no three.js module in the chunk', () => {
     expect(() => drop(CHUNK.replace('// ../node_modules/three/build/three.core.js\n', ''))).toThrow(
       /no three\.js module found/,
+    );
+  });
+});
+
+describe('vite-three-members: type flags nothing sets', () => {
+  const build = dirname(createRequire(import.meta.url).resolve('three'));
+  const flags = typeFlagsOf(
+    ['three.core.js', 'three.module.js'].map((f) => readFileSync(join(build, f), 'utf8')).join('\n'),
+  );
+  const chunk = `// ../node_modules/three/build/three.module.js
+class Mesh { constructor() { this.isMesh = true; this.isMaterial = true; this.isBufferGeometry = true; this.isTexture = true; this.isCamera = true; } }
+function render(object, list) {
+	const skinned = object.isSkinnedMesh ? 'skinned' : 'plain';
+	const strict = object.isSkinnedMesh === undefined;
+	const mesh = object.isMesh ? 'mesh' : 'other';
+	const points = object.isPoints ? 'points' : 'none';
+	const called = list.at(0).isBone;
+	return [skinned, strict, mesh, points, called];
+}
+// src/scene/app.ts
+const result = render(new Mesh(), [{ isBone: 1 }]);
+`;
+  const voided = voidAbsentFlags(
+    chunk,
+    parseAst(chunk) as never,
+    flags,
+    wordsOf(['if (x.isPoints) draw();']),
+  );
+
+  it('reads three’s own flag list: this.isX = true', () => {
+    for (const flag of ['isSkinnedMesh', 'isMesh', 'isPoints', 'isBone'])
+      expect(flags.has(flag), flag).toBe(true);
+    expect(flags.has('isConnected')).toBe(false);
+  });
+
+  it('reads a flag that nothing sets as undefined, and leaves the rest', () => {
+    expect(voided).not.toContain('object.isSkinnedMesh');
+    expect(voided).toContain('object.isMesh ?');
+    expect(voided).toContain('object.isPoints ?'); // a word of another module
+    expect(voided).toContain('list.at(0).isBone'); // behind a call
+    expect(voided.length).toBe(chunk.length);
+    const run = (code: string) => new Function(`${code}\nreturn result;`)() as unknown;
+    expect(run(voided)).toEqual(run(chunk));
+    expect(run(voided)).toEqual(['plain', true, 'mesh', 'none', 1]);
+  });
+
+  it('fails when it would take a flag of the kept classes for absent', () => {
+    const unset = chunk.replace('this.isCamera = true; ', '');
+    expect(() => voidAbsentFlags(unset, parseAst(unset) as never, flags, new Set())).toThrow(
+      /took isCamera for an absent flag/,
+    );
+    expect(() => voidAbsentFlags(chunk, parseAst(chunk) as never, new Set(['isMesh']), new Set())).toThrow(
+      /only 1 type flags/,
     );
   });
 });
