@@ -649,15 +649,22 @@ function stubCopies(code: string, file: string): string {
 }
 
 /**
- * Colours by CSS name (`color.set( 'aliceblue' )`, `Color.NAMES`): the scenes give colours as
- * numbers, so the 148 names go and a name throws. `rgb()`, `hsl()` and `#hex` strings still work.
+ * Colours as CSS strings (`color.set( 'aliceblue' )`, `'#f80'`, `'rgb(…)'`, `Color.NAMES`): the
+ * scenes give every colour as a number, so parsing a string throws and the 148 names go.
  */
 function stubColourNames(code: string, file: string): string {
-  const stubbed = stubBody(
+  const names = stubBody(
     code,
     '\tsetColorName( style, colorSpace = SRGBColorSpace ) {',
     '\t}',
     'Color by name',
+    file,
+  );
+  const stubbed = stubBody(
+    names,
+    '\tsetStyle( style, colorSpace = SRGBColorSpace ) {',
+    '\t}',
+    'Color from a CSS string',
     file,
   );
   return applyEdit(

@@ -229,12 +229,13 @@ describe('vite-three-trim on the installed three.js', () => {
     }
   });
 
-  it('stubs other textures, lights and colour names, and keeps what the scenes use', () => {
-    expect(() => new three.Color().setStyle('aliceblue')).toThrow(/Color by name is trimmed/);
+  it('stubs other textures, lights and colours from strings, and keeps what the scenes use', () => {
+    for (const css of ['aliceblue', '#ff8000', 'rgb(0, 128, 255)'])
+      expect(() => new three.Color(css)).toThrow(/Color from a CSS string is trimmed/);
     expect(() => three.Color.NAMES).toThrow(/Color\.NAMES is trimmed/);
-    expect(new three.Color('#ff8000').getHex()).toBe(0xff8000);
-    expect(new three.Color('rgb(0, 128, 255)').getHexString()).toBe(
-      new untrimmed.Color('rgb(0, 128, 255)').getHexString(),
+    expect(new three.Color(0xff8000).getHex()).toBe(0xff8000);
+    expect(new three.Color(0.5, 0.25, 1).getHexString()).toBe(
+      new untrimmed.Color(0.5, 0.25, 1).getHexString(),
     );
     const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
     for (const trimmed of [
@@ -306,6 +307,7 @@ describe('the scenes use only what the trim keeps', () => {
       /\b(?:ao|light|bump|normal|displacement|emissive|roughness|metalness|alpha|specular|gradient)Map\b|matcap/,
     ],
     ['tangents', /computeTangents|\btangent\b/],
+    ['colours from CSS strings', /new THREE\.Color\(\s*['"`]|\.setStyle\(|\bcolor:\s*['"`]|\.color\.set\(/],
     [
       'copies of scene objects, materials, geometries and textures',
       /\b\w*(?:mesh|material|geometry|texture|object|scene|camera|light|sprite|group|curve)\w*\.(?:clone|copy)\(/i,
