@@ -588,6 +588,18 @@ function stubSerialisation(code: string): string {
 }
 
 /**
+ * three.core.js edits. A DirectionalLight's shadow (its own orthographic camera, frustum and
+ * matrices) only matters with `castShadow`, which no scene sets (the shadow maps are stubbed):
+ * the light keeps what the renderer reads of a light that casts none.
+ */
+const CORE_EDITS: readonly Edit[] = [
+  {
+    find: '\t\tthis.shadow = new DirectionalLightShadow();\n',
+    replace: '\t\tthis.shadow = { map: null, dispose() {} };\n',
+  },
+];
+
+/**
  * The copies of scene objects, materials, geometries, textures and curves: `clone()` of a mesh, a
  * material or a geometry, which the app never calls (it builds every object new, and three clones
  * only uniform values, vectors and boxes). Each stubbed method throws; value types keep theirs.
@@ -700,7 +712,8 @@ export function trimThree(code: string, file: string): string {
     );
   }
   if (file === 'three.core.js') {
-    const wrapped = stubCopies(stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code)), file);
+    const edited = CORE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
+    const wrapped = stubCopies(stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, edited)), file);
     return stubColourNames(wrapped, file);
   }
   return code;

@@ -187,6 +187,14 @@ describe('vite-three-trim on the installed three.js', () => {
     );
   });
 
+  it('gives a DirectionalLight no shadow camera (no scene casts shadows)', () => {
+    const light = new three.DirectionalLight(0xffffff, 1);
+    expect(light.shadow.map).toBeNull();
+    expect(light.shadow).not.toHaveProperty('camera');
+    expect(() => light.dispose()).not.toThrow();
+    expect(new untrimmed.DirectionalLight(0xffffff, 1).shadow.camera.isOrthographicCamera).toBe(true);
+  });
+
   it('stubs the copies of scene objects, materials and geometries, not of value types', () => {
     expect(() => new three.Mesh().clone()).toThrow(/three\.js: Mesh\.copy is trimmed/);
     expect(() => new three.MeshStandardMaterial().clone()).toThrow(/MeshStandardMaterial\.copy is trimmed/);
