@@ -689,6 +689,28 @@ function stubColourNames(code: string, file: string): string {
   );
 }
 
+/**
+ * OrbitControls without its keyboard and its panning: src/scene/scene-kit.ts turns keys and zoom
+ * into camera moves of its own (it never calls `listenToKeyEvents`, the only way to the key
+ * handler) and sets `enablePan = false`, which every call of a pan handler checks first.
+ */
+const ORBIT_STUBS: readonly (readonly [string, string])[] = [
+  ['\t_handleKeyDown( event ) {', 'OrbitControls’ keys'],
+  ['\t_pan( deltaX, deltaY ) {', 'OrbitControls’ panning'],
+  ['\t_handleMouseDownPan( event ) {', 'OrbitControls’ panning'],
+  ['\t_handleMouseMovePan( event ) {', 'OrbitControls’ panning'],
+  ['\t_handleTouchStartPan( event ) {', 'OrbitControls’ panning'],
+  ['\t_handleTouchMovePan( event ) {', 'OrbitControls’ panning'],
+];
+
+/** OrbitControls.js with {@link ORBIT_STUBS} stubbed. */
+export function trimOrbitControls(code: string): string {
+  return ORBIT_STUBS.reduce(
+    (text, [head, feature]) => stubBody(text, head, '\t}', feature, 'OrbitControls.js'),
+    code,
+  );
+}
+
 /** three's build file `three.module.js` or `three.core.js`, trimmed; any other file unchanged. */
 export function trimThree(code: string, file: string): string {
   if (file === 'three.module.js') {
@@ -725,7 +747,10 @@ export function threeTrim(): Plugin {
     name: 'qlab:three-trim',
     apply: 'build',
     transform(code, id) {
-      const file = /node_modules\/three\/build\/(three\.(?:module|core)\.js)$/.exec(id.split('?')[0]!)?.[1];
+      const path = id.split('?')[0]!;
+      if (path.endsWith('/node_modules/three/examples/jsm/controls/OrbitControls.js'))
+        return { code: trimOrbitControls(code), map: null };
+      const file = /node_modules\/three\/build\/(three\.(?:module|core)\.js)$/.exec(path)?.[1];
       return file ? { code: trimThree(code, file), map: null } : null;
     },
   };

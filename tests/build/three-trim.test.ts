@@ -5,7 +5,7 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ZERO_COUNTS } from '../../vite-three-glsl';
-import { KEPT_SHADERS, trimThree } from '../../vite-three-trim';
+import { KEPT_SHADERS, trimOrbitControls, trimThree } from '../../vite-three-trim';
 import { importFile, importTransformed, type TransformedModule } from './transformed-module';
 
 const buildDir = dirname(createRequire(import.meta.url).resolve('three'));
@@ -187,6 +187,19 @@ describe('vite-three-trim on the installed three.js', () => {
     );
   });
 
+  it('stubs OrbitControls’ keys and panning, and fails loudly when they moved', () => {
+    const orbit = readFileSync(join(buildDir, '../examples/jsm/controls/OrbitControls.js'), 'utf8');
+    const trimmed = trimOrbitControls(orbit);
+    expect(trimmed).toMatch(
+      /\t_handleKeyDown\( event \) \{ throw new Error\( 'three\.js: OrbitControls’ keys is trimmed/,
+    );
+    expect(trimmed.match(/OrbitControls’ panning is trimmed/g)).toHaveLength(5);
+    expect(trimmed.split('\n').length).toBe(orbit.split('\n').length);
+    expect(() =>
+      trimOrbitControls(orbit.replace('\t_pan( deltaX, deltaY ) {', '\t_panBy( x, y ) {')),
+    ).toThrow(/expected 1× `_pan\( deltaX, deltaY \) \{` in OrbitControls\.js, found 0; three\.js changed/);
+  });
+
   it('gives a DirectionalLight no shadow camera (no scene casts shadows)', () => {
     const light = new three.DirectionalLight(0xffffff, 1);
     expect(light.shadow.map).toBeNull();
@@ -315,12 +328,20 @@ describe('the scenes use only what the trim keeps', () => {
       /\b(?:ao|light|bump|normal|displacement|emissive|roughness|metalness|alpha|specular|gradient)Map\b|matcap/,
     ],
     ['tangents', /computeTangents|\btangent\b/],
+    ['OrbitControls’ keys', /listenToKeyEvents/],
     ['colours from CSS strings', /new THREE\.Color\(\s*['"`]|\.setStyle\(|\bcolor:\s*['"`]|\.color\.set\(/],
     [
       'copies of scene objects, materials, geometries and textures',
       /\b\w*(?:mesh|material|geometry|texture|object|scene|camera|light|sprite|group|curve)\w*\.(?:clone|copy)\(/i,
     ],
   ];
+
+  it('OrbitControls: panning off wherever a scene makes one (its pan code is trimmed)', () => {
+    for (const { name, text } of sources) {
+      const made = text.match(/new OrbitControls\(/g)?.length ?? 0;
+      expect(`${name}: ${text.match(/\.enablePan = false;/g)?.length ?? 0}`).toBe(`${name}: ${made}`);
+    }
+  });
 
   it.each(TRIMMED_FEATURES)('no scene uses %s (trimmed from the build)', (feature, pattern) => {
     const users = sources.flatMap(({ name, text }) => {
