@@ -477,6 +477,10 @@ function lightRegions(anchor: string): Region[] {
 
 const TEXTURE_BRANCH = /^\t\t\t(?:\} else )?if \( texture\.(\w+) \) \{$/;
 
+const GET_INTERNAL_FORMAT =
+  '\tfunction getInternalFormat( internalFormatName, glFormat, glType, normalized, colorSpace, forceLinearTransfer = false ) {';
+const FORMAT_BRANCH = /^\t\tif \( glFormat === _gl\.(\w+) \) \{$/;
+
 const REGIONS: readonly Region[] = [
   // uploadTexture gets the labels' CanvasTexture (its last branch, images) and the DataTexture of
   // MeshStandardMaterial's DFG table; none of the depth, compressed, array, 3D, … textures.
@@ -523,6 +527,23 @@ const REGIONS: readonly Region[] = [
     heads: /^\t+state\.(rectAreaLTC\d) = /,
     expected: ['rectAreaLTC1', 'rectAreaLTC2', 'rectAreaLTC1', 'rectAreaLTC2'],
     replace: '',
+  },
+  // The GL formats of textures: the scenes upload RGBA (the labels) and RG (the DFG table) only.
+  {
+    anchor: GET_INTERNAL_FORMAT,
+    from: '\t\tif ( glFormat === _gl.RED ) {',
+    to: '\t\tif ( glFormat === _gl.RG ) {',
+    heads: FORMAT_BRANCH,
+    expected: ['RED', 'RED_INTEGER'],
+    replace: `\t\tif ( glFormat === _gl.RED || glFormat === _gl.RED_INTEGER ) throw ${TRIMMED('red and integer textures')};`,
+  },
+  {
+    anchor: GET_INTERNAL_FORMAT,
+    from: '\t\tif ( glFormat === _gl.RG_INTEGER ) {',
+    to: '\t\tif ( glFormat === _gl.RGBA ) {',
+    heads: FORMAT_BRANCH,
+    expected: ['RG_INTEGER', 'RGB_INTEGER', 'RGBA_INTEGER', 'RGB'],
+    replace: `\t\tif ( glFormat === _gl.RG_INTEGER || glFormat === _gl.RGB_INTEGER || glFormat === _gl.RGBA_INTEGER || glFormat === _gl.RGB ) throw ${TRIMMED('integer and RGB textures')};`,
   },
   // Background textures: getBackground hands them to the environments stub, which throws.
   {
