@@ -266,6 +266,8 @@ describe('vite-three-trim on the installed three.js', () => {
       'SpotLight, RectAreaLight and PointLight',
       'LightProbe and SunLight',
       'shadow samplers',
+      'red and integer textures',
+      'integer and RGB textures',
       'MeshPhongMaterial',
     ])
       expect(module).toContain(`'three.js: ${trimmed} is trimmed from this build`);
