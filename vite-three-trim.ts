@@ -180,12 +180,17 @@ function wrapClass(code: string, name: string): string {
  */
 export const KEPT_SHADERS = ['basic', 'standard', 'sprite'] as const;
 
+/** The UV channel parameters of the absent texture slots (`aoMapUv`: set only with an `aoMap`). */
+const ABSENT_UV_CHANNELS = Object.keys(ABSENT_PARAMETERS)
+  .filter((name) => name.endsWith('Map'))
+  .map((name) => `${name}Uv`);
+
 /**
  * Run by WebGLProgram before it builds a program: throws if the program needs any of the shader
  * code {@link ASSUMED} removed (one line: see MODULE_EDITS).
  */
 const PROGRAM_CHECK = `function trimmedProgram( parameters ) {
-	for ( const name of ${JSON.stringify(Object.keys(ABSENT_PARAMETERS))} ) if ( parameters[ name ] ) throw ${TRIMMED("the shader feature ' + name + '")};
+	for ( const name of ${JSON.stringify([...Object.keys(ABSENT_PARAMETERS), ...ABSENT_UV_CHANNELS])} ) if ( parameters[ name ] ) throw ${TRIMMED("the shader feature ' + name + '")};
 	for ( const name of ${JSON.stringify(Object.keys(ZERO_COUNTS))} ) if ( parameters[ name ] !== 0 ) throw ${TRIMMED("the shader feature ' + name + '")};
 	for ( const name in parameters.defines ) if ( ${JSON.stringify(ABSENT_DEFINES)}.includes( name ) || ${JSON.stringify(Object.values(ABSENT_PARAMETERS).flat())}.includes( name ) ) throw ${TRIMMED("the shader define ' + name + '")};
 }`;
@@ -202,6 +207,71 @@ const PROGRAM_EDITS: readonly Edit[] = [
     replace: "'',",
   },
 ];
+
+/**
+ * WebGLProgram's prefix lines for the features {@link PROGRAM_CHECK} rules out, as empty lines:
+ * `parameters.fog ? '#define USE_FOG' : '',` is `''` whenever the check passed, and the prefix
+ * arrays drop empty strings (`.filter( filterEmptyLine )`), so the shaders' text stays the same.
+ */
+function dropAbsentDefines(code: string, file: string): string {
+  const head = '\nfunction WebGLProgram( ';
+  const start = code.indexOf(head);
+  const end = code.indexOf('\n}\n', start);
+  if (
+    start < 0 ||
+    countOf(code, head) !== 1 ||
+    countOf(code.slice(start, end), '.filter( filterEmptyLine )') !== 4
+  )
+    throw new Error(
+      `vite-three-trim: WebGLProgram's prefix arrays are not as expected in ${file}; three.js changed`,
+    );
+  const absent = new Set([...Object.keys(ABSENT_PARAMETERS), ...ABSENT_UV_CHANNELS]);
+  const zero = new Set(Object.keys(ZERO_COUNTS));
+  // `parameters.x ? … : '',` (possibly after `parameters.useFog && `) or `parameters.numX > 0 ? … : '',`
+  const line = /^\t+(?:parameters\.useFog && )?parameters\.(\w+)( > 0)? \? [^:\n]+ : '',$/gm;
+  let dropped = 0;
+  const body = code.slice(start, end).replace(line, (text, name: string, positive?: string) => {
+    if (!(positive ? zero : absent).has(name)) return text;
+    dropped++;
+    return '';
+  });
+  if (dropped < 50)
+    throw new Error(
+      `vite-three-trim: only ${dropped} prefix lines of absent features in ${file}; three.js changed`,
+    );
+  return code.slice(0, start) + body + code.slice(end);
+}
+
+/**
+ * The DFG lookup table of physically based shading (512 half floats, written as hex numbers) as
+ * base64 of its low bytes then its high bytes, decoded once at load: the same Uint16Array in a
+ * third less gzip. The build checks that the decoder gives back every value.
+ */
+function packDfgTable(code: string, file: string): string {
+  const head = '\nconst DATA = new Uint16Array( [\n';
+  const start = code.indexOf(head);
+  const end = code.indexOf('\n] );\n', start);
+  if (countOf(code, head) !== 1 || end < 0)
+    throw new Error(
+      `vite-three-trim: expected one \`const DATA = new Uint16Array( [\` in ${file}; three.js changed`,
+    );
+  const literal = code.slice(start + head.length, end);
+  const values = literal
+    .split(',')
+    .map((v) => v.trim())
+    .filter((v) => v !== '');
+  if (values.length !== 512 || values.some((v) => !/^0x[0-9a-f]{1,4}$/.test(v)))
+    throw new Error(`vite-three-trim: the DFG table is not 512 hex numbers in ${file}; three.js changed`);
+  const numbers = values.map(Number);
+  const planes = Buffer.from([...numbers.map((v) => v & 255), ...numbers.map((v) => v >> 8)]);
+  const decoder = `/*@__PURE__*/ ( ( b ) => { const d = new Uint16Array( ${numbers.length} ); for ( let i = 0; i < d.length; i ++ ) d[ i ] = b.charCodeAt( i ) | b.charCodeAt( d.length + i ) << 8; return d; } )( atob( '${planes.toString('base64')}' ) )`;
+  const decoded = new Function(`return ${decoder};`)() as Uint16Array;
+  if (decoded.length !== numbers.length || numbers.some((v, i) => decoded[i] !== v))
+    throw new Error('vite-three-trim: the packed DFG table does not decode to three’s');
+  // One line for the table's lines, so that the lines after it keep their place.
+  const replaced = `\nconst DATA = ${decoder};${'\n'.repeat(countOf(literal, '\n') + 2)}`;
+  return code.slice(0, start) + replaced + code.slice(end + '\n] );'.length);
+}
 
 /** The text of an object literal `const Name = {` … `\n};` (three's formatting), with its bounds. */
 function objectLiteral(code: string, name: string): { start: number; end: number; body: string } {
@@ -407,6 +477,10 @@ function lightRegions(anchor: string): Region[] {
 
 const TEXTURE_BRANCH = /^\t\t\t(?:\} else )?if \( texture\.(\w+) \) \{$/;
 
+const GET_INTERNAL_FORMAT =
+  '\tfunction getInternalFormat( internalFormatName, glFormat, glType, normalized, colorSpace, forceLinearTransfer = false ) {';
+const FORMAT_BRANCH = /^\t\tif \( glFormat === _gl\.(\w+) \) \{$/;
+
 const REGIONS: readonly Region[] = [
   // uploadTexture gets the labels' CanvasTexture (its last branch, images) and the DataTexture of
   // MeshStandardMaterial's DFG table; none of the depth, compressed, array, 3D, … textures.
@@ -453,6 +527,23 @@ const REGIONS: readonly Region[] = [
     heads: /^\t+state\.(rectAreaLTC\d) = /,
     expected: ['rectAreaLTC1', 'rectAreaLTC2', 'rectAreaLTC1', 'rectAreaLTC2'],
     replace: '',
+  },
+  // The GL formats of textures: the scenes upload RGBA (the labels) and RG (the DFG table) only.
+  {
+    anchor: GET_INTERNAL_FORMAT,
+    from: '\t\tif ( glFormat === _gl.RED ) {',
+    to: '\t\tif ( glFormat === _gl.RG ) {',
+    heads: FORMAT_BRANCH,
+    expected: ['RED', 'RED_INTEGER'],
+    replace: `\t\tif ( glFormat === _gl.RED || glFormat === _gl.RED_INTEGER ) throw ${TRIMMED('red and integer textures')};`,
+  },
+  {
+    anchor: GET_INTERNAL_FORMAT,
+    from: '\t\tif ( glFormat === _gl.RG_INTEGER ) {',
+    to: '\t\tif ( glFormat === _gl.RGBA ) {',
+    heads: FORMAT_BRANCH,
+    expected: ['RG_INTEGER', 'RGB_INTEGER', 'RGBA_INTEGER', 'RGB'],
+    replace: `\t\tif ( glFormat === _gl.RG_INTEGER || glFormat === _gl.RGB_INTEGER || glFormat === _gl.RGBA_INTEGER || glFormat === _gl.RGB ) throw ${TRIMMED('integer and RGB textures')};`,
   },
   // Background textures: getBackground hands them to the environments stub, which throws.
   {
@@ -518,15 +609,95 @@ function stubSerialisation(code: string): string {
 }
 
 /**
- * Colours by CSS name (`color.set( 'aliceblue' )`, `Color.NAMES`): the scenes give colours as
- * numbers, so the 148 names go and a name throws. `rgb()`, `hsl()` and `#hex` strings still work.
+ * three.core.js edits. A DirectionalLight's shadow (its own orthographic camera, frustum and
+ * matrices) only matters with `castShadow`, which no scene sets (the shadow maps are stubbed):
+ * the light keeps what the renderer reads of a light that casts none.
+ */
+const CORE_EDITS: readonly Edit[] = [
+  {
+    find: '\t\tthis.shadow = new DirectionalLightShadow();\n',
+    replace: '\t\tthis.shadow = { map: null, dispose() {} };\n',
+  },
+];
+
+/**
+ * The copies of scene objects, materials, geometries, textures and curves: `clone()` of a mesh, a
+ * material or a geometry, which the app never calls (it builds every object new, and three clones
+ * only uniform values, vectors and boxes). Each stubbed method throws; value types keep theirs.
+ */
+const STUBBED_COPIES: Readonly<Record<string, readonly ('copy' | 'clone')[]>> = {
+  Object3D: ['copy'],
+  Mesh: ['copy'],
+  Sprite: ['copy'],
+  InstancedMesh: ['copy'],
+  Scene: ['copy'],
+  Light: ['copy'],
+  HemisphereLight: ['copy'],
+  DirectionalLight: ['copy'],
+  Camera: ['copy'],
+  PerspectiveCamera: ['copy'],
+  OrthographicCamera: ['copy'],
+  LightShadow: ['copy'],
+  Material: ['copy'],
+  MeshBasicMaterial: ['copy'],
+  MeshStandardMaterial: ['copy'],
+  SpriteMaterial: ['copy'],
+  BufferGeometry: ['copy'],
+  BoxGeometry: ['copy'],
+  CylinderGeometry: ['copy'],
+  PolyhedronGeometry: ['copy'],
+  SphereGeometry: ['copy'],
+  TorusGeometry: ['copy'],
+  TubeGeometry: ['copy'],
+  Texture: ['copy'],
+  InterleavedBuffer: ['copy', 'clone'],
+  InterleavedBufferAttribute: ['clone'],
+  Curve: ['copy'],
+  CatmullRomCurve3: ['copy'],
+  QuadraticBezierCurve3: ['copy'],
+  FrustumArray: ['copy'],
+};
+
+/** three.core.js with {@link STUBBED_COPIES} stubbed; each must be found once, or three changed. */
+function stubCopies(code: string, file: string): string {
+  const lines = code.split('\n');
+  let owner = '';
+  const stubbed: string[] = [];
+  lines.forEach((line, i) => {
+    owner = /^class (\w+)/.exec(line)?.[1] ?? owner;
+    const method = /^\t(copy|clone)\(/.exec(line)?.[1] as 'copy' | 'clone' | undefined;
+    if (!method || !STUBBED_COPIES[owner]?.includes(method)) return;
+    stubAt(lines, i, '\t}', `${owner}.${method}`);
+    stubbed.push(`${owner}.${method}`);
+  });
+  const expected = Object.entries(STUBBED_COPIES).flatMap(([name, methods]) =>
+    methods.map((m) => `${name}.${m}`),
+  );
+  const missing = expected.filter((name) => !stubbed.includes(name));
+  if (missing.length > 0 || stubbed.length !== expected.length)
+    throw new Error(
+      `vite-three-trim: ${missing.join(', ') || 'a method found twice'} not as expected in ${file}; three.js changed`,
+    );
+  return lines.join('\n');
+}
+
+/**
+ * Colours as CSS strings (`color.set( 'aliceblue' )`, `'#f80'`, `'rgb(…)'`, `Color.NAMES`): the
+ * scenes give every colour as a number, so parsing a string throws and the 148 names go.
  */
 function stubColourNames(code: string, file: string): string {
-  const stubbed = stubBody(
+  const names = stubBody(
     code,
     '\tsetColorName( style, colorSpace = SRGBColorSpace ) {',
     '\t}',
     'Color by name',
+    file,
+  );
+  const stubbed = stubBody(
+    names,
+    '\tsetStyle( style, colorSpace = SRGBColorSpace ) {',
+    '\t}',
+    'Color from a CSS string',
     file,
   );
   return applyEdit(
@@ -536,6 +707,28 @@ function stubColourNames(code: string, file: string): string {
       replace: `\nObject.defineProperty( Color, 'NAMES', { get() { throw ${TRIMMED('Color.NAMES')}; } } );\n`,
     },
     file,
+  );
+}
+
+/**
+ * OrbitControls without its keyboard and its panning: src/scene/scene-kit.ts turns keys and zoom
+ * into camera moves of its own (it never calls `listenToKeyEvents`, the only way to the key
+ * handler) and sets `enablePan = false`, which every call of a pan handler checks first.
+ */
+const ORBIT_STUBS: readonly (readonly [string, string])[] = [
+  ['\t_handleKeyDown( event ) {', 'OrbitControls’ keys'],
+  ['\t_pan( deltaX, deltaY ) {', 'OrbitControls’ panning'],
+  ['\t_handleMouseDownPan( event ) {', 'OrbitControls’ panning'],
+  ['\t_handleMouseMovePan( event ) {', 'OrbitControls’ panning'],
+  ['\t_handleTouchStartPan( event ) {', 'OrbitControls’ panning'],
+  ['\t_handleTouchMovePan( event ) {', 'OrbitControls’ panning'],
+];
+
+/** OrbitControls.js with {@link ORBIT_STUBS} stubbed. */
+export function trimOrbitControls(code: string): string {
+  return ORBIT_STUBS.reduce(
+    (text, [head, feature]) => stubBody(text, head, '\t}', feature, 'OrbitControls.js'),
+    code,
   );
 }
 
@@ -553,11 +746,17 @@ export function trimThree(code: string, file: string): string {
     );
     const stubbed = REGIONS.reduce((text, region) => stubRegion(text, region, file), functions);
     return trimShaderChunk(
-      trimShaderLib(PROGRAM_EDITS.reduce((text, edit) => applyEdit(text, edit, file), stubbed)),
+      trimShaderLib(
+        PROGRAM_EDITS.reduce(
+          (text, edit) => applyEdit(text, edit, file),
+          dropAbsentDefines(packDfgTable(stubbed, file), file),
+        ),
+      ),
     );
   }
   if (file === 'three.core.js') {
-    const wrapped = stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, code));
+    const edited = CORE_EDITS.reduce((text, edit) => applyEdit(text, edit, file), code);
+    const wrapped = stubCopies(stubSerialisation(SIDE_EFFECT_CLASSES.reduce(wrapClass, edited)), file);
     return stubColourNames(wrapped, file);
   }
   return code;
@@ -569,7 +768,10 @@ export function threeTrim(): Plugin {
     name: 'qlab:three-trim',
     apply: 'build',
     transform(code, id) {
-      const file = /node_modules\/three\/build\/(three\.(?:module|core)\.js)$/.exec(id.split('?')[0]!)?.[1];
+      const path = id.split('?')[0]!;
+      if (path.endsWith('/node_modules/three/examples/jsm/controls/OrbitControls.js'))
+        return { code: trimOrbitControls(code), map: null };
+      const file = /node_modules\/three\/build\/(three\.(?:module|core)\.js)$/.exec(path)?.[1];
       return file ? { code: trimThree(code, file), map: null } : null;
     },
   };

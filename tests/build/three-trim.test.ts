@@ -5,7 +5,7 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ZERO_COUNTS } from '../../vite-three-glsl';
-import { KEPT_SHADERS, trimThree } from '../../vite-three-trim';
+import { KEPT_SHADERS, trimOrbitControls, trimThree } from '../../vite-three-trim';
 import { importFile, importTransformed, type TransformedModule } from './transformed-module';
 
 const buildDir = dirname(createRequire(import.meta.url).resolve('three'));
@@ -133,12 +133,95 @@ describe('vite-three-trim on the installed three.js', () => {
       [{ numPointLights: 1 }, 'shader feature numPointLights'],
       [{ toneMapping: 4 }, 'shader feature toneMapping'],
       [{ numClippingPlanes: 2 }, 'shader feature numClippingPlanes'],
+      [{ aoMapUv: 'uv' }, 'shader feature aoMapUv'],
       [{ defines: { STANDARD: '', PHYSICAL: '' } }, 'shader define PHYSICAL'],
     ] as const) {
       expect(() => check({ ...ours, ...change })).toThrow(
         new RegExp(`three\\.js: the ${feature} is trimmed`),
       );
     }
+  });
+
+  it('packs the DFG table into base64, checked against three’s numbers', () => {
+    const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
+    expect(original('three.module.js')).toContain('\t0x30b5, 0x3ad1, 0x314c,');
+    expect(module).not.toContain('0x30b5');
+    const decoder = /^const DATA = (.*);$/m.exec(module)?.[1];
+    const table = new Function(`return ${decoder!};`)() as Uint16Array;
+    const literal = /const DATA = new Uint16Array\( \[([^\]]*)\] \);/.exec(original('three.module.js'))?.[1];
+    const numbers = literal!
+      .split(',')
+      .map((v) => v.trim())
+      .filter((v) => v !== '')
+      .map(Number);
+    expect(numbers).toHaveLength(512);
+    expect([...table]).toEqual(numbers);
+    const changed = original('three.module.js').replace('\t0x30b5, ', '\t12469, ');
+    expect(() => trimThree(changed, 'three.module.js')).toThrow(
+      /DFG table is not 512 hex numbers.*three\.js changed/,
+    );
+  });
+
+  it('leaves out the prefix lines of the features the check refuses, and no others', () => {
+    const program = (code: string) => {
+      const start = code.indexOf('function WebGLProgram( ');
+      return code.slice(start, code.indexOf('\n}\n', start));
+    };
+    const before = program(original('three.module.js'));
+    const after = program(readFileSync(join(dir, 'three.module.js'), 'utf8'));
+    const defines = (code: string) => code.split('\n').filter((line) => line.includes("? '#define"));
+    for (const gone of ["parameters.fog ? '#define USE_FOG'", "parameters.aoMapUv ? '#define AOMAP_UV '"]) {
+      expect(before).toContain(gone);
+      expect(after).not.toContain(gone);
+    }
+    for (const kept of [
+      "parameters.map ? '#define USE_MAP'",
+      "parameters.instancing ? '#define USE_INSTANCING'",
+    ])
+      expect(after).toContain(kept);
+    expect(defines(after).length).toBeLessThan(defines(before).length / 3);
+    expect(after.split('\n').length).toBe(before.split('\n').length);
+    const moved = original('three.module.js').replace(/\.filter\( filterEmptyLine \)/g, '.filter( Boolean )');
+    expect(() => trimThree(moved, 'three.module.js')).toThrow(
+      /WebGLProgram's prefix arrays.*three\.js changed/,
+    );
+  });
+
+  it('stubs OrbitControls’ keys and panning, and fails loudly when they moved', () => {
+    const orbit = readFileSync(join(buildDir, '../examples/jsm/controls/OrbitControls.js'), 'utf8');
+    const trimmed = trimOrbitControls(orbit);
+    expect(trimmed).toMatch(
+      /\t_handleKeyDown\( event \) \{ throw new Error\( 'three\.js: OrbitControls’ keys is trimmed/,
+    );
+    expect(trimmed.match(/OrbitControls’ panning is trimmed/g)).toHaveLength(5);
+    expect(trimmed.split('\n').length).toBe(orbit.split('\n').length);
+    expect(() =>
+      trimOrbitControls(orbit.replace('\t_pan( deltaX, deltaY ) {', '\t_panBy( x, y ) {')),
+    ).toThrow(/expected 1× `_pan\( deltaX, deltaY \) \{` in OrbitControls\.js, found 0; three\.js changed/);
+  });
+
+  it('gives a DirectionalLight no shadow camera (no scene casts shadows)', () => {
+    const light = new three.DirectionalLight(0xffffff, 1);
+    expect(light.shadow.map).toBeNull();
+    expect(light.shadow).not.toHaveProperty('camera');
+    expect(() => light.dispose()).not.toThrow();
+    expect(new untrimmed.DirectionalLight(0xffffff, 1).shadow.camera.isOrthographicCamera).toBe(true);
+  });
+
+  it('stubs the copies of scene objects, materials and geometries, not of value types', () => {
+    expect(() => new three.Mesh().clone()).toThrow(/three\.js: Mesh\.copy is trimmed/);
+    expect(() => new three.MeshStandardMaterial().clone()).toThrow(/MeshStandardMaterial\.copy is trimmed/);
+    expect(() => new three.BoxGeometry().clone()).toThrow(/BoxGeometry\.copy is trimmed/);
+    expect(new untrimmed.Mesh().clone()).toBeInstanceOf(untrimmed.Mesh);
+    expect(new three.Vector3(1, 2, 3).clone().toArray()).toEqual([1, 2, 3]);
+    expect(new three.Ray().copy(new three.Ray(new three.Vector3(1, 0, 0))).origin.x).toBe(1);
+    const core = original('three.core.js').replace(
+      '\tcopy( source, recursive = true ) {',
+      '\tcopyFrom( source ) {',
+    );
+    expect(() => trimThree(core, 'three.core.js')).toThrow(
+      /Object3D\.copy not as expected.*three\.js changed/,
+    );
   });
 
   it('stubs three’s JSON scene format and unused renderer methods, and keeps value types’ JSON', () => {
@@ -167,12 +250,13 @@ describe('vite-three-trim on the installed three.js', () => {
     }
   });
 
-  it('stubs other textures, lights and colour names, and keeps what the scenes use', () => {
-    expect(() => new three.Color().setStyle('aliceblue')).toThrow(/Color by name is trimmed/);
+  it('stubs other textures, lights and colours from strings, and keeps what the scenes use', () => {
+    for (const css of ['aliceblue', '#ff8000', 'rgb(0, 128, 255)'])
+      expect(() => new three.Color(css)).toThrow(/Color from a CSS string is trimmed/);
     expect(() => three.Color.NAMES).toThrow(/Color\.NAMES is trimmed/);
-    expect(new three.Color('#ff8000').getHex()).toBe(0xff8000);
-    expect(new three.Color('rgb(0, 128, 255)').getHexString()).toBe(
-      new untrimmed.Color('rgb(0, 128, 255)').getHexString(),
+    expect(new three.Color(0xff8000).getHex()).toBe(0xff8000);
+    expect(new three.Color(0.5, 0.25, 1).getHexString()).toBe(
+      new untrimmed.Color(0.5, 0.25, 1).getHexString(),
     );
     const module = readFileSync(join(dir, 'three.module.js'), 'utf8');
     for (const trimmed of [
@@ -182,6 +266,8 @@ describe('vite-three-trim on the installed three.js', () => {
       'SpotLight, RectAreaLight and PointLight',
       'LightProbe and SunLight',
       'shadow samplers',
+      'red and integer textures',
+      'integer and RGB textures',
       'MeshPhongMaterial',
     ])
       expect(module).toContain(`'three.js: ${trimmed} is trimmed from this build`);
@@ -244,7 +330,20 @@ describe('the scenes use only what the trim keeps', () => {
       /\b(?:ao|light|bump|normal|displacement|emissive|roughness|metalness|alpha|specular|gradient)Map\b|matcap/,
     ],
     ['tangents', /computeTangents|\btangent\b/],
+    ['OrbitControls’ keys', /listenToKeyEvents/],
+    ['colours from CSS strings', /new THREE\.Color\(\s*['"`]|\.setStyle\(|\bcolor:\s*['"`]|\.color\.set\(/],
+    [
+      'copies of scene objects, materials, geometries and textures',
+      /\b\w*(?:mesh|material|geometry|texture|object|scene|camera|light|sprite|group|curve)\w*\.(?:clone|copy)\(/i,
+    ],
   ];
+
+  it('OrbitControls: panning off wherever a scene makes one (its pan code is trimmed)', () => {
+    for (const { name, text } of sources) {
+      const made = text.match(/new OrbitControls\(/g)?.length ?? 0;
+      expect(`${name}: ${text.match(/\.enablePan = false;/g)?.length ?? 0}`).toBe(`${name}: ${made}`);
+    }
+  });
 
   it.each(TRIMMED_FEATURES)('no scene uses %s (trimmed from the build)', (feature, pattern) => {
     const users = sources.flatMap(({ name, text }) => {
