@@ -5,6 +5,9 @@
 // asks TurboFan itself, in a Node of its own (inlining-probe.ts), for each twin called from a small
 // function: inlined, or why not (reason 5 is the bytecode limit). No timing.
 import { spawnSync } from 'node:child_process';
+import { closeSync, mkdtempSync, openSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 
@@ -28,6 +31,11 @@ function inlinings(trace: string): [string, string][] {
 describe('TurboFan inlines every …To twin into its caller', () => {
   it('for all eight twins of issue 10', () => {
     const probe = fileURLToPath(new URL('./inlining-probe.ts', import.meta.url));
+    // The trace goes to a file: V8 prints it with C stdio, and a pipe, which Node makes
+    // non-blocking, drops what does not fit its buffer (tens of KB of a 110 KB trace).
+    const dir = mkdtempSync(join(tmpdir(), 'qlab-inlining-'));
+    const traceFile = join(dir, 'trace.txt');
+    const out = openSync(traceFile, 'w');
     const run = spawnSync(
       process.execPath,
       [
@@ -40,12 +48,15 @@ describe('TurboFan inlines every …To twin into its caller', () => {
         'tsx',
         probe,
       ],
-      { encoding: 'utf8', maxBuffer: 64 << 20 },
+      { encoding: 'utf8', stdio: ['ignore', out, 'pipe'] },
     );
+    closeSync(out);
+    const trace = readFileSync(traceFile, 'utf8');
+    rmSync(dir, { recursive: true, force: true });
     expect(run.status, run.stderr).toBe(0);
-    const inlined = inlinings(run.stdout);
+    const inlined = inlinings(trace);
     const refusal = (twin: string) =>
-      run.stdout.match(new RegExp(`^Cannot consider .*<SharedFunctionInfo ${twin}>.*$`, 'm'))?.[0] ??
+      trace.match(new RegExp(`^Cannot consider .*<SharedFunctionInfo ${twin}>.*$`, 'm'))?.[0] ??
       'no trace line';
     const notInlined = TWINS.filter(
       (twin) => !inlined.some(([callee, caller]) => callee === twin && caller === `call_${twin}`),
