@@ -14,11 +14,16 @@ const ROUNDS = Number(process.env.ROUNDS ?? 5);
 const dirs = process.argv.slice(2);
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+/** The lowest and highest of the rounds' medians (ms). */
+const range = (values: number[]) => `${Math.min(...values).toFixed(1)}–${Math.max(...values).toFixed(1)}`;
 
-/** A mark in the trace: `ts` wall time, `tts` the thread's CPU time (µs). */
+/** An event in the trace: `ts` wall time, `tts` the thread's CPU time, `tdur` its CPU duration (µs). */
 interface TraceEvent {
   name: string;
+  ts: number;
   tts?: number;
+  tdur?: number;
+  args?: { src_func?: string };
 }
 
 /**
@@ -32,7 +37,32 @@ function cpuPerKey(events: TraceEvent[]): number {
   return median(clock('qlab-key-start').map((start, i) => ((ends[i] ?? NaN) - start) / 1000));
 }
 
-type Figures = { rotation: number; product: number; rotationCpu: number; productCpu: number };
+/**
+ * The CPU time of the frame that paints the key's answer (median; its main-frame tasks between the
+ * marks). The key's own task runs while the browser waits for the next frame, so it is this frame's
+ * work (style, layout, paint, commit, animation callbacks) that the latency adds.
+ */
+function frameCpuPerKey(events: TraceEvent[]): number {
+  const at = (name: string) => events.filter((e) => e.name === name).map((e) => e.ts);
+  const [starts, ends] = [at('qlab-key-start'), at('qlab-key-end')];
+  const frames = events.filter((e) => e.args?.src_func === 'ScheduledActionSendBeginMainFrame');
+  return median(
+    starts.map((start, i) =>
+      frames
+        .filter((f) => f.ts >= start && f.ts <= (ends[i] ?? -1))
+        .reduce((sum, f) => sum + (f.tdur ?? 0) / 1000, 0),
+    ),
+  );
+}
+
+type Figures = {
+  rotation: number;
+  product: number;
+  rotationCpu: number;
+  productCpu: number;
+  rotationFrame: number;
+  productFrame: number;
+};
 
 async function round(browser: Browser, base: string): Promise<Figures> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
@@ -50,13 +80,13 @@ async function round(browser: Browser, base: string): Promise<Figures> {
     const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
     await cdp.send('Tracing.start', {
       transferMode: 'ReportEvents',
-      traceConfig: { includedCategories: ['blink.user_timing'] },
+      traceConfig: { includedCategories: ['blink.user_timing', 'toplevel'] },
     });
     const wall = median(await page.evaluate<number[]>(keystrokeScript(expressions)));
     await cdp.send('Tracing.end');
     await complete;
     cdp.off('Tracing.dataCollected', collect);
-    return { wall, cpu: cpuPerKey(events) };
+    return { wall, cpu: cpuPerKey(events), frame: frameCpuPerKey(events) };
   };
   const rotation = await measure(keys.map(ROTATION));
   const product = await measure(keys.map(PRODUCT));
@@ -66,6 +96,8 @@ async function round(browser: Browser, base: string): Promise<Figures> {
     product: product.wall,
     rotationCpu: rotation.cpu,
     productCpu: product.cpu,
+    rotationFrame: rotation.frame,
+    productFrame: product.frame,
   };
 }
 
@@ -77,7 +109,7 @@ const servers = await Promise.all(
 const chromium = await launchChromium();
 const figures = dirs.map(
   () =>
-    ({ rotation: [], product: [], rotationCpu: [], productCpu: [] }) as {
+    ({ rotation: [], product: [], rotationCpu: [], productCpu: [], rotationFrame: [], productFrame: [] }) as {
       [K in keyof Figures]: number[];
     },
 );
@@ -104,6 +136,8 @@ console.table(
           'rotation CPU ms': median(f.rotationCpu).toFixed(1),
           'product CPU ms': median(f.productCpu).toFixed(1),
           'CPU ÷ first': `${(median(f.rotationCpu) / median(first.rotationCpu)).toFixed(2)} / ${(median(f.productCpu) / median(first.productCpu)).toFixed(2)}`,
+          'frame CPU ms': `${median(f.rotationFrame).toFixed(1)} / ${median(f.productFrame).toFixed(1)}`,
+          range: `${range(f.rotation)} / ${range(f.product)}`,
         },
       ];
     }),

@@ -8,6 +8,7 @@ import type { MessageApi } from '../../embed/message-api';
 import { speed } from '../../i18n/speed-strings';
 import type { Calculation } from '../../symbolic';
 import { h } from '../dom';
+import { cancelIdle, whenIdle } from '../idle';
 import { safeStorageGet, safeStorageSet } from '../storage';
 import { readEmbedOrigins, readState, stateChanges, type AppState } from '../url-state';
 import type { MountView, ViewContext } from '../view-contract';
@@ -28,6 +29,7 @@ import { createResultPanel, type ResultPanel } from './result-panel';
 import { attachStepKeys, type StepMove } from './step-player';
 import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine/engine-client';
+import { layOutAhead } from './layout-ahead';
 import { CHEAP_WORK } from './engine/thread-cost';
 
 const EXPR_KEY = 'qlab.expr';
@@ -98,6 +100,7 @@ function createBehaviour(
     result.show(state.good, render());
     result.setVisible(answerShown(state));
     answer.show(answerHeldBack(state), state.revealed);
+    layOutAhead();
   }
 
   /** Moves the one-step reading; false when there is nothing to move (the key is left alone). */
@@ -185,14 +188,9 @@ function createBehaviour(
   }
 
   // The worker's script loads once the first derivation is on screen and the page is idle.
-  // (Safari has no requestIdleCallback: there a short timeout.)
-  const idleApi = 'requestIdleCallback' in window;
-  const idle = idleApi
-    ? requestIdleCallback(() => engine.warm(), { timeout: 2000 })
-    : window.setTimeout(() => engine.warm(), 500);
+  const idle = whenIdle(() => engine.warm(), 2000);
   const dispose = () => {
-    if (idleApi) cancelIdleCallback(idle);
-    else clearTimeout(idle);
+    cancelIdle(idle);
     clearTimeout(busy);
     engine.dispose();
   };
