@@ -38,21 +38,16 @@ function cpuPerKey(events: TraceEvent[]): number {
 }
 
 /**
- * The CPU time of the frame that paints the key's answer (median; its main-frame tasks between the
- * marks). The key's own task runs while the browser waits for the next frame, so it is this frame's
- * work (style, layout, paint, commit, animation callbacks) that the latency adds.
+ * The CPU time of the frame that paints the key's answer (median): the first main frame after the
+ * answer is in the page. The key's own task runs while the browser waits for that frame, so it is
+ * this frame's work (animation callbacks, style, layout, paint, commit) that the latency adds.
  */
 function frameCpuPerKey(events: TraceEvent[]): number {
-  const at = (name: string) => events.filter((e) => e.name === name).map((e) => e.ts);
-  const [starts, ends] = [at('qlab-key-start'), at('qlab-key-end')];
-  const frames = events.filter((e) => e.args?.src_func === 'ScheduledActionSendBeginMainFrame');
-  return median(
-    starts.map((start, i) =>
-      frames
-        .filter((f) => f.ts >= start && f.ts <= (ends[i] ?? -1))
-        .reduce((sum, f) => sum + (f.tdur ?? 0) / 1000, 0),
-    ),
-  );
+  const answers = events.filter((e) => e.name === 'qlab-key-answer').map((e) => e.ts);
+  const frames = events
+    .filter((e) => e.args?.src_func === 'ScheduledActionSendBeginMainFrame')
+    .sort((a, b) => a.ts - b.ts);
+  return median(answers.map((at) => (frames.find((f) => f.ts > at)?.tdur ?? NaN) / 1000));
 }
 
 type Figures = {

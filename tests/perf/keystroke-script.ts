@@ -17,6 +17,7 @@ export const keystrokeScript = (expressions: readonly string[]) => `(async () =>
     const painted = new Promise((done) => {
       const observer = new MutationObserver(() => {
         observer.disconnect();
+        performance.mark('qlab-key-answer');
         requestAnimationFrame(() => setTimeout(() => done(performance.now())));
       });
       observer.observe(result, { attributes: true, attributeFilter: ['data-components'] });
