@@ -16,6 +16,14 @@ export type AnimationStep = (deltaMs: number) => boolean;
 /** Discrete input: its answer should be painted before the scene's next frame (see `InputYield`). */
 const DISCRETE_INPUT = ['pointerdown', 'pointerup', 'keydown', 'keyup'] as const;
 
+/**
+ * Text typed without a key (pasted, dictated, composed, put in by a script) is discrete input too.
+ * Not a slider's `input`: while it is dragged the scene's own frame is its answer.
+ */
+const typedText = (event: Event) =>
+  event.target instanceof HTMLTextAreaElement ||
+  (event.target instanceof HTMLInputElement && event.target.type !== 'range');
+
 /** Chromium's `navigator.scheduling.isInputPending` where there is one (it is not in the DOM types). */
 function inputPending(): boolean {
   const scheduling = (navigator as { scheduling?: { isInputPending?: () => boolean } }).scheduling;
@@ -25,9 +33,14 @@ function inputPending(): boolean {
 /** Calls `noteInput` on every discrete input of the page; returns the function that stops it. */
 function watchInput(noteInput: () => void): () => void {
   const options = { capture: true, passive: true };
+  const onText = (event: Event) => {
+    if (typedText(event)) noteInput();
+  };
   for (const type of DISCRETE_INPUT) window.addEventListener(type, noteInput, options);
+  window.addEventListener('input', onText, options);
   return () => {
     for (const type of DISCRETE_INPUT) window.removeEventListener(type, noteInput, options);
+    window.removeEventListener('input', onText, options);
   };
 }
 
