@@ -1,7 +1,8 @@
 // Where a keystroke's main-thread time goes, from a Chromium trace: types KEYS coefficients into
 // §3.3 (or the product) with the bench's measurement, and prints, per key, the self CPU time (thread time) of each
 // kind of trace event on the page's main thread between the marks around the keys (script, style,
-// layout, paint, commit …), the layouts forced by script, and the worker's time.
+// layout, paint, commit …), the key's phases (its answer's task, the wait for the frame, the frame
+// that paints the answer and its parts), the layouts forced by script, and the worker's time.
 // A diagnostic for speed work: `npx tsx tests/perf/trace-keystroke.ts DIST [rotation|product]`
 // (STILL=1: reduced motion, no animated preview; TIMELINE=N: key N's tasks in order, DETAIL=1 with
 // their costliest events).
@@ -136,6 +137,45 @@ console.log('\nscript by entry function (inclusive CPU per key):');
   .sort((a, b) => b[1] - a[1])
   .slice(0, 12)
   .forEach(([name, us]) => console.log(`  ${(us / KEYS / 1000).toFixed(2).padStart(6)} ${name}`));
+// The key's phases (medians): its answer's task, the wait for the frame, and the frame that paints
+// the answer (the first main frame after the answer is in the page), with that frame's parts.
+{
+  const main = events
+    .filter((e) => e.ph === 'X' && e.dur !== undefined && e.name === 'ThreadControllerImpl::RunTask')
+    .filter((e) => /CrRendererMain/.test(threadName.get(`${e.pid}:${e.tid}`) ?? ''))
+    .sort((a, b) => a.ts - b.ts);
+  const answers = marks('qlab-key-answer');
+  const rows = starts.map((start, i) => {
+    const answer = answers[i] ?? NaN;
+    const task = main.filter((e) => e.ts <= answer && e.ts + e.dur! >= answer).at(-1);
+    const frame = main.find(
+      (e) =>
+        e.ts > answer && (e.args as { src_func?: string }).src_func === 'ScheduledActionSendBeginMainFrame',
+    );
+    const inFrame = (name: string) =>
+      events
+        .filter((e) => e.name === name && frame && e.ts >= frame.ts && e.ts <= frame.ts + frame.dur!)
+        .filter((e) => /CrRendererMain/.test(threadName.get(`${e.pid}:${e.tid}`) ?? ''))
+        .reduce((sum, e) => sum + (e.tdur ?? 0), 0) / 1000;
+    return {
+      'answer task CPU': (task?.tdur ?? NaN) / 1000,
+      'frame begins after key': ((frame?.ts ?? NaN) - start) / 1000,
+      'frame CPU': (frame?.tdur ?? NaN) / 1000,
+      ...Object.fromEntries(
+        ['FireAnimationFrame', 'UpdateLayoutTree', 'Layout', 'PrePaint', 'Paint', 'Layerize', 'Commit'].map(
+          (name) => [`  ${name}`, inFrame(name)],
+        ),
+      ),
+    };
+  });
+  console.log('\nper key (median ms):');
+  for (const key of Object.keys(rows[0] ?? {}))
+    console.log(
+      `  ${median(rows.map((r) => r[key as keyof typeof r]))
+        .toFixed(2)
+        .padStart(6)} ${key}`,
+    );
+}
 const forced = events.filter(
   (e) => (e.name === 'Layout' || e.name === 'UpdateLayoutTree') && e.args?.data?.stackTrace && inKey(e.ts),
 );
