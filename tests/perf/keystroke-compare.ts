@@ -1,6 +1,9 @@
 // Keystroke → painted for several builds in one browser, measured in interleaved rounds so that a
 // loaded machine slows every build alike (the ratios are what to read). Same method as the
-// bench's keystroke figures (browser-speed.ts). A diagnostic for speed work:
+// bench's keystroke figures (browser-speed.ts). Per build: the median over rounds of the wall time,
+// the main thread's CPU per key, the CPU of the frame that paints the answer (what the latency
+// adds to the wait for the next display refresh), and the range of the rounds' wall medians.
+// A diagnostic for speed work:
 //   npx tsx tests/perf/keystroke-compare.ts DIST_A DIST_B …   (ROUNDS=5 by default; STILL=1)
 import { preview } from 'vite';
 import type { Browser } from 'playwright-core';
