@@ -3,12 +3,13 @@
 // become tab stops, rechecked when the layout changes.
 //
 // Measuring a box reads its scrollWidth, which lays the page out if anything changed since the last
-// frame, and lays out a box that `content-visibility: auto` is skipping (a step out of sight): on a
-// long derivation that was hundreds of milliseconds before the first paint. So all boxes are read
-// before any is marked (one layout, not one per box); a skipped box is a tab stop until it is
-// measured, when it comes into sight or else one at a time when the page is idle. A keystroke
-// measures only the boxes it put in, and all boxes are measured again only when the column's width
-// changes (a resized window, a font that arrived), not when new lines make it taller.
+// frame, and lays out a box that `content-visibility: auto` is skipping (a step out of sight, a
+// piece of a long line): on a long derivation that was hundreds of milliseconds in one task. So
+// boxes are measured only once the frame that shows them is painted, all read before any is marked
+// (one layout, not one per box), and never while skipped: a skipped box is a tab stop until it
+// comes into sight, which lays it out anyway. A keystroke measures only the boxes it put in, and
+// all boxes are measured again only when the column's width changes (a resized window, a font
+// that arrived), not when new lines make it taller.
 import { cancelIdle, whenIdle } from './idle';
 
 export interface OverflowWatch {
@@ -18,7 +19,7 @@ export interface OverflowWatch {
    * Boxes just put in: tab stops until measured once their frame is painted and the page is idle
    * (measured right after the change, their widths would make the browser lay the page out before
    * it can paint, and a key typed meanwhile goes first). A box that `content-visibility` skips
-   * then is measured when it comes into sight, or one at a time in idle time.
+   * then is measured when it comes into sight.
    */
   measureLater(boxes: Iterable<HTMLElement>): void;
   dispose(): void;
@@ -26,9 +27,6 @@ export interface OverflowWatch {
 
 /** Put-in boxes are measured within this time even when the page is never idle (an animation). */
 const MEASURE_TIMEOUT_MS = 300;
-
-/** Idle time left below which the next skipped box waits for another idle period. */
-const IDLE_SLACK_MS = 5;
 
 /** Makes `box` a labelled tab stop exactly when `overflows`. */
 function mark(box: HTMLElement, overflows: boolean, label: string): void {
@@ -65,23 +63,13 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     for (const box of boxes) if (box.isConnected) read.push([box, box.scrollWidth > box.clientWidth + 1]);
     for (const [box, overflows] of read) mark(box, overflows, label);
   };
-  /** Measures the boxes laid out now in one batch; the skipped ones stay tab stops, for later. */
+  /** Measures the boxes laid out now in one batch; the skipped ones stay tab stops until seen. */
   const measureLaidOut = () => {
+    idle = 0;
     const now = [...later].filter((box) => !box.isConnected || !skipped(box));
     for (const box of now) later.delete(box);
     measure(now);
     for (const box of later) mark(box, true, label);
-  };
-  /** Then the skipped boxes one at a time, while the page is idle. */
-  const drain = (deadline?: IdleDeadline) => {
-    idle = 0;
-    measureLaidOut();
-    for (const box of later) {
-      later.delete(box);
-      measure([box]);
-      if (!deadline || deadline.timeRemaining() < IDLE_SLACK_MS) break;
-    }
-    if (later.size > 0) idle = whenIdle(drain);
   };
   const cancel = () => {
     cancelAnimationFrame(frame);
@@ -96,23 +84,24 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     cancel();
     frame = requestAnimationFrame(() => {
       frame = 0;
-      idle = whenIdle(drain, MEASURE_TIMEOUT_MS);
+      idle = whenIdle(measureLaidOut, MEASURE_TIMEOUT_MS);
     });
   };
   const update = () => {
     for (const box of all()) later.add(box);
     cancel();
     measureLaidOut();
-    if (later.size > 0) idle = whenIdle(drain);
   };
-  // A skipped step scrolled into sight is laid out anyway: its boxes are measured then, at no cost.
+  // A skipped step (or piece of a line) come into sight is laid out anyway: its boxes (or the box
+  // it is in) are measured then, at no cost.
   const shown = (event: Event) => {
-    if ((event as Event & { skipped?: boolean }).skipped !== false || !(event.target instanceof Element))
-      return;
-    const inside = [...event.target.querySelectorAll<HTMLElement>(selector)].filter((box) =>
-      later.delete(box),
-    );
-    measure(inside);
+    const target = event.target;
+    if ((event as Event & { skipped?: boolean }).skipped !== false || !(target instanceof Element)) return;
+    const around = target.parentElement?.closest<HTMLElement>(selector);
+    const inside = [...target.querySelectorAll<HTMLElement>(selector)];
+    const boxes = around ? [around, ...inside] : inside;
+    for (const box of boxes) later.delete(box);
+    measure(boxes);
   };
   root.addEventListener('contentvisibilityautostatechange', shown, { capture: true });
   const stop = () => {

@@ -102,8 +102,7 @@ export function renderDerivationList(
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);
   const entries: Entry[] = [];
-  // The same lines as the exported aligned block; typeset inline with \displaystyle, because KaTeX
-  // breaks inline math after top-level + and =, so the 16 products of a distribution wrap.
+  // The same lines as the exported aligned block (derivation-typeset.ts says how they are typeset).
   const lines = derivationStepLines(derivation, renderOptions);
   const first = options.context === undefined ? 0 : Math.max(0, shown - 1 - options.context);
   let stage: string | undefined;
@@ -124,7 +123,7 @@ export function renderDerivationList(
       });
     }
     stage = stageTitle ?? stage;
-    const latex = `\\displaystyle ${lines[index] ?? ''}`;
+    const latex = lines[index] ?? '';
     const explanation = step.explanation[options.lang];
     // Only the one-step reading has a current step; the all-steps reading shows every step alike.
     const current = options.shown !== undefined && index === shown - 1;

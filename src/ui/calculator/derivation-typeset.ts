@@ -2,12 +2,16 @@
 // after the changed coefficient), and KaTeX, the layout and the paint of 16 new lines take ten
 // times a frame. Only the few lines in sight need to be there in the next frame: those are
 // typeset at once, the others when the page is idle or when they scroll near, whichever is first.
+// A long line is typeset as pieces (line-pieces.ts), a few per task, so that no task holds the
+// page for longer than about a frame, whatever the size of the derivation.
 import type { Lang } from '../../i18n/lang';
+import { exceedsTypesetLimit } from '../../render/output-limits';
+import { idleSlices, SLICE_MS } from '../idle';
 import { renderLimitedMath } from './limited-math';
-import { cancelIdle, whenIdle } from '../idle';
+import { splitLine } from './line-pieces';
 
 /**
- * Typeset lines by their LaTeX. Some lines stay the same while a student types (the given values,
+ * Typeset pieces by their LaTeX. Some lines stay the same while a student types (the given values,
  * the stages before the changed factor); KaTeX then runs only for the new ones. The cache holds
  * the typeset node itself (nothing changes a formula once typeset): it is moved into a new line
  * while no line holds it, and cloned when one does (even a line not yet in the page: the same
@@ -16,27 +20,64 @@ import { cancelIdle, whenIdle } from '../idle';
 const typeset = new Map<string, Node>();
 const TYPESET_CACHE_LIMIT = 400;
 
-/** Typesets `latex` into the empty `math` now (from the cache when it was typeset before). */
-export function typesetLine(math: HTMLElement, latex: string, lang: Lang): void {
+/**
+ * A line's formulas: one, or its pieces. Typeset inline with \displaystyle, because KaTeX breaks
+ * inline math after top-level + and =, so the 16 products of a distribution wrap.
+ */
+function formulas(line: string): string[] {
+  return splitLine(line).map((piece) => `\\displaystyle ${piece}`);
+}
+
+/** Typesets `latex` into the empty `element` now (from the cache when it was typeset before). */
+function typesetFormula(element: HTMLElement, latex: string, lang: Lang): void {
   const cached = typeset.get(latex);
   if (cached) {
-    math.append(cached.parentNode ? cached.cloneNode(true) : cached);
+    element.append(cached.parentNode ? cached.cloneNode(true) : cached);
     return;
   }
-  if (!renderLimitedMath(math, latex, lang)) return; // collapsed or shown as source: not worth keeping
+  if (!renderLimitedMath(element, latex, lang)) return; // shown as source: not worth keeping
   if (typeset.size >= TYPESET_CACHE_LIMIT) typeset.clear();
-  const first = math.firstChild;
+  const first = element.firstChild;
   if (first) typeset.set(latex, first);
 }
 
-/** Whether `latex` was typeset before (putting it in again costs no KaTeX). */
-export function isTypeset(latex: string): boolean {
-  return typeset.has(latex);
+/** A line in progress: its formulas, and how many of them are in. */
+interface Job {
+  readonly formulas: readonly string[];
+  done: number;
+  readonly lang: Lang;
 }
 
+/** Puts the job's next formula into `math` (the only one into `math` itself, pieces in their box). */
+function typesetNext(math: HTMLElement, job: Job): void {
+  const latex = job.formulas[job.done++]!;
+  if (job.formulas.length === 1) return typesetFormula(math, latex, job.lang);
+  const piece = document.createElement('span');
+  piece.className = 'line-piece';
+  typesetFormula(piece, latex, job.lang);
+  math.append(piece);
+}
+
+/** The job for the line `line`; null when it is too long to typeset (shown collapsed at once). */
+function jobFor(math: HTMLElement, line: string, lang: Lang): Job | null {
+  const latex = `\\displaystyle ${line}`;
+  if (!exceedsTypesetLimit(latex)) return { formulas: formulas(line), done: 0, lang };
+  renderLimitedMath(math, latex, lang);
+  return null;
+}
+
+/** Typesets the line of working `line` into the empty `math` now, all its pieces. */
+export function typesetLine(math: HTMLElement, line: string, lang: Lang): void {
+  const job = jobFor(math, line, lang);
+  while (job && job.done < job.formulas.length) typesetNext(math, job);
+}
+
+/** Whether all of `job` was typeset before (putting it in again costs no KaTeX). */
+const cachedJob = (job: Job) => job.formulas.every((latex) => typeset.has(latex));
+
 export interface LineTypesetter {
-  /** Typesets `latex` into the empty `math`: now when `now` or cached, else queued until `flush`. */
-  line(math: HTMLElement, latex: string, lang: Lang, now: boolean): void;
+  /** Typesets `line` into the empty `math`: now when `now` or cached, else queued until `flush`. */
+  line(math: HTMLElement, line: string, lang: Lang, now: boolean): void;
   /**
    * Typesets the queued lines that are in sight now, once they are in the document; the others
    * follow in idle time or as they scroll near. `inSight` tells which are (default: measured, which
@@ -51,11 +92,15 @@ export interface LineTypesetter {
  * idle or when they scroll within `SCROLL_NEAR` of it (a fraction of the viewport's height).
  */
 const SCROLL_NEAR = 0.25;
-/** Idle time left below which a line waits for the next idle period (a line takes a few ms). */
-const IDLE_SLACK_MS = 6;
 
 /** A waiting line is typeset within this time even when the page is never idle (an animation). */
 const IDLE_TIMEOUT_MS = 1000;
+
+/**
+ * The time the lines in sight may take before the frame that shows them (a frame more than an
+ * idle slice): small derivations are all in; a long one shows its first pieces, the rest follows.
+ */
+const IN_SIGHT_MS = 2 * SLICE_MS;
 
 /**
  * How much of a line must be in the viewport for it to count as in sight: less than this shows only
@@ -73,39 +118,6 @@ export function inViewport(element: Element): boolean {
 }
 const measured = (box: HTMLElement) => inViewport(box.parentElement ?? box);
 
-/**
- * Calls `run` for each added line when the page is idle: one idle callback per line, all asked for
- * at once, so that they run in the same idle period, each its own task, and the next keystroke's
- * answer (a higher priority) goes between two lines instead of waiting for all of them. A line that
- * waits for a longer idle period still comes within IDLE_TIMEOUT_MS of being added: each new
- * request is given only the time left, not a fresh timeout.
- */
-function idleLines(run: (box: HTMLElement) => void) {
-  const idle = new Map<HTMLElement, number>();
-  const request = (box: HTMLElement, since: number) => {
-    const left = Math.max(1, IDLE_TIMEOUT_MS - (performance.now() - since));
-    idle.set(
-      box,
-      whenIdle((deadline) => {
-        idle.delete(box);
-        const late = deadline && !deadline.didTimeout && deadline.timeRemaining() < IDLE_SLACK_MS;
-        if (late && left > 1) request(box, since);
-        else run(box);
-      }, left),
-    );
-  };
-  return {
-    add(box: HTMLElement): void {
-      if (!idle.has(box)) request(box, performance.now());
-    },
-    remove(box: HTMLElement): void {
-      const id = idle.get(box);
-      if (id !== undefined) cancelIdle(id);
-      idle.delete(box);
-    },
-  };
-}
-
 /** Calls `run` with the observed lines that scroll within SCROLL_NEAR of the viewport. */
 function nearLines(run: (boxes: HTMLElement[]) => void): IntersectionObserver | null {
   if (typeof IntersectionObserver === 'undefined') return null;
@@ -117,50 +129,70 @@ function nearLines(run: (boxes: HTMLElement[]) => void): IntersectionObserver | 
 
 /**
  * `typesetDone`: told of the lines typeset, once they are in the document (their width can then be
- * checked). A line waiting is marked `aria-busy` and is kept in the order of the document.
+ * checked). A line waiting is marked `aria-busy`; the waiting lines are typeset in the order of the
+ * document, those in sight or near first.
  */
 export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void): LineTypesetter {
-  const waiting = new Map<HTMLElement, { readonly latex: string; readonly lang: Lang }>();
-  const run = (boxes: HTMLElement[]) => {
-    for (const box of boxes) {
-      const job = waiting.get(box);
-      if (!job) continue;
-      forget(box);
-      box.removeAttribute('aria-busy');
-      typesetLine(box, job.latex, job.lang);
-    }
-    if (boxes.length) typesetDone(boxes);
-  };
-  const near = nearLines(run);
-  const idle = idleLines((box) => run([box]));
+  const waiting = new Map<HTMLElement, Job>();
+  /** Lines in sight or scrolled near: their pieces go before the others. */
+  const first = new Set<HTMLElement>();
   const forget = (box: HTMLElement) => {
     waiting.delete(box);
+    first.delete(box);
     near?.unobserve(box);
-    idle.remove(box);
   };
+  /** One piece of the first line waiting; false when none is left. */
+  const step = (): boolean => {
+    const [box] = first.size > 0 ? first : waiting.keys();
+    if (!box) return false;
+    const job = waiting.get(box);
+    if (!job || !box.isConnected) {
+      forget(box);
+      return true;
+    }
+    typesetNext(box, job);
+    if (job.done === job.formulas.length) {
+      forget(box);
+      box.removeAttribute('aria-busy');
+      typesetDone([box]);
+    }
+    return true;
+  };
+  const slices = idleSlices(step, IDLE_TIMEOUT_MS);
+  const near = nearLines((boxes) => {
+    for (const box of boxes) if (waiting.has(box)) first.add(box);
+    if (boxes.length) slices.runNow();
+  });
   // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.
-  const all = () => run([...waiting.keys()].filter((box) => box.isConnected));
+  const all = () => {
+    while (step());
+  };
   addEventListener('beforeprint', all);
   return {
-    line(math, latex, lang, now) {
-      if (now || isTypeset(latex)) {
-        typesetLine(math, latex, lang);
+    line(math, line, lang, now) {
+      const job = jobFor(math, line, lang);
+      if (!job) return;
+      if (cachedJob(job) || (now && job.formulas.length === 1)) {
+        while (job.done < job.formulas.length) typesetNext(math, job);
         return;
       }
       math.setAttribute('aria-busy', 'true');
-      waiting.set(math, { latex, lang });
+      waiting.set(math, job);
+      if (now) first.add(math);
     },
     flush(inSight = measured) {
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
-      run([...waiting.keys()].filter(inSight));
       for (const box of waiting.keys()) {
+        if (inSight(box)) first.add(box);
         near?.observe(box);
-        idle.add(box);
       }
+      if (first.size > 0) slices.runNow(IN_SIGHT_MS);
+      else slices.start();
     },
     dispose() {
       removeEventListener('beforeprint', all);
+      slices.stop();
       for (const box of [...waiting.keys()]) forget(box);
       near?.disconnect();
     },

@@ -1,0 +1,184 @@
+// A long line of working (a product of five quaternions has lines of 10 KB of LaTeX, 15,000 nodes)
+// costs the browser hundreds of milliseconds to typeset and lay out in one go, and one element is
+// laid out in one frame. So such a line is cut into pieces that each are a formula of their own,
+// typeset and laid out one after the other: the way one writes a long sum by hand, on several rows.
+//
+// A cut goes before a binary + or − (the next piece starts with the operator), or at a row break of
+// a one-column matrix (a vector of components). It may fall inside groups that can be closed and
+// reopened without changing what the line says: a highlight (\htmlClass), \left … \right (closed
+// with \right. and reopened with \left.), a one-column matrix. Plain parentheses need no closing in
+// LaTeX. Never inside any other braces (a fraction, a script) or environment (a matrix with
+// columns): those stay whole.
+
+/** Longest piece, in characters of LaTeX, where the line allows a cut (about 10 ms of KaTeX). */
+export const PIECE_LATEX = 1200;
+
+/** A group open at a cut: how to close it at the end of a piece and reopen it in the next one. */
+interface OpenGroup {
+  /** false: a cut inside would change the formula (a fraction's braces, a matrix with columns). */
+  readonly splittable: boolean;
+  readonly reopen: string;
+  readonly close: string;
+}
+
+interface Cut {
+  /** Where the piece before ends. */
+  readonly end: number;
+  /** Where the piece after starts (a row break `\\` is dropped: the pieces are rows anyway). */
+  readonly next: number;
+  /** The groups open there, outermost first. */
+  readonly open: readonly OpenGroup[];
+  /** Before an operator: the next piece starts with it (binary, after an empty `{}`). */
+  readonly operator: boolean;
+  /** A row of a vector ends here: always cut. */
+  readonly forced: boolean;
+}
+
+const BLOCKING: OpenGroup = { splittable: false, reopen: '', close: '' };
+/** A vector written as its rows (see `cuts`): its parentheses are plain, nothing to reopen. */
+const ROWS: OpenGroup = { splittable: true, reopen: '', close: '' };
+
+/** The index after the `}` that closes the `{` at `open`. */
+function matchingBrace(tex: string, open: number): number {
+  let depth = 0;
+  for (let i = open; i < tex.length; i++) {
+    if (tex[i] === '\\') i++;
+    else if (tex[i] === '{') depth++;
+    else if (tex[i] === '}' && --depth === 0) return i + 1;
+  }
+  return tex.length;
+}
+
+/** The name of the command at `at` (a backslash): letters, or the one character after it. */
+function commandAt(tex: string, at: number): string {
+  COMMAND.lastIndex = at + 1;
+  return COMMAND.exec(tex)?.[0] ?? '';
+}
+const COMMAND = /[A-Za-z]+|./y;
+
+/** Skips the delimiter after \left or \right: one character or one command. */
+function afterDelimiter(tex: string, i: number): number {
+  let j = i;
+  while (tex[j] === ' ') j++;
+  return tex[j] === '\\' ? j + 1 + commandAt(tex, j).length : j + 1;
+}
+
+/** The index of the `\end{pmatrix}` that closes the one whose body starts at `body` (-1: none). */
+function matrixEnd(tex: string, body: number): number {
+  const env = /\\(begin|end)\{pmatrix\}/g;
+  env.lastIndex = body;
+  let depth = 1;
+  for (let m = env.exec(tex); m; m = env.exec(tex)) {
+    depth += m[1] === 'begin' ? 1 : -1;
+    if (depth === 0) return m.index;
+  }
+  return -1;
+}
+
+const BEGIN = '\\begin{pmatrix}';
+const END = '\\end{pmatrix}';
+
+/**
+ * Every place where `tex` may be cut, in order, and the text to put instead of some of it: a
+ * vector (a one-column pmatrix) longer than a piece is written as its rows in parentheses, each row
+ * starting a piece (the trimmed KaTeX has no bare matrix that could be closed and reopened; and
+ * the rows, plain math now, wrap in the column).
+ */
+function cuts(tex: string, most: number) {
+  const found: Cut[] = [];
+  const instead = new Map<number, { readonly length: number; readonly text: string }>();
+  const open: OpenGroup[] = [];
+  const free = () => open.every((group) => group.splittable);
+  let i = 0;
+  while (i < tex.length) {
+    const c = tex[i]!;
+    if (c === '\\') {
+      const name = commandAt(tex, i);
+      let end = i + 1 + name.length;
+      if (name === '\\' && open.at(-1) === ROWS)
+        found.push({ end: i, next: end, open: [...open], operator: false, forced: true });
+      else if (name === 'left') {
+        end = afterDelimiter(tex, end);
+        open.push({ splittable: true, reopen: '\\left.', close: '\\right.' });
+      } else if (name === 'right') {
+        end = afterDelimiter(tex, end);
+        open.pop();
+      } else if (name === 'htmlClass' && tex[end] === '{') {
+        const content = matchingBrace(tex, end);
+        if (tex[content] === '{') {
+          open.push({ splittable: true, reopen: `${tex.slice(i, content)}{`, close: '}' });
+          end = content + 1;
+        }
+      } else if (tex.startsWith(BEGIN, i)) {
+        end = i + BEGIN.length;
+        const close = matrixEnd(tex, end);
+        const body = close < 0 ? '' : tex.slice(end, close);
+        const rows = free() && close - i > most && !body.includes('&') && !body.includes(BEGIN);
+        if (rows) instead.set(i, { length: BEGIN.length, text: '(' });
+        open.push(rows ? ROWS : BLOCKING);
+      } else if (tex.startsWith(END, i) && open.at(-1) === ROWS) {
+        instead.set(i, { length: END.length, text: ')' });
+        end = i + END.length;
+        open.pop();
+      } else if (name === 'begin') {
+        end = matchingBrace(tex, end);
+        open.push(BLOCKING);
+      } else if (name === 'end') {
+        end = matchingBrace(tex, end);
+        open.pop();
+      }
+      i = end;
+      continue;
+    }
+    if (c === '{') open.push(BLOCKING);
+    else if (c === '}') open.pop();
+    else if ((c === '+' || c === '-') && tex[i - 1] === ' ' && tex[i + 1] === ' ' && i > 1 && free())
+      found.push({ end: i - 1, next: i - 1, open: [...open], operator: true, forced: false });
+    i++;
+  }
+  /** `tex` from `from` to `to`, with the replacements. */
+  const text = (from: number, to: number) => {
+    let out = '';
+    let at = from;
+    for (const [where, { length, text }] of instead) {
+      if (where < from || where >= to) continue;
+      out += tex.slice(at, where) + text;
+      at = where + length;
+    }
+    return out + tex.slice(at, to);
+  };
+  return { found, text };
+}
+
+/**
+ * `tex` cut into pieces of at most `most` characters where it allows, each a formula of its own
+ * (its groups closed, the next piece reopening them); `[tex]` when it is short.
+ * @example splitLine('(a + b + c)', 6) → ['(a + b', '{} + c)']
+ */
+export function splitLine(tex: string, most = PIECE_LATEX): string[] {
+  if (tex.length <= most) return [tex];
+  const { found, text } = cuts(tex, most);
+  const pieces: string[] = [];
+  let from: Cut | undefined;
+  let at = 0;
+  for (;;) {
+    const start = from?.next ?? 0;
+    while (at < found.length && found[at]!.end <= start && !found[at]!.forced) at++;
+    // The last cut that keeps the piece within bounds (a row's end at the latest), else the first.
+    let pick = at < found.length ? at : -1;
+    const within = (k: number) => found[k]!.end - start <= most || tex.length - start <= most;
+    while (pick >= 0 && !found[pick]!.forced && pick + 1 < found.length && within(pick + 1)) pick++;
+    const cut = pick < 0 || (!found[pick]!.forced && tex.length - start <= most) ? undefined : found[pick];
+    at = pick + 1;
+    const reopen = from ? from.open.map((group) => group.reopen).join('') + (from.operator ? '{}' : '') : '';
+    const close = cut
+      ? [...cut.open]
+          .reverse()
+          .map((group) => group.close)
+          .join('')
+      : '';
+    pieces.push(`${reopen}${text(start, cut?.end ?? tex.length)}${close}`);
+    if (!cut) return pieces;
+    from = cut;
+  }
+}
