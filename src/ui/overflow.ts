@@ -92,16 +92,15 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     cancel();
     measureLaidOut();
   };
-  // A skipped step (or piece of a line) come into sight is laid out anyway: its boxes (or the box
-  // it is in) are measured then, at no cost.
+  // A skipped step (or piece of a line) come into sight is laid out for the coming frame: its boxes
+  // (or the box it is in) are measured once that frame is painted, when reading costs nothing
+  // (read now, between the events of one frame, each read would lay the page out once more).
   const shown = (event: Event) => {
     const target = event.target;
     if ((event as Event & { skipped?: boolean }).skipped !== false || !(target instanceof Element)) return;
     const around = target.parentElement?.closest<HTMLElement>(selector);
     const inside = [...target.querySelectorAll<HTMLElement>(selector)];
-    const boxes = around ? [around, ...inside] : inside;
-    for (const box of boxes) later.delete(box);
-    measure(boxes);
+    measureLater(around ? [around, ...inside] : inside);
   };
   root.addEventListener('contentvisibilityautostatechange', shown, { capture: true });
   const stop = () => {

@@ -135,10 +135,10 @@ function createBehaviour(
   const engine = createEngineClient({ budgetMs: ENGINE_BUDGET_MS, staleAfterMs: 50 });
   let busy = 0;
   /**
-   * `first`: the page's first derivation, on this thread, answered before returning: it is then on
-   * screen with the page (no wait for the worker to start), and a hosting deck hears one state per
-   * command. A keystroke is answered here too when its expression is of a kind that was cheap
-   * (thread-cost.ts): the worker's round trip would cost more than the calculation.
+   * `first`: the page's first derivation, here (up to CHEAP_WORK), answered before returning: it is
+   * then on screen with the page (no wait for the worker to start), and a hosting deck hears one
+   * state per command. A keystroke is answered here too when its expression is of a kind that was
+   * cheap (thread-cost.ts): the worker's round trip would cost more than the calculation.
    */
   function update(first = false): void {
     const text = input.textarea.value;
@@ -157,7 +157,7 @@ function createBehaviour(
       status.hidden = true;
       save();
       if (remember) safeStorageSet(PENDING_KEY, text);
-      const here = engine.calculateHere(text, first ? Infinity : CHEAP_WORK);
+      const here = engine.calculateHere(text, CHEAP_WORK); // the first too: five quaternions took 0.3 s
       if (remember) forgetPending();
       // More work than a frame's worth (cheap as a kind, not for these values): the worker's.
       if (here) show(here);

@@ -6,6 +6,11 @@ import type { Lang } from '../../i18n/lang';
 import { renderMath, type RenderMathOptions } from '../../render/katex';
 import { countTerms, exceedsTypesetLimit } from '../../render/output-limits';
 import { h } from '../dom';
+import { idleSlices } from '../idle';
+import { splitLine } from './line-pieces';
+
+/** The pieces of a long formula are all in within this time even when the page is never idle. */
+const PIECES_TIMEOUT_MS = 1000;
 
 function collapsed(latex: string, lang: Lang): HTMLElement {
   const kilobytes = Math.round(latex.length / 1024);
@@ -36,4 +41,54 @@ export function renderLimitedMath(
   if (!exceedsTypesetLimit(latex)) return renderMath(element, latex, opts).ok;
   element.replaceChildren(collapsed(latex, lang));
   return false;
+}
+
+/** A formula being typeset in slices (see {@link renderLimitedMathInSlices}). */
+export interface SlicedMath {
+  /** Typesets what is left now (the page is printed, or the formula is about to be shown). */
+  finish(): void;
+  /** Stops: what is not typeset yet stays out. */
+  cancel(): void;
+}
+
+/**
+ * As {@link renderLimitedMath}, for a formula that may be long: a formula longer than a piece
+ * (line-pieces.ts) is typeset as its pieces, one under the other, a slice of them now and the rest
+ * in idle slices, so that no task holds the page for longer than a frame. Null when all of it is in
+ * already; else `done` is called once it is.
+ */
+export function renderLimitedMathInSlices(
+  element: HTMLElement,
+  latex: string,
+  lang: Lang,
+  opts: RenderMathOptions,
+  done: () => void,
+): SlicedMath | null {
+  const pieces = exceedsTypesetLimit(latex) ? [latex] : splitLine(latex);
+  if (pieces.length === 1) {
+    renderLimitedMath(element, latex, lang, opts);
+    return null;
+  }
+  element.replaceChildren();
+  let next = 0;
+  let now = true;
+  const step = () => {
+    const piece = h('span', { class: 'line-piece' });
+    renderMath(piece, pieces[next++]!, opts);
+    element.append(piece);
+    if (next < pieces.length) return true;
+    if (!now) done();
+    return false;
+  };
+  const slices = idleSlices(step, PIECES_TIMEOUT_MS);
+  slices.runNow();
+  now = false;
+  if (next === pieces.length) return null;
+  return {
+    finish() {
+      slices.stop();
+      while (next < pieces.length && step());
+    },
+    cancel: () => slices.stop(),
+  };
 }

@@ -9,7 +9,7 @@ import type { Calculation } from '../../symbolic';
 import { valueToDisplay } from '../../symbolic';
 import { h } from '../dom';
 import { cancelIdle, whenIdle } from '../idle';
-import { renderLimitedMath } from './limited-math';
+import { renderLimitedMathInSlices, type SlicedMath } from './limited-math';
 import { createOrientationPreview } from './orientation-preview';
 import { rotationViewQuery } from './rotation-link';
 import { createResultWarnings } from './result-warnings';
@@ -36,14 +36,27 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
   let shown: string | null = null;
   let pending: string | null = null;
   let idle = 0;
+  /** A long formula goes in as pieces, a slice at a time (`aria-busy` until all are in). */
+  let slices: SlicedMath | null = null;
   const typeset = () => {
     cancelIdle(idle);
     idle = 0;
     if (pending === null) return;
-    if (pending !== shown) renderLimitedMath(result, pending, lang, { displayMode: true });
+    if (pending !== shown) {
+      slices?.cancel();
+      slices = renderLimitedMathInSlices(result, pending, lang, { displayMode: true }, () => {
+        slices = null;
+        result.removeAttribute('aria-busy');
+      });
+    }
+    if (slices) result.setAttribute('aria-busy', 'true');
+    else result.removeAttribute('aria-busy');
     shown = pending;
     pending = null;
-    result.removeAttribute('aria-busy');
+  };
+  const print = () => {
+    typeset();
+    slices?.finish();
   };
   const observer =
     typeof IntersectionObserver === 'undefined'
@@ -54,7 +67,7 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
           if (inSight) typeset();
         });
   observer?.observe(result);
-  addEventListener('beforeprint', typeset);
+  addEventListener('beforeprint', print);
   return {
     show(latex: string) {
       pending = latex;
@@ -67,7 +80,8 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
     dispose() {
       cancelIdle(idle);
       observer?.disconnect();
-      removeEventListener('beforeprint', typeset);
+      removeEventListener('beforeprint', print);
+      slices?.cancel();
     },
   };
 }
