@@ -16,6 +16,13 @@ afterAll(async () => {
 const HUGE = '(1234567a+7654321b+999c)^40';
 // (a + b + c + d)^14 has C(17, 3) = 680 monomials: worked out, but too long to typeset in one line.
 const LARGE = '(a+b+c+d)^14';
+// Products of five quaternions: the general one has lines of 10 KB of LaTeX (15,000 nodes each),
+// once typeset in one go each, and laid out in one go, 0.4 s of the page's thread at a time.
+const FIVE_GENERAL = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
+const FIVE_NUMERIC =
+  '(1234+5678i+9012j+3456k)(7890+1234i+5678j+9012k)(3456+7890i+1234j+5678k)(9012+3456i+7890j+1234k)(5678+9012i+3456j+7890k)';
+/** The longest task allowed on the page's thread: 50 ms is the aim, the rest room for a busy machine. */
+const LONGEST_TASK_MS = 100;
 
 describe('calculator: output limits', () => {
   it('refuses a power too large to work out, with the message at its position', async () => {
@@ -54,6 +61,63 @@ describe('calculator: output limits', () => {
     const source = page.locator('.line-source').first();
     await source.waitFor();
     await expect(source.textContent()).resolves.toContain('a^{14}');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  // The numeric product's components, multiplied out apart (Python's integers, Hamilton's rules).
+  const NUMERIC_COMPONENTS = [
+    '64333555089731913408',
+    '-217179131339050624640',
+    '-141798674576098454016',
+    '-10205635752538028480',
+  ];
+  it.each([
+    [FIVE_GENERAL, null],
+    [FIVE_NUMERIC, NUMERIC_COMPONENTS],
+  ])('typesets %s whole without holding the page', async (expr, components) => {
+    const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en&expr=(1%2Bi)(1%2Bj)');
+    const settled = () =>
+      page.waitForFunction(() => !document.querySelector('.output [aria-busy]'), null, { timeout: 30_000 });
+    await page.waitForSelector('[data-testid="result"][data-components]');
+    await settled();
+    await page.evaluate(() => {
+      const w = window as unknown as { longTasks: number[] };
+      w.longTasks = [];
+      new PerformanceObserver((list) => {
+        for (const entry of list.getEntries()) w.longTasks.push(entry.duration);
+      }).observe({ type: 'longtask' });
+    });
+    await page.locator('[data-testid="expr-input"]').fill(expr);
+    // (1 + i)(1 + j) = 1 + i + j + k: wait for the new result.
+    await page.waitForFunction(
+      (old) => document.querySelector('[data-testid="result"]')?.getAttribute('data-components') !== old,
+      JSON.stringify(['1', '1', '1', '1']),
+    );
+    if (components)
+      await expect(page.locator('[data-testid="result"]').getAttribute('data-components')).resolves.toBe(
+        JSON.stringify(components),
+      );
+    await settled();
+    // The checks that follow the last line (which lines scroll sideways) run once the page is idle.
+    await page.evaluate(() => new Promise((done) => requestIdleCallback(done, { timeout: 2000 })));
+    const longest = await page.evaluate(() =>
+      Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks),
+    );
+    expect(longest).toBeLessThan(LONGEST_TASK_MS);
+    // Every line whole and readable by a screen reader: each formula (a line or a piece of one)
+    // typeset with its MathML, or collapsed with its size as text; none fell back to its source.
+    const lines = await page.locator('[data-testid="step"] .step-math').evaluateAll((all) =>
+      all.map((line) => {
+        const formulas = [...line.querySelectorAll('.katex')];
+        const collapsed = line.querySelector('[data-testid="line-limit"]') !== null;
+        const spoken = formulas.every((katex) => katex.querySelector('.katex-mathml math'));
+        const failed = line.querySelector('.qlab-math-error') !== null;
+        return (formulas.length > 0 || collapsed) && spoken && !failed;
+      }),
+    );
+    expect(lines.length).toBeGreaterThan(10);
+    expect(lines.every(Boolean)).toBe(true);
     expect(errors).toEqual([]);
     await page.context().close();
   });
