@@ -12,6 +12,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, Page } from 'playwright-core';
 import { build, preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
+import { fiveQuaternionMedians } from './five-quaternions';
 import { keystrokeScript } from './keystroke-script';
 
 const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
@@ -214,6 +215,7 @@ async function main(): Promise<void> {
     const totalJs = allJs(OUT_DIR).reduce((sum, file) => sum + gzipSize(file), 0);
     const offline = await offlineFirstDerivation(chromium.browser);
     const freeze = await freezeCase(chromium.browser, base);
+    const five = await fiveQuaternionMedians(chromium.browser, base, RUNS);
     const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
     const capped = (value: number) =>
       value >= FREEZE_CAP_MS ? `> ${FREEZE_CAP_MS / 1000} s (frozen)` : ms(value);
@@ -229,6 +231,9 @@ async function main(): Promise<void> {
       [`${HUGE} from the URL → a click answered`]: capped(freeze.first.click),
       [`${HUGE} remembered, next visit → result or message`]: capped(freeze.again.shown),
       [`${HUGE} remembered, next visit → a click answered`]: capped(freeze.again.click),
+      '5-quaternion product typed → longest main-thread task (its CPU)': `${ms(five.longest)} (${ms(five.longestCpu)})`,
+      '5-quaternion product typed → result painted': ms(five.result),
+      '5-quaternion product typed → whole derivation painted': ms(five.whole),
     });
   } finally {
     await chromium.close();

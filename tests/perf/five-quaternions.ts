@@ -1,0 +1,160 @@
+// A product of five general quaternions typed into the calculator: its derivation has lines of
+// 10 KB of LaTeX each. Measured: the longest task on the page's thread from the keystroke until the
+// whole derivation is typeset (wall time from PerformanceObserver 'longtask', and the thread's CPU
+// time from a trace, which a loaded machine hardly changes), and the times until the result and
+// until the whole derivation are painted. Used by browser-speed.ts; as a diagnostic it compares
+// builds in interleaved rounds:
+//   npx tsx tests/perf/five-quaternions.ts DIST_A DIST_B …   (ROUNDS=3 by default)
+import type { Browser, Page } from 'playwright-core';
+import { pathToFileURL } from 'node:url';
+import { preview } from 'vite';
+import { launchChromium } from '../browser/chromium';
+
+export const FIVE_QUATERNIONS = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
+const START = '(1 + i)(1 + j)';
+
+export interface FiveQuaternionFigures {
+  /** The longest task (wall time, ms; 0 when none was over the API's 50 ms). */
+  longest: number;
+  /** The longest task's CPU time on the page's thread (ms). */
+  longestCpu: number;
+  /** Keystroke → the result painted (ms). */
+  result: number;
+  /** Keystroke → every line typeset and painted (ms). */
+  whole: number;
+}
+
+/**
+ * In the page: types the product, then waits until the result and then every line are in and
+ * painted (a task queued from the next frame's rAF runs once that frame is painted). A string: the
+ * page runs it as written.
+ */
+const TYPE_AND_WAIT = `(async () => {
+  const long = [];
+  new PerformanceObserver((list) => {
+    for (const entry of list.getEntries()) long.push(entry.duration);
+  }).observe({ type: 'longtask' });
+  const input = document.querySelector('[data-testid="expr-input"]');
+  const result = document.querySelector('[data-testid="result"]');
+  const before = result.getAttribute('data-components');
+  const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
+  const when = (test) => new Promise((done) => {
+    if (test()) return done();
+    const observer = new MutationObserver(() => {
+      if (!test()) return;
+      observer.disconnect();
+      done();
+    });
+    observer.observe(document.body, { subtree: true, childList: true, attributes: true });
+  });
+  performance.mark('qlab-five-start');
+  const start = performance.now();
+  input.value = ${JSON.stringify(FIVE_QUATERNIONS)};
+  input.dispatchEvent(new Event('input', { bubbles: true }));
+  await when(() => result.getAttribute('data-components') !== before);
+  await painted();
+  const shown = performance.now() - start;
+  await when(() => !document.querySelector('.output [aria-busy]'));
+  await painted();
+  const whole = performance.now() - start;
+  await new Promise((done) => requestIdleCallback(done, { timeout: 2000 }));
+  performance.mark('qlab-five-end');
+  return { result: shown, whole, longest: Math.max(0, ...long) };
+})()`;
+
+interface TraceEvent {
+  name: string;
+  ph: string;
+  ts: number;
+  dur?: number;
+  tdur?: number;
+  pid: number;
+  tid: number;
+  args?: { name?: string };
+}
+
+/** The longest top-level task's CPU time (ms) on the page's main thread between the marks. */
+function longestCpu(events: TraceEvent[]): number {
+  const names = new Map<string, string>();
+  for (const e of events)
+    if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args?.name ?? '');
+  const from = events.find((e) => e.name === 'qlab-five-start')?.ts ?? 0;
+  const to = events.find((e) => e.name === 'qlab-five-end')?.ts ?? Infinity;
+  const tasks = events.filter(
+    (e) =>
+      e.ph === 'X' &&
+      (e.name === 'RunTask' || e.name === 'ThreadControllerImpl::RunTask') &&
+      e.ts >= from &&
+      e.ts <= to &&
+      /CrRendererMain/.test(names.get(`${e.pid}:${e.tid}`) ?? ''),
+  );
+  return Math.max(0, ...tasks.map((e) => (e.tdur ?? 0) / 1000));
+}
+
+/** One measurement on a fresh page of the calculator at `base`. */
+export async function measureFiveQuaternions(browser: Browser, base: string): Promise<FiveQuaternionFigures> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page: Page = await context.newPage();
+  await page.goto(`${base}?view=calc&lang=de&expr=${encodeURIComponent(START)}`);
+  await page.waitForSelector('[data-testid="result"][data-components]');
+  await page.waitForFunction(() => !document.querySelector('.output [aria-busy]'));
+  await page.evaluate(() => new Promise((done) => requestIdleCallback(done, { timeout: 2000 })));
+  const cdp = await context.newCDPSession(page);
+  const events: TraceEvent[] = [];
+  cdp.on('Tracing.dataCollected', (e: { value: object[] }) => events.push(...(e.value as TraceEvent[])));
+  const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
+  await cdp.send('Tracing.start', {
+    transferMode: 'ReportEvents',
+    traceConfig: { includedCategories: ['toplevel', 'blink.user_timing', '__metadata'] },
+  });
+  const figures = await page.evaluate<Omit<FiveQuaternionFigures, 'longestCpu'>>(TYPE_AND_WAIT);
+  await cdp.send('Tracing.end');
+  await complete;
+  await context.close();
+  return { ...figures, longestCpu: longestCpu(events) };
+}
+
+const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+
+/** The median of each figure over `runs` measurements. */
+export async function fiveQuaternionMedians(
+  browser: Browser,
+  base: string,
+  runs: number,
+): Promise<FiveQuaternionFigures> {
+  const all: FiveQuaternionFigures[] = [];
+  for (let run = 0; run < runs; run++) all.push(await measureFiveQuaternions(browser, base));
+  const of = (key: keyof FiveQuaternionFigures) => median(all.map((f) => f[key]));
+  return { longest: of('longest'), longestCpu: of('longestCpu'), result: of('result'), whole: of('whole') };
+}
+
+async function compare(dirs: string[], rounds: number): Promise<void> {
+  const servers = await Promise.all(
+    dirs.map((dir) =>
+      preview({ logLevel: 'error', build: { outDir: dir }, preview: { port: 0, host: '127.0.0.1' } }),
+    ),
+  );
+  const chromium = await launchChromium();
+  try {
+    const figures = dirs.map((): FiveQuaternionFigures[] => []);
+    for (let r = 0; r < rounds; r++)
+      for (const [i, server] of servers.entries())
+        figures[i]!.push(await measureFiveQuaternions(chromium.browser, server.resolvedUrls!.local[0]!));
+    for (const [i, dir] of dirs.entries()) {
+      const show = (key: keyof FiveQuaternionFigures) => {
+        const values = figures[i]!.map((f) => f[key]);
+        return `${median(values).toFixed(0)} (${Math.min(...values).toFixed(0)}–${Math.max(...values).toFixed(0)})`;
+      };
+      console.log(
+        `${dir}: longest task ${show('longest')} ms, its CPU ${show('longestCpu')} ms; ` +
+          `result painted ${show('result')} ms, whole derivation ${show('whole')} ms`,
+      );
+    }
+  } finally {
+    await chromium.close();
+    for (const server of servers) server.httpServer.close();
+  }
+}
+
+if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href)
+  await compare(process.argv.slice(2), Number(process.env.ROUNDS ?? 3));
