@@ -79,11 +79,12 @@ export interface LineTypesetter {
   /** Typesets `line` into the empty `math`: now when `now` or cached, else queued until `flush`. */
   line(math: HTMLElement, line: string, lang: Lang, now: boolean): void;
   /**
-   * Typesets the queued lines that are in sight now, once they are in the document; the others
-   * follow in idle time or as they scroll near. `inSight` tells which are (default: measured, which
-   * lays the changed page out once more before its frame).
+   * Typesets the queued lines that are in sight now, once they are in the document, as far as the
+   * task begun at `since` (performance.now()) has time left; the others follow in idle time or as
+   * they scroll near. `inSight` tells which are (default: measured, which lays the changed page
+   * out once more before its frame).
    */
-  flush(inSight?: (box: HTMLElement) => boolean): void;
+  flush(inSight?: (box: HTMLElement) => boolean, since?: number): void;
   dispose(): void;
 }
 
@@ -97,8 +98,9 @@ const SCROLL_NEAR = 0.25;
 const IDLE_TIMEOUT_MS = 1000;
 
 /**
- * The time the lines in sight may take before the frame that shows them (a frame more than an
- * idle slice): small derivations are all in; a long one shows its first pieces, the rest follows.
+ * The time the task that renders a derivation may take, its lines in sight included, before the
+ * frame that shows them: a small derivation's lines in sight are all in; a long one (its LaTeX
+ * alone takes tens of ms) shows its lines as the next slices put them in.
  */
 const IN_SIGHT_MS = 2 * SLICE_MS;
 
@@ -180,14 +182,15 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       waiting.set(math, job);
       if (now) first.add(math);
     },
-    flush(inSight = measured) {
+    flush(inSight = measured, since = performance.now()) {
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
       for (const box of waiting.keys()) {
         if (inSight(box)) first.add(box);
         near?.observe(box);
       }
-      if (first.size > 0) slices.runNow(IN_SIGHT_MS);
+      const left = IN_SIGHT_MS - (performance.now() - since);
+      if (first.size > 0 && left > 0) slices.runNow(left);
       else slices.start();
     },
     dispose() {
