@@ -7,7 +7,7 @@ import { derivationStepLines } from '../../src/render/latex';
 import { katexOptions } from '../../src/render/katex-settings';
 import { exceedsTypesetLimit } from '../../src/render/output-limits';
 import { calculate } from '../../src/symbolic';
-import { PIECE_LATEX, splitLine } from '../../src/ui/calculator/line-pieces';
+import { piecesOf, PIECE_LATEX, splitLine, WHOLE_LATEX } from '../../src/ui/calculator/line-pieces';
 
 /** The identifiers and numbers KaTeX's MathML shows, in order: what a formula says, not how. */
 function symbols(latex: string): string[] {
@@ -77,5 +77,20 @@ describe('splitLine', () => {
       for (const piece of pieces) expect(piece.length).toBeLessThanOrEqual(PIECE_LATEX + 120);
     }
     expect(cut).toBeGreaterThan(0);
+  });
+});
+
+describe('piecesOf', () => {
+  it('keeps a line up to WHOLE_LATEX whole, and cuts a longer one', () => {
+    const sum = (terms: number) => Array.from({ length: terms }, (_, i) => `x_{${i}}`).join(' + ');
+    const short = sum(200);
+    expect(short.length).toBeGreaterThan(PIECE_LATEX);
+    expect(short.length).toBeLessThanOrEqual(WHOLE_LATEX);
+    expect(piecesOf(short)).toEqual([short]);
+    const long = sum(500);
+    expect(long.length).toBeGreaterThan(WHOLE_LATEX);
+    expect(piecesOf(long).length).toBeGreaterThan(2);
+    // Joined, the pieces are the line again, but for the empty groups that keep each + binary.
+    expect(piecesOf(long).join('').replaceAll('{}', '')).toBe(long);
   });
 });

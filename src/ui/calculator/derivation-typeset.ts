@@ -8,7 +8,7 @@ import type { Lang } from '../../i18n/lang';
 import { exceedsTypesetLimit } from '../../render/output-limits';
 import { idleSlices, SLICE_MS } from '../idle';
 import { renderLimitedMath } from './limited-math';
-import { splitLine } from './line-pieces';
+import { piecesOf } from './line-pieces';
 
 /**
  * Typeset pieces by their LaTeX. Some lines stay the same while a student types (the given values,
@@ -25,7 +25,7 @@ const TYPESET_CACHE_LIMIT = 400;
  * inline math after top-level + and =, so the 16 products of a distribution wrap.
  */
 function formulas(line: string): string[] {
-  return splitLine(line).map((piece) => `\\displaystyle ${piece}`);
+  return piecesOf(line).map((piece) => `\\displaystyle ${piece}`);
 }
 
 /** Typesets `latex` into the empty `element` now (from the cache when it was typeset before). */

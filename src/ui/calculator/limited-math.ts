@@ -7,7 +7,7 @@ import { renderMath, type RenderMathOptions } from '../../render/katex';
 import { countTerms, exceedsTypesetLimit } from '../../render/output-limits';
 import { h } from '../dom';
 import { idleSlices } from '../idle';
-import { splitLine } from './line-pieces';
+import { piecesOf } from './line-pieces';
 
 /** The pieces of a long formula are all in within this time even when the page is never idle. */
 const PIECES_TIMEOUT_MS = 1000;
@@ -64,7 +64,7 @@ export function renderLimitedMathInSlices(
   opts: RenderMathOptions,
   done: () => void,
 ): SlicedMath | null {
-  const pieces = exceedsTypesetLimit(latex) ? [latex] : splitLine(latex);
+  const pieces = exceedsTypesetLimit(latex) ? [latex] : piecesOf(latex);
   if (pieces.length === 1) {
     renderLimitedMath(element, latex, lang, opts);
     return null;

@@ -13,6 +13,12 @@
 /** Longest piece, in characters of LaTeX, where the line allows a cut (about 10 ms of KaTeX). */
 export const PIECE_LATEX = 1200;
 
+/**
+ * Lines up to this long stay whole (the paper's longest line has 1.3 KB): a keystroke in a small
+ * derivation then puts in no more formulas, nor more boxes to lay out, than before.
+ */
+export const WHOLE_LATEX = 2 * PIECE_LATEX;
+
 /** A group open at a cut: how to close it at the end of a piece and reopen it in the next one. */
 interface OpenGroup {
   /** false: a cut inside would change the formula (a fraction's braces, a matrix with columns). */
@@ -181,4 +187,9 @@ export function splitLine(tex: string, most = PIECE_LATEX): string[] {
     if (!cut) return pieces;
     from = cut;
   }
+}
+
+/** The formulas to typeset for `tex`: itself up to WHOLE_LATEX, else its pieces. */
+export function piecesOf(tex: string): string[] {
+  return tex.length <= WHOLE_LATEX ? [tex] : splitLine(tex);
 }
