@@ -6,7 +6,7 @@
 // page for longer than about a frame, whatever the size of the derivation.
 import type { Lang } from '../../i18n/lang';
 import { exceedsTypesetLimit } from '../../render/output-limits';
-import { idleSlices, SLICE_MS } from '../idle';
+import { idleSlices } from '../idle';
 import { renderLimitedMath } from './limited-math';
 import { piecesOf } from './line-pieces';
 
@@ -79,12 +79,11 @@ export interface LineTypesetter {
   /** Typesets `line` into the empty `math`: now when `now` or cached, else queued until `flush`. */
   line(math: HTMLElement, line: string, lang: Lang, now: boolean): void;
   /**
-   * Typesets the queued lines that are in sight now, once they are in the document, as far as the
-   * task begun at `since` (performance.now()) has time left; the others follow in idle time or as
-   * they scroll near. `inSight` tells which are (default: measured, which lays the changed page
-   * out once more before its frame).
+   * Typesets the queued lines that are in sight now, once they are in the document (a long one
+   * its first pieces); the others follow in idle time or as they scroll near. `inSight` tells which
+   * are (default: measured, which lays the changed page out once more before its frame).
    */
-  flush(inSight?: (box: HTMLElement) => boolean, since?: number): void;
+  flush(inSight?: (box: HTMLElement) => boolean): void;
   dispose(): void;
 }
 
@@ -98,11 +97,11 @@ const SCROLL_NEAR = 0.25;
 const IDLE_TIMEOUT_MS = 1000;
 
 /**
- * The time the task that renders a derivation may take, its lines in sight included, before the
- * frame that shows them: a small derivation's lines in sight are all in; a long one (its LaTeX
- * alone takes tens of ms) shows its lines as the next slices put them in.
+ * The lines in sight are typeset before their frame, all of them when they have up to this much
+ * LaTeX (a small derivation's, so that they come in one frame and one layout, whatever the
+ * machine's load); more than that, a slice of them, and the rest in the next slices.
  */
-const IN_SIGHT_MS = 2 * SLICE_MS;
+const IN_SIGHT_LATEX = 8000;
 
 /**
  * How much of a line must be in the viewport for it to count as in sight: less than this shows only
@@ -182,15 +181,19 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       waiting.set(math, job);
       if (now) first.add(math);
     },
-    flush(inSight = measured, since = performance.now()) {
+    flush(inSight = measured) {
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
-      for (const box of waiting.keys()) {
-        if (inSight(box)) first.add(box);
+      let latex = 0;
+      for (const [box, job] of waiting) {
+        if (inSight(box)) {
+          first.add(box);
+          latex += job.formulas.reduce((sum, formula) => sum + formula.length, 0);
+        }
         near?.observe(box);
       }
-      const left = IN_SIGHT_MS - (performance.now() - since);
-      if (first.size > 0 && left > 0) slices.runNow(left);
+      if (latex <= IN_SIGHT_LATEX) while (first.size > 0) step();
+      if (first.size > 0) slices.runNow();
       else slices.start();
     },
     dispose() {

@@ -49,7 +49,6 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   return {
     elements: [player.element, steps],
     show(derivation, render, { shown, context }) {
-      const since = performance.now();
       // (In step mode the current step is scrolled to: the old positions say nothing then.)
       const inSight = shown === undefined ? sightByPosition(steps) : undefined;
       const made = renderDerivationList(steps, derivation, { ...render, shown, context }, typesetter);
@@ -57,7 +56,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
       // (A line still waiting is checked once the typesetter has put it in.)
       overflow.measureLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
-      typesetter.flush(inSight, since);
+      typesetter.flush(inSight);
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },
