@@ -76,31 +76,37 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     cancelIdle(idle);
     frame = idle = 0;
   };
-  const measureLater = (boxes: Iterable<HTMLElement>) => {
-    for (const box of boxes) {
-      later.add(box);
-      mark(box, true, label);
-    }
+  /** Measures the boxes in `later` once the next frame is painted and the page is idle. */
+  const schedule = () => {
     cancel();
     frame = requestAnimationFrame(() => {
       frame = 0;
       idle = whenIdle(measureLaidOut, MEASURE_TIMEOUT_MS);
     });
   };
+  const measureLater = (boxes: Iterable<HTMLElement>) => {
+    for (const box of boxes) {
+      later.add(box);
+      mark(box, true, label);
+    }
+    schedule();
+  };
   const update = () => {
     for (const box of all()) later.add(box);
     cancel();
     measureLaidOut();
   };
-  // A skipped step (or piece of a line) come into sight is laid out for the coming frame: its boxes
-  // (or the box it is in) are measured once that frame is painted, when reading costs nothing
-  // (read now, between the events of one frame, each read would lay the page out once more).
+  // A skipped step come into sight is laid out for the coming frame: its boxes still to measure
+  // are measured once that frame is painted, when reading costs nothing (read now, between the
+  // events of one frame, each read would lay the page out once more). So is the box of a piece
+  // of a long line come into sight, unless it scrolls already: the piece may be wider.
   const shown = (event: Event) => {
     const target = event.target;
     if ((event as Event & { skipped?: boolean }).skipped !== false || !(target instanceof Element)) return;
     const around = target.parentElement?.closest<HTMLElement>(selector);
-    const inside = [...target.querySelectorAll<HTMLElement>(selector)];
-    measureLater(around ? [around, ...inside] : inside);
+    if (around && !around.hasAttribute('tabindex')) later.add(around);
+    const inside = [...target.querySelectorAll<HTMLElement>(selector)].filter((box) => later.has(box));
+    if (inside.length > 0 || (around && later.has(around))) schedule();
   };
   root.addEventListener('contentvisibilityautostatechange', shown, { capture: true });
   const stop = () => {
