@@ -2,6 +2,7 @@
 // nor on the next visit, when the calculator opens the expression it remembered.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
+import { longestCpu, type TraceEvent } from '../perf/five-quaternions';
 import { openPage } from './page';
 
 let chromium: LaunchedBrowser;
@@ -21,7 +22,7 @@ const LARGE = '(a+b+c+d)^14';
 const FIVE_GENERAL = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
 const FIVE_NUMERIC =
   '(1234+5678i+9012j+3456k)(7890+1234i+5678j+9012k)(3456+7890i+1234j+5678k)(9012+3456i+7890j+1234k)(5678+9012i+3456j+7890k)';
-/** The longest task allowed on the page's thread: 50 ms is the aim, the rest room for a busy machine. */
+/** The longest task allowed on the page's thread (its CPU time): 50 ms is the aim, the rest room for a busy machine. */
 const LONGEST_TASK_MS = 100;
 
 describe('calculator: output limits', () => {
@@ -88,6 +89,17 @@ describe('calculator: output limits', () => {
         for (const entry of list.getEntries()) w.longTasks.push(entry.duration);
       }).observe({ type: 'longtask' });
     });
+    // The thread's CPU time per task, from a trace: a loaded machine stretches the wall time that
+    // 'longtask' reports (seen: 10 times), hardly the CPU time.
+    const cdp = await page.context().newCDPSession(page);
+    const events: TraceEvent[] = [];
+    cdp.on('Tracing.dataCollected', (e: { value: object[] }) => events.push(...(e.value as TraceEvent[])));
+    const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
+    await cdp.send('Tracing.start', {
+      transferMode: 'ReportEvents',
+      traceConfig: { includedCategories: ['toplevel', 'blink.user_timing', '__metadata'] },
+    });
+    await page.evaluate(() => performance.mark('qlab-five-start'));
     await page.locator('[data-testid="expr-input"]').fill(expr);
     // (1 + i)(1 + j) = 1 + i + j + k: wait for the new result.
     await page.waitForFunction(
@@ -101,10 +113,13 @@ describe('calculator: output limits', () => {
     await settled();
     // The checks that follow the last line (which lines scroll sideways) run once the page is idle.
     await page.evaluate(() => new Promise((done) => requestIdleCallback(done, { timeout: 2000 })));
-    const longest = await page.evaluate(() =>
+    await page.evaluate(() => performance.mark('qlab-five-end'));
+    await cdp.send('Tracing.end');
+    await complete;
+    const wall = await page.evaluate(() =>
       Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks),
     );
-    expect(longest).toBeLessThan(LONGEST_TASK_MS);
+    expect(longestCpu(events), `longest task ${wall} ms (wall)`).toBeLessThan(LONGEST_TASK_MS);
     // Every line whole and readable by a screen reader: each formula (a line or a piece of one)
     // typeset with its MathML, or collapsed with its size as text; none fell back to its source.
     const lines = await page.locator('[data-testid="step"] .step-math').evaluateAll((all) =>

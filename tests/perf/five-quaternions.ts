@@ -62,7 +62,7 @@ const TYPE_AND_WAIT = `(async () => {
   return { result: shown, whole, longest: Math.max(0, ...long) };
 })()`;
 
-interface TraceEvent {
+export interface TraceEvent {
   name: string;
   ph: string;
   ts: number;
@@ -73,8 +73,11 @@ interface TraceEvent {
   args?: { name?: string };
 }
 
-/** The longest top-level task's CPU time (ms) on the page's main thread between the marks. */
-function longestCpu(events: TraceEvent[]): number {
+/**
+ * The longest top-level task's CPU time (ms) on the page's main thread between the marks
+ * `qlab-five-start` and `qlab-five-end`.
+ */
+export function longestCpu(events: TraceEvent[]): number {
   const names = new Map<string, string>();
   for (const e of events)
     if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args?.name ?? '');
