@@ -22,7 +22,7 @@ const LARGE = '(a+b+c+d)^14';
 const FIVE_GENERAL = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
 const FIVE_NUMERIC =
   '(1234+5678i+9012j+3456k)(7890+1234i+5678j+9012k)(3456+7890i+1234j+5678k)(9012+3456i+7890j+1234k)(5678+9012i+3456j+7890k)';
-/** The longest task allowed on the page's thread (its CPU time): 50 ms is the aim, the rest room for a busy machine. */
+/** The longest task allowed (its CPU time): 50 ms is the aim, the rest room for a busy machine. */
 const LONGEST_TASK_MS = 100;
 
 describe('calculator: output limits', () => {
