@@ -97,13 +97,6 @@ const SCROLL_NEAR = 0.25;
 const IDLE_TIMEOUT_MS = 1000;
 
 /**
- * The lines in sight are typeset before their frame, all of them when they have up to this much
- * LaTeX (a small derivation's, so that they come in one frame and one layout, whatever the
- * machine's load); more than that, a slice of them, and the rest in the next slices.
- */
-const IN_SIGHT_LATEX = 8000;
-
-/**
  * How much of a line must be in the viewport for it to count as in sight: less than this shows only
  * the item's padding (calculator.css, `.step`), and the line follows right after the frame.
  */
@@ -152,12 +145,18 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       return true;
     }
     typesetNext(box, job);
-    if (job.done === job.formulas.length) {
-      forget(box);
-      box.removeAttribute('aria-busy');
-      typesetDone([box]);
-    }
+    if (job.done === job.formulas.length) done(box);
     return true;
+  };
+  const done = (box: HTMLElement) => {
+    forget(box);
+    box.removeAttribute('aria-busy');
+    typesetDone([box]);
+  };
+  /** Typesets all of a waiting line now. */
+  const finish = (box: HTMLElement, job: Job) => {
+    while (job.done < job.formulas.length) typesetNext(box, job);
+    done(box);
   };
   const slices = idleSlices(step, IDLE_TIMEOUT_MS);
   const near = nearLines((boxes) => {
@@ -184,15 +183,14 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     flush(inSight = measured) {
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
-      let latex = 0;
-      for (const [box, job] of waiting) {
-        if (inSight(box)) {
-          first.add(box);
-          latex += job.formulas.reduce((sum, formula) => sum + formula.length, 0);
-        }
-        near?.observe(box);
+      // All read before any is written (a line put in between would lay the page out per line).
+      const seen = [...waiting].filter(([box]) => inSight(box));
+      // A whole line in sight goes in now; a long one's pieces come first in the slices.
+      for (const [box, job] of seen) {
+        if (job.formulas.length === 1) finish(box, job);
+        else first.add(box);
       }
-      if (latex <= IN_SIGHT_LATEX) while (first.size > 0) step();
+      for (const box of waiting.keys()) near?.observe(box);
       if (first.size > 0) slices.runNow();
       else slices.start();
     },
