@@ -244,6 +244,12 @@ describe('demo deck: message API', () => {
           document.querySelectorAll(`section[data-qlab-expr="${expr}"] .fragment.qlab-step`).length === n,
         [PRODUCT, nextTotal - 1] as const,
       );
+      // An expression beyond the page thread's work bound (the worker's, at a keystroke): still
+      // one answer, with its own derivation's total.
+      const heavy = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
+      expect(
+        await exchange(page, PRODUCT, [{ type: 'qlab:set-expression', expr: heavy }], { expr: heavy }),
+      ).toEqual([{ type: 'qlab:state', step: 1, total: stepsOf(heavy), expr: heavy }]);
       // An expression with an error: 0 of 0 steps while it has one, as documented (the last good
       // working stays on screen, dimmed, but there is nothing to step).
       const broken = '(1 + i';

@@ -138,12 +138,13 @@ function createBehaviour(
   const engine = createEngineClient({ budgetMs: ENGINE_BUDGET_MS, staleAfterMs: 50 });
   let busy = 0;
   /**
-   * `first`: the page's first derivation, here (up to CHEAP_WORK), answered before returning: it is
-   * then on screen with the page (no wait for the worker to start), and a hosting deck hears one
-   * state per command. A keystroke is answered here too when its expression is of a kind that was
+   * `first`: the page's first derivation, or a hosting deck's expression, here, answered before
+   * returning when it takes at most `work` (the page's first: CHEAP_WORK, so that it is on screen
+   * with the page without a long task; a deck's command: all it takes, since the deck hears one
+   * state per command). A keystroke is answered here too when its expression is of a kind that was
    * cheap (thread-cost.ts): the worker's round trip would cost more than the calculation.
    */
-  function update(first = false): void {
+  function update(first = false, work = CHEAP_WORK): void {
     const text = input.textarea.value;
     // An embed is someone else's page: it neither shows nor overwrites what the student typed last
     // (a framing site could otherwise read it through the message API).
@@ -160,7 +161,7 @@ function createBehaviour(
       status.hidden = true;
       save();
       if (remember) safeStorageSet(PENDING_KEY, text);
-      const here = engine.calculateHere(text, CHEAP_WORK); // the first too: five quaternions took 0.3 s
+      const here = engine.calculateHere(text, work);
       if (remember) forgetPending();
       // More work than a frame's worth (cheap as a kind, not for these values): the worker's.
       if (here) show(here);
@@ -278,7 +279,7 @@ export const mountCalculatorView: MountView = (container, context) => {
       setExpression(expr: string) {
         input.textarea.value = expr;
         state.step = null;
-        behaviour.update(true);
+        behaviour.update(true, Infinity);
       },
       state: () => embedState(state, input.textarea.value),
     };

@@ -46,7 +46,8 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
       slices?.cancel();
       slices = renderLimitedMathInSlices(result, pending, lang, { displayMode: true }, () => {
         slices = null;
-        result.removeAttribute('aria-busy');
+        // A newer result may be waiting (shown while this one was going in, out of sight).
+        if (pending === null) result.removeAttribute('aria-busy');
       });
     }
     if (slices) result.setAttribute('aria-busy', 'true');
