@@ -6,8 +6,8 @@
 // frame, and lays out a box that `content-visibility: auto` is skipping (a step out of sight, a
 // piece of a long line): on a long derivation that was hundreds of milliseconds in one task. So
 // boxes are measured only once the frame that shows them is painted, all read before any is marked
-// (one layout, not one per box), and never while skipped: a skipped box is a tab stop until it
-// comes into sight, which lays it out anyway. A keystroke measures only the boxes it put in, and
+// (one layout, not one per box), and never while skipped: a skipped box is a tab stop (unlabelled:
+// it may not scroll) until it comes into sight, which lays it out anyway. A keystroke measures only the boxes it put in, and
 // all boxes are measured again only when the column's width changes (a resized window, a font
 // that arrived), not when new lines make it taller.
 import { cancelIdle, whenIdle } from './idle';
@@ -28,16 +28,24 @@ export interface OverflowWatch {
 /** Put-in boxes are measured within this time even when the page is never idle (an animation). */
 const MEASURE_TIMEOUT_MS = 300;
 
-/** Makes `box` a labelled tab stop exactly when `overflows`. */
-function mark(box: HTMLElement, overflows: boolean, label: string): void {
-  if (overflows && !box.hasAttribute('tabindex')) {
-    box.setAttribute('tabindex', '0');
-    box.setAttribute('role', 'group');
-    box.setAttribute('aria-label', label);
-  } else if (!overflows && box.hasAttribute('tabindex')) {
+/**
+ * `wide`: a labelled tab stop (it scrolls sideways); `narrow`: none; `pending`: not measured yet
+ * (put in, or skipped by `content-visibility`), a tab stop that the keyboard can reach in case it
+ * scrolls, but not labelled as wide: most lines are not.
+ */
+type Fit = 'wide' | 'narrow' | 'pending';
+
+function mark(box: HTMLElement, fit: Fit, label: string): void {
+  if (fit === 'narrow') {
     box.removeAttribute('tabindex');
     box.removeAttribute('role');
     box.removeAttribute('aria-label');
+    return;
+  }
+  box.setAttribute('tabindex', '0');
+  if (fit === 'wide' && box.getAttribute('aria-label') !== label) {
+    box.setAttribute('role', 'group');
+    box.setAttribute('aria-label', label);
   }
 }
 
@@ -61,7 +69,7 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   const measure = (boxes: Iterable<HTMLElement>) => {
     const read: [HTMLElement, boolean][] = [];
     for (const box of boxes) if (box.isConnected) read.push([box, box.scrollWidth > box.clientWidth + 1]);
-    for (const [box, overflows] of read) mark(box, overflows, label);
+    for (const [box, overflows] of read) mark(box, overflows ? 'wide' : 'narrow', label);
   };
   /** Measures the boxes laid out now in one batch; the skipped ones stay tab stops until seen. */
   const measureLaidOut = () => {
@@ -69,7 +77,7 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
     const now = [...later].filter((box) => !box.isConnected || !skipped(box));
     for (const box of now) later.delete(box);
     measure(now);
-    for (const box of later) mark(box, true, label);
+    for (const box of later) if (!box.hasAttribute('tabindex')) mark(box, 'pending', label);
   };
   const cancel = () => {
     cancelAnimationFrame(frame);
@@ -87,7 +95,7 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   const measureLater = (boxes: Iterable<HTMLElement>) => {
     for (const box of boxes) {
       later.add(box);
-      mark(box, true, label);
+      mark(box, 'pending', label);
     }
     schedule();
   };
@@ -99,12 +107,13 @@ export function watchOverflow(root: HTMLElement, selector: string, label: string
   // A skipped step come into sight is laid out for the coming frame: its boxes still to measure
   // are measured once that frame is painted, when reading costs nothing (read now, between the
   // events of one frame, each read would lay the page out once more). So is the box of a piece
-  // of a long line come into sight, unless it scrolls already: the piece may be wider.
+  // of a long line come into sight: the piece may be wider, or narrower than the placeholder that
+  // stood in for it.
   const shown = (event: Event) => {
     const target = event.target;
     if ((event as Event & { skipped?: boolean }).skipped !== false || !(target instanceof Element)) return;
     const around = target.parentElement?.closest<HTMLElement>(selector);
-    if (around && !around.hasAttribute('tabindex')) later.add(around);
+    if (around) later.add(around);
     const inside = [...target.querySelectorAll<HTMLElement>(selector)].filter((box) => later.has(box));
     if (inside.length > 0 || (around && later.has(around))) schedule();
   };

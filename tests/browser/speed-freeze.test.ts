@@ -133,6 +133,12 @@ describe('calculator: output limits', () => {
     );
     expect(lines.length).toBeGreaterThan(10);
     expect(lines.every(Boolean)).toBe(true);
+    // A line labelled as scrolling sideways does scroll (one not measured yet, out of sight, is a
+    // tab stop without that label). Reading the widths here lays out the skipped lines too.
+    const labelledWide = await page
+      .locator('[data-testid="step"] .step-math[aria-label]')
+      .evaluateAll((all) => all.map((box) => box.scrollWidth > box.clientWidth + 1));
+    expect(labelledWide.filter((wide) => !wide)).toEqual([]);
     expect(errors).toEqual([]);
     await page.context().close();
   });
