@@ -49,7 +49,8 @@ export const STUBBED_CONTROLLERS: readonly StubbedController[] = [
     variable: 'notes',
     methods: {
       render: '',
-      configure: `if (arguments[0].showNotes) ${TRIMMED('showNotes')};`,
+      // showNotes can come from the URL (reveal reads its options from the query): ignored.
+      configure: '',
       update: '',
       updateVisibility: '',
       isSpeakerNotesWindow: 'return !!window.location.search.match(/receiver/gi);',
@@ -78,7 +79,8 @@ export const STUBBED_CONTROLLERS: readonly StubbedController[] = [
     name: 'Focus',
     variable: 'focus',
     methods: {
-      configure: `if (arguments[0].embedded) ${TRIMMED('an embedded deck')}; this.Reveal.getRevealElement().classList.add('focused');`,
+      // ?embedded=true in the URL: the deck still fills the page, so it stays focused.
+      configure: `this.Reveal.getRevealElement().classList.add('focused');`,
       bind: '',
       unbind: '',
       focus: '',
@@ -88,8 +90,11 @@ export const STUBBED_CONTROLLERS: readonly StubbedController[] = [
   },
 ];
 
-/** Playback, the pie of auto-slide, exists only when the deck slides by itself (autoSlide); it never does. */
-const PLAYBACK_STUB = `export class Playback { constructor() { ${TRIMMED('auto-slide')}; } }`;
+/**
+ * Playback, the pie of auto-slide, exists only when the deck slides by itself (autoSlide); only the
+ * URL can ask for it here (?autoSlide=…), and the deck does not slide, so there is nothing to show.
+ */
+const PLAYBACK_STUB = `export class Playback { destroy() {} on() {} setPlaying() {} }`;
 
 /** fitty sizes `.r-fit-text` elements; the deck has none (and reveal's bundled copy of fitty goes). */
 const FITTY_STUB = `export function fitty() { ${TRIMMED('r-fit-text')}; }`;
@@ -145,19 +150,20 @@ function trimCore(code: string): string {
     (text, [find, replace]) => replaceExactly(text, find, replace, 'js/reveal.js'),
     code,
   );
-  // shuffle only runs with config.shuffle.
+  // shuffle only runs with config.shuffle, which only the URL can set here (?shuffle=true): the
+  // slides keep their order. So with ?autoSlide=…: the deck does not slide by itself.
   const unshuffled = stubMethod(
     stubbed,
     'js/reveal.js',
     '\tfunction shuffle( slides = getHorizontalSlides() ) {',
-    `${TRIMMED('shuffle')};`,
+    '',
   );
-  // Without autoSlide and data-autoslide there is nothing to cue (the timer is only cancelled).
+  // Without data-autoslide there is nothing to cue (the timer is only cancelled).
   return stubMethod(
     unshuffled,
     'js/reveal.js',
     '\tfunction cueAutoSlide() {',
-    `cancelAutoSlide(); if( config.autoSlide || dom.slides.querySelector( '[data-autoslide]' ) ) ${TRIMMED('auto-slide')};`,
+    `cancelAutoSlide(); if( dom.slides.querySelector( '[data-autoslide]' ) ) ${TRIMMED('auto-slide')};`,
   );
 }
 

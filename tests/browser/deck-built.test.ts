@@ -124,6 +124,19 @@ describe('the built demo deck', () => {
     await page.context().close();
   }, 120_000);
 
+  it('ignores options of trimmed features given in the URL', async () => {
+    // reveal.js reads its options from the query too; these name parts the trim removed.
+    const { page, errors } = await openDeck('?autoSlide=500&showNotes=true&shuffle=true&embedded=true', {
+      width: 1280,
+      height: 860,
+    });
+    expect(await page.locator('.slides > section').first().getAttribute('class')).toContain('present');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForSelector('.slides > section:nth-child(2).present');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  }, 120_000);
+
   it('gives a phone the scroll view', async () => {
     const { page, errors } = await openDeck('', { width: 390, height: 844 }, true);
     await page.waitForSelector('.reveal-viewport.reveal-scroll');

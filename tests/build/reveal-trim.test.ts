@@ -71,8 +71,12 @@ interface Stubs {
   readonly AutoAnimate: new (reveal: unknown) => { reset(): void; run(): void };
   readonly Plugins: new (reveal: unknown) => { load(plugins: unknown[], deps: unknown[]): Promise<void> };
   readonly Focus: new (reveal: unknown) => { configure(config: object): void; isFocused(): boolean };
-  readonly Notes: new (reveal: unknown) => { isSpeakerNotesWindow(): boolean; getSlideNotes(): string };
-  readonly Playback: new () => unknown;
+  readonly Notes: new (reveal: unknown) => {
+    configure(config: object): void;
+    isSpeakerNotesWindow(): boolean;
+    getSlideNotes(): string;
+  };
+  readonly Playback: new () => { setPlaying(): void };
   readonly fitty: () => void;
 }
 
@@ -84,24 +88,28 @@ describe('the stand-ins', () => {
   afterAll(() => stubs.remove());
 
   it('do what reveal.js asks of them for the deck', async () => {
-    const { AutoAnimate, Plugins, Focus } = stubs.module;
+    const { AutoAnimate, Plugins, Focus, Notes, Playback } = stubs.module;
     expect(() => new AutoAnimate({}).reset()).not.toThrow();
     await expect(new Plugins({}).load([], [])).resolves.toBeUndefined();
     const classes = new Set<string>();
     const reveal = { getRevealElement: () => ({ classList: { add: (name: string) => classes.add(name) } }) };
-    const focus = new Focus(reveal);
-    focus.configure({ embedded: false });
-    expect(focus.isFocused()).toBe(true);
-    expect([...classes]).toEqual(['focused']);
+    // ?embedded=true in the URL: the deck fills the page all the same
+    for (const embedded of [false, true]) {
+      const focus = new Focus(reveal);
+      focus.configure({ embedded });
+      expect(focus.isFocused()).toBe(true);
+      expect([...classes]).toEqual(['focused']);
+    }
+    // options only the URL can give (reveal reads its query): ignored, not thrown
+    expect(() => new Notes({}).configure({ showNotes: true })).not.toThrow();
+    expect(() => new Playback().setPlaying()).not.toThrow();
   });
 
   it('throw, naming the trim, where a trimmed feature is reached', () => {
-    const { AutoAnimate, Plugins, Focus, Notes, Playback, fitty } = stubs.module;
+    const { AutoAnimate, Plugins, Notes, fitty } = stubs.module;
     const named = /reveal\.js: .* is trimmed from the demo deck \(vite-reveal-trim\.ts\)/;
     expect(() => new AutoAnimate({}).run()).toThrow(named);
     expect(() => new Plugins({}).load([{ id: 'notes' }], [])).toThrow(named);
-    expect(() => new Focus({}).configure({ embedded: true })).toThrow(named);
-    expect(() => new Playback()).toThrow(/auto-slide is trimmed/);
     expect(() => new Notes({}).getSlideNotes()).toThrow(/speaker notes is trimmed/);
     expect(() => fitty()).toThrow(/r-fit-text is trimmed/);
   });
