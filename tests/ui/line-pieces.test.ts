@@ -46,9 +46,9 @@ describe('splitLine', () => {
     expect(splitLine(`${matrix} + e`, 10)).toEqual([matrix, '{} + e']);
   });
 
-  it('writes a long vector as its rows in parentheses, each row starting a piece', () => {
+  it('writes a long vector as its rows in parentheses, commas between, each row starting a piece', () => {
     expect(splitLine('x = \\begin{pmatrix} a \\\\ c - d \\end{pmatrix}', 20)).toEqual([
-      'x = ( a ',
+      'x = ( a ,',
       ' c - d )',
     ]);
     expect(splitLine('\\begin{pmatrix} a \\\\ b \\end{pmatrix}', 100)).toEqual([

@@ -4,7 +4,7 @@
 // typeset and laid out one after the other: the way one writes a long sum by hand, on several rows.
 //
 // A cut goes before a binary + or − (the next piece starts with the operator), or at a row break of
-// a one-column matrix (a vector of components). It may fall inside groups that can be closed and
+// a one-column matrix (a vector of components, the row break written as a comma). It may fall inside groups that can be closed and
 // reopened without changing what the line says: a highlight (\htmlClass), \left … \right (closed
 // with \right. and reopened with \left.), a one-column matrix. Plain parentheses need no closing in
 // LaTeX. Never inside any other braces (a fraction, a script) or environment (a matrix with
@@ -30,7 +30,7 @@ interface OpenGroup {
 interface Cut {
   /** Where the piece before ends. */
   readonly end: number;
-  /** Where the piece after starts (a row break `\\` is dropped: the pieces are rows anyway). */
+  /** Where the piece after starts. */
   readonly next: number;
   /** The groups open there, outermost first. */
   readonly open: readonly OpenGroup[];
@@ -101,9 +101,11 @@ function cuts(tex: string, most: number) {
     if (c === '\\') {
       const name = commandAt(tex, i);
       let end = i + 1 + name.length;
-      if (name === '\\' && open.at(-1) === ROWS)
-        found.push({ end: i, next: end, open: [...open], operator: false, forced: true });
-      else if (name === 'left') {
+      if (name === '\\' && open.at(-1) === ROWS) {
+        // The rows are pieces now: a comma, not the row break, ends a component.
+        instead.set(i, { length: end - i, text: ',' });
+        found.push({ end, next: end, open: [...open], operator: false, forced: true });
+      } else if (name === 'left') {
         end = afterDelimiter(tex, end);
         open.push({ splittable: true, reopen: '\\left.', close: '\\right.' });
       } else if (name === 'right') {
