@@ -9,7 +9,7 @@ import type { Page } from 'playwright-core';
 import { build, preview, type PreviewServer } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { saveScreenshot } from './page';
+import { newPage, saveScreenshot } from './page';
 
 let chromium: LaunchedBrowser;
 let outDir: string;
@@ -40,16 +40,10 @@ async function openDeck(
   viewport: { width: number; height: number },
   mobile = false,
 ): Promise<{ page: Page; errors: string[] }> {
-  const context = await chromium.browser.newContext({
+  const { page, errors } = await newPage(chromium.browser, {
     viewport,
     ...(mobile ? { isMobile: true, hasTouch: true } : {}),
   });
-  const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('console', (message) => {
-    if (message.type() === 'error') errors.push(message.text());
-  });
-  page.on('pageerror', (error) => errors.push(String(error)));
   await page.goto(`${deckUrl}${hash}`);
   await page.waitForSelector('.reveal.ready', { state: 'attached', timeout: 60_000 });
   return { page, errors };
