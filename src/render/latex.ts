@@ -56,6 +56,29 @@ const SHAPE_PREC: Readonly<Record<ExactShape, Prec>> = {
   sum: Prec.sum,
 };
 
+/**
+ * Exact values as LaTeX, each scalar printed once per option set. A derivation shows the same
+ * scalar in several steps (a result, then the left side of the next row, then again in the step
+ * after), and a product of general quaternions has scalars of a thousand terms whose printing is
+ * most of the cost of a derivation's lines. Scalars are immutable, so the text cannot go stale.
+ */
+const printedExact = new WeakMap<Scalar, Map<string, string>>();
+
+function exactLatex(value: Scalar, o: ResolvedOptions): string {
+  const key = `${o.angles} ${o.decimalSeparator}`;
+  let byOptions = printedExact.get(value);
+  if (byOptions === undefined) {
+    byOptions = new Map();
+    printedExact.set(value, byOptions);
+  }
+  let text = byOptions.get(key);
+  if (text === undefined) {
+    text = toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator });
+    byOptions.set(key, text);
+  }
+  return text;
+}
+
 export const LATEX_STYLE: Style = {
   unaryMinus: '-',
   plus: ' + ',
@@ -67,8 +90,7 @@ export const LATEX_STYLE: Style = {
   relation: { '=': '=', '≠': '\\neq', '≈': '\\approx' },
   pi: '\\pi',
   shapePrec: (shape) => SHAPE_PREC[shape],
-  exact: (value: Scalar, o: ResolvedOptions) =>
-    toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator }),
+  exact: exactLatex,
   // a comma in math mode is punctuation with a space after it; {,} is the decimal comma
   decimal: (text) => text.replace(',', '{,}'),
   name(name) {
