@@ -276,12 +276,14 @@ function unwrapMarks(d: Display): { inner: Display; rewrap: (t: Display) => Disp
   return { inner, rewrap: (t) => ({ type: 'mark', id: d.id, arg: rewrap(t) }) };
 }
 
+const MINUS_ONE = negScalar(ONE);
+
 /** coefficient·unit with 1·i = i and (−1)·i = −i */
 function unitTerm(c: Display, u: Unit): Display {
   const unit: Display = { type: 'unit', name: u };
   if (c.type === 'exact') {
     if (isOne(c.value)) return unit;
-    if (equals(c.value, negScalar(ONE))) return { type: 'neg', arg: unit };
+    if (equals(c.value, MINUS_ONE)) return { type: 'neg', arg: unit };
   }
   if (c.type === 'neg') return { type: 'neg', arg: unitTerm(c.arg, u) };
   return { type: 'product', factors: [c, unit], explicit: false };

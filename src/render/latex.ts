@@ -17,6 +17,7 @@ import { DisplayPrinter, fullText } from './display-printer';
 import type { ExactShape } from './exact-shape';
 import { latexText } from './latex-text';
 import { derivationLayout } from './derivation-layout';
+import { PrintedScalars } from './printed-scalars';
 
 /** Functions LaTeX has an operator for (upright, with the right spacing). */
 const LATEX_OPERATORS = new Set(['cos', 'sin', 'tan', 'exp', 'log', 'ln', 'det']);
@@ -56,27 +57,13 @@ const SHAPE_PREC: Readonly<Record<ExactShape, Prec>> = {
   sum: Prec.sum,
 };
 
-/**
- * Exact values as LaTeX, each scalar printed once per option set. A derivation shows the same
- * scalar in several steps (a result, then the left side of the next row, then again in the step
- * after), and a product of general quaternions has scalars of a thousand terms whose printing is
- * most of the cost of a derivation's lines. Scalars are immutable, so the text cannot go stale.
- */
-const printedExact = new WeakMap<Scalar, Map<string, string>>();
+/** Exact values as LaTeX, each printed once per value and option set (printed-scalars.ts: why). */
+const printedLatex = new PrintedScalars();
 
 function exactLatex(value: Scalar, o: ResolvedOptions): string {
-  const key = `${o.angles} ${o.decimalSeparator}`;
-  let byOptions = printedExact.get(value);
-  if (byOptions === undefined) {
-    byOptions = new Map();
-    printedExact.set(value, byOptions);
-  }
-  let text = byOptions.get(key);
-  if (text === undefined) {
-    text = toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator });
-    byOptions.set(key, text);
-  }
-  return text;
+  return printedLatex.print(value, `${o.angles} ${o.decimalSeparator}`, () =>
+    toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator }),
+  );
 }
 
 export const LATEX_STYLE: Style = {
