@@ -17,6 +17,7 @@ import { DisplayPrinter, fullText } from './display-printer';
 import type { ExactShape } from './exact-shape';
 import { latexText } from './latex-text';
 import { derivationLayout } from './derivation-layout';
+import { PrintedScalars } from './printed-scalars';
 
 /** Functions LaTeX has an operator for (upright, with the right spacing). */
 const LATEX_OPERATORS = new Set(['cos', 'sin', 'tan', 'exp', 'log', 'ln', 'det']);
@@ -56,6 +57,15 @@ const SHAPE_PREC: Readonly<Record<ExactShape, Prec>> = {
   sum: Prec.sum,
 };
 
+/** Exact values as LaTeX, each printed once per value and option set (printed-scalars.ts: why). */
+const printedLatex = new PrintedScalars();
+
+function exactLatex(value: Scalar, o: ResolvedOptions): string {
+  return printedLatex.print(value, `${o.angles} ${o.decimalSeparator}`, () =>
+    toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator }),
+  );
+}
+
 export const LATEX_STYLE: Style = {
   unaryMinus: '-',
   plus: ' + ',
@@ -67,8 +77,7 @@ export const LATEX_STYLE: Style = {
   relation: { '=': '=', '≠': '\\neq', '≈': '\\approx' },
   pi: '\\pi',
   shapePrec: (shape) => SHAPE_PREC[shape],
-  exact: (value: Scalar, o: ResolvedOptions) =>
-    toLatex(value, { angles: o.angles, decimalSeparator: o.decimalSeparator }),
+  exact: exactLatex,
   // a comma in math mode is punctuation with a space after it; {,} is the decimal comma
   decimal: (text) => text.replace(',', '{,}'),
   name(name) {
