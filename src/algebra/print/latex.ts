@@ -118,6 +118,22 @@ function latexBase(base: string): string {
  * `simple` is false when the result needs braces before a superscript ({x'}^{2}).
  */
 export function latexSymbol(name: string): { tex: string; simple: boolean } {
+  let known = LATEX_SYMBOLS.get(name);
+  if (known === undefined) {
+    // Names come from what the student types: a long session could make many, so the memo is
+    // emptied when it is full.
+    if (LATEX_SYMBOLS.size >= KEPT_SYMBOLS) LATEX_SYMBOLS.clear();
+    known = Object.freeze(symbolLatex(name));
+    LATEX_SYMBOLS.set(name, known);
+  }
+  return known;
+}
+
+/** Each name's LaTeX once: a product of five general quaternions prints ~20 000 symbol factors. */
+const LATEX_SYMBOLS = new Map<string, { tex: string; simple: boolean }>();
+const KEPT_SYMBOLS = 4096;
+
+function symbolLatex(name: string): { tex: string; simple: boolean } {
   const m = /^(.+?)_?(\d*)('*)$/u.exec(name);
   const base = m?.[1] ?? name;
   const digits = m?.[2] ?? '';
