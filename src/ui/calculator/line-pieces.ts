@@ -84,6 +84,64 @@ function matrixEnd(tex: string, body: number): number {
 const BEGIN = '\\begin{pmatrix}';
 const END = '\\end{pmatrix}';
 
+/** The state of one scan of a line by {@link cuts}. */
+interface Scan {
+  readonly tex: string;
+  readonly most: number;
+  readonly found: Cut[];
+  /** position → how many characters to replace there, and by what */
+  readonly instead: Map<number, { readonly length: number; readonly text: string }>;
+  readonly open: OpenGroup[];
+}
+
+const splittable = (open: readonly OpenGroup[]) => open.every((group) => group.splittable);
+
+function sameGroups(a: readonly OpenGroup[], b: readonly OpenGroup[]): boolean {
+  if (a.length !== b.length) return false;
+  for (let k = 0; k < a.length; k++) if (a[k] !== b[k]) return false;
+  return true;
+}
+
+/** Reads the command at `i` (a backslash) into `scan`; returns the index after what it takes. */
+function command(scan: Scan, i: number): number {
+  const { tex, found, instead, open } = scan;
+  const name = commandAt(tex, i);
+  let end = i + 1 + name.length;
+  if (name === '\\' && open.at(-1) === ROWS) {
+    // The rows are pieces now: a comma, not the row break, ends a component.
+    instead.set(i, { length: end - i, text: ',' });
+    found.push({ end, next: end, open: [...open], operator: false, forced: true });
+  } else if (name === 'left') {
+    end = afterDelimiter(tex, end);
+    open.push({ splittable: true, reopen: '\\left.', close: '\\right.' });
+  } else if (name === 'right') {
+    end = afterDelimiter(tex, end);
+    open.pop();
+  } else if (name === 'htmlClass' && tex[end] === '{') {
+    const content = matchingBrace(tex, end);
+    if (tex[content] === '{') {
+      open.push({ splittable: true, reopen: `${tex.slice(i, content)}{`, close: '}' });
+      end = content + 1;
+    }
+  } else if (tex.startsWith(BEGIN, i)) {
+    end = i + BEGIN.length;
+    const close = matrixEnd(tex, end);
+    const body = close < 0 ? '' : tex.slice(end, close);
+    const rows = splittable(open) && close - i > scan.most && !body.includes('&') && !body.includes(BEGIN);
+    if (rows) instead.set(i, { length: BEGIN.length, text: '(' });
+    open.push(rows ? ROWS : BLOCKING);
+  } else if (tex.startsWith(END, i) && open.at(-1) === ROWS) {
+    instead.set(i, { length: END.length, text: ')' });
+    end = i + END.length;
+    open.pop();
+  } else if (name === 'begin' || name === 'end') {
+    end = matchingBrace(tex, end);
+    if (name === 'begin') open.push(BLOCKING);
+    else open.pop();
+  }
+  return end;
+}
+
 /**
  * Every place where `tex` may be cut, in order, and the text to put instead of some of it: a
  * vector (a one-column pmatrix) longer than a piece is written as its rows in parentheses, each row
@@ -91,58 +149,23 @@ const END = '\\end{pmatrix}';
  * the rows, plain math now, wrap in the column).
  */
 function cuts(tex: string, most: number) {
-  const found: Cut[] = [];
-  const instead = new Map<number, { readonly length: number; readonly text: string }>();
-  const open: OpenGroup[] = [];
-  const free = () => open.every((group) => group.splittable);
-  let i = 0;
-  while (i < tex.length) {
-    const c = tex[i]!;
-    if (c === '\\') {
-      const name = commandAt(tex, i);
-      let end = i + 1 + name.length;
-      if (name === '\\' && open.at(-1) === ROWS) {
-        // The rows are pieces now: a comma, not the row break, ends a component.
-        instead.set(i, { length: end - i, text: ',' });
-        found.push({ end, next: end, open: [...open], operator: false, forced: true });
-      } else if (name === 'left') {
-        end = afterDelimiter(tex, end);
-        open.push({ splittable: true, reopen: '\\left.', close: '\\right.' });
-      } else if (name === 'right') {
-        end = afterDelimiter(tex, end);
-        open.pop();
-      } else if (name === 'htmlClass' && tex[end] === '{') {
-        const content = matchingBrace(tex, end);
-        if (tex[content] === '{') {
-          open.push({ splittable: true, reopen: `${tex.slice(i, content)}{`, close: '}' });
-          end = content + 1;
-        }
-      } else if (tex.startsWith(BEGIN, i)) {
-        end = i + BEGIN.length;
-        const close = matrixEnd(tex, end);
-        const body = close < 0 ? '' : tex.slice(end, close);
-        const rows = free() && close - i > most && !body.includes('&') && !body.includes(BEGIN);
-        if (rows) instead.set(i, { length: BEGIN.length, text: '(' });
-        open.push(rows ? ROWS : BLOCKING);
-      } else if (tex.startsWith(END, i) && open.at(-1) === ROWS) {
-        instead.set(i, { length: END.length, text: ')' });
-        end = i + END.length;
-        open.pop();
-      } else if (name === 'begin') {
-        end = matchingBrace(tex, end);
-        open.push(BLOCKING);
-      } else if (name === 'end') {
-        end = matchingBrace(tex, end);
-        open.pop();
-      }
-      i = end;
-      continue;
-    }
-    if (c === '{') open.push(BLOCKING);
+  const scan: Scan = { tex, most, found: [], instead: new Map(), open: [] };
+  const { found, instead, open } = scan;
+  // Only these one-character tokens matter; a regex finds the next one natively, which matters
+  // most when this code is cold (a long line is cut once, right after the worker's answer). Cuts
+  // in the same groups share one copy of them: a long sum has thousands of cuts.
+  const token = /\\|[{}]|(?<= )[+-](?= )/g;
+  let groups: readonly OpenGroup[] = [];
+  while (token.test(tex)) {
+    const i = token.lastIndex - 1;
+    const c = tex[i];
+    if (c === '\\') token.lastIndex = command(scan, i);
+    else if (c === '{') open.push(BLOCKING);
     else if (c === '}') open.pop();
-    else if ((c === '+' || c === '-') && tex[i - 1] === ' ' && tex[i + 1] === ' ' && i > 1 && free())
-      found.push({ end: i - 1, next: i - 1, open: [...open], operator: true, forced: false });
-    i++;
+    else if (i > 1 && splittable(open)) {
+      if (!sameGroups(groups, open)) groups = [...open];
+      found.push({ end: i - 1, next: i - 1, open: groups, operator: true, forced: false });
+    }
   }
   /** `tex` from `from` to `to`, with the replacements. */
   const text = (from: number, to: number) => {
