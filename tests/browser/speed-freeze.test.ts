@@ -2,7 +2,8 @@
 // nor on the next visit, when the calculator opens the expression it remembered.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { longestCpu, type TraceEvent } from '../perf/five-quaternions';
+import { longestCpu, TASK_CATEGORIES, type TraceEvent } from '../perf/five-quaternions';
+import { startTrace } from '../perf/trace';
 import { openPage } from './page';
 
 let chromium: LaunchedBrowser;
@@ -91,14 +92,7 @@ describe('calculator: output limits', () => {
     });
     // The thread's CPU time per task, from a trace: a loaded machine stretches the wall time that
     // 'longtask' reports (seen: 10 times), hardly the CPU time.
-    const cdp = await page.context().newCDPSession(page);
-    const events: TraceEvent[] = [];
-    cdp.on('Tracing.dataCollected', (e: { value: object[] }) => events.push(...(e.value as TraceEvent[])));
-    const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
-    await cdp.send('Tracing.start', {
-      transferMode: 'ReportEvents',
-      traceConfig: { includedCategories: ['toplevel', 'blink.user_timing', '__metadata'] },
-    });
+    const stopTrace = await startTrace<TraceEvent>(page, TASK_CATEGORIES);
     await page.evaluate(() => performance.mark('qlab-five-start'));
     await page.locator('[data-testid="expr-input"]').fill(expr);
     // (1 + i)(1 + j) = 1 + i + j + k: wait for the new result.
@@ -114,8 +108,7 @@ describe('calculator: output limits', () => {
     // The checks that follow the last line (which lines scroll sideways) run once the page is idle.
     await page.evaluate(() => new Promise((done) => requestIdleCallback(done, { timeout: 2000 })));
     await page.evaluate(() => performance.mark('qlab-five-end'));
-    await cdp.send('Tracing.end');
-    await complete;
+    const events = await stopTrace();
     const wall = await page.evaluate(() =>
       Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks),
     );

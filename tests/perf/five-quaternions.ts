@@ -9,6 +9,7 @@ import type { Browser, Page } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
+import { startTrace } from './trace';
 
 export const FIVE_QUATERNIONS = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
 const START = '(1 + i)(1 + j)';
@@ -62,6 +63,9 @@ const TYPE_AND_WAIT = `(async () => {
   return { result: shown, whole, longest: Math.max(0, ...long) };
 })()`;
 
+/** The trace categories that {@link longestCpu} reads: top-level tasks, the marks, thread names. */
+export const TASK_CATEGORIES = ['toplevel', 'blink.user_timing', '__metadata'];
+
 export interface TraceEvent {
   name: string;
   ph: string;
@@ -102,17 +106,9 @@ export async function measureFiveQuaternions(browser: Browser, base: string): Pr
   await page.waitForSelector('[data-testid="result"][data-components]');
   await page.waitForFunction(() => !document.querySelector('.output [aria-busy]'));
   await page.evaluate(() => new Promise((done) => requestIdleCallback(done, { timeout: 2000 })));
-  const cdp = await context.newCDPSession(page);
-  const events: TraceEvent[] = [];
-  cdp.on('Tracing.dataCollected', (e: { value: object[] }) => events.push(...(e.value as TraceEvent[])));
-  const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
-  await cdp.send('Tracing.start', {
-    transferMode: 'ReportEvents',
-    traceConfig: { includedCategories: ['toplevel', 'blink.user_timing', '__metadata'] },
-  });
+  const stopTrace = await startTrace<TraceEvent>(page, TASK_CATEGORIES);
   const figures = await page.evaluate<Omit<FiveQuaternionFigures, 'longestCpu'>>(TYPE_AND_WAIT);
-  await cdp.send('Tracing.end');
-  await complete;
+  const events = await stopTrace();
   await context.close();
   return { ...figures, longestCpu: longestCpu(events) };
 }

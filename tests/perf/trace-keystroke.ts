@@ -9,6 +9,7 @@
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 import { keystrokeScript } from './keystroke-script';
+import { startTrace } from './trace';
 
 const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
 const kind = process.argv[3] ?? 'rotation';
@@ -44,28 +45,18 @@ if (process.env.STILL) await page.emulateMedia({ reducedMotion: 'reduce' });
 await page.goto(`${server.resolvedUrls!.local[0]!}?view=calc&lang=de&expr=${encodeURIComponent(EXPR(6))}`);
 await page.waitForSelector('[data-testid="result"][data-components]');
 await page.waitForTimeout(1500);
-const cdp = await context.newCDPSession(page);
-const events: TraceEvent[] = [];
-cdp.on('Tracing.dataCollected', (e: { value: object[] }) => events.push(...(e.value as TraceEvent[])));
-const complete = new Promise((done) => cdp.once('Tracing.tracingComplete', done));
-await cdp.send('Tracing.start', {
-  transferMode: 'ReportEvents',
-  traceConfig: {
-    includedCategories: [
-      'devtools.timeline',
-      'disabled-by-default-devtools.timeline',
-      'blink.user_timing',
-      'v8.execute',
-      'toplevel',
-      '__metadata',
-    ],
-  },
-});
+const stopTrace = await startTrace<TraceEvent>(page, [
+  'devtools.timeline',
+  'disabled-by-default-devtools.timeline',
+  'blink.user_timing',
+  'v8.execute',
+  'toplevel',
+  '__metadata',
+]);
 const wall = await page.evaluate<number[]>(
   keystrokeScript(Array.from({ length: KEYS }, (_, i) => EXPR(7 + i))),
 );
-await cdp.send('Tracing.end');
-await complete;
+const events = await stopTrace();
 await chromium.close();
 server.httpServer.close();
 
