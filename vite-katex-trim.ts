@@ -8,6 +8,7 @@
 import { GREEK_NAMES } from './src/algebra/print/latex.ts';
 import { parseAst, type Plugin } from 'vite';
 import { packKatexMetrics } from './vite-katex-metrics.ts';
+import { countOf, replaceExactly } from './vite-exact-edit.ts';
 
 /**
  * The commands (functions and macros) that stay: those of our LaTeX and those KaTeX's definitions of
@@ -140,20 +141,11 @@ export const KEPT_MATH_SYMBOLS: readonly string[] = [
 
 const TRIM_NOTE = '(KaTeX is trimmed to the LaTeX Quaternion Lab writes: vite-katex-trim.ts)';
 
-function countOf(code: string, find: string): number {
-  return code.split(find).length - 1;
-}
+const KATEX_SITE = { trim: 'vite-katex-trim', file: 'katex.mjs', library: 'KaTeX' };
 
 /** One exact edit: `find` must occur `count` times, or KaTeX changed and the build fails. */
-function replaceExactly(code: string, find: string, replace: string, count = 1): string {
-  const found = countOf(code, find);
-  if (found !== count) {
-    throw new Error(
-      `vite-katex-trim: expected ${count}× \`${find.trim()}\` in katex.mjs, found ${found}; KaTeX changed`,
-    );
-  }
-  return code.split(find).join(replace);
-}
+const replaceInKatex = (code: string, find: string, replace: string, count = 1) =>
+  replaceExactly(code, find, replace, KATEX_SITE, count);
 
 /** A line without a trailing `// comment` (one with no quote in it). */
 const withoutComment = (line: string) => line.replace(/\s*\/\/[^"'`]*$/, '').trimEnd();
@@ -362,7 +354,7 @@ function trimPaths(code: string): string {
   const stub = `{}; function trimmedPath(name) { throw new Error("KaTeX: the SVG path " + name + " is trimmed ${TRIM_NOTE}"); }`;
   const withStub =
     code.slice(0, start) + stub + '\n'.repeat(countOf(code.slice(start, end), '\n')) + code.slice(end);
-  return replaceExactly(withStub, 'path[this.pathName]', 'trimmedPath(this.pathName)', 2);
+  return replaceInKatex(withStub, 'path[this.pathName]', 'trimmedPath(this.pathName)', 2);
 }
 
 /** A help-text property of KaTeX's settings schema, on one line of its own. */
@@ -401,7 +393,7 @@ function trimMessages(code: string): string {
       1,
     ],
   ];
-  return edits.reduce((text, [find, replace, count]) => replaceExactly(text, find, replace, count), code);
+  return edits.reduce((text, [find, replace, count]) => replaceInKatex(text, find, replace, count), code);
 }
 
 /** katex.mjs trimmed (and its font metrics packed, vite-katex-metrics.ts); lines stay where they were. */

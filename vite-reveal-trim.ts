@@ -11,6 +11,7 @@
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import type { Plugin } from 'vite';
+import { replaceExactly } from './vite-exact-edit.ts';
 
 const NOTE = 'is trimmed from the demo deck (vite-reveal-trim.ts)';
 
@@ -110,20 +111,9 @@ export function revealStubs(): string {
   return [...classes, PLAYBACK_STUB, FITTY_STUB].join('\n');
 }
 
-function countOf(code: string, find: string): number {
-  return code.split(find).length - 1;
-}
-
-/** One exact edit: `find` must occur `count` times, or reveal.js changed and the build fails. */
-function replaceExactly(code: string, find: string, replace: string, file: string, count = 1): string {
-  const found = countOf(code, find);
-  if (found !== count) {
-    throw new Error(
-      `vite-reveal-trim: expected ${count}× \`${find.trim()}\` in ${file}, found ${found}; reveal.js changed`,
-    );
-  }
-  return code.split(find).join(replace);
-}
+/** One exact edit: `find` must occur `count` times in `file`, or reveal.js changed and the build fails. */
+const replaceInReveal = (code: string, find: string, replace: string, file: string, count = 1) =>
+  replaceExactly(code, find, replace, { trim: 'vite-reveal-trim', file, library: 'reveal.js' }, count);
 
 /**
  * js/reveal.js with the stubbed controllers imported from the stand-ins, after checking that
@@ -147,7 +137,7 @@ function trimCore(code: string): string {
     [`import Playback from './components/playback'\n`, `import { Playback } from '${STUBS_ID}'\n`],
   ];
   const stubbed = imports.reduce(
-    (text, [find, replace]) => replaceExactly(text, find, replace, 'js/reveal.js'),
+    (text, [find, replace]) => replaceInReveal(text, find, replace, 'js/reveal.js'),
     code,
   );
   // shuffle only runs with config.shuffle, which only the URL can set here (?shuffle=true): the
@@ -234,7 +224,7 @@ const VIDEO_PLAYERS = 'iframe[src*="youtube.com/embed/"], iframe[src*="player.vi
  */
 function trimSlideContent(code: string): string {
   const file = 'js/controllers/slidecontent.js';
-  let out = replaceExactly(
+  let out = replaceInReveal(
     code,
     `import fitty from 'fitty';\n`,
     `import { fitty } from '${STUBS_ID}';\n`,

@@ -1,6 +1,7 @@
 // A build plugin for vite.config.ts: three.js without the renderer features the scenes never use.
 import type { Plugin } from 'vite';
 import { ABSENT_DEFINES, ABSENT_PARAMETERS, ASSUMED, specialise, ZERO_COUNTS } from './vite-three-glsl.ts';
+import { countOf, replaceExactly } from './vite-exact-edit.ts';
 
 /**
  * One exact edit of three's build. `find` must occur exactly once in the file, so that an update of
@@ -115,18 +116,8 @@ const SIDE_EFFECT_CLASSES = [
   'PropertyBinding',
 ] as const;
 
-function countOf(code: string, find: string): number {
-  return code.split(find).length - 1;
-}
-
 function applyEdit(code: string, { find, replace, count = 1 }: Edit, file: string): string {
-  const found = countOf(code, find);
-  if (found !== count) {
-    throw new Error(
-      `vite-three-trim: expected ${count}× \`${find.trim()}\` in ${file}, found ${found}; three.js changed`,
-    );
-  }
-  return code.split(find).join(replace);
+  return replaceExactly(code, find, replace, { trim: 'vite-three-trim', file, library: 'three.js' }, count);
 }
 
 /**
