@@ -84,6 +84,11 @@ export type EvalErrorCode =
    * params: terms (upper bound), digits (of a coefficient, upper bound), kilobytes (of text), limit (kilobytes)
    */
   | 'expansion-too-large'
+  /**
+   * a value too large to work on and show (nested exp(exp(…)), products of long cos(…));
+   * params: kilobytes (of text, estimated), limit (kilobytes)
+   */
+  | 'value-too-large'
   /** q^x for a non-integer or symbolic x; params: {} */
   | 'power-not-integer'
   /** log of 0 or of a negative real number; params: {} */

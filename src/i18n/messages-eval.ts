@@ -97,6 +97,16 @@ export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
       en: () => 'use a smaller exponent or fewer summands',
     },
   },
+  'value-too-large': {
+    de: (p) =>
+      `dieses Ergebnis wäre etwa ${str(p, 'kilobytes')} KB Text lang (höchstens ${str(p, 'limit')} KB werden ausgerechnet)`,
+    en: (p) =>
+      `this result would be about ${str(p, 'kilobytes')} KB of text (at most ${str(p, 'limit')} KB are worked out)`,
+    hint: {
+      de: () => 'weniger Funktionen ineinander schachteln',
+      en: () => 'nest fewer functions inside each other',
+    },
+  },
   'power-not-integer': {
     de: () => 'der Exponent muss eine ganze Zahl sein',
     en: () => 'the exponent must be a whole number',

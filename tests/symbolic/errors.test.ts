@@ -72,7 +72,7 @@ describe('limits', () => {
     expect(calculate(`i^${MAX_POWER}`).ok).toBe(true);
   });
 
-  it('a product of many symbolic quaternions reports too-many-terms, quickly', () => {
+  it('a product of many symbolic quaternions is refused as too large, quickly', () => {
     const letters = 'abcdefghlmnoprstuvwxyz'.split('');
     const factor = (n: number): string => {
       const [a, b, c, d] = [0, 1, 2, 3].map((k) => `${letters[(4 * n + k) % letters.length]}${n}`);
@@ -81,7 +81,10 @@ describe('limits', () => {
     const input = Array.from({ length: 8 }, (_, n) => factor(n)).join('');
     const t = performance.now();
     const e = error(input);
-    expect(e.code).toBe('too-many-terms');
+    // the sixth factor makes 210 KB of text (before the value's size was checked, the eighth
+    // reported too-many-terms once all the products were made)
+    expect(e.code).toBe('value-too-large');
+    expect(e.params).toMatchObject({ limit: 100 });
     expect(performance.now() - t).toBeLessThan(3000);
   });
 

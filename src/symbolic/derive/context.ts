@@ -72,9 +72,16 @@ export function isLiteral(node: Expr, env: Environment): boolean {
   return literal(node);
 }
 
+/** Whether a unit i, j, k occurs in each subtree: `literal` asks it at every product of a chain. */
+const unitIn = new WeakMap<Expr, boolean>();
+
 function hasUnit(node: Expr): boolean {
-  if (node.type === 'unit') return true;
-  return childrenOfExpr(node).some(hasUnit);
+  let found = unitIn.get(node);
+  if (found === undefined) {
+    found = node.type === 'unit' || childrenOfExpr(node).some(hasUnit);
+    unitIn.set(node, found);
+  }
+  return found;
 }
 
 function literal(node: Expr): boolean {

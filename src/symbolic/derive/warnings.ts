@@ -37,19 +37,22 @@ function hasUnit(node: Expr): boolean {
 }
 
 /**
- * The undefined letters of a product of letters and defined names (q·p, q·p·q*), or null when a
- * factor is anything else (a number: 2a is a coefficient).
+ * Adds the undefined letters of a product of letters and defined names (q·p, q·p·q*) to `names`
+ * and returns its number of factors, or returns 0 when a factor is anything else (a number: 2a is
+ * a coefficient). One walk that stops at the first other factor: a product of 2000 letters is
+ * read in linear time.
  */
-function letterProduct(node: Expr, env: Environment): { names: string[]; factors: number } | null {
+function letterProduct(node: Expr, env: Environment, names: string[]): number {
   const n = stripGroups(node);
   if (n.type === 'binary' && n.op === '*') {
-    const left = letterProduct(n.left, env);
-    const right = letterProduct(n.right, env);
-    return left && right && { names: [...left.names, ...right.names], factors: left.factors + right.factors };
+    const left = letterProduct(n.left, env, names);
+    const right = left === 0 ? 0 : letterProduct(n.right, env, names);
+    return right === 0 ? 0 : left + right;
   }
-  if (n.type === 'conjugate') return letterProduct(n.arg, env);
-  if (n.type !== 'symbol') return null;
-  return { names: env.has(n.name) ? [] : [n.name], factors: 1 };
+  if (n.type === 'conjugate') return letterProduct(n.arg, env, names);
+  if (n.type !== 'symbol') return 0;
+  if (!env.has(n.name)) names.push(n.name);
+  return 1;
 }
 
 function collect(node: Expr, env: Environment, out: Set<string>, inQuaternionSum: boolean): void {
@@ -63,8 +66,12 @@ function collect(node: Expr, env: Environment, out: Set<string>, inQuaternionSum
   const name = operand === undefined ? null : undefinedSymbol(operand, env);
   if (name !== null) out.add(name);
   if (!inQuaternionSum && n.type === 'binary' && n.op === '*') {
-    const product = letterProduct(n, env);
-    if (product !== null && product.factors > 1) product.names.forEach((l) => out.add(l));
+    const names: string[] = [];
+    // a product of letters holds nothing else to warn about: its factors are not walked again
+    if (letterProduct(n, env, names) > 1) {
+      for (const l of names) out.add(l);
+      return;
+    }
   }
   for (const child of childrenOf(n)) collect(child, env, out, inQuaternionSum);
 }

@@ -21,6 +21,7 @@ import {
   inTrigNormalForm,
 } from './value-ops';
 
+import { withinValueLimit } from './value-size';
 import type { Environment } from './environment';
 
 export type { Binding, Environment } from './environment';
@@ -34,7 +35,7 @@ const UNITS: Record<'i' | 'j' | 'k', Value> = {
 /** Evaluates an expression; throws EvalFailure (never anything else for bad input). */
 export function evaluate(node: Expr, env: Environment): Value {
   try {
-    return evaluateNode(node, env);
+    return withinValueLimit(evaluateNode(node, env), node);
   } catch (e) {
     if (e instanceof EvalFailure) throw e;
     const converted = fromAlgebraError(e, node);

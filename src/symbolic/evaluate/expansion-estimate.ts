@@ -27,16 +27,20 @@ const log10 = (x: bigint): number => {
   return s.length - 15 > 0 ? s.length - 15 + Math.log10(Number(s.slice(0, 15))) : Math.log10(Number(s));
 };
 
-/** The polynomials' distinct monomials (radicals aside: √2·√2 is 2, they do not multiply out). */
-function monomials(polys: readonly Polynomial[]): { count: number; atoms: number } {
+/**
+ * The polynomials' distinct monomials (radicals aside: √2·√2 is 2, they do not multiply out), and
+ * the printed length of their atoms, longest first: cos(…) of a long sum prints that sum each time.
+ */
+function monomials(polys: readonly Polynomial[]): { count: number; atomChars: number[] } {
   const seen = new Set<string>();
-  const atoms = new Set<number>();
+  const atoms = new Map<number, number>();
   for (const poly of polys)
     for (const term of poly) {
       seen.add(term.factors.map((f) => `${f.atom.id}^${f.exp}`).join(','));
-      for (const f of term.factors) atoms.add(f.atom.id);
+      // a letter with its exponent takes a few characters; a longer atom its key's length
+      for (const f of term.factors) atoms.set(f.atom.id, Math.max(5, f.atom.key.length));
     }
-  return { count: seen.size, atoms: atoms.size };
+  return { count: seen.size, atomChars: [...atoms.values()].sort((a, b) => b - a) };
 }
 
 /**
@@ -56,11 +60,11 @@ function coefficientDigits(polys: readonly Polynomial[], n: number): number {
 }
 
 function estimatePart(polys: readonly Polynomial[], n: number): ExpansionEstimate {
-  const { count, atoms } = monomials(polys);
+  const { count, atomChars } = monomials(polys);
   const terms = multisets(count, n) * polys.length;
   const digits = coefficientDigits(polys, n);
-  // a printed monomial: a few characters per letter with its exponent, and the sign between terms
-  const monomial = 5 * Math.min(atoms, n) + 3;
+  // a printed monomial: at most n of the atoms (the longest, to be safe), and the sign between terms
+  const monomial = atomChars.slice(0, n).reduce((sum, chars) => sum + chars, 0) + 3;
   return { terms, digits, chars: terms * (digits + monomial) };
 }
 

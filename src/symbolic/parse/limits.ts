@@ -1,6 +1,7 @@
 // Explicit limits of the quaternion language, so that no input can hang the page or exhaust the
 // stack. The parser enforces the first four and reports them as ParseErrors; the evaluator enforces
-// MAX_TERMS, MAX_POWER and the expansion estimate (MAX_EXPANSION_TERMS, MAX_EXPANSION_CHARS).
+// MAX_TERMS, MAX_POWER, the expansion estimate (MAX_EXPANSION_TERMS, MAX_EXPANSION_CHARS) and the
+// size of every value (MAX_VALUE_CHARS).
 
 /** Longest input the parser reads, in UTF-16 code units ('too-long'). */
 export const MAX_INPUT_LENGTH = 2000;
@@ -36,3 +37,12 @@ export const MAX_EXPANSION_TERMS = 1000;
  * expansion whose working would be collapsed anyway is refused instead of computed for seconds.
  */
 export const MAX_EXPANSION_CHARS = 32_000;
+
+/**
+ * Largest size of a value ('value-too-large', enforced by the evaluator at every node): the
+ * characters of its canonical text plus those of its distinct atoms (valueSize in
+ * evaluate/value-size.ts). Measured: the product of five general quaternions is 40,000, matrix of
+ * a general quaternion to the 8th 94,000 (440 KB of JSON from the CLI); exp(exp(…exp(i)…)) ten
+ * deep is 86,000 (460 KB), eleven deep 172,000 (1.1 MB), refused.
+ */
+export const MAX_VALUE_CHARS = 100_000;
