@@ -1,15 +1,15 @@
 // The browser among the fuzzers: a seeded sample of the engine fuzzer's generated expressions
-// (tests/symbolic/arbitraries.ts), well-formed and malformed, typed into the calculator. For each,
-// the page must show the engine's answer for exactly that input (the result, or the message), keep
+// (tests/symbolic/arbitraries.ts, sampled in tests/fixtures/hostile-corpus.ts, which the CLI's
+// test and the bench share), well-formed and malformed, typed into the calculator. For each, the
+// page must show the engine's answer for exactly that input (the result, or the message), keep
 // what was typed, answer a click within 100 ms (measured in the page, from the click event to the
 // frame painted after its handler; nine clicks in ten, none stalled), and log no console error.
-import fc from 'fast-check';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { formatError } from '../../src/i18n/errors';
 import { valueToJson } from '../../src/render/json';
 import { calculate } from '../../src/symbolic/engine';
-import { expr, languageString } from '../symbolic/arbitraries';
+import { fuzzSamples } from '../fixtures/hostile-corpus';
 import { launchChromium, type LaunchedBrowser } from './chromium';
 import { openPage } from './page';
 
@@ -21,8 +21,6 @@ afterAll(async () => {
   await chromium?.close();
 });
 
-/** Replayable: the same sample on every run (FC_SEED picks another). */
-const SEED = Number(process.env.FC_SEED ?? 20261215);
 const CLICK_LIMIT_MS = 100;
 /** Longer than this is a freeze, whatever the machine's load. */
 const STALL_LIMIT_MS = 400;
@@ -61,10 +59,8 @@ async function expectAnswer(page: Page, text: string): Promise<void> {
 
 describe('calculator under generated input', () => {
   it('answers every sampled expression, keeps it, and answers clicks at once', async () => {
-    const samples = [
-      ...fc.sample(expr, { seed: SEED, numRuns: 24 }),
-      ...fc.sample(languageString, { seed: SEED + 1, numRuns: 12 }),
-    ].filter((text) => text.trim() !== '');
+    // replayable: the same sample on every run (FC_SEED picks another)
+    const samples = fuzzSamples();
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en');
     await page.addInitScript({ content: RECORD_CLICKS });
     await page.reload();

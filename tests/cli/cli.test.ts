@@ -7,6 +7,7 @@ import { calculate } from '../../src/symbolic/engine';
 import { formatError } from '../../src/i18n/errors';
 import { katexAccepts } from '../render/katex-check';
 import { alignBlocks } from '../render/beamer-check';
+import { wholeCorpus } from '../fixtures/hostile-corpus';
 
 async function run(argv: string[], stdin = ''): Promise<{ status: number; out: string; err: string }> {
   let out = '';
@@ -264,18 +265,34 @@ describe('the real command', () => {
 });
 
 describe('no expression under the input limits keeps the CLI for long or prints megabytes', () => {
-  // Each took 2 to 7 s or printed hundreds of kilobytes before the size of a power was estimated
-  // first. The issue's limit: at most 2 s each (in-process, so node's start-up is not counted).
-  it.each([
-    '(1234567a+7654321b+999c)^40',
-    '(a+b+c+d)^20',
-    'inv(1234567+7654321i+999j+12345k)^20',
-    'inv(sqrt(2)+sqrt(3)i+sqrt(5)j+sqrt(7)k)^20',
-    'inv(123456789+987654321i+sqrt(7)j+sqrt(11)k)^64',
-  ])('%s: within 2 s and 200 kB', async (input) => {
-    const start = performance.now();
-    const { out, err } = await run(['--json', input]);
-    expect(performance.now() - start).toBeLessThan(2000);
-    expect(out.length + err.length).toBeLessThan(200_000);
-  });
+  // The hostile corpus (tests/fixtures/hostile-corpus.ts): big products and powers, nested
+  // functions, every parser limit, pastes, and the fuzzers' sample. Before the engine's size checks
+  // some took 3 s to a minute, or printed megabytes. The issue's limit is 2 s each, measured by
+  // `npx tsx tests/perf/hostile-inputs.ts --cli`; here a bound no loaded machine reaches unless
+  // something is quadratic again (in-process, so node's start-up is not counted).
+  const GENEROUS_MS = 10_000;
+  const MEGABYTE = 1_000_000;
+  it.each(wholeCorpus().map((input) => [input.name, input.expr]))(
+    '%s: answered, under 1 MB in every format, refusals with their position',
+    async (_name, input) => {
+      const start = performance.now();
+      const json = await run(['--json', '--', input]);
+      expect([0, 1]).toContain(json.status);
+      expect(json.out.length + json.err.length).toBeLessThan(MEGABYTE);
+      const line = JSON.parse(json.out) as { error?: { start: number; end: number; message: string } };
+      if (line.error) {
+        expect(line.error.start).toBeGreaterThanOrEqual(0);
+        expect(line.error.start).toBeLessThanOrEqual(line.error.end);
+        expect(line.error.end).toBeLessThanOrEqual(input.length);
+        expect(line.error.message).not.toMatch(/internal/i);
+      }
+      for (const format of [[], ['--latex'], ['--lang', 'de']]) {
+        const printed = await run([...format, '--', input]);
+        expect(printed.status).toBe(json.status);
+        expect(printed.out.length + printed.err.length).toBeLessThan(MEGABYTE);
+      }
+      expect(performance.now() - start).toBeLessThan(GENEROUS_MS);
+    },
+    30_000,
+  );
 });
