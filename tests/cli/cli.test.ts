@@ -296,3 +296,20 @@ describe('no expression under the input limits keeps the CLI for long or prints 
     30_000,
   );
 });
+
+describe('the powers that took seconds before their size was estimated', () => {
+  // Each took 2 to 7 s or printed hundreds of kilobytes before the size of a power was estimated
+  // first. The issue's limit: at most 2 s each (in-process, so node's start-up is not counted).
+  it.each([
+    '(1234567a+7654321b+999c)^40',
+    '(a+b+c+d)^20',
+    'inv(1234567+7654321i+999j+12345k)^20',
+    'inv(sqrt(2)+sqrt(3)i+sqrt(5)j+sqrt(7)k)^20',
+    'inv(123456789+987654321i+sqrt(7)j+sqrt(11)k)^64',
+  ])('%s: within 2 s and 200 kB', async (input) => {
+    const start = performance.now();
+    const { out, err } = await run(['--json', input]);
+    expect(performance.now() - start).toBeLessThan(2000);
+    expect(out.length + err.length).toBeLessThan(200_000);
+  });
+});
