@@ -237,6 +237,18 @@ const label = (input: HostileInput) =>
 const badness = (f: PageFigures) =>
   Math.max(f.cpuToAnswer / SHOWN_MS, f.longestCpu / CLICK_MS, f.shown / SHOWN_MS / 4, f.click / CLICK_MS / 4);
 
+function tableRow({
+  input,
+  way,
+  figures: f,
+}: {
+  input: HostileInput;
+  way: string;
+  figures: PageFigures;
+}): string {
+  return `${label(input)} ${way.padEnd(5)}${cell(f.shown, SHOWN_MS)} ${cell(f.cpuToAnswer, SHOWN_MS).padStart(12)} ${cell(f.whole)} ${cell(f.longest)} ${cell(f.longestCpu, CLICK_MS)} ${cell(f.click, CLICK_MS)}`;
+}
+
 async function pageTable(dist: string, corpus: HostileInput[]): Promise<void> {
   const server = await preview({
     logLevel: 'error',
@@ -263,7 +275,8 @@ async function pageTable(dist: string, corpus: HostileInput[]): Promise<void> {
         { input, way: 'typed', figures: medians(typed) },
         { input, way: 'url', figures: medians(url) },
       );
-      process.stderr.write('.');
+      // as it goes, for a run cut short
+      for (const row of rows.slice(-2)) process.stderr.write(`${tableRow(row)}\n`);
     }
     await context.close();
     await urlContext.close();
@@ -271,16 +284,12 @@ async function pageTable(dist: string, corpus: HostileInput[]): Promise<void> {
     await chromium.close();
     server.httpServer.close();
   }
-  process.stderr.write('\n');
   rows.sort((a, b) => badness(b.figures) - badness(a.figures));
   console.log(
     `\n${dist}: median of ${String(RUNS)} (ms; ✗: over 1 s to the answer, over 100 ms for the click or a task's CPU)`,
   );
   console.log(`${'input'.padEnd(40)} way     shown    cpu→shown    whole  longest      cpu    click`);
-  for (const { input, way, figures: f } of rows)
-    console.log(
-      `${label(input)} ${way.padEnd(5)}${cell(f.shown, SHOWN_MS)} ${cell(f.cpuToAnswer, SHOWN_MS).padStart(12)} ${cell(f.whole)} ${cell(f.longest)} ${cell(f.longestCpu, CLICK_MS)} ${cell(f.click, CLICK_MS)}`,
-    );
+  for (const row of rows) console.log(tableRow(row));
 }
 
 /** The CLI in-process (node's start-up aside), in each format: time (median) and bytes printed. */
