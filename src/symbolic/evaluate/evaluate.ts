@@ -32,10 +32,15 @@ const UNITS: Record<'i' | 'j' | 'k', Value> = {
   k: quaternionValue(ZERO, ZERO, ZERO, ONE),
 };
 
+const BUILDS_VALUES = new Set<Expr['type']>(['binary', 'power', 'call', 'abs', 'quaternion', 'vector']);
+
 /** Evaluates an expression; throws EvalFailure (never anything else for bad input). */
 export function evaluate(node: Expr, env: Environment): Value {
   try {
-    return withinValueLimit(evaluateNode(node, env), node);
+    const value = evaluateNode(node, env);
+    // what builds a value is measured; a literal is small, and a sign, a conjugate or a group is
+    // the size of its operand (measured already)
+    return BUILDS_VALUES.has(node.type) ? withinValueLimit(value, node) : value;
   } catch (e) {
     if (e instanceof EvalFailure) throw e;
     const converted = fromAlgebraError(e, node);

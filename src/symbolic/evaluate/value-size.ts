@@ -29,6 +29,7 @@ export function valueChars(value: Value): number {
 
 /** Decimal digits of |n| (within one), from the bits: no decimal string is made. */
 function digits(n: bigint): number {
+  if (n < 1_000_000n && n > -1_000_000n) return 6;
   const bits = (n < 0n ? -n : n).toString(16).length * 4;
   return Math.ceil(bits * Math.log10(2)) || 1;
 }
@@ -49,7 +50,9 @@ export function atomChars(value: Value): number {
  * nesting multiplies and the derivation's steps repeat).
  */
 export function valueSize(value: Value): number {
-  return valueChars(value) + atomChars(value);
+  const chars = valueChars(value);
+  // every atom is in the text at least once, so the atoms count only when the text is long
+  return chars <= MAX_VALUE_CHARS / 2 ? chars : chars + atomChars(value);
 }
 
 /** `value` when its size is within MAX_VALUE_CHARS; otherwise throws 'value-too-large' at `span`. */
