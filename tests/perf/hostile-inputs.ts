@@ -216,6 +216,24 @@ async function measureUrl(context: BrowserContext, base: string, expr: string): 
   }
 }
 
+/** A page that did not answer within GIVE_UP_MS (or not at all) counts as frozen for that long. */
+async function frozenIfTimedOut(measure: () => Promise<PageFigures>): Promise<PageFigures> {
+  try {
+    return await measure();
+  } catch (error) {
+    if (!(error instanceof Error) || error.name !== 'TimeoutError') throw error;
+    const frozen = GIVE_UP_MS;
+    return {
+      shown: frozen,
+      cpuToAnswer: frozen,
+      whole: frozen,
+      longest: frozen,
+      longestCpu: frozen,
+      click: frozen,
+    };
+  }
+}
+
 function medians(all: PageFigures[]): PageFigures {
   const of = (key: keyof PageFigures) => median(all.map((f) => f[key]));
   return {
@@ -261,15 +279,24 @@ async function pageTable(dist: string, corpus: HostileInput[]): Promise<void> {
   try {
     const context = await chromium.browser.newContext({ viewport: { width: 1280, height: 800 } });
     const urlContext = await chromium.browser.newContext({ viewport: { width: 1280, height: 800 } });
-    const page = await context.newPage();
-    await page.addInitScript({ content: RECORD });
-    await page.goto(`${base}?view=calc&lang=en&expr=${encodeURIComponent(RESET)}`);
+    const freshPage = async () => {
+      const fresh = await context.newPage();
+      await fresh.addInitScript({ content: RECORD });
+      await fresh.goto(`${base}?view=calc&lang=en&expr=${encodeURIComponent(RESET)}`);
+      return fresh;
+    };
+    let page = await freshPage();
     for (const input of corpus) {
       const typed: PageFigures[] = [];
       const url: PageFigures[] = [];
       for (let run = 0; run < RUNS; run++) {
-        typed.push(await measureTyped(page, input.expr));
-        url.push(await measureUrl(urlContext, base, input.expr));
+        typed.push(await frozenIfTimedOut(() => measureTyped(page, input.expr)));
+        // a page that froze is not measured again
+        if (typed.at(-1)!.shown >= GIVE_UP_MS) {
+          await page.close();
+          page = await freshPage();
+        }
+        url.push(await frozenIfTimedOut(() => measureUrl(urlContext, base, input.expr)));
       }
       rows.push(
         { input, way: 'typed', figures: medians(typed) },
