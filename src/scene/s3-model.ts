@@ -251,23 +251,22 @@ export interface S3Model {
   readonly qPoint: DrawnPoint;
   readonly minusQPoint: DrawnPoint;
   readonly bodyCircles: readonly BodyCircle[];
-  /** The same object as the previous model's while a and b are the same. */
+  /** The same object as the previous model's (given to {@link s3Model}) while a and b are the same. */
   readonly path: S3Path;
 }
 
 /**
- * The path of the last model made: a change of q alone (the usual field change) keeps the path, and
- * its 241 slerps are computed again only when a or b changed.
+ * The path of `previous` when it runs from a to b: a change of q alone (the usual field change)
+ * keeps the path, and its 241 slerps are computed again only when a or b changed. The caller holds
+ * the previous model, so each view keeps its own (two views on one page do not evict each other's).
  */
-let lastPath: S3Path | null = null;
-
-function pathOf(a: Quat, b: Quat): S3Path {
-  if (!lastPath || !exactEquals(lastPath.a, a) || !exactEquals(lastPath.b, b))
-    lastPath = interpolationPath(a, b);
-  return lastPath;
+function pathOf(a: Quat, b: Quat, previous: S3Model | undefined): S3Path {
+  const path = previous?.path;
+  return path && exactEquals(path.a, a) && exactEquals(path.b, b) ? path : interpolationPath(a, b);
 }
 
-export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat): S3Model {
+/** The model of the turn by `angle` about `axis` and the path a → b; `previous` lends its path when a and b are its. */
+export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat, previous?: S3Model): S3Model {
   const q = fromAxisAngle(axis, angle);
   const minusQ = negate(q);
   let circles: BodyCircle[] | null = null;
@@ -281,7 +280,7 @@ export function s3Model(axis: Vec3, angle: number, a: Quat, b: Quat): S3Model {
     get bodyCircles() {
       return (circles ??= bodyCircles(q));
     },
-    path: pathOf(a, b),
+    path: pathOf(a, b, previous),
   };
 }
 

@@ -301,14 +301,25 @@ describe('the S³ model', () => {
     expectVec3Close(model.axis, vec3(1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)));
   });
 
-  it('keeps its path while a and b stay, and computes a new one when one of them changes', () => {
+  it("keeps the previous model's path while a and b stay, and computes a new one when one changes", () => {
     const n = vec3(0, 0, 1);
     const first = s3Model(n, 0.5, a0, b0);
-    const turned = s3Model(n, 1.5, quat(1, 0, 0, 0), quat(0, 1, 0, 0));
+    const turned = s3Model(n, 1.5, quat(1, 0, 0, 0), quat(0, 1, 0, 0), first);
     expect(turned.path).toBe(first.path);
-    const moved = s3Model(n, 1.5, a0, turn(vec3(1, 0, 0), 2));
+    const moved = s3Model(n, 1.5, a0, turn(vec3(1, 0, 0), 2), turned);
     expect(moved.path).not.toBe(first.path);
     expect(moved.path).toEqual(interpolationPath(a0, turn(vec3(1, 0, 0), 2)));
+  });
+
+  it("keeps each view's path: another view's model in between evicts nothing", () => {
+    const n = vec3(0, 0, 1);
+    const other = turn(vec3(1, 0, 0), 2);
+    const mine = s3Model(n, 0.5, a0, b0);
+    const theirs = s3Model(n, 0.5, a0, other);
+    expect(s3Model(n, 1, a0, b0, mine).path).toBe(mine.path);
+    expect(s3Model(n, 1, a0, other, theirs).path).toBe(theirs.path);
+    // without a previous model (a view's first) the path is its own
+    expect(s3Model(n, 1, a0, b0).path).not.toBe(mine.path);
   });
 });
 

@@ -207,7 +207,8 @@ export const mountS3View: MountView = (container, context) => {
   const { lang, embedded } = context;
   const url = batchedParams(context.setParams);
   const state: S3State = { ...readS3Params(context.params) };
-  const modelOf = () => s3Model(state.axis, degToRad(state.angleDeg), state.a, state.b);
+  const modelOf = (previous?: S3Model) =>
+    s3Model(state.axis, degToRad(state.angleDeg), state.a, state.b, previous);
   let model = modelOf();
 
   const box = sceneBox(s.sceneLabel[lang], 's3-scene');
@@ -238,7 +239,7 @@ export const mountS3View: MountView = (container, context) => {
   const readouts = createReadouts(lang);
   const links = createLinks(lang, embedded);
   const changed = () => {
-    model = modelOf();
+    model = modelOf(model);
     player.pause();
     scene?.update(model);
     planes?.update(model.q);
