@@ -1,6 +1,7 @@
 // Browser benchmark (part of `npm run bench`): builds the app (served by vite preview) and the
 // single file, and measures in Chromium what a student feels: navigation → first derivation on
-// screen, keystroke → the changed derivation painted, the JavaScript bytes (gzip) loaded before the
+// screen, keystroke → the changed derivation painted (with the floor of that measurement, the
+// frames it took and the main thread's CPU per key), the JavaScript bytes (gzip) loaded before the
 // first derivation and in all of dist/, the single file from file://, and an expression whose
 // expansion is huge (does the page keep answering?). Prints a table; asserts nothing (speed is
 // reported, not unit-tested).
@@ -13,7 +14,7 @@ import type { Browser, Page } from 'playwright-core';
 import { build, preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 import { fiveQuaternionMedians } from './five-quaternions';
-import { keystrokeScript } from './keystroke-script';
+import { measureKeystrokes, median, type KeystrokeFigures } from './keystroke-script';
 
 const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
 const PRODUCT = (k: number) => `(1 + j + ${k}k)(1 + i)`;
@@ -26,7 +27,6 @@ const FREEZE_CAP_MS = 20_000;
 const OUT_DIR = process.env.QLAB_BENCH_OUT ?? 'node_modules/.cache/qlab-bench-dist';
 const OFFLINE_FILE = 'quaternion-lab.html';
 
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 const ms = (value: number) => `${value.toFixed(1)} ms`;
 
 function gzipSize(file: string): number {
@@ -96,11 +96,6 @@ async function clickLatency(page: Page): Promise<number> {
 async function firstDerivationTime(page: Page): Promise<number> {
   await page.waitForFunction(() => ((window as unknown as { __shown?: number }).__shown ?? -1) > 0);
   return page.evaluate(() => (window as unknown as { __shown: number }).__shown);
-}
-
-/** Keystroke → painted (keystroke-script.ts), the median over KEYS keystrokes. */
-async function keystrokeTimes(page: Page, expressions: string[]): Promise<number> {
-  return median(await page.evaluate<number[]>(keystrokeScript(expressions)));
 }
 
 interface FreezeFigures {
@@ -181,8 +176,9 @@ async function main(): Promise<void> {
   const chromium = await launchChromium();
   try {
     const firstDerivation: number[] = [];
-    const rotationKey: number[] = [];
-    const productKey: number[] = [];
+    const floorKey: KeystrokeFigures[] = [];
+    const rotationKey: KeystrokeFigures[] = [];
+    const productKey: KeystrokeFigures[] = [];
     let bytesBeforeDerivation = 0;
     for (let run = 0; run < RUNS; run++) {
       const context = await chromium.browser.newContext();
@@ -206,23 +202,36 @@ async function main(): Promise<void> {
         );
       }
       // Keystrokes that change the value (a coefficient typed as 7, 8, …): every key re-parses,
-      // re-derives and re-typesets the lines that changed.
+      // re-derives and re-typesets the lines that changed (keystroke-script.ts). First the floor:
+      // the same measurement of a key whose answer costs nothing, in the same page.
       const keys = Array.from({ length: KEYS }, (_, i) => 7 + i);
-      rotationKey.push(await keystrokeTimes(page, keys.map(ROTATION)));
-      productKey.push(await keystrokeTimes(page, keys.map(PRODUCT)));
+      floorKey.push(await measureKeystrokes(page, keys.map(ROTATION), true));
+      rotationKey.push(await measureKeystrokes(page, keys.map(ROTATION)));
+      productKey.push(await measureKeystrokes(page, keys.map(PRODUCT)));
       await context.close();
     }
     const totalJs = allJs(OUT_DIR).reduce((sum, file) => sum + gzipSize(file), 0);
     const offline = await offlineFirstDerivation(chromium.browser);
     const freeze = await freezeCase(chromium.browser, base);
     const five = await fiveQuaternionMedians(chromium.browser, base, RUNS);
+    const over = (runs: KeystrokeFigures[], figure: keyof KeystrokeFigures) =>
+      median(runs.map((run) => run[figure]));
+    const frames = (runs: KeystrokeFigures[]) => `${over(runs, 'frames')}, ${over(runs, 'late')} of ${KEYS}`;
+    const cpu = (runs: KeystrokeFigures[]) => `${ms(over(runs, 'cpu'))} (${ms(over(runs, 'frameCpu'))})`;
     const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
     const capped = (value: number) =>
       value >= FREEZE_CAP_MS ? `> ${FREEZE_CAP_MS / 1000} s (frozen)` : ms(value);
     console.log('\nQuaternion Lab in Chromium (production build, median of %d runs)', RUNS);
     console.table({
-      'keystroke → §3.3 rotation painted': ms(median(rotationKey)),
-      'keystroke → (1 + j + k)(1 + i) painted': ms(median(productKey)),
+      'keystroke → §3.3 rotation painted': ms(over(rotationKey, 'ms')),
+      'keystroke → (1 + j + k)(1 + i) painted': ms(over(productKey, 'ms')),
+      'keystroke floor (an answer that costs nothing) painted': ms(over(floorKey, 'ms')),
+      'keystroke → §3.3 rotation: frames (1 = the first), keys > 1': frames(rotationKey),
+      'keystroke → (1 + j + k)(1 + i): frames (1 = the first), keys > 1': frames(productKey),
+      'keystroke floor: frames (1 = the first), keys > 1': frames(floorKey),
+      'keystroke → §3.3 rotation: main-thread CPU (frame painting it)': cpu(rotationKey),
+      'keystroke → (1 + j + k)(1 + i): main-thread CPU (frame painting it)': cpu(productKey),
+      'keystroke floor: main-thread CPU (frame painting it)': cpu(floorKey),
       'navigation → §3.3 derivation painted (warm cache)': ms(median(firstDerivation)),
       'JS (gzip) before the first derivation': kb(bytesBeforeDerivation),
       'JS (gzip) in all of dist/': kb(totalJs),

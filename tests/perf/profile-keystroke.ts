@@ -1,8 +1,11 @@
 // Where a keystroke's time goes: serves the bench's build, types KEYS coefficients into §3.3 and
-// prints Chromium's Performance.getMetrics deltas and the JavaScript self time by function.
+// prints Chromium's Performance.getMetrics deltas and the JavaScript self time by function. The
+// keys are the bench's (keystroke-script.ts). The sampling profiler slows the script it samples
+// (a key's task took about three times its traced CPU time): read the shares, not the times.
 // A diagnostic for speed work (`npx tsx tests/perf/profile-keystroke.ts [dist-dir] [expr-kind]`).
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
+import { keystrokeScript, type KeyTiming } from './keystroke-script';
 
 const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
 const kind = process.argv[3] ?? 'rotation';
@@ -29,22 +32,9 @@ const metrics = async () =>
   Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
 const before = await metrics();
 await cdp.send('Profiler.start');
-const times = await page.evaluate<number[]>(`(async () => {
-  const input = document.querySelector('[data-testid="expr-input"]');
-  const result = document.querySelector('[data-testid="result"]');
-  const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
-  const out = [];
-  for (const expr of ${JSON.stringify(Array.from({ length: 20 }, (_, i) => EXPR(7 + i)))}) {
-    const before = result.dataset.components;
-    const start = performance.now();
-    input.value = expr;
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-    while (result.dataset.components === before) await painted();
-    await painted();
-    out.push(performance.now() - start);
-  }
-  return out;
-})()`);
+const times = (
+  await page.evaluate<KeyTiming[]>(keystrokeScript(Array.from({ length: 20 }, (_, i) => EXPR(7 + i))))
+).map((k) => k.ms);
 const { profile } = await cdp.send('Profiler.stop');
 const after = await metrics();
 console.log('keystroke ms', times.map((t) => t.toFixed(0)).join(' '));

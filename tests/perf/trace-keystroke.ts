@@ -8,30 +8,14 @@
 // their costliest events).
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
-import { keystrokeScript } from './keystroke-script';
-import { startTrace } from './trace';
+import { keystrokeScript, median, type KeyTiming } from './keystroke-script';
+import { startTrace, type TraceEvent } from './trace';
 
 const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
 const kind = process.argv[3] ?? 'rotation';
 const KEYS = 20;
 const EXPR = (k: number) =>
   kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
-
-interface TraceEvent {
-  name: string;
-  ph: string;
-  ts: number;
-  dur?: number;
-  pid: number;
-  tid: number;
-  args?: {
-    name?: string;
-    data?: { stackTrace?: unknown; functionName?: string; url?: string; lineNumber?: number; type?: string };
-  };
-  tts?: number;
-  /** The thread's CPU time in the event (µs): unlike `dur`, hardly longer on a loaded machine. */
-  tdur?: number;
-}
 
 const server = await preview({
   logLevel: 'error',
@@ -53,9 +37,10 @@ const stopTrace = await startTrace<TraceEvent>(page, [
   'toplevel',
   '__metadata',
 ]);
-const wall = await page.evaluate<number[]>(
+const keys = await page.evaluate<KeyTiming[]>(
   keystrokeScript(Array.from({ length: KEYS }, (_, i) => EXPR(7 + i))),
 );
+const wall = keys.map((k) => k.ms);
 const events = await stopTrace();
 await chromium.close();
 server.httpServer.close();
@@ -93,9 +78,8 @@ function selfTimes(thread: RegExp): Map<string, number> {
   return self;
 }
 
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 console.log(
-  `keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')})`,
+  `keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')}); frames ${keys.map((k) => k.frames).join(' ')}`,
 );
 for (const [label, pattern] of [
   ['main thread', /CrRendererMain/],
@@ -139,10 +123,7 @@ console.log('\nscript by entry function (inclusive CPU per key):');
   const rows = starts.map((start, i) => {
     const answer = answers[i] ?? NaN;
     const task = main.filter((e) => e.ts <= answer && e.ts + e.dur! >= answer).at(-1);
-    const frame = main.find(
-      (e) =>
-        e.ts > answer && (e.args as { src_func?: string }).src_func === 'ScheduledActionSendBeginMainFrame',
-    );
+    const frame = main.find((e) => e.ts > answer && e.args?.src_func === 'ScheduledActionSendBeginMainFrame');
     const inFrame = (name: string) =>
       events
         .filter((e) => e.name === name && frame && e.ts >= frame.ts && e.ts <= frame.ts + frame.dur!)

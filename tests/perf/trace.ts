@@ -21,3 +21,24 @@ export async function startTrace<Event>(
     return events;
   };
 }
+
+/**
+ * A Chromium trace event, as far as the benches read it: `ts` wall time, `tts` the thread's CPU
+ * time, `dur`/`tdur` their durations (µs); `ph` the phase (X complete, M metadata, R/I marks).
+ */
+export interface TraceEvent {
+  name: string;
+  ph?: string;
+  ts: number;
+  dur?: number;
+  tts?: number;
+  /** The thread's CPU time in the event (µs): unlike `dur`, hardly longer on a loaded machine. */
+  tdur?: number;
+  pid?: number;
+  tid?: number;
+  args?: {
+    name?: string;
+    src_func?: string;
+    data?: { stackTrace?: unknown; functionName?: string; url?: string; lineNumber?: number; type?: string };
+  };
+}
