@@ -59,7 +59,9 @@ const over = (i: number, kind: keyof Round, figure: keyof KeystrokeFigures) =>
   median(rounds[i]!.map((r) => r[kind][figure]));
 const both = (i: number, figure: keyof KeystrokeFigures, digits = 1) =>
   `${over(i, 'rotation', figure).toFixed(digits)} / ${over(i, 'product', figure).toFixed(digits)}`;
-console.log(`rotation / product, medians of ${ROUNDS} rounds of ${KEYS} keys; frames: 1 = first frame`);
+console.log(
+  `rotation / product, medians of ${ROUNDS} rounds of ${KEYS} keys; frames: 1 = painted in the first frame after the key`,
+);
 console.table(
   Object.fromEntries(
     dirs.map((dir, i) => [
@@ -76,7 +78,7 @@ console.table(
         range: `${range(rounds[i]!.map((r) => r.rotation.ms))} / ${range(rounds[i]!.map((r) => r.product.ms))}`,
         frames: both(i, 'frames', 0),
         'keys > 1 frame': `${both(i, 'late', 0)} of ${KEYS}`,
-        'floor ms (CPU)': `${over(i, 'floor', 'ms').toFixed(1)} (${over(i, 'floor', 'cpu').toFixed(1)})`,
+        'floor ms (CPU), frames': `${over(i, 'floor', 'ms').toFixed(1)} (${over(i, 'floor', 'cpu').toFixed(1)}), ${over(i, 'floor', 'frames')}`,
       },
     ]),
   ),

@@ -8,8 +8,11 @@ export interface KeyTiming {
   /** Keystroke → its answer painted (ms). */
   readonly ms: number;
   /**
-   * The frames from the keystroke to the one that painted its answer, that one included: 1 is the
-   * first frame after the key (counted from the timestamps of a rAF loop run during the key).
+   * In which frame the answer was painted: 1 is the frame of the first vsync after the key, made
+   * when its paint was done within one refresh interval of that vsync (as a free key's is: the
+   * floor); 2 the next, … Read from the painting frame's timestamp (its vsync) and the interval, not
+   * by counting rAF callbacks: a frame the browser could not begin while the page's thread was busy
+   * is a frame the student waited for, but no callback.
    */
   readonly frames: number;
 }
@@ -41,17 +44,17 @@ export const keystrokeScript = (expressions: readonly string[], floor = false) =
     document.body.append(probe);
   }
   const settle = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)));
+  // The refresh interval: the shortest step between the timestamps of a dozen frames (a frame
+  // skipped on a loaded machine makes a step longer, never shorter).
+  const stamps = await new Promise((done) => {
+    const seen = [];
+    const next = (at) => (seen.push(at) < 12 ? requestAnimationFrame(next) : done(seen));
+    requestAnimationFrame(next);
+  });
+  const interval = Math.min(...stamps.slice(1).map((at, i) => at - stamps[i]));
   const out = [];
   for (const expr of ${JSON.stringify(expressions)}) {
     await settle();
-    // The timestamps of the frames since the key (a frame's rAF callbacks share its timestamp).
-    const frames = [];
-    let counting = true;
-    const count = (at) => {
-      if (!counting) return;
-      frames.push(at);
-      requestAnimationFrame(count);
-    };
     const painted = new Promise((done) => {
       const observer = new MutationObserver(() => {
         observer.disconnect();
@@ -62,12 +65,13 @@ export const keystrokeScript = (expressions: readonly string[], floor = false) =
     });
     performance.mark('qlab-key-start');
     const start = performance.now();
-    requestAnimationFrame(count);
     input.value = expr;
     input.dispatchEvent(new Event('input', { bubbles: true }));
     const { end, at } = await painted;
-    counting = false;
-    out.push({ ms: end - start, frames: frames.filter((t) => t < at).length + 1 });
+    // The first vsync after the key, on the grid of the painting frame's timestamp; the answer
+    // made the frame of that vsync when the paint was done within one interval of it.
+    const first = at - interval * Math.floor((at - start) / interval);
+    out.push({ ms: end - start, frames: Math.max(1, Math.ceil((end - first) / interval)) });
     performance.mark('qlab-key-end');
   }
   probe?.remove();
