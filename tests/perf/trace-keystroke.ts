@@ -5,7 +5,9 @@
 // that paints the answer and its parts), the layouts forced by script, and the worker's time.
 // A diagnostic for speed work: `npx tsx tests/perf/trace-keystroke.ts DIST [rotation|product]`
 // (STILL=1: reduced motion, no animated preview; TIMELINE=N: key N's tasks in order, DETAIL=1 with
-// their costliest events).
+// their costliest events). A build instrumented for the occasion with pairs of
+// `performance.mark('NAME-s')` / `performance.mark('NAME-e')` around parts of the key's work gets
+// each part's CPU per key too (sum over the key, median over keys): how the answer's task divides.
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 import { keystrokeScript, median, type KeyTiming } from './keystroke-script';
@@ -186,4 +188,24 @@ if (process.env.TIMELINE) {
           `      ${((e.tdur ?? 0) / 1000).toFixed(2)} ${e.name} ${JSON.stringify(e.args ?? {}).slice(0, 160)}`,
         );
   }
+}
+// The parts marked NAME-s … NAME-e in an instrumented build: their CPU per key (thread clock).
+{
+  const parts = new Map<string, number[]>();
+  const open = new Map<string, number>();
+  let key = -1;
+  for (const e of events
+    .filter((e) => e.tts !== undefined && /^(qlab-key-start|.+-[se])$/.test(e.name))
+    .sort((a, b) => a.ts - b.ts)) {
+    if (e.name === 'qlab-key-start') key++;
+    const [, name, end] = /^(.+)-([se])$/.exec(e.name) ?? [];
+    if (!name || key < 0) continue;
+    if (end === 's') open.set(name, e.tts!);
+    else {
+      const sums = parts.get(name) ?? parts.set(name, Array<number>(KEYS).fill(0)).get(name)!;
+      sums[key] = (sums[key] ?? 0) + e.tts! - (open.get(name) ?? e.tts!);
+    }
+  }
+  if (parts.size > 0) console.log('\nmarked parts (median CPU ms per key):');
+  for (const [name, sums] of parts) console.log(`  ${(median(sums) / 1000).toFixed(2).padStart(6)} ${name}`);
 }
