@@ -9,6 +9,7 @@ import { exceedsTypesetLimit } from '../../render/output-limits';
 import { idleSlices } from '../idle';
 import { renderLimitedMath } from './limited-math';
 import { piecesOf } from './line-pieces';
+import { createTypesetCache } from './typeset-cache';
 
 /**
  * Typeset pieces by their LaTeX. Some lines stay the same while a student types (the given values,
@@ -17,8 +18,7 @@ import { piecesOf } from './line-pieces';
  * while no line holds it, and cloned when one does (even a line not yet in the page: the same
  * LaTeX can come twice in one rendering).
  */
-const typeset = new Map<string, Node>();
-const TYPESET_CACHE_LIMIT = 400;
+const typeset = createTypesetCache<Node>(400);
 
 /**
  * A line's formulas: one, or its pieces. Typeset inline with \displaystyle, because KaTeX breaks
@@ -36,7 +36,6 @@ function typesetFormula(element: HTMLElement, latex: string, lang: Lang): void {
     return;
   }
   if (!renderLimitedMath(element, latex, lang)) return; // shown as source: not worth keeping
-  if (typeset.size >= TYPESET_CACHE_LIMIT) typeset.clear();
   const first = element.firstChild;
   if (first) typeset.set(latex, first);
 }
