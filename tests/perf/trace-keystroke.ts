@@ -5,33 +5,19 @@
 // that paints the answer and its parts), the layouts forced by script, and the worker's time.
 // A diagnostic for speed work: `npx tsx tests/perf/trace-keystroke.ts DIST [rotation|product]`
 // (STILL=1: reduced motion, no animated preview; TIMELINE=N: key N's tasks in order, DETAIL=1 with
-// their costliest events).
+// their costliest events). A build instrumented for the occasion with pairs of
+// `performance.mark('NAME-s')` / `performance.mark('NAME-e')` around parts of the key's work gets
+// each part's CPU per key too (sum over the key, median over keys): how the answer's task divides.
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
-import { keystrokeScript } from './keystroke-script';
-import { startTrace } from './trace';
+import { keystrokeScript, median, type KeyTiming } from './keystroke-script';
+import { startTrace, type TraceEvent } from './trace';
 
 const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
 const kind = process.argv[3] ?? 'rotation';
 const KEYS = 20;
 const EXPR = (k: number) =>
   kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
-
-interface TraceEvent {
-  name: string;
-  ph: string;
-  ts: number;
-  dur?: number;
-  pid: number;
-  tid: number;
-  args?: {
-    name?: string;
-    data?: { stackTrace?: unknown; functionName?: string; url?: string; lineNumber?: number; type?: string };
-  };
-  tts?: number;
-  /** The thread's CPU time in the event (µs): unlike `dur`, hardly longer on a loaded machine. */
-  tdur?: number;
-}
 
 const server = await preview({
   logLevel: 'error',
@@ -53,9 +39,10 @@ const stopTrace = await startTrace<TraceEvent>(page, [
   'toplevel',
   '__metadata',
 ]);
-const wall = await page.evaluate<number[]>(
+const keys = await page.evaluate<KeyTiming[]>(
   keystrokeScript(Array.from({ length: KEYS }, (_, i) => EXPR(7 + i))),
 );
+const wall = keys.map((k) => k.ms);
 const events = await stopTrace();
 await chromium.close();
 server.httpServer.close();
@@ -93,9 +80,8 @@ function selfTimes(thread: RegExp): Map<string, number> {
   return self;
 }
 
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 console.log(
-  `keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')})`,
+  `keystroke → painted: median ${median(wall).toFixed(1)} ms (${wall.map((t) => t.toFixed(0)).join(' ')}); frames ${keys.map((k) => k.frames).join(' ')}`,
 );
 for (const [label, pattern] of [
   ['main thread', /CrRendererMain/],
@@ -139,10 +125,7 @@ console.log('\nscript by entry function (inclusive CPU per key):');
   const rows = starts.map((start, i) => {
     const answer = answers[i] ?? NaN;
     const task = main.filter((e) => e.ts <= answer && e.ts + e.dur! >= answer).at(-1);
-    const frame = main.find(
-      (e) =>
-        e.ts > answer && (e.args as { src_func?: string }).src_func === 'ScheduledActionSendBeginMainFrame',
-    );
+    const frame = main.find((e) => e.ts > answer && e.args?.src_func === 'ScheduledActionSendBeginMainFrame');
     const inFrame = (name: string) =>
       events
         .filter((e) => e.name === name && frame && e.ts >= frame.ts && e.ts <= frame.ts + frame.dur!)
@@ -205,4 +188,24 @@ if (process.env.TIMELINE) {
           `      ${((e.tdur ?? 0) / 1000).toFixed(2)} ${e.name} ${JSON.stringify(e.args ?? {}).slice(0, 160)}`,
         );
   }
+}
+// The parts marked NAME-s … NAME-e in an instrumented build: their CPU per key (thread clock).
+{
+  const parts = new Map<string, number[]>();
+  const open = new Map<string, number>();
+  let key = -1;
+  for (const e of events
+    .filter((e) => e.tts !== undefined && /^(qlab-key-start|.+-[se])$/.test(e.name))
+    .sort((a, b) => a.ts - b.ts)) {
+    if (e.name === 'qlab-key-start') key++;
+    const [, name, end] = /^(.+)-([se])$/.exec(e.name) ?? [];
+    if (!name || key < 0) continue;
+    if (end === 's') open.set(name, e.tts!);
+    else {
+      const sums = parts.get(name) ?? parts.set(name, Array<number>(KEYS).fill(0)).get(name)!;
+      sums[key] = (sums[key] ?? 0) + e.tts! - (open.get(name) ?? e.tts!);
+    }
+  }
+  if (parts.size > 0) console.log('\nmarked parts (median CPU ms per key):');
+  for (const [name, sums] of parts) console.log(`  ${(median(sums) / 1000).toFixed(2).padStart(6)} ${name}`);
 }
