@@ -10,6 +10,8 @@ import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launchChromium } from '../browser/chromium';
+import { cpuByKind, mainThreadCpu, type TraceEvent } from './boot-trace';
+import { startTrace } from './trace';
 
 const files = (process.argv[2] ?? '').split(',').filter(Boolean);
 const runs = Number(process.argv[3] ?? 7);
@@ -30,52 +32,21 @@ const RECORD = `
   }).observe(document, { subtree: true, childList: true, attributes: true });
 `;
 
-interface TraceEvent {
-  name: string;
-  ph: string;
-  ts: number;
-  tdur?: number;
-  tid: number;
-  pid: number;
-  args?: { data?: { url?: string } };
-}
-
+const CATEGORIES = [
+  'devtools.timeline',
+  'disabled-by-default-devtools.timeline',
+  'v8',
+  'v8.execute',
+  'blink.user_timing',
+];
 const KINDS =
   /^(v8\.compileModule|v8\.evaluateModule|v8\.compile|v8\.parseOnBackground|FunctionCall|EvaluateScript|Layout|UpdateLayoutTree|Paint|ParseHTML|ParseAuthorStyleSheet|RunMicrotasks|MajorGC|MinorGC|BlobRegistryImpl|.*Decode.*|ResourceFetcher::requestResource)$/;
 
-/** The main thread's CPU time before the paint: its top-level tasks (which do not nest). */
-function mainThreadCpu(events: TraceEvent[]): number {
-  const main = events.find((e) => e.name === 'ParseHTML');
-  const shown = events.find((e) => e.name === 'qlab-shown');
-  if (!main || !shown) return NaN;
-  const tasks = events
-    .filter((e) => e.tid === main.tid && e.pid === main.pid && e.ph === 'X' && e.ts < shown.ts)
-    .filter((e) => e.name === 'ThreadControllerImpl::RunTask' || e.name === 'RunTask')
-    .sort((a, b) => a.ts - b.ts);
-  let end = -1;
-  let cpu = 0;
-  for (const task of tasks) {
-    if (task.ts < end) continue; // inside a task already counted
-    end = task.ts + ((task as TraceEvent & { dur?: number }).dur ?? 0);
-    cpu += (task.tdur ?? 0) / 1000;
-  }
-  return cpu;
-}
-
-/** The main thread's CPU time before the paint by kind of work (kinds nest). */
+/** The main thread's work before the paint by kind. */
 function printTrace(events: TraceEvent[]): void {
-  const main = events.find((e) => e.name === 'ParseHTML');
-  const shown = events.find((e) => e.name === 'qlab-shown');
-  if (!main || !shown) return console.log('  (no trace)');
-  const sum = new Map<string, number>();
-  for (const e of events) {
-    if (e.tid !== main.tid || e.pid !== main.pid || e.ph !== 'X' || e.ts > shown.ts) continue;
-    if (!KINDS.test(e.name)) continue;
-    const url = e.name.startsWith('v8.') ? ` ${(e.args?.data?.url ?? '').slice(-12)}` : '';
-    sum.set(e.name + url, (sum.get(e.name + url) ?? 0) + (e.tdur ?? 0) / 1000);
-  }
-  for (const [key, ms] of [...sum.entries()].sort((x, y) => y[1] - x[1]).slice(0, 16))
-    console.log(`  ${ms.toFixed(1).padStart(7)} ${key}`);
+  const kinds = cpuByKind(events, 'qlab-shown', KINDS, 16);
+  if (kinds.length === 0) console.log('  (no trace)');
+  for (const [kind, ms] of kinds) console.log(`  ${ms.toFixed(1).padStart(7)} ${kind}`);
 }
 
 const chromium = await launchChromium();
@@ -94,15 +65,8 @@ async function visit(file: string, detail: boolean): Promise<[number, number, nu
   }
   const page = await context.newPage();
   page.on('pageerror', (error) => console.log('page error', error.message));
-  const events: TraceEvent[] = [];
   const cdp = await context.newCDPSession(page);
-  {
-    cdp.on('Tracing.dataCollected', ({ value }) => events.push(...(value as unknown as TraceEvent[])));
-    await cdp.send('Tracing.start', {
-      categories: 'devtools.timeline,disabled-by-default-devtools.timeline,v8,v8.execute,blink.user_timing',
-      transferMode: 'ReportEvents',
-    });
-  }
+  const stopTrace = await startTrace<TraceEvent>(page, CATEGORIES);
   await page.goto(url, { waitUntil: 'commit' });
   await cdp.send('Performance.enable', { timeDomain: 'threadTicks' });
   await page.waitForFunction('window.__shown > 0', undefined, { timeout: 60_000, polling: 10 });
@@ -112,12 +76,16 @@ async function visit(file: string, detail: boolean): Promise<[number, number, nu
   );
   await page.waitForFunction('window.__visible > 0', undefined, { timeout: 60_000 });
   const [shown, visible] = await page.evaluate<[number, number]>('[window.__shown, window.__visible]');
-  const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
-  await cdp.send('Tracing.end');
-  await done;
+  const events = await stopTrace();
   if (detail) printTrace(events);
   await context.close();
-  return [shown, visible, mainThreadCpu(events), metrics.ThreadTime! * 1000, metrics.ProcessTime! * 1000];
+  return [
+    shown,
+    visible,
+    mainThreadCpu(events, 'qlab-shown'),
+    metrics.ThreadTime! * 1000,
+    metrics.ProcessTime! * 1000,
+  ];
 }
 
 const results = files.map(() => ({

@@ -5,6 +5,8 @@
 // adds the last run's JavaScript self time, TRACE=1 its main-thread tasks.
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
+import { cpuByKind, mainThreadCpu, type TraceEvent } from './boot-trace';
+import { startTrace } from './trace';
 
 /** One or more builds, comma-separated: their runs alternate, so that a busy machine hurts all alike. */
 const dirs = (process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist').split(',');
@@ -79,55 +81,13 @@ function printProfile(profile: Profile): void {
   top(self, 25);
 }
 
-interface TraceEvent {
-  name: string;
-  ph: string;
-  ts: number;
-  dur?: number;
-  tid: number;
-  pid: number;
-  args?: {
-    data?: { url?: string; stackTrace?: { url: string; functionName: string; lineNumber: number }[] };
-  };
-}
+const KINDS =
+  /^(v8\.compileModule|v8\.evaluateModule|v8\.compile|FunctionCall|Layout|UpdateLayoutTree|Paint|ParseHTML|ParseAuthorStyleSheet|PrePaint|Layerize|RunMicrotasks|MajorGC|MinorGC)$/;
 
-/** The CPU time (ms) of the tasks on the page's main thread (the one that parsed the HTML). */
-function mainThreadCpu(events: TraceEvent[]): number {
-  const main = events.find((e) => e.name === 'ParseHTML');
-  const shown = events.find((e) => e.name === 'qlab-visible');
-  if (!main || !shown) return NaN;
-  return events
-    .filter(
-      (e) =>
-        e.tid === main.tid &&
-        e.pid === main.pid &&
-        e.name === 'ThreadControllerImpl::RunTask' &&
-        e.ph === 'X' &&
-        e.ts < shown.ts,
-    )
-    .reduce((sum, e) => sum + ((e as TraceEvent & { tdur?: number }).tdur ?? 0) / 1000, 0);
-}
-
-/**
- * The main thread's CPU time before the paint by kind of work (thread time, robust on a busy
- * machine; kinds nest: a FunctionCall includes the layouts it forced).
- */
+/** The main thread's work before the paint with the fonts by kind. */
 function printTrace(events: TraceEvent[]): void {
-  const main = events.find((e) => e.name === 'ParseHTML');
-  const shown = events.find((e) => e.name === 'qlab-visible');
-  if (!main || !shown) return;
-  const kinds =
-    /^(v8\.compileModule|v8\.evaluateModule|v8\.compile|FunctionCall|Layout|UpdateLayoutTree|Paint|ParseHTML|ParseAuthorStyleSheet|PrePaint|Layerize|RunMicrotasks|MajorGC|MinorGC)$/;
-  const sum = new Map<string, number>();
-  for (const e of events) {
-    if (e.tid !== main.tid || e.pid !== main.pid || e.ph !== 'X' || e.ts > shown.ts || !kinds.test(e.name))
-      continue;
-    const url = e.name.startsWith('v8.') ? ` ${(e.args?.data?.url ?? '').split('/').pop()}` : '';
-    const key = e.name + url;
-    sum.set(key, (sum.get(key) ?? 0) + ((e as TraceEvent & { tdur?: number }).tdur ?? 0) / 1000);
-  }
-  for (const [key, ms] of [...sum.entries()].sort((x, y) => y[1] - x[1]).slice(0, 20))
-    console.log(ms.toFixed(1).padStart(7), key);
+  for (const [kind, ms] of cpuByKind(events, 'qlab-visible', KINDS, 20))
+    console.log(ms.toFixed(1).padStart(7), kind);
 }
 
 const chromium = await launchChromium();
@@ -151,17 +111,12 @@ async function visit(base: string, detail: boolean): Promise<[number, number, nu
   await page.waitForFunction('window.__visible > 0');
   const cdp = await context.newCDPSession(page);
   const profiling = detail && process.env.PROFILE;
-  const tracing = true;
-  const events: TraceEvent[] = [];
-  if (tracing) {
-    cdp.on('Tracing.dataCollected', ({ value }) => events.push(...(value as unknown as TraceEvent[])));
-    await cdp.send('Tracing.start', {
-      categories: process.env.TRACE
-        ? 'devtools.timeline,disabled-by-default-devtools.timeline,v8.execute,blink.user_timing'
-        : 'devtools.timeline,toplevel,blink.user_timing',
-      transferMode: 'ReportEvents',
-    });
-  }
+  const stopTrace = await startTrace<TraceEvent>(
+    page,
+    process.env.TRACE
+      ? ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'v8.execute', 'blink.user_timing']
+      : ['devtools.timeline', 'toplevel', 'blink.user_timing'],
+  );
   if (profiling) {
     await cdp.send('Profiler.enable');
     await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
@@ -169,13 +124,9 @@ async function visit(base: string, detail: boolean): Promise<[number, number, nu
   }
   await page.goto(url);
   await page.waitForFunction('window.__visible > 0');
-  if (tracing) {
-    const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
-    await cdp.send('Tracing.end');
-    await done;
-    if (detail && process.env.TRACE) printTrace(events);
-  }
-  const cpu = mainThreadCpu(events);
+  const events = await stopTrace();
+  if (detail && process.env.TRACE) printTrace(events);
+  const cpu = mainThreadCpu(events, 'qlab-visible');
   if (profiling) printProfile((await cdp.send('Profiler.stop')).profile);
   const report = await page.evaluate<{
     shown: number;
