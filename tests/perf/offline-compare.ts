@@ -10,7 +10,7 @@ import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launchChromium } from '../browser/chromium';
-import { cpuByKind, mainThreadCpu, type TraceEvent } from './boot-trace';
+import { backgroundCompileCpu, cpuByKind, mainThreadCpu, type TraceEvent } from './boot-trace';
 import { startTrace } from './trace';
 
 const files = (process.argv[2] ?? '').split(',').filter(Boolean);
@@ -47,6 +47,8 @@ function printTrace(events: TraceEvent[]): void {
   const kinds = cpuByKind(events, 'qlab-shown', KINDS, 16);
   if (kinds.length === 0) console.log('  (no trace)');
   for (const [kind, ms] of kinds) console.log(`  ${ms.toFixed(1).padStart(7)} ${kind}`);
+  const background = backgroundCompileCpu(events, 'qlab-shown');
+  console.log(`  ${background.toFixed(1).padStart(7)} compiles on other threads (not in the sums above)`);
 }
 
 const chromium = await launchChromium();
