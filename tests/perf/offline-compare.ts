@@ -3,7 +3,7 @@
 // prints per file the navigation → derivation painted and → painted with KaTeX's fonts (min, median,
 // max), and the CPU time of the page's main thread until that paint (its top-level tasks' thread
 // time from a trace: robust on a busy machine, where the wall times are not). With TRACE=1 also
-// one more run's main-thread work before the paint by kind.
+// one more run's main-thread work before the paint by kind, and its compiles on other threads.
 // An http(s) address in the list is the served app, measured as browser-speed.ts does (warm cache).
 // `npx tsx tests/perf/offline-compare.ts A.html,B.html[,http://localhost:4173/] [runs]`
 import { statSync } from 'node:fs';
