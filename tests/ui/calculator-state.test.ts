@@ -24,6 +24,7 @@ function state(changes: Partial<CalculatorState> = {}): CalculatorState {
     mode: 'step',
     step: null,
     good: good(PRODUCT),
+    latex: null,
     failed: false,
     revealed: false,
     ...changes,

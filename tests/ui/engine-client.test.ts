@@ -5,13 +5,17 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { createEngineClient, type EngineAnswer } from '../../src/ui/calculator/engine/engine-client';
 import { calculate } from '../../src/symbolic';
+import { derivationStepLines } from '../../src/render/latex';
+import { workOut, type LatexOptions } from '../../src/ui/engine/written-latex';
 
 const OPTIONS = { budgetMs: 3000, staleAfterMs: 50 };
+/** The reading options the LaTeX is asked for. */
+const LATEX: LatexOptions = { notation: 'bracket', numbers: 'exact', lang: 'de' };
 
 /** The request posted to a worker (latest-wins-worker.ts's message). */
 interface Posted {
   readonly id: number;
-  readonly request: { readonly text: string };
+  readonly request: { readonly text: string; readonly latex: LatexOptions };
 }
 
 /** A worker that answers only when the test says so, with the engine's own calculation. */
@@ -30,7 +34,7 @@ class FakeWorker {
   /** Answers the last request posted to it. */
   reply(): void {
     const { id, request } = this.posted.at(-1)!;
-    this.onmessage?.({ data: { id, result: calculate(request.text), ms: 1 } });
+    this.onmessage?.({ data: { id, result: workOut(request.text, request.latex), ms: 1 } });
   }
 }
 
@@ -46,7 +50,7 @@ vi.mock('../../src/ui/engine/engine-worker-factory', () => ({
 
 /** The answer to `text` (the test times out if it never comes). */
 function answerTo(client: ReturnType<typeof createEngineClient>, text: string) {
-  return new Promise<EngineAnswer>((resolve) => client.request(text, resolve));
+  return new Promise<EngineAnswer>((resolve) => client.request(text, LATEX, resolve));
 }
 
 describe('the engine client', () => {
@@ -69,17 +73,25 @@ describe('the engine client', () => {
   it('passes on the worker’s answer to the newest request', async () => {
     const { client, worker } = await withWorker();
     const answered: EngineAnswer[] = [];
-    client.request('(1 + i)(1 + j)', (answer) => answered.push(answer));
-    expect(worker.posted.map((p) => p.request.text)).toEqual(['(1 + i)(1 + j)']);
+    client.request('(1 + i)(1 + j)', LATEX, (answer) => answered.push(answer));
+    expect(worker.posted.map((p) => p.request)).toEqual([
+      { kind: 'calculate', text: '(1 + i)(1 + j)', latex: LATEX },
+    ]);
     worker.reply();
-    expect(answered).toEqual([{ kind: 'done', calculation: calculate('(1 + i)(1 + j)') }]);
+    const calculation = calculate('(1 + i)(1 + j)');
+    expect(answered).toMatchObject([{ kind: 'done', calculation }]);
+    // With the lines as the page would write them for the options asked for (bracket notation).
+    const lines = calculation.ok && derivationStepLines(calculation.derivation, { ...LATEX, marks: 'html' });
+    const answer = answered[0]!;
+    expect(answer.kind === 'done' && answer.latex?.lines).toEqual(lines);
+    expect(lines && lines.at(-1)).toContain('\\left[');
     client.dispose();
   });
 
   it('drops a worker’s answer that comes after the page answered a newer input itself', async () => {
     const { client, worker } = await withWorker();
     const answered: string[] = [];
-    client.request('(1 + i)(1 + j)', () => answered.push('(1 + i)(1 + j)'));
+    client.request('(1 + i)(1 + j)', LATEX, () => answered.push('(1 + i)(1 + j)'));
     expect(client.calculateHere('2 + k', Infinity)).toEqual(calculate('2 + k'));
     worker.reply(); // late: the student sees 2 + k's answer, which must stay
     expect(answered).toEqual([]);
@@ -89,15 +101,15 @@ describe('the engine client', () => {
   it('answers a request with the engine’s calculation once its client has loaded', async () => {
     const client = createEngineClient(OPTIONS);
     const answer = await answerTo(client, '(1 + j + k)(1 + i)');
-    expect(answer).toEqual({ kind: 'done', calculation: calculate('(1 + j + k)(1 + i)') });
+    expect(answer).toMatchObject({ kind: 'done', calculation: calculate('(1 + j + k)(1 + i)') });
     client.dispose();
   });
 
   it('answers only the newest of the requests made while its client loads', async () => {
     const client = createEngineClient(OPTIONS);
     const answered: string[] = [];
-    client.request('1 + i', () => answered.push('1 + i'));
-    client.request('2 + j', () => answered.push('2 + j'));
+    client.request('1 + i', LATEX, () => answered.push('1 + i'));
+    client.request('2 + j', LATEX, () => answered.push('2 + j'));
     const last = await answerTo(client, '3 + k');
     expect(last.kind === 'done' && last.calculation.ok && last.calculation.derivation).toEqual(
       (calculate('3 + k') as Extract<ReturnType<typeof calculate>, { ok: true }>).derivation,
@@ -109,7 +121,7 @@ describe('the engine client', () => {
   it('answers nothing after it was disposed', async () => {
     const client = createEngineClient(OPTIONS);
     const answered: string[] = [];
-    client.request('1 + i', () => answered.push('1 + i'));
+    client.request('1 + i', LATEX, () => answered.push('1 + i'));
     client.dispose();
     // Another client's answer comes after the first one's load would have: by then it had answered.
     await answerTo(createEngineClient(OPTIONS), '1 + i');
@@ -119,7 +131,7 @@ describe('the engine client', () => {
   it('calculates on this thread at once, and drops the answer to a request still out', async () => {
     const client = createEngineClient(OPTIONS);
     const answered: string[] = [];
-    client.request('1 + i', () => answered.push('1 + i'));
+    client.request('1 + i', LATEX, () => answered.push('1 + i'));
     expect(client.calculateHere('2 + j', Infinity)).toEqual(calculate('2 + j'));
     await answerTo(createEngineClient(OPTIONS), '1 + i');
     expect(answered).toEqual([]);

@@ -7,7 +7,7 @@ import { derivationStepLines } from '../../src/render/latex';
 import { katexOptions } from '../../src/render/katex-settings';
 import { exceedsTypesetLimit } from '../../src/render/output-limits';
 import { calculate } from '../../src/symbolic';
-import { piecesOf, PIECE_LATEX, splitLine, WHOLE_LATEX } from '../../src/ui/calculator/line-pieces';
+import { piecesOf, PIECE_LATEX, splitLine, WHOLE_LATEX } from '../../src/ui/engine/line-pieces';
 
 /** The identifiers and numbers KaTeX's MathML shows, in order: what a formula says, not how. */
 function symbols(latex: string): string[] {

@@ -31,6 +31,7 @@ import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine/engine-client';
 import { layOutAhead } from './layout-ahead';
 import { CHEAP_WORK } from './engine/thread-cost';
+import { latexKey, type WrittenLatex } from '../engine/written-latex';
 
 const EXPR_KEY = 'qlab.expr';
 /**
@@ -93,11 +94,10 @@ function createBehaviour(
     output.hidden = state.good === null;
     if (!state.good) return;
     const shown = shownStep(state);
-    working.show(state.good.derivation, render(), {
-      shown,
-      context: shown === undefined ? undefined : contextSteps(app, context.embedded),
-    });
-    result.show(state.good, render());
+    const latex = state.latex?.key === latexKey(render()) ? state.latex : undefined;
+    const reading = { shown, context: shown === undefined ? undefined : contextSteps(app, context.embedded) };
+    working.show(state.good.derivation, render(), reading, latex);
+    result.show(state.good, render(), latex?.result);
     result.setVisible(answerShown(state));
     answer.show(answerHeldBack(state), state.revealed);
     layOutAhead();
@@ -113,10 +113,12 @@ function createBehaviour(
     return true;
   }
 
-  function show(calculation: Calculation): void {
+  /** Shows `calculation`, with its LaTeX when written elsewhere (`latex`). */
+  function show(calculation: Calculation, latex: WrittenLatex | null = null): void {
     state.failed = !calculation.ok;
     if (calculation.ok) {
       state.good = calculation;
+      state.latex = latex;
       input.clearError();
     } else {
       input.showError(calculation, state.good !== null);
@@ -180,10 +182,10 @@ function createBehaviour(
       status.textContent = speed.calculating[context.lang];
       status.hidden = false;
     }, SHOW_BUSY_AFTER_MS);
-    engine.request(text, (answer: EngineAnswer) => {
+    engine.request(text, render(), (answer: EngineAnswer) => {
       clearTimeout(busy);
       status.hidden = true;
-      if (answer.kind === 'done') show(answer.calculation);
+      if (answer.kind === 'done') show(answer.calculation, answer.latex);
       else stopped();
     });
   }
@@ -209,6 +211,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     mode,
     step: app.step,
     good: null,
+    latex: null,
     failed: false,
     revealed: false,
   };

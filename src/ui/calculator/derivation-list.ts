@@ -6,6 +6,7 @@ import type { Lang } from '../../i18n/lang';
 import { derivationStepLines } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
+import type { WrittenLatex } from '../engine/written-latex';
 import { h } from '../dom';
 import { typesetLine, type LineTypesetter } from './derivation-typeset';
 
@@ -91,19 +92,21 @@ function fillStep(item: HTMLElement, math: HTMLElement, rule: string, explanatio
  * Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current.
  * Returns the items that are new or changed in this rendering (the others were kept from the last
  * one). With `typesetter`, new lines other than the current one wait for it (call its `flush` once
- * the list is in the document); without, every line is typeset before this returns.
+ * the list is in the document); without, every line is typeset before this returns. `written`: the
+ * lines and their formulas as the worker wrote them for these options (else written here).
  */
 export function renderDerivationList(
   list: HTMLElement,
   derivation: Derivation,
   options: ListOptions,
   typesetter?: LineTypesetter,
+  written?: Pick<WrittenLatex, 'lines' | 'formulas'>,
 ): HTMLElement[] {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);
   const entries: Entry[] = [];
   // The same lines as the exported aligned block (derivation-typeset.ts says how they are typeset).
-  const lines = derivationStepLines(derivation, renderOptions);
+  const lines = written?.lines ?? derivationStepLines(derivation, renderOptions);
   const first = options.context === undefined ? 0 : Math.max(0, shown - 1 - options.context);
   let stage: string | undefined;
   derivation.steps.slice(0, shown).forEach((step, index) => {
@@ -132,7 +135,7 @@ export function renderDerivationList(
       kind: 'step',
       fill: (item) => {
         const math = h('div', { class: 'step-math' });
-        if (typesetter) typesetter.line(math, latex, options.lang, current);
+        if (typesetter) typesetter.line(math, latex, options.lang, current, written?.formulas[index]);
         else typesetLine(math, latex, options.lang);
         fillStep(item, math, step.rule, explanation, current);
       },

@@ -1,14 +1,14 @@
 // Typesetting the lines of working. A keystroke changes most lines of a derivation (every value
 // after the changed coefficient), and KaTeX, the layout and the paint of 16 new lines take ten
 // times a frame. Only the few lines in sight need to be there in the next frame: those are
-// typeset at once, the others when the page is idle or when they scroll near, whichever is first.
-// A long line is typeset as pieces (line-pieces.ts), a few per task, so that no task holds the
-// page for longer than about a frame, whatever the size of the derivation.
+// typeset first, as many as a slice allows before the frame and the rest right after it, the
+// others when the page is idle or when they scroll near, whichever is first. A long line is
+// typeset as pieces (../engine/line-pieces.ts), a few per task, so that no task holds the page
+// for longer than about a frame, whatever the size of the derivation.
 import type { Lang } from '../../i18n/lang';
-import { exceedsTypesetLimit } from '../../render/output-limits';
+import { lineFormulas } from '../engine/line-pieces';
 import { idleSlices } from '../idle';
-import { renderLimitedMath } from './limited-math';
-import { piecesOf } from './line-pieces';
+import { putFormula, renderLimitedMath } from './limited-math';
 
 /**
  * Typeset pieces by their LaTeX. Some lines stay the same while a student types (the given values,
@@ -19,14 +19,6 @@ import { piecesOf } from './line-pieces';
  */
 const typeset = new Map<string, Node>();
 const TYPESET_CACHE_LIMIT = 400;
-
-/**
- * A line's formulas: one, or its pieces. Typeset inline with \displaystyle, because KaTeX breaks
- * inline math after top-level + and =, so the 16 products of a distribution wrap.
- */
-function formulas(line: string): string[] {
-  return piecesOf(line).map((piece) => `\\displaystyle ${piece}`);
-}
 
 /** Typesets `latex` into the empty `element` now (from the cache when it was typeset before). */
 function typesetFormula(element: HTMLElement, latex: string, lang: Lang): void {
@@ -48,21 +40,23 @@ interface Job {
   readonly lang: Lang;
 }
 
-/** Puts the job's next formula into `math` (the only one into `math` itself, pieces in their box). */
+/** Puts the job's next formula into `math`. */
 function typesetNext(math: HTMLElement, job: Job): void {
-  const latex = job.formulas[job.done++]!;
-  if (job.formulas.length === 1) return typesetFormula(math, latex, job.lang);
-  const piece = document.createElement('span');
-  piece.className = 'line-piece';
-  typesetFormula(piece, latex, job.lang);
-  math.append(piece);
+  putFormula(math, job.formulas, job.done++, (into, latex) => typesetFormula(into, latex, job.lang));
 }
 
-/** The job for the line `line`; null when it is too long to typeset (shown collapsed at once). */
-function jobFor(math: HTMLElement, line: string, lang: Lang): Job | null {
-  const latex = `\\displaystyle ${line}`;
-  if (!exceedsTypesetLimit(latex)) return { formulas: formulas(line), done: 0, lang };
-  renderLimitedMath(math, latex, lang);
+/**
+ * The job for the line `line`, whose formulas are `formulas` (when the worker cut them; null: too
+ * long to typeset) or are cut here; null when it is too long to typeset (shown collapsed at once).
+ */
+function jobFor(
+  math: HTMLElement,
+  line: string,
+  lang: Lang,
+  formulas: readonly string[] | null = lineFormulas(line),
+): Job | null {
+  if (formulas) return { formulas, done: 0, lang };
+  renderLimitedMath(math, `\\displaystyle ${line}`, lang);
   return null;
 }
 
@@ -76,12 +70,16 @@ export function typesetLine(math: HTMLElement, line: string, lang: Lang): void {
 const cachedJob = (job: Job) => job.formulas.every((latex) => typeset.has(latex));
 
 export interface LineTypesetter {
-  /** Typesets `line` into the empty `math`: now when `now` or cached, else queued until `flush`. */
-  line(math: HTMLElement, line: string, lang: Lang, now: boolean): void;
   /**
-   * Typesets the queued lines that are in sight now, once they are in the document (a long one
-   * its first pieces); the others follow in idle time or as they scroll near. `inSight` tells which
-   * are (default: measured, which lays the changed page out once more before its frame).
+   * Typesets `line` into the empty `math`: now when `now` or cached, else queued until `flush`.
+   * `formulas`: the line's formulas when cut already (see `jobFor`).
+   */
+  line(math: HTMLElement, line: string, lang: Lang, now: boolean, formulas?: readonly string[] | null): void;
+  /**
+   * Typesets the queued lines that are in sight now, once they are in the document, as many as a
+   * slice allows (the first first); the others follow in idle slices, those in sight or as they
+   * scroll near first. `inSight` tells which are (default: measured, which lays the changed page
+   * out once more before its frame).
    */
   flush(inSight?: (box: HTMLElement) => boolean): void;
   dispose(): void;
@@ -92,6 +90,13 @@ export interface LineTypesetter {
  * idle or when they scroll within `SCROLL_NEAR` of it (a fraction of the viewport's height).
  */
 const SCROLL_NEAR = 0.25;
+
+/**
+ * The time the lines in sight may take before the frame that shows the keystroke's answer (KaTeX;
+ * the result's formula takes a slice of its own, the answer's message and the frame the rest of
+ * the ~40 ms a task may last); the lines in sight that do not fit come in the next slices.
+ */
+const IN_SIGHT_MS = 20;
 
 /** A waiting line is typeset within this time even when the page is never idle (an animation). */
 const IDLE_TIMEOUT_MS = 1000;
@@ -153,11 +158,6 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     box.removeAttribute('aria-busy');
     typesetDone([box]);
   };
-  /** Typesets all of a waiting line now. */
-  const finish = (box: HTMLElement, job: Job) => {
-    while (job.done < job.formulas.length) typesetNext(box, job);
-    done(box);
-  };
   const slices = idleSlices(step, IDLE_TIMEOUT_MS);
   const near = nearLines((boxes) => {
     for (const box of boxes) if (waiting.has(box)) first.add(box);
@@ -169,8 +169,8 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
   };
   addEventListener('beforeprint', all);
   return {
-    line(math, line, lang, now) {
-      const job = jobFor(math, line, lang);
+    line(math, line, lang, now, formulas) {
+      const job = jobFor(math, line, lang, formulas);
       if (!job) return;
       if (cachedJob(job) || (now && job.formulas.length === 1)) {
         while (job.done < job.formulas.length) typesetNext(math, job);
@@ -184,14 +184,10 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
       // All read before any is written (a line put in between would lay the page out per line).
-      const seen = [...waiting].filter(([box]) => inSight(box));
-      // A whole line in sight goes in now; a long one's pieces come first in the slices.
-      for (const [box, job] of seen) {
-        if (job.formulas.length === 1) finish(box, job);
-        else first.add(box);
-      }
+      // The lines in sight go first: as many as a slice takes before this frame, the rest after it.
+      for (const box of [...waiting.keys()].filter(inSight)) first.add(box);
       for (const box of waiting.keys()) near?.observe(box);
-      if (first.size > 0) slices.runNow();
+      if (first.size > 0) slices.runNow(IN_SIGHT_MS);
       else slices.start();
     },
     dispose() {

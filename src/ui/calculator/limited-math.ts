@@ -7,7 +7,6 @@ import { renderMath, type RenderMathOptions } from '../../render/katex';
 import { countTerms, exceedsTypesetLimit } from '../../render/output-limits';
 import { h } from '../dom';
 import { idleSlices } from '../idle';
-import { piecesOf } from './line-pieces';
 
 /** The pieces of a long formula are all in within this time even when the page is never idle. */
 const PIECES_TIMEOUT_MS = 1000;
@@ -43,6 +42,24 @@ export function renderLimitedMath(
   return false;
 }
 
+/**
+ * Puts formula `index` of `formulas` into `element` with `typeset`: a formula alone into the element
+ * itself, one of several pieces into a box of its own after those before it (lazy-steps.css lays
+ * them out one under the other).
+ */
+export function putFormula(
+  element: HTMLElement,
+  formulas: readonly string[],
+  index: number,
+  typeset: (into: HTMLElement, latex: string) => void,
+): void {
+  const latex = formulas[index]!;
+  if (formulas.length === 1) return typeset(element, latex);
+  const piece = h('span', { class: 'line-piece' });
+  typeset(piece, latex);
+  element.append(piece);
+}
+
 /** A formula being typeset in slices (see {@link renderLimitedMathInSlices}). */
 export interface SlicedMath {
   /** Typesets what is left now (the page is printed, or the formula is about to be shown). */
@@ -52,42 +69,39 @@ export interface SlicedMath {
 }
 
 /**
- * As {@link renderLimitedMath}, for a formula that may be long: a formula longer than a piece
- * (line-pieces.ts) is typeset as its pieces, one under the other, a slice of them now and the rest
- * in idle slices, so that no task holds the page for longer than a frame. Null when all of it is in
- * already; else `done` is called once it is.
+ * As {@link renderLimitedMath}, for a formula that may be long, given as its `formulas`
+ * (`resultFormulas` of ../engine/line-pieces.ts): several pieces are typeset one under the other, a
+ * slice of them now and the rest in idle slices, so that no task holds the page for longer than a
+ * frame. Null when all of it is in already; else `done` is called once it is.
  */
 export function renderLimitedMathInSlices(
   element: HTMLElement,
-  latex: string,
+  formulas: readonly string[],
   lang: Lang,
   opts: RenderMathOptions,
   done: () => void,
 ): SlicedMath | null {
-  const pieces = exceedsTypesetLimit(latex) ? [latex] : piecesOf(latex);
-  if (pieces.length === 1) {
-    renderLimitedMath(element, latex, lang, opts);
+  if (formulas.length === 1) {
+    renderLimitedMath(element, formulas[0]!, lang, opts);
     return null;
   }
   element.replaceChildren();
   let next = 0;
   let now = true;
   const step = () => {
-    const piece = h('span', { class: 'line-piece' });
-    renderMath(piece, pieces[next++]!, opts);
-    element.append(piece);
-    if (next < pieces.length) return true;
+    putFormula(element, formulas, next++, (into, latex) => renderMath(into, latex, opts));
+    if (next < formulas.length) return true;
     if (!now) done();
     return false;
   };
   const slices = idleSlices(step, PIECES_TIMEOUT_MS);
   slices.runNow();
   now = false;
-  if (next === pieces.length) return null;
+  if (next === formulas.length) return null;
   return {
     finish() {
       slices.stop();
-      while (next < pieces.length && step());
+      while (next < formulas.length && step());
     },
     cancel: () => slices.stop(),
   };

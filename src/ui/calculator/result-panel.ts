@@ -8,6 +8,7 @@ import type { RenderOptions } from '../../render/options';
 import type { Calculation } from '../../symbolic';
 import { valueToDisplay } from '../../symbolic';
 import { h } from '../dom';
+import { resultFormulas } from '../engine/line-pieces';
 import { cancelIdle, whenIdle } from '../idle';
 import { renderLimitedMathInSlices, type SlicedMath } from './limited-math';
 import { createOrientationPreview } from './orientation-preview';
@@ -19,11 +20,15 @@ export type Good = Extract<Calculation, { ok: true }>;
 export interface ResultPanel {
   /** The heading and the result row. */
   readonly elements: readonly HTMLElement[];
-  show(good: Good, render: RenderOptions): void;
+  /** `formulas`: the result's formulas as the worker wrote them for `render` (else written here). */
+  show(good: Good, render: RenderOptions, formulas?: readonly string[]): void;
   /** Shows or hides the answer (step by step it waits for the last step); it stays up to date either way. */
   setVisible(visible: boolean): void;
   dispose(): void;
 }
+
+const same = (a: readonly string[], b: readonly string[] | null) =>
+  a.length === b?.length && a.every((formula, at) => formula === b[at]);
 
 /**
  * The result's formula. In sight (as of the last frame, from an IntersectionObserver: measuring it
@@ -33,8 +38,9 @@ export interface ResultPanel {
  */
 function createResultFormula(result: HTMLElement, lang: Lang) {
   let inSight = true; // until the observer has seen it: the first result is typeset at once
-  let shown: string | null = null;
-  let pending: string | null = null;
+  /** The formulas (a formula's pieces, see `resultFormulas`) typeset, and those waiting. */
+  let shown: readonly string[] | null = null;
+  let pending: readonly string[] | null = null;
   let idle = 0;
   /** A long formula goes in as pieces, a slice at a time (`aria-busy` until all are in). */
   let slices: SlicedMath | null = null;
@@ -42,7 +48,7 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
     cancelIdle(idle);
     idle = 0;
     if (pending === null) return;
-    if (pending !== shown) {
+    if (!same(pending, shown)) {
       slices?.cancel();
       slices = renderLimitedMathInSlices(result, pending, lang, { displayMode: true }, () => {
         slices = null;
@@ -70,9 +76,9 @@ function createResultFormula(result: HTMLElement, lang: Lang) {
   observer?.observe(result);
   addEventListener('beforeprint', print);
   return {
-    show(latex: string) {
-      pending = latex;
-      if (inSight || latex === shown) return typeset();
+    show(formulas: readonly string[]) {
+      pending = formulas;
+      if (inSight || same(formulas, shown)) return typeset();
       result.setAttribute('aria-busy', 'true');
       idle ||= whenIdle(typeset, 1000);
     },
@@ -120,11 +126,13 @@ export function createResultPanel(
       if (visible && elements[0]!.hidden) formula.flush();
       for (const element of elements) element.hidden = !visible;
     },
-    show(good, render) {
+    show(good, render, formulas) {
       const { value } = good;
       result.dataset.components = JSON.stringify(componentTexts(value));
       result.dataset.kind = value.kind;
-      formula.show(displayToLatex(valueToDisplay(value), { ...render, marks: 'none' }));
+      formula.show(
+        formulas ?? resultFormulas(displayToLatex(valueToDisplay(value), { ...render, marks: 'none' })),
+      );
       warnings.show(good.warnings);
       // A rotation q·p·q* previews its q: the result is the turned point, not a rotation.
       preview?.show(value, good.rotation?.q ?? null);

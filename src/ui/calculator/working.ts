@@ -3,6 +3,7 @@ import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
+import type { WrittenLatex } from '../engine/written-latex';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
 import { renderDerivationList } from './derivation-list';
@@ -14,9 +15,15 @@ export interface WorkingView {
   readonly elements: readonly HTMLElement[];
   /**
    * Shows `derivation`; with `shown`, steps 1…shown in step mode, of which only the current one and
-   * `context` before it stay in sight (all when undefined).
+   * `context` before it stay in sight (all when undefined). `written`: its lines as LaTeX already
+   * (for `render`), else they are written here.
    */
-  show(derivation: Derivation, render: RenderOptions, reading: { shown?: number; context?: number }): void;
+  show(
+    derivation: Derivation,
+    render: RenderOptions,
+    reading: { shown?: number; context?: number },
+    written?: WrittenLatex,
+  ): void;
   dispose(): void;
 }
 
@@ -48,10 +55,16 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
   const typesetter = createLineTypesetter((boxes) => overflow.measureLater(boxes));
   return {
     elements: [player.element, steps],
-    show(derivation, render, { shown, context }) {
+    show(derivation, render, { shown, context }, written) {
       // (In step mode the current step is scrolled to: the old positions say nothing then.)
       const inSight = shown === undefined ? sightByPosition(steps) : undefined;
-      const made = renderDerivationList(steps, derivation, { ...render, shown, context }, typesetter);
+      const made = renderDerivationList(
+        steps,
+        derivation,
+        { ...render, shown, context },
+        typesetter,
+        written,
+      );
       const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
       // (A line still waiting is checked once the typesetter has put it in.)
       overflow.measureLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));

@@ -6,14 +6,24 @@
 // The worker's client is loaded with the first request or warm-up, not with the page: the first
 // derivation is calculated on the page's thread (calculator-view.ts), so its paint need not wait
 // for these scripts.
-import { calculate, calculateWithin, type Calculation } from '../../../symbolic';
+import { calculateWithin, type Calculation } from '../../../symbolic';
 import type { EngineJob } from '../../engine/engine-worker';
 import type { LatestWinsAnswer, LatestWinsClient } from '../../engine/latest-wins-worker';
+import {
+  workOut,
+  type LatexOptions,
+  type WorkedCalculation,
+  type WrittenLatex,
+} from '../../engine/written-latex';
 import { createThreadCost } from './thread-cost';
 
-/** What a request ends in: the calculation, or `too-long` when the engine ran out of time. */
+/**
+ * What a request ends in: the calculation and its LaTeX (for the options asked for; null when the
+ * calculation failed), or `too-long` when the engine ran out of time.
+ */
 export type EngineAnswer =
-  { readonly kind: 'done'; readonly calculation: Calculation } | { readonly kind: 'too-long' };
+  | { readonly kind: 'done'; readonly calculation: Calculation; readonly latex: WrittenLatex | null }
+  | { readonly kind: 'too-long' };
 
 export interface EngineOptions {
   /** A calculation running longer is stopped and answered `too-long`. */
@@ -23,8 +33,11 @@ export interface EngineOptions {
 }
 
 export interface EngineClient {
-  /** Calculates `text`; `answer` is called once, unless a newer request supersedes this one. */
-  request(text: string, answer: (result: EngineAnswer) => void): void;
+  /**
+   * Calculates `text` and writes its LaTeX for `latex`; `answer` is called once, unless a newer
+   * request supersedes this one.
+   */
+  request(text: string, latex: LatexOptions, answer: (result: EngineAnswer) => void): void;
   /** Whether `text` is of a kind the page's thread calculated (or the worker answered) quickly. */
   cheap(text: string): boolean;
   /**
@@ -38,19 +51,21 @@ export interface EngineClient {
 }
 
 type CalculateJob = Extract<EngineJob, { kind: 'calculate' }>;
-type Client = LatestWinsClient<CalculateJob, Calculation>;
+type Client = LatestWinsClient<CalculateJob, WorkedCalculation>;
 
-const answerOf = (result: LatestWinsAnswer<Calculation>): EngineAnswer =>
-  result.kind === 'done' ? { kind: 'done', calculation: result.result } : result;
+const answerOf = (result: LatestWinsAnswer<WorkedCalculation>): EngineAnswer =>
+  result.kind === 'done'
+    ? { kind: 'done', calculation: result.result.calculation, latex: result.result.latex }
+    : result;
 
 async function loadClient(options: EngineOptions): Promise<Client> {
   const [{ createLatestWinsClient }, { createEngineWorker }] = await Promise.all([
     import('../../engine/latest-wins-worker'),
     import('../../engine/engine-worker-factory'),
   ]);
-  return createLatestWinsClient<CalculateJob, Calculation>({
+  return createLatestWinsClient<CalculateJob, WorkedCalculation>({
     startWorker: createEngineWorker,
-    runOnThread: (job) => calculate(job.text),
+    runOnThread: (job) => workOut(job.text, job.latex),
     budgetMs: options.budgetMs,
     staleAfterMs: options.staleAfterMs,
   });
@@ -59,9 +74,8 @@ async function loadClient(options: EngineOptions): Promise<Client> {
 /** The client on the page's thread alone, for when the worker's client cannot load. */
 const onThread: Client = {
   request(job, answer) {
-    const start = performance.now();
-    const result = calculate(job.text);
-    answer({ kind: 'done', result, ms: performance.now() - start });
+    const result = workOut(job.text, job.latex);
+    answer({ kind: 'done', result, ms: result.ms });
   },
   warm() {},
   dispose() {},
@@ -80,13 +94,14 @@ export function createEngineClient(options: EngineOptions): EngineClient {
       .catch(() => onThread)
       .then((c) => (loaded = c)));
   return {
-    request(text, answer) {
+    request(text, latex, answer) {
       if (disposed) return;
-      const job = { kind: 'calculate', text } as const;
+      const job = { kind: 'calculate', text, latex } as const;
       const mine = ++newest;
-      const reply = (result: LatestWinsAnswer<Calculation>) => {
+      const reply = (result: LatestWinsAnswer<WorkedCalculation>) => {
         if (mine !== newest) return; // answered on this thread since
-        if (result.kind === 'done') costs.took(text, result.ms);
+        // The calculation's own time (the page would write the LaTeX of its own run as well).
+        if (result.kind === 'done') costs.took(text, result.result.ms);
         answer(answerOf(result));
       };
       if (loaded) return loaded.request(job, reply);

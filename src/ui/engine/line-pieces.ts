@@ -9,6 +9,10 @@
 // with \right. and reopened with \left.), a one-column matrix. Plain parentheses need no closing in
 // LaTeX. Never inside any other braces (a fraction, a script) or environment (a matrix with
 // columns): those stay whole.
+//
+// It lives with the engine because the worker cuts the lines of its answers (written-latex.ts),
+// so that the page's thread only typesets them; the page cuts what it writes itself.
+import { exceedsTypesetLimit } from '../../render/output-limits';
 
 /** Longest piece, in characters of LaTeX, where the line allows a cut (about 10 ms of KaTeX). */
 export const PIECE_LATEX = 1200;
@@ -217,4 +221,19 @@ export function splitLine(tex: string, most = PIECE_LATEX): string[] {
 /** The formulas to typeset for `tex`: itself up to WHOLE_LATEX, else its pieces. */
 export function piecesOf(tex: string): string[] {
   return tex.length <= WHOLE_LATEX ? [tex] : splitLine(tex);
+}
+
+/**
+ * The formulas a line of working is typeset as (inline, with \displaystyle: KaTeX breaks inline
+ * math after a top-level + and =, so the 16 products of a distribution wrap); null when the line
+ * is beyond the typesetting limit (it is shown collapsed).
+ */
+export function lineFormulas(line: string): string[] | null {
+  if (exceedsTypesetLimit(`\\displaystyle ${line}`)) return null;
+  return piecesOf(line).map((piece) => `\\displaystyle ${piece}`);
+}
+
+/** The formulas a result (display math) is typeset as: `[latex]` when it is beyond the limit. */
+export function resultFormulas(latex: string): string[] {
+  return exceedsTypesetLimit(latex) ? [latex] : piecesOf(latex);
 }
