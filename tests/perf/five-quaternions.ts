@@ -3,7 +3,8 @@
 // whole derivation is typeset (wall time from PerformanceObserver 'longtask', and the thread's CPU
 // time from a trace, which a loaded machine hardly changes), and the times until the result and
 // until the whole derivation are painted. Used by browser-speed.ts; as a diagnostic it compares
-// builds in interleaved rounds:
+// builds in interleaved rounds, for the five-factor product and a six-factor one (whose first factor,
+// (5-6), is a number: a kind the page's thread had not seen, so the worker answers):
 //   npx tsx tests/perf/five-quaternions.ts DIST_A DIST_B …   (ROUNDS=3 by default)
 import type { Browser, Page } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
@@ -12,6 +13,8 @@ import { launchChromium } from '../browser/chromium';
 import { startTrace } from './trace';
 
 export const FIVE_QUATERNIONS = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
+/** Six factors, as typed in a trial that left a click waiting 271 ms after the result. */
+export const SIX_FACTORS = '(5-6)(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(v+wi+xj+yk)';
 const START = '(1 + i)(1 + j)';
 
 export interface FiveQuaternionFigures {
@@ -26,11 +29,11 @@ export interface FiveQuaternionFigures {
 }
 
 /**
- * In the page: types the product, then waits until the result and then every line are in and
- * painted (a task queued from the next frame's rAF runs once that frame is painted). A string: the
- * page runs it as written.
+ * In the page: types `expr`, then waits until the result and then every line are in and painted
+ * (a task queued from the next frame's rAF runs once that frame is painted). A string: the page
+ * runs it as written.
  */
-const TYPE_AND_WAIT = `(async () => {
+const typeAndWait = (expr: string) => `(async () => {
   const long = [];
   new PerformanceObserver((list) => {
     for (const entry of list.getEntries()) long.push(entry.duration);
@@ -50,7 +53,7 @@ const TYPE_AND_WAIT = `(async () => {
   });
   performance.mark('qlab-five-start');
   const start = performance.now();
-  input.value = ${JSON.stringify(FIVE_QUATERNIONS)};
+  input.value = ${JSON.stringify(expr)};
   input.dispatchEvent(new Event('input', { bubbles: true }));
   await when(() => result.getAttribute('data-components') !== before);
   await painted();
@@ -98,8 +101,12 @@ export function longestCpu(events: TraceEvent[]): number {
   return Math.max(0, ...tasks.map((e) => (e.tdur ?? 0) / 1000));
 }
 
-/** One measurement on a fresh page of the calculator at `base`. */
-export async function measureFiveQuaternions(browser: Browser, base: string): Promise<FiveQuaternionFigures> {
+/** One measurement on a fresh page of the calculator at `base`, typing `expr`. */
+export async function measureFiveQuaternions(
+  browser: Browser,
+  base: string,
+  expr = FIVE_QUATERNIONS,
+): Promise<FiveQuaternionFigures> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page: Page = await context.newPage();
   await page.goto(`${base}?view=calc&lang=de&expr=${encodeURIComponent(START)}`);
@@ -107,7 +114,7 @@ export async function measureFiveQuaternions(browser: Browser, base: string): Pr
   await page.waitForFunction(() => !document.querySelector('.output [aria-busy]'));
   await page.evaluate(() => new Promise((done) => requestIdleCallback(done, { timeout: 2000 })));
   const stopTrace = await startTrace<TraceEvent>(page, TASK_CATEGORIES);
-  const figures = await page.evaluate<Omit<FiveQuaternionFigures, 'longestCpu'>>(TYPE_AND_WAIT);
+  const figures = await page.evaluate<Omit<FiveQuaternionFigures, 'longestCpu'>>(typeAndWait(expr));
   const events = await stopTrace();
   await context.close();
   return { ...figures, longestCpu: longestCpu(events) };
@@ -127,7 +134,7 @@ export async function fiveQuaternionMedians(
   return { longest: of('longest'), longestCpu: of('longestCpu'), result: of('result'), whole: of('whole') };
 }
 
-async function compare(dirs: string[], rounds: number): Promise<void> {
+async function compare(dirs: string[], rounds: number, expr: string): Promise<void> {
   const servers = await Promise.all(
     dirs.map((dir) =>
       preview({ logLevel: 'error', build: { outDir: dir }, preview: { port: 0, host: '127.0.0.1' } }),
@@ -138,7 +145,10 @@ async function compare(dirs: string[], rounds: number): Promise<void> {
     const figures = dirs.map((): FiveQuaternionFigures[] => []);
     for (let r = 0; r < rounds; r++)
       for (const [i, server] of servers.entries())
-        figures[i]!.push(await measureFiveQuaternions(chromium.browser, server.resolvedUrls!.local[0]!));
+        figures[i]!.push(
+          await measureFiveQuaternions(chromium.browser, server.resolvedUrls!.local[0]!, expr),
+        );
+    console.log(expr);
     for (const [i, dir] of dirs.entries()) {
       const show = (key: keyof FiveQuaternionFigures) => {
         const values = figures[i]!.map((f) => f[key]);
@@ -156,4 +166,5 @@ async function compare(dirs: string[], rounds: number): Promise<void> {
 }
 
 if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href)
-  await compare(process.argv.slice(2), Number(process.env.ROUNDS ?? 3));
+  for (const expr of [FIVE_QUATERNIONS, SIX_FACTORS])
+    await compare(process.argv.slice(2), Number(process.env.ROUNDS ?? 3), expr);

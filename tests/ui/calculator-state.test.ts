@@ -24,7 +24,7 @@ function state(changes: Partial<CalculatorState> = {}): CalculatorState {
     mode: 'step',
     step: null,
     good: good(PRODUCT),
-    latex: null,
+    written: null,
     failed: false,
     revealed: false,
     ...changes,

@@ -6,7 +6,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { createEngineClient, type EngineAnswer } from '../../src/ui/calculator/engine/engine-client';
 import { calculate } from '../../src/symbolic';
 import { derivationStepLines } from '../../src/render/latex';
-import { workOut, type LatexOptions } from '../../src/ui/engine/written-latex';
+import { workOut, type LatexOptions } from '../../src/ui/engine/written-output';
 
 const OPTIONS = { budgetMs: 3000, staleAfterMs: 50 };
 /** The reading options the LaTeX is asked for. */
@@ -83,7 +83,7 @@ describe('the engine client', () => {
     // With the lines as the page would write them for the options asked for (bracket notation).
     const lines = calculation.ok && derivationStepLines(calculation.derivation, { ...LATEX, marks: 'html' });
     const answer = answered[0]!;
-    expect(answer.kind === 'done' && answer.latex?.lines).toEqual(lines);
+    expect(answer.kind === 'done' && answer.written?.lines).toEqual(lines);
     expect(lines && lines.at(-1)).toContain('\\left[');
     client.dispose();
   });

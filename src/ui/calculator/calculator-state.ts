@@ -2,7 +2,7 @@
 // (the result and its 3D preview) is on screen yet, and what a hosting deck is told. Plain data and
 // functions, so the rules are tested without a DOM.
 import type { EmbedState } from '../../embed/protocol';
-import type { WrittenLatex } from '../engine/written-latex';
+import type { WrittenOutput } from '../engine/written-output';
 import type { Reading } from './reading-toggles';
 import type { Good } from './result-panel';
 import type { StepMove } from './step-player';
@@ -14,10 +14,11 @@ export interface CalculatorState extends Reading {
   /** The last expression that calculated; it stays on screen (dimmed) while the input has an error. */
   good: Good | null;
   /**
-   * `good`'s LaTeX as the worker wrote it, for the reading options it was asked with (its `key`):
-   * used while they are still the options; after a toggle the page writes the LaTeX itself.
+   * `good`'s output as text as the worker wrote it: its LaTeX for the reading options it was asked
+   * with (its `key`), used while they are still the options (after a toggle the page writes the
+   * LaTeX itself).
    */
-  latex: WrittenLatex | null;
+  written: WrittenOutput | null;
   /** The expression in the input has an error (the derivation shown is an older one). */
   failed: boolean;
   /** The reader asked to see the answer before the last step. */

@@ -31,7 +31,7 @@ import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine/engine-client';
 import { layOutAhead } from './layout-ahead';
 import { CHEAP_WORK } from './engine/thread-cost';
-import { latexKey, type WrittenLatex } from '../engine/written-latex';
+import type { WrittenOutput } from '../engine/written-output';
 
 const EXPR_KEY = 'qlab.expr';
 /**
@@ -94,10 +94,9 @@ function createBehaviour(
     output.hidden = state.good === null;
     if (!state.good) return;
     const shown = shownStep(state);
-    const latex = state.latex?.key === latexKey(render()) ? state.latex : undefined;
     const reading = { shown, context: shown === undefined ? undefined : contextSteps(app, context.embedded) };
-    working.show(state.good.derivation, render(), reading, latex);
-    result.show(state.good, render(), latex?.result);
+    working.show(state.good.derivation, render(), reading, state.written ?? undefined);
+    result.show(state.good, render(), state.written ?? undefined);
     result.setVisible(answerShown(state));
     answer.show(answerHeldBack(state), state.revealed);
     layOutAhead();
@@ -113,12 +112,12 @@ function createBehaviour(
     return true;
   }
 
-  /** Shows `calculation`, with its LaTeX when written elsewhere (`latex`). */
-  function show(calculation: Calculation, latex: WrittenLatex | null = null): void {
+  /** Shows `calculation`, with its output as text when the worker wrote it (`written`). */
+  function show(calculation: Calculation, written: WrittenOutput | null = null): void {
     state.failed = !calculation.ok;
     if (calculation.ok) {
       state.good = calculation;
-      state.latex = latex;
+      state.written = written;
       input.clearError();
     } else {
       input.showError(calculation, state.good !== null);
@@ -185,7 +184,7 @@ function createBehaviour(
     engine.request(text, render(), (answer: EngineAnswer) => {
       clearTimeout(busy);
       status.hidden = true;
-      if (answer.kind === 'done') show(answer.calculation, answer.latex);
+      if (answer.kind === 'done') show(answer.calculation, answer.written);
       else stopped();
     });
   }
@@ -211,7 +210,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     mode,
     step: app.step,
     good: null,
-    latex: null,
+    written: null,
     failed: false,
     revealed: false,
   };

@@ -6,7 +6,7 @@ import type { Lang } from '../../i18n/lang';
 import { derivationStepLines } from '../../render/latex';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
-import type { WrittenLatex } from '../engine/written-latex';
+import type { WrittenOutput } from '../engine/written-output';
 import { h } from '../dom';
 import { typesetLine, type LineTypesetter } from './derivation-typeset';
 
@@ -100,7 +100,7 @@ export function renderDerivationList(
   derivation: Derivation,
   options: ListOptions,
   typesetter?: LineTypesetter,
-  written?: Pick<WrittenLatex, 'lines' | 'formulas'>,
+  written?: Pick<WrittenOutput, 'lines' | 'formulas'>,
 ): HTMLElement[] {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
   const shown = Math.min(options.shown ?? derivation.steps.length, derivation.steps.length);

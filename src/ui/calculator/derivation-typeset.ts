@@ -6,7 +6,7 @@
 // typeset as pieces (../engine/line-pieces.ts), a few per task, so that no task holds the page
 // for longer than about a frame, whatever the size of the derivation.
 import type { Lang } from '../../i18n/lang';
-import { lineFormulas } from '../engine/line-pieces';
+import { lineFormulas, type LineFormulas } from '../engine/line-pieces';
 import { idleSlices } from '../idle';
 import { putFormula, renderLimitedMath } from './limited-math';
 
@@ -46,17 +46,17 @@ function typesetNext(math: HTMLElement, job: Job): void {
 }
 
 /**
- * The job for the line `line`, whose formulas are `formulas` (when the worker cut them; null: too
- * long to typeset) or are cut here; null when it is too long to typeset (shown collapsed at once).
+ * The job for the line `line`, typeset as `formulas` (when the worker cut it, else cut here); null
+ * when it is too long to typeset (shown collapsed at once).
  */
 function jobFor(
   math: HTMLElement,
   line: string,
   lang: Lang,
-  formulas: readonly string[] | null = lineFormulas(line),
+  formulas: LineFormulas = lineFormulas(line),
 ): Job | null {
-  if (formulas) return { formulas, done: 0, lang };
-  renderLimitedMath(math, `\\displaystyle ${line}`, lang);
+  if (!('collapsed' in formulas)) return { formulas, done: 0, lang };
+  renderLimitedMath(math, `\\displaystyle ${line}`, lang, {}, formulas.collapsed);
   return null;
 }
 
@@ -74,7 +74,7 @@ export interface LineTypesetter {
    * Typesets `line` into the empty `math`: now when `now` or cached, else queued until `flush`.
    * `formulas`: the line's formulas when cut already (see `jobFor`).
    */
-  line(math: HTMLElement, line: string, lang: Lang, now: boolean, formulas?: readonly string[] | null): void;
+  line(math: HTMLElement, line: string, lang: Lang, now: boolean, formulas?: LineFormulas): void;
   /**
    * Typesets the queued lines that are in sight now, once they are in the document, as many as a
    * slice allows (the first first); the others follow in idle slices, those in sight or as they
@@ -90,13 +90,6 @@ export interface LineTypesetter {
  * idle or when they scroll within `SCROLL_NEAR` of it (a fraction of the viewport's height).
  */
 const SCROLL_NEAR = 0.25;
-
-/**
- * The time the lines in sight may take before the frame that shows the keystroke's answer (KaTeX;
- * the result's formula takes a slice of its own, the answer's message and the frame the rest of
- * the ~40 ms a task may last); the lines in sight that do not fit come in the next slices.
- */
-const IN_SIGHT_MS = 20;
 
 /** A waiting line is typeset within this time even when the page is never idle (an animation). */
 const IDLE_TIMEOUT_MS = 1000;
@@ -187,7 +180,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       // The lines in sight go first: as many as a slice takes before this frame, the rest after it.
       for (const box of [...waiting.keys()].filter(inSight)) first.add(box);
       for (const box of waiting.keys()) near?.observe(box);
-      if (first.size > 0) slices.runNow(IN_SIGHT_MS);
+      if (first.size > 0) slices.runNow();
       else slices.start();
     },
     dispose() {

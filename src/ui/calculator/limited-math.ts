@@ -11,9 +11,9 @@ import { idleSlices } from '../idle';
 /** The pieces of a long formula are all in within this time even when the page is never idle. */
 const PIECES_TIMEOUT_MS = 1000;
 
-function collapsed(latex: string, lang: Lang): HTMLElement {
+function collapsed(latex: string, lang: Lang, terms: number): HTMLElement {
   const kilobytes = Math.round(latex.length / 1024);
-  const caption = collapsedLine(countTerms(latex), kilobytes)[lang];
+  const caption = collapsedLine(terms, kilobytes)[lang];
   const button = h('button', { type: 'button', class: 'line-limit-show' }, speed.showLine[lang]);
   const box = h(
     'div',
@@ -30,15 +30,19 @@ function collapsed(latex: string, lang: Lang): HTMLElement {
   return box;
 }
 
-/** Typesets `latex` into `element`; true when KaTeX typeset it (false: collapsed, or the source on an error). */
+/**
+ * Typesets `latex` into `element`; true when KaTeX typeset it (false: collapsed, or the source on an
+ * error). `terms`: how many terms a collapsed one has, when counted already (in the worker).
+ */
 export function renderLimitedMath(
   element: HTMLElement,
   latex: string,
   lang: Lang,
   opts: RenderMathOptions = {},
+  terms?: number,
 ): boolean {
   if (!exceedsTypesetLimit(latex)) return renderMath(element, latex, opts).ok;
-  element.replaceChildren(collapsed(latex, lang));
+  element.replaceChildren(collapsed(latex, lang, terms ?? countTerms(latex)));
   return false;
 }
 

@@ -9,6 +9,7 @@ import type { Calculation } from '../../symbolic';
 import { valueToDisplay } from '../../symbolic';
 import { h } from '../dom';
 import { resultFormulas } from '../engine/line-pieces';
+import { latexFor, type WrittenOutput } from '../engine/written-output';
 import { cancelIdle, whenIdle } from '../idle';
 import { renderLimitedMathInSlices, type SlicedMath } from './limited-math';
 import { createOrientationPreview } from './orientation-preview';
@@ -20,8 +21,11 @@ export type Good = Extract<Calculation, { ok: true }>;
 export interface ResultPanel {
   /** The heading and the result row. */
   readonly elements: readonly HTMLElement[];
-  /** `formulas`: the result's formulas as the worker wrote them for `render` (else written here). */
-  show(good: Good, render: RenderOptions, formulas?: readonly string[]): void;
+  /**
+   * `written`: what the worker wrote of `good`: its components, and its formulas (used when
+   * written for `render`, else written here).
+   */
+  show(good: Good, render: RenderOptions, written?: WrittenOutput): void;
   /** Shows or hides the answer (step by step it waits for the last step); it stays up to date either way. */
   setVisible(visible: boolean): void;
   dispose(): void;
@@ -126,13 +130,12 @@ export function createResultPanel(
       if (visible && elements[0]!.hidden) formula.flush();
       for (const element of elements) element.hidden = !visible;
     },
-    show(good, render, formulas) {
+    show(good, render, written) {
       const { value } = good;
-      result.dataset.components = JSON.stringify(componentTexts(value));
+      result.dataset.components = JSON.stringify(written?.components ?? componentTexts(value));
       result.dataset.kind = value.kind;
-      formula.show(
-        formulas ?? resultFormulas(displayToLatex(valueToDisplay(value), { ...render, marks: 'none' })),
-      );
+      const latex = () => displayToLatex(valueToDisplay(value), { ...render, marks: 'none' });
+      formula.show(latexFor(written, render)?.result ?? resultFormulas(latex()));
       warnings.show(good.warnings);
       // A rotation q·p·q* previews its q: the result is the turned point, not a rotation.
       preview?.show(value, good.rotation?.q ?? null);

@@ -3,7 +3,7 @@ import { calc } from '../../i18n/calc-strings';
 import type { Lang } from '../../i18n/lang';
 import type { RenderOptions } from '../../render/options';
 import type { Derivation } from '../../symbolic';
-import type { WrittenLatex } from '../engine/written-latex';
+import { latexFor, type WrittenOutput } from '../engine/written-output';
 import { h } from '../dom';
 import { watchOverflow } from '../overflow';
 import { renderDerivationList } from './derivation-list';
@@ -15,14 +15,14 @@ export interface WorkingView {
   readonly elements: readonly HTMLElement[];
   /**
    * Shows `derivation`; with `shown`, steps 1…shown in step mode, of which only the current one and
-   * `context` before it stay in sight (all when undefined). `written`: its lines as LaTeX already
-   * (for `render`), else they are written here.
+   * `context` before it stay in sight (all when undefined). `written`: what the worker wrote of it
+   * (its lines are used when written for `render`, else they are written here).
    */
   show(
     derivation: Derivation,
     render: RenderOptions,
     reading: { shown?: number; context?: number },
-    written?: WrittenLatex,
+    written?: WrittenOutput,
   ): void;
   dispose(): void;
 }
@@ -63,7 +63,7 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
         derivation,
         { ...render, shown, context },
         typesetter,
-        written,
+        latexFor(written, render),
       );
       const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
       // (A line still waiting is checked once the typesetter has put it in.)

@@ -5,7 +5,7 @@
 // (latest-wins-worker.ts).
 import type { CheckReport, CheckRequest } from './check-job';
 import { serveLatestWins } from './latest-wins-worker';
-import { workOut, type LatexOptions, type WorkedCalculation } from './written-latex';
+import { workOut, type LatexOptions, type WorkedCalculation } from './written-output';
 
 /** A request to the engine worker, by kind; the answer is the kind's result (`EngineResult`). */
 export type EngineJob =

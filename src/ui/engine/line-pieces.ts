@@ -10,9 +10,9 @@
 // LaTeX. Never inside any other braces (a fraction, a script) or environment (a matrix with
 // columns): those stay whole.
 //
-// It lives with the engine because the worker cuts the lines of its answers (written-latex.ts),
+// It lives with the engine because the worker cuts the lines of its answers (written-output.ts),
 // so that the page's thread only typesets them; the page cuts what it writes itself.
-import { exceedsTypesetLimit } from '../../render/output-limits';
+import { countTerms, exceedsTypesetLimit } from '../../render/output-limits';
 
 /** Longest piece, in characters of LaTeX, where the line allows a cut (about 10 ms of KaTeX). */
 export const PIECE_LATEX = 1200;
@@ -224,12 +224,15 @@ export function piecesOf(tex: string): string[] {
 }
 
 /**
- * The formulas a line of working is typeset as (inline, with \displaystyle: KaTeX breaks inline
- * math after a top-level + and =, so the 16 products of a distribution wrap); null when the line
- * is beyond the typesetting limit (it is shown collapsed).
+ * What a line of working is typeset as: its formulas (inline, with \displaystyle: KaTeX breaks
+ * inline math after a top-level + and =, so the 16 products of a distribution wrap), or for a line
+ * beyond the typesetting limit, shown collapsed, the number of terms its caption tells.
  */
-export function lineFormulas(line: string): string[] | null {
-  if (exceedsTypesetLimit(`\\displaystyle ${line}`)) return null;
+export type LineFormulas = readonly string[] | { readonly collapsed: number };
+
+export function lineFormulas(line: string): LineFormulas {
+  const latex = `\\displaystyle ${line}`;
+  if (exceedsTypesetLimit(latex)) return { collapsed: countTerms(latex) };
   return piecesOf(line).map((piece) => `\\displaystyle ${piece}`);
 }
 

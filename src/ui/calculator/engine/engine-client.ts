@@ -13,16 +13,16 @@ import {
   workOut,
   type LatexOptions,
   type WorkedCalculation,
-  type WrittenLatex,
-} from '../../engine/written-latex';
+  type WrittenOutput,
+} from '../../engine/written-output';
 import { createThreadCost } from './thread-cost';
 
 /**
- * What a request ends in: the calculation and its LaTeX (for the options asked for; null when the
- * calculation failed), or `too-long` when the engine ran out of time.
+ * What a request ends in: the calculation and its output as text (its LaTeX for the options asked
+ * for; null when the calculation failed), or `too-long` when the engine ran out of time.
  */
 export type EngineAnswer =
-  | { readonly kind: 'done'; readonly calculation: Calculation; readonly latex: WrittenLatex | null }
+  | { readonly kind: 'done'; readonly calculation: Calculation; readonly written: WrittenOutput | null }
   | { readonly kind: 'too-long' };
 
 export interface EngineOptions {
@@ -34,7 +34,7 @@ export interface EngineOptions {
 
 export interface EngineClient {
   /**
-   * Calculates `text` and writes its LaTeX for `latex`; `answer` is called once, unless a newer
+   * Calculates `text` and writes its output, the LaTeX for `latex`; `answer` is called once, unless a newer
    * request supersedes this one.
    */
   request(text: string, latex: LatexOptions, answer: (result: EngineAnswer) => void): void;
@@ -55,7 +55,7 @@ type Client = LatestWinsClient<CalculateJob, WorkedCalculation>;
 
 const answerOf = (result: LatestWinsAnswer<WorkedCalculation>): EngineAnswer =>
   result.kind === 'done'
-    ? { kind: 'done', calculation: result.result.calculation, latex: result.result.latex }
+    ? { kind: 'done', calculation: result.result.calculation, written: result.result.written }
     : result;
 
 async function loadClient(options: EngineOptions): Promise<Client> {
