@@ -19,7 +19,7 @@ export function cancelIdle(id: number): void {
  * One task of deferred work takes at most about this long (a frame): a keystroke, a click or a
  * frame waits for no more than one slice.
  */
-export const SLICE_MS = 12;
+const SLICE_MS = 8;
 
 /** Idle time left below which the next unit of work waits for another idle period. */
 const IDLE_SLACK_MS = 4;
