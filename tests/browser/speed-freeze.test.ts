@@ -2,9 +2,10 @@
 // nor on the next visit, when the calculator opens the expression it remembered.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { longestCpu, TASK_CATEGORIES, type TraceEvent } from '../perf/five-quaternions';
+import { taskCpu, TASK_CATEGORIES, type TraceEvent } from '../perf/five-quaternions';
 import { startTrace } from '../perf/trace';
 import { openPage } from './page';
+import type { Page } from 'playwright-core';
 
 let chromium: LaunchedBrowser;
 beforeAll(async () => {
@@ -21,10 +22,15 @@ const LARGE = '(a+b+c+d)^14';
 // Products of five quaternions: the general one has lines of 10 KB of LaTeX (15,000 nodes each),
 // once typeset in one go each, and laid out in one go, 0.4 s of the page's thread at a time.
 const FIVE_GENERAL = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
+/** A six-factor product, its first factor a number (in a trial it kept a click waiting 271 ms). */
+const SIX_FACTORS = '(5-6)(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(v+wi+xj+yk)';
 const FIVE_NUMERIC =
   '(1234+5678i+9012j+3456k)(7890+1234i+5678j+9012k)(3456+7890i+1234j+5678k)(9012+3456i+7890j+1234k)(5678+9012i+3456j+7890k)';
-/** The longest task allowed (its CPU time): 50 ms is the aim, the rest room for a busy machine. */
-const LONGEST_TASK_MS = 100;
+/**
+ * The longest task's share of the page thread's CPU time from the keystroke until every line is in,
+ * at most: a share, not a time, holds on a machine of any speed and load.
+ */
+const LONGEST_SHARE = 0.1;
 
 describe('calculator: output limits', () => {
   it('refuses a power too large to work out, with the message at its position', async () => {
@@ -112,7 +118,11 @@ describe('calculator: output limits', () => {
     const wall = await page.evaluate(() =>
       Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks),
     );
-    expect(longestCpu(events), `longest task ${wall} ms (wall)`).toBeLessThan(LONGEST_TASK_MS);
+    const cpu = taskCpu(events);
+    expect(
+      cpu.longest / cpu.total,
+      `longest task ${cpu.longest} ms of ${cpu.total} ms (${wall} ms wall)`,
+    ).toBeLessThan(LONGEST_SHARE);
     // Every line whole and readable by a screen reader: each formula (a line or a piece of one)
     // typeset with its MathML, or collapsed with its size as text; none fell back to its source.
     const lines = await page.locator('[data-testid="step"] .step-math').evaluateAll((all) =>
@@ -135,6 +145,58 @@ describe('calculator: output limits', () => {
     expect(errors).toEqual([]);
     await page.context().close();
   });
+
+  /** Per step, the LaTeX of each formula in it (KaTeX's annotation) or a collapsed line's caption. */
+  const shownLines = (page: Page) =>
+    page
+      .locator('[data-testid="step"] .step-math')
+      .evaluateAll((all) =>
+        all.map((line) =>
+          [...line.querySelectorAll('annotation, [data-testid="line-limit"] > span')].map(
+            (f) => f.textContent,
+          ),
+        ),
+      );
+  const settledPage = (page: Page) =>
+    page.waitForFunction(() => !document.querySelector('.output [aria-busy]'), null, { timeout: 30_000 });
+
+  it('shows only the newest derivation when a keystroke comes while pieces are going in', async () => {
+    const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en&expr=(1%2Bi)(1%2Bj)');
+    await settledPage(page);
+    await page.locator('[data-testid="expr-input"]').fill(SIX_FACTORS);
+    await page.waitForFunction(() => document.querySelector('.steps .line-piece'), null, { timeout: 30_000 });
+    // In one go, so that the pieces cannot all be in before the second expression is typed.
+    const before = await page.evaluate((expr) => {
+      const busy = document.querySelectorAll('.steps [aria-busy]').length;
+      const components = document.querySelector('[data-testid="result"]')?.getAttribute('data-components');
+      const input = document.querySelector<HTMLTextAreaElement>('[data-testid="expr-input"]')!;
+      input.value = expr;
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+      return { busy, components };
+    }, FIVE_GENERAL);
+    expect(before.busy).toBeGreaterThan(0);
+    await page.waitForFunction(
+      (old) => document.querySelector('[data-testid="result"]')?.getAttribute('data-components') !== old,
+      before.components,
+      { timeout: 30_000 },
+    );
+    await settledPage(page);
+    const typed = await shownLines(page);
+    // The same expression opened on a page of its own: what its derivation looks like.
+    const fresh = await openPage(
+      chromium.browser,
+      `/?view=calc&lang=en&expr=${encodeURIComponent(FIVE_GENERAL)}`,
+    );
+    await fresh.page.waitForSelector('[data-testid="result"][data-components]');
+    await settledPage(fresh.page);
+    const expected = await shownLines(fresh.page);
+    expect(expected.flat().length).toBeGreaterThan(expected.length); // long lines, in pieces
+    expect(typed).toEqual(expected);
+    expect(errors).toEqual([]);
+    expect(fresh.errors).toEqual([]);
+    await page.context().close();
+    await fresh.page.context().close();
+  }, 180_000);
 
   it('takes an expression that did not finish last time to the worker on the next visit', async () => {
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=de');

@@ -81,10 +81,10 @@ export interface TraceEvent {
 }
 
 /**
- * The longest top-level task's CPU time (ms) on the page's main thread between the marks
- * `qlab-five-start` and `qlab-five-end`.
+ * The CPU time (ms) of the top-level tasks on the page's main thread between the marks
+ * `qlab-five-start` and `qlab-five-end`: the longest one's, and all of them together.
  */
-export function longestCpu(events: TraceEvent[]): number {
+export function taskCpu(events: TraceEvent[]): { longest: number; total: number } {
   const names = new Map<string, string>();
   for (const e of events)
     if (e.ph === 'M' && e.name === 'thread_name') names.set(`${e.pid}:${e.tid}`, e.args?.name ?? '');
@@ -98,8 +98,12 @@ export function longestCpu(events: TraceEvent[]): number {
       e.ts <= to &&
       /CrRendererMain/.test(names.get(`${e.pid}:${e.tid}`) ?? ''),
   );
-  return Math.max(0, ...tasks.map((e) => (e.tdur ?? 0) / 1000));
+  const cpu = tasks.map((e) => (e.tdur ?? 0) / 1000);
+  return { longest: Math.max(0, ...cpu), total: cpu.reduce((sum, ms) => sum + ms, 0) };
 }
+
+/** The longest top-level task's CPU time (ms) between the marks (see {@link taskCpu}). */
+export const longestCpu = (events: TraceEvent[]): number => taskCpu(events).longest;
 
 /** One measurement on a fresh page of the calculator at `base`, typing `expr`. */
 export async function measureFiveQuaternions(

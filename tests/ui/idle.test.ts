@@ -32,7 +32,7 @@ beforeEach(() => {
 /** Runs the one idle callback waiting, with `remaining` ms of idle time (the clock does not stop). */
 function idle(remaining: number, didTimeout = false): void {
   expect(queue.size).toBe(1);
-  const [[id, { run }]] = [...queue];
+  const [id, { run }] = [...queue][0]!;
   queue.delete(id);
   const end = clock + remaining;
   run({ didTimeout, timeRemaining: () => Math.max(0, end - clock) });
