@@ -1,7 +1,7 @@
 // Typesetting the lines of working. A keystroke changes most lines of a derivation (every value
 // after the changed coefficient), and KaTeX, the layout and the paint of 16 new lines take ten
 // times a frame. Only the few lines in sight need to be there in the next frame: those are
-// typeset first, as many as a slice allows before the frame and the rest right after it, the
+// typeset first, as many as a budget allows before the frame and the rest right after it, the
 // others when the page is idle or when they scroll near, whichever is first. A long line is
 // typeset as pieces (../engine/line-pieces.ts), a few per task, so that no task holds the page
 // for longer than about a frame, whatever the size of the derivation.
@@ -77,8 +77,8 @@ export interface LineTypesetter {
   line(math: HTMLElement, line: string, lang: Lang, now: boolean, formulas?: LineFormulas): void;
   /**
    * Typesets the queued lines that are in sight now, once they are in the document, as many as a
-   * slice allows (the first first); the others follow in idle slices, those in sight or as they
-   * scroll near first. `inSight` tells which are (default: measured, which lays the changed page
+   * budget allows (a long one its first pieces); the others follow in idle slices, those in sight
+   * or as they scroll near first. `inSight` tells which are (default: measured, which lays the changed page
    * out once more before its frame).
    */
   flush(inSight?: (box: HTMLElement) => boolean): void;
@@ -90,6 +90,12 @@ export interface LineTypesetter {
  * idle or when they scroll within `SCROLL_NEAR` of it (a fraction of the viewport's height).
  */
 const SCROLL_NEAR = 0.25;
+
+/**
+ * How long the whole lines in sight may take to typeset before the frame that shows them (a
+ * keystroke's few changed lines take less; a long line's pieces, costly to lay out, come in slices).
+ */
+const IN_SIGHT_MS = 24;
 
 /** A waiting line is typeset within this time even when the page is never idle (an animation). */
 const IDLE_TIMEOUT_MS = 1000;
@@ -151,6 +157,11 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     box.removeAttribute('aria-busy');
     typesetDone([box]);
   };
+  /** Typesets all of a waiting line now. */
+  const finish = (box: HTMLElement, job: Job) => {
+    while (job.done < job.formulas.length) typesetNext(box, job);
+    done(box);
+  };
   const slices = idleSlices(step, IDLE_TIMEOUT_MS);
   const near = nearLines((boxes) => {
     for (const box of boxes) if (waiting.has(box)) first.add(box);
@@ -177,8 +188,14 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
       // All read before any is written (a line put in between would lay the page out per line).
-      // The lines in sight go first: as many as a slice takes before this frame, the rest after it.
-      for (const box of [...waiting.keys()].filter(inSight)) first.add(box);
+      const seen = [...waiting].filter(([box]) => inSight(box));
+      // The whole lines in sight go in now, as many as IN_SIGHT_MS allows; a long line's pieces, and
+      // the lines that did not fit, first in the slices (the first of them before this frame too).
+      const start = performance.now();
+      for (const [box, job] of seen) {
+        if (job.formulas.length === 1 && performance.now() - start < IN_SIGHT_MS) finish(box, job);
+        else first.add(box);
+      }
       for (const box of waiting.keys()) near?.observe(box);
       if (first.size > 0) slices.runNow();
       else slices.start();
