@@ -27,10 +27,12 @@ const SIX_FACTORS = '(5-6)(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(v+wi+
 const FIVE_NUMERIC =
   '(1234+5678i+9012j+3456k)(7890+1234i+5678j+9012k)(3456+7890i+1234j+5678k)(9012+3456i+7890j+1234k)(5678+9012i+3456j+7890k)';
 /**
- * The longest task's share of the page thread's CPU time from the keystroke until every line is in,
- * at most: a share, not a time, holds on a machine of any speed and load.
+ * The longest task allowed: this share of the page thread's CPU time from the keystroke until every
+ * line is in (a share, not a time, holds on a machine of any speed and load), or, for a derivation
+ * that takes little time in all, this many ms of CPU (the aim, with the rest for a slow machine).
  */
 const LONGEST_SHARE = 0.1;
+const LONGEST_TASK_MS = 50;
 
 describe('calculator: output limits', () => {
   it('refuses a power too large to work out, with the message at its position', async () => {
@@ -119,10 +121,9 @@ describe('calculator: output limits', () => {
       Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks),
     );
     const cpu = taskCpu(events);
-    expect(
-      cpu.longest / cpu.total,
-      `longest task ${cpu.longest} ms of ${cpu.total} ms (${wall} ms wall)`,
-    ).toBeLessThan(LONGEST_SHARE);
+    expect(cpu.longest, `longest task of ${cpu.total} ms (${wall} ms wall)`).toBeLessThan(
+      Math.max(LONGEST_TASK_MS, LONGEST_SHARE * cpu.total),
+    );
     // Every line whole and readable by a screen reader: each formula (a line or a piece of one)
     // typeset with its MathML, or collapsed with its size as text; none fell back to its source.
     const lines = await page.locator('[data-testid="step"] .step-math').evaluateAll((all) =>
