@@ -31,6 +31,7 @@ import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine/engine-client';
 import { layOutAhead } from './layout-ahead';
 import { CHEAP_WORK } from './engine/thread-cost';
+import type { WrittenOutput } from '../engine/written-output';
 
 const EXPR_KEY = 'qlab.expr';
 /**
@@ -93,11 +94,9 @@ function createBehaviour(
     output.hidden = state.good === null;
     if (!state.good) return;
     const shown = shownStep(state);
-    working.show(state.good.derivation, render(), {
-      shown,
-      context: shown === undefined ? undefined : contextSteps(app, context.embedded),
-    });
-    result.show(state.good, render());
+    const reading = { shown, context: shown === undefined ? undefined : contextSteps(app, context.embedded) };
+    working.show(state.good.derivation, render(), reading, state.written ?? undefined);
+    result.show(state.good, render(), state.written ?? undefined);
     result.setVisible(answerShown(state));
     answer.show(answerHeldBack(state), state.revealed);
     layOutAhead();
@@ -113,10 +112,12 @@ function createBehaviour(
     return true;
   }
 
-  function show(calculation: Calculation): void {
+  /** Shows `calculation`, with its output as text when the worker wrote it (`written`). */
+  function show(calculation: Calculation, written: WrittenOutput | null = null): void {
     state.failed = !calculation.ok;
     if (calculation.ok) {
       state.good = calculation;
+      state.written = written;
       input.clearError();
     } else {
       input.showError(calculation, state.good !== null);
@@ -180,10 +181,10 @@ function createBehaviour(
       status.textContent = speed.calculating[context.lang];
       status.hidden = false;
     }, SHOW_BUSY_AFTER_MS);
-    engine.request(text, (answer: EngineAnswer) => {
+    engine.request(text, render(), (answer: EngineAnswer) => {
       clearTimeout(busy);
       status.hidden = true;
-      if (answer.kind === 'done') show(answer.calculation);
+      if (answer.kind === 'done') show(answer.calculation, answer.written);
       else stopped();
     });
   }
@@ -209,6 +210,7 @@ export const mountCalculatorView: MountView = (container, context) => {
     mode,
     step: app.step,
     good: null,
+    written: null,
     failed: false,
     revealed: false,
   };
