@@ -2,8 +2,8 @@
 // nor on the next visit, when the calculator opens the expression it remembered.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium, type LaunchedBrowser } from './chromium';
-import { taskCpu, TASK_CATEGORIES, type TraceEvent } from '../perf/five-quaternions';
-import { startTrace } from '../perf/trace';
+import { taskCpu, TASK_CATEGORIES } from '../perf/five-quaternions';
+import { startTrace, type TraceEvent } from '../perf/trace';
 import { openPage } from './page';
 import type { Page } from 'playwright-core';
 

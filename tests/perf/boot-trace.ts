@@ -2,18 +2,7 @@
 // page load (recorded with trace.ts): the page's main thread's CPU time until a mark, in all and by
 // kind of work, and its compiles on other threads. Thread time, not wall time: a loaded machine
 // stretches the one, hardly the other.
-
-export interface TraceEvent {
-  name: string;
-  ph: string;
-  ts: number;
-  dur?: number;
-  /** The thread's CPU time in the event (µs). */
-  tdur?: number;
-  tid: number;
-  pid: number;
-  args?: { data?: { url?: string } };
-}
+import type { TraceEvent } from './trace';
 
 /**
  * The mark `until` and a test for the events of the page's main thread, the one that set the mark.

@@ -240,7 +240,8 @@ async function main(): Promise<void> {
       [`${HUGE} from the URL → a click answered`]: capped(freeze.first.click),
       [`${HUGE} remembered, next visit → result or message`]: capped(freeze.again.shown),
       [`${HUGE} remembered, next visit → a click answered`]: capped(freeze.again.click),
-      '5-quaternion product typed → longest main-thread task (its CPU)': `${ms(five.longest)} (${ms(five.longestCpu)})`,
+      // ('longtask' entries are tasks of 50 ms or more: none seen is a median of 0)
+      '5-quaternion product typed → longest main-thread task (its CPU)': `${five.longest > 0 ? ms(five.longest) : 'none ≥ 50 ms'} (${ms(five.longestCpu)})`,
       '5-quaternion product typed → result painted': ms(five.result),
       '5-quaternion product typed → whole derivation painted': ms(five.whole),
     });

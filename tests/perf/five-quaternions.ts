@@ -10,7 +10,7 @@ import type { Browser, Page } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
-import { startTrace } from './trace';
+import { startTrace, type TraceEvent } from './trace';
 
 export const FIVE_QUATERNIONS = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
 /** Six factors, as typed in a trial that left a click waiting 271 ms after the result. */
@@ -68,17 +68,6 @@ const typeAndWait = (expr: string) => `(async () => {
 
 /** The trace categories that {@link longestCpu} reads: top-level tasks, the marks, thread names. */
 export const TASK_CATEGORIES = ['toplevel', 'blink.user_timing', '__metadata'];
-
-export interface TraceEvent {
-  name: string;
-  ph: string;
-  ts: number;
-  dur?: number;
-  tdur?: number;
-  pid: number;
-  tid: number;
-  args?: { name?: string };
-}
 
 /**
  * The CPU time (ms) of the top-level tasks on the page's main thread between the marks

@@ -19,8 +19,8 @@ import { preview } from 'vite';
 import { main } from '../../src/cli/main';
 import { type HostileInput, wholeCorpus } from '../fixtures/hostile-corpus';
 import { launchChromium } from '../browser/chromium';
-import { longestCpu, TASK_CATEGORIES, type TraceEvent } from './five-quaternions';
-import { startTrace } from './trace';
+import { longestCpu, TASK_CATEGORIES } from './five-quaternions';
+import { startTrace, type TraceEvent } from './trace';
 
 const RUNS = Number(process.env.RUNS ?? 3);
 const ONLY = process.env.ONLY ? new RegExp(process.env.ONLY, 'i') : null;

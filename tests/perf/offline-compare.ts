@@ -10,8 +10,8 @@ import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launchChromium } from '../browser/chromium';
-import { backgroundCompileCpu, cpuByKind, mainThreadCpu, type TraceEvent } from './boot-trace';
-import { startTrace } from './trace';
+import { backgroundCompileCpu, cpuByKind, mainThreadCpu } from './boot-trace';
+import { startTrace, type TraceEvent } from './trace';
 
 const files = (process.argv[2] ?? '').split(',').filter(Boolean);
 const runs = Number(process.argv[3] ?? 7);

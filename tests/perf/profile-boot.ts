@@ -5,8 +5,8 @@
 // adds the last run's JavaScript self time, TRACE=1 its main-thread tasks.
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
-import { cpuByKind, mainThreadCpu, type TraceEvent } from './boot-trace';
-import { startTrace } from './trace';
+import { cpuByKind, mainThreadCpu } from './boot-trace';
+import { startTrace, type TraceEvent } from './trace';
 
 /** One or more builds, comma-separated: their runs alternate, so that a busy machine hurts all alike. */
 const dirs = (process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist').split(',');

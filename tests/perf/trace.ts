@@ -28,14 +28,14 @@ export async function startTrace<Event>(
  */
 export interface TraceEvent {
   name: string;
-  ph?: string;
+  ph: string;
   ts: number;
   dur?: number;
   tts?: number;
   /** The thread's CPU time in the event (µs): unlike `dur`, hardly longer on a loaded machine. */
   tdur?: number;
-  pid?: number;
-  tid?: number;
+  pid: number;
+  tid: number;
   args?: {
     name?: string;
     src_func?: string;
