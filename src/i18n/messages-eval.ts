@@ -103,8 +103,8 @@ export const evalMessages: Readonly<Record<EvalErrorCode, EvalMessage>> = {
     en: (p) =>
       `this result would be about ${str(p, 'kilobytes')} KB of text (at most ${str(p, 'limit')} KB are worked out)`,
     hint: {
-      de: () => 'weniger Funktionen ineinander schachteln',
-      en: () => 'nest fewer functions inside each other',
+      de: () => 'weniger oder kleinere Faktoren, oder weniger ineinander geschachtelte Funktionen',
+      en: () => 'use fewer or smaller factors, or nest fewer functions',
     },
   },
   'power-not-integer': {

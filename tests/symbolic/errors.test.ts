@@ -81,10 +81,10 @@ describe('limits', () => {
     const input = Array.from({ length: 8 }, (_, n) => factor(n)).join('');
     const t = performance.now();
     const e = error(input);
-    // the sixth factor makes 210 KB of text (before the value's size was checked, the eighth
-    // reported too-many-terms once all the products were made)
+    // the sixth factor makes about 210 KB of text (before the value's size was checked, the
+    // eighth reported too-many-terms once all the products were made)
     expect(e.code).toBe('value-too-large');
-    expect(e.params).toMatchObject({ limit: 100 });
+    expect(e.params).toMatchObject({ limit: 150 });
     expect(performance.now() - t).toBeLessThan(3000);
   });
 

@@ -28,8 +28,8 @@ describe('nested functions', () => {
     const e = refusal(input);
     expect(e.code).toBe('value-too-large');
     expect(input.slice(e.start, e.end)).toBe(nested(11, 'exp', 'i'));
-    expect(formatError(e, 'en')).toMatch(/^this result would be about \d+ KB of text \(at most 100 KB/);
-    expect(formatError(e, 'de')).toMatch(/^dieses Ergebnis wäre etwa \d+ KB Text lang \(höchstens 100 KB/);
+    expect(formatError(e, 'en')).toMatch(/^this result would be about \d+ KB of text \(at most 150 KB/);
+    expect(formatError(e, 'de')).toMatch(/^dieses Ergebnis wäre etwa \d+ KB Text lang \(höchstens 150 KB/);
   });
 
   it('refuses nested logarithms the same way', () => {
@@ -43,8 +43,9 @@ describe('long atoms', () => {
     expect(calculate(longCos).ok).toBe(true);
   });
 
-  it('refuses a product of three, marking the product', () => {
-    const input = `${longCos}·sin((a+b+c+e)^14)·cos((a+b+c+f)^14)`;
+  it('refuses a product of four, marking the product', () => {
+    // three are kept (240 KB of JSON from the CLI); four are not
+    const input = `${longCos}·sin((a+b+c+e)^14)·cos((a+b+c+f)^14)·sin((a+b+c+g)^14)`;
     const e = refusal(input);
     expect(e.code).toBe('value-too-large');
     expect([e.start, e.end]).toEqual([0, input.length]);
@@ -56,6 +57,26 @@ describe('long atoms', () => {
     const e = refusal(`(${longCos}+sin((a+b+c+e)^14)+1)^10`);
     expect(e.code).toBe('expansion-too-large');
     expect(Number(e.params.kilobytes)).toBeGreaterThan(1000);
+  });
+});
+
+describe('the limit', () => {
+  it('keeps the matrix of q⁹, since q⁹ itself is shown', () => {
+    expect(calculate('(a+bi+cj+dk)^9').ok).toBe(true);
+    expect(calculate('matrix((a+bi+cj+dk)^9)').ok).toBe(true);
+  });
+
+  it('refuses slerp of two general quaternions (2.1 MB of text), marking the call', () => {
+    const input = 'slerp(a+bi+cj+dk, e+fi+gj+hk, t)';
+    const e = refusal(input);
+    expect(e.code).toBe('value-too-large');
+    expect([e.start, e.end]).toEqual([0, input.length]);
+  });
+
+  it('gives a hint that fits a product as well as nested functions', () => {
+    const e = refusal('(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)(x+yi+zj+ak)');
+    expect(formatError(e, 'en')).toMatch(/fewer or smaller factors, or nest fewer functions/);
+    expect(formatError(e, 'de')).toMatch(/weniger oder kleinere Faktoren/);
   });
 });
 

@@ -75,10 +75,10 @@ export function isLiteral(node: Expr, env: Environment): boolean {
 /** Whether a unit i, j, k occurs in each subtree: `literal` asks it at every product of a chain. */
 const unitIn = new WeakMap<Expr, boolean>();
 
-function hasUnit(node: Expr): boolean {
+function hasUnitLetter(node: Expr): boolean {
   let found = unitIn.get(node);
   if (found === undefined) {
-    found = node.type === 'unit' || childrenOfExpr(node).some(hasUnit);
+    found = node.type === 'unit' || childrenOfExpr(node).some(hasUnitLetter);
     unitIn.set(node, found);
   }
   return found;
@@ -98,7 +98,7 @@ function literal(node: Expr): boolean {
     case 'binary':
       if (!literal(node.left) || !literal(node.right)) return false;
       if (node.op === '+' || node.op === '-') return true;
-      return !hasUnit(node.left) || !hasUnit(node.right);
+      return !hasUnitLetter(node.left) || !hasUnitLetter(node.right);
     case 'quaternion':
       return literal(node.scalar) && literal(node.vector);
     case 'vector':
@@ -110,10 +110,10 @@ function literal(node: Expr): boolean {
           node.name === 'tan' ||
           node.name === 'arccos' ||
           node.name === 'sqrt') &&
-        node.args.every((a) => literal(a) && !hasUnit(a))
+        node.args.every((a) => literal(a) && !hasUnitLetter(a))
       );
     case 'power':
-      return literal(node.base) && literal(node.exponent) && !hasUnit(node.base);
+      return literal(node.base) && literal(node.exponent) && !hasUnitLetter(node.base);
     case 'conjugate':
     case 'abs':
       return false;

@@ -32,8 +32,8 @@ function undefinedSymbol(node: Expr, env: Environment): string | null {
   return n.type === 'symbol' && !env.has(n.name) ? n.name : null;
 }
 
-function hasUnit(node: Expr): boolean {
-  return node.type === 'unit' || node.type === 'quaternion' || childrenOf(node).some(hasUnit);
+function mentionsQuaternion(node: Expr): boolean {
+  return node.type === 'unit' || node.type === 'quaternion' || childrenOf(node).some(mentionsQuaternion);
 }
 
 /**
@@ -84,7 +84,7 @@ function collect(node: Expr, env: Environment, out: Set<string>, inQuaternionSum
  */
 export function undefinedSymbolWarnings(node: Expr, env: Environment): Warning[] {
   const names = new Set<string>();
-  collect(node, env, names, hasUnit(node));
+  collect(node, env, names, mentionsQuaternion(node));
   return [...names].map((name) => ({
     code: 'undefined-symbol',
     name,

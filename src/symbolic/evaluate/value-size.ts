@@ -27,7 +27,10 @@ export function valueChars(value: Value): number {
   return chars;
 }
 
-/** Decimal digits of |n| (within one), from the bits: no decimal string is made. */
+/**
+ * Decimal digits of |n|, from the bits (no decimal string is made): at least 6, so a small
+ * coefficient counts as much as its sign, spaces and brackets in print (an overestimate).
+ */
 function digits(n: bigint): number {
   if (n < 1_000_000n && n > -1_000_000n) return 6;
   const bits = (n < 0n ? -n : n).toString(16).length * 4;

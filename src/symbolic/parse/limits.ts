@@ -42,7 +42,9 @@ export const MAX_EXPANSION_CHARS = 32_000;
  * Largest size of a value ('value-too-large', enforced by the evaluator at every node): the
  * characters of its canonical text plus those of its distinct atoms (valueSize in
  * evaluate/value-size.ts). Measured: the product of five general quaternions is 40,000, matrix of
- * a general quaternion to the 8th 94,000 (440 KB of JSON from the CLI); exp(exp(…exp(i)…)) ten
- * deep is 86,000 (460 KB), eleven deep 172,000 (1.1 MB), refused.
+ * a general quaternion to the 9th 126,000 (776 KB of JSON from the CLI: kept, as on earlier
+ * versions, since q⁹ itself is shown); exp(exp(…exp(i)…)) ten deep is 86,000 (460 KB), eleven deep
+ * 172,000 (1.1 MB), refused, as are six general quaternions (155,000) and slerp of two general
+ * ones (470,000; 2.1 MB of text before).
  */
-export const MAX_VALUE_CHARS = 100_000;
+export const MAX_VALUE_CHARS = 150_000;
