@@ -16,8 +16,9 @@ export function cancelIdle(id: number): void {
 }
 
 /**
- * One task of deferred work takes at most about this long (a frame): a keystroke, a click or a
- * frame waits for no more than one slice.
+ * One task of deferred work takes at most about this long (half a frame: the frame after a slice
+ * lays out what it put in, about as long again): a keystroke, a click or a frame waits for no
+ * more than one slice.
  */
 const SLICE_MS = 8;
 

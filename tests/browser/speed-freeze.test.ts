@@ -29,10 +29,13 @@ const FIVE_NUMERIC =
 /**
  * The longest task allowed: this share of the page thread's CPU time from the keystroke until every
  * line is in (a share, not a time, holds on a machine of any speed and load), or, for a derivation
- * that takes little time in all, this many ms of CPU (the aim, with the rest for a slow machine).
+ * that takes little time in all, this many ms of CPU (the aim, with the rest for a slow machine);
+ * never more than the cap (CPU time, which load hardly stretches: a share alone would loosen as
+ * every task grew slower).
  */
 const LONGEST_SHARE = 0.1;
 const LONGEST_TASK_MS = 50;
+const LONGEST_TASK_CAP_MS = 100;
 
 describe('calculator: output limits', () => {
   it('refuses a power too large to work out, with the message at its position', async () => {
@@ -122,7 +125,7 @@ describe('calculator: output limits', () => {
     );
     const cpu = taskCpu(events);
     expect(cpu.longest, `longest task of ${cpu.total} ms (${wall} ms wall)`).toBeLessThan(
-      Math.max(LONGEST_TASK_MS, LONGEST_SHARE * cpu.total),
+      Math.min(LONGEST_TASK_CAP_MS, Math.max(LONGEST_TASK_MS, LONGEST_SHARE * cpu.total)),
     );
     // Every line whole and readable by a screen reader: each formula (a line or a piece of one)
     // typeset with its MathML, or collapsed with its size as text; none fell back to its source.
@@ -198,6 +201,41 @@ describe('calculator: output limits', () => {
     await page.context().close();
     await fresh.page.context().close();
   }, 180_000);
+
+  it('writes the worker’s answer anew when the notation or the numbers change', async () => {
+    // A power always goes to the worker (thread-cost.ts), which writes the LaTeX for the reading
+    // options it was sent; after a toggle the page must write it for the new ones.
+    const POWER = '(1/2 + 1/3 i + j)^3';
+    const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=en&expr=(1%2Bi)(1%2Bj)');
+    await settledPage(page);
+    const before = await page.locator('[data-testid="result"]').getAttribute('data-components');
+    await page.locator('[data-testid="expr-input"]').fill(POWER);
+    await page.waitForFunction(
+      (old) => document.querySelector('[data-testid="result"]')?.getAttribute('data-components') !== old,
+      before,
+      { timeout: 30_000 },
+    );
+    await page.getByRole('button', { name: '[s, (x, y, z)]' }).click();
+    await page.getByRole('button', { name: 'decimal', exact: true }).click();
+    await page.waitForFunction(() => new URL(location.href).searchParams.get('numbers') === 'decimal');
+    await settledPage(page);
+    const resultLatex = (p: Page) => p.locator('[data-testid="result"] annotation').allTextContents();
+    const toggled = { lines: await shownLines(page), result: await resultLatex(page) };
+    const fresh = await openPage(
+      chromium.browser,
+      `/?view=calc&lang=en&notation=bracket&numbers=decimal&expr=${encodeURIComponent(POWER)}`,
+    );
+    await fresh.page.waitForSelector('[data-testid="result"][data-components]');
+    await settledPage(fresh.page);
+    const expected = { lines: await shownLines(fresh.page), result: await resultLatex(fresh.page) };
+    expect(expected.lines.length).toBeGreaterThan(2);
+    expect(expected.result.join('')).toMatch(/pmatrix/); // the bracket notation's column vector
+    expect(toggled).toEqual(expected);
+    expect(errors).toEqual([]);
+    expect(fresh.errors).toEqual([]);
+    await page.context().close();
+    await fresh.page.context().close();
+  }, 120_000);
 
   it('takes an expression that did not finish last time to the worker on the next visit', async () => {
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=de');

@@ -165,11 +165,14 @@ describe('the scene views at 1920 × 1080', () => {
 
   it('leaves ?present=1 and the embeds as they were', async () => {
     for (const query of ['lang=de&present=1', 'lang=de&embed=1']) {
-      const { page } = await open('rotation', query, viewport);
+      const { page, errors } = await open('rotation', query, viewport);
       // the wide layout makes the section a grid with the intro beside the picture; these do not
       await expect(page.$eval('.scene-view', (e) => getComputedStyle(e).display)).resolves.toBe(
         query.includes('embed') ? 'flex' : 'block',
       );
+      for (const picture of await pictures(page)) expectBufferFollows(picture);
+      expect(errors).toEqual([]);
+      await page.context().close();
     }
   });
 });

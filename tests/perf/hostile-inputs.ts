@@ -181,13 +181,21 @@ async function measureTyped(page: Page, expr: string): Promise<PageFigures> {
         return { shown, whole: performance.now() - start };
       })();
     })()`);
-    const click = await clickNow(page);
-    const times = await page.evaluate<{ shown: number; whole: number }>('window.__answer');
-    await page.evaluate(`new Promise((d) => requestIdleCallback(d, { timeout: 2000 }))`);
-    await page.evaluate(`performance.mark('qlab-five-end')`);
-    return { ...times, click, longest: await page.evaluate<number>('Math.max(0, ...window.__long)') };
+    return clickThenAnswer(page);
   });
   return { ...value, ...cpu };
+}
+
+/**
+ * Clicks at once (the answer may still be coming), then waits for the answer the page script
+ * records (`window.__answer`) and for idle time, and ends the traced span.
+ */
+async function clickThenAnswer(page: Page) {
+  const click = await clickNow(page);
+  const times = await page.evaluate<{ shown: number; whole: number }>('window.__answer');
+  await page.evaluate(`new Promise((d) => requestIdleCallback(d, { timeout: 2000 }))`);
+  await page.evaluate(`performance.mark('qlab-five-end')`);
+  return { ...times, click, longest: await page.evaluate<number>('Math.max(0, ...window.__long)') };
 }
 
 /**
@@ -204,11 +212,7 @@ async function measureUrl(context: BrowserContext, base: string, expr: string): 
       await page.addInitScript({ content: RECORD_FIRST_ANSWER });
       await page.goto(`${base}?view=calc&lang=en&expr=${encodeURIComponent(expr)}`, { waitUntil: 'commit' });
       await page.locator('.input-label').waitFor({ timeout: GIVE_UP_MS });
-      const click = await clickNow(page);
-      const times = await page.evaluate<{ shown: number; whole: number }>('window.__answer');
-      await page.evaluate(`new Promise((d) => requestIdleCallback(d, { timeout: 2000 }))`);
-      await page.evaluate(`performance.mark('qlab-five-end')`);
-      return { ...times, click, longest: await page.evaluate<number>('Math.max(0, ...window.__long)') };
+      return clickThenAnswer(page);
     });
     return { ...value, ...cpu };
   } finally {
