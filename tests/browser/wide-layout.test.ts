@@ -149,10 +149,16 @@ describe('the scene views at 1920 × 1080', () => {
     const { page } = await open('rotation', 'lang=en', viewport);
     const wide = (await pictures(page))[0]!;
     await page.setViewportSize({ width: 1500, height: 900 });
+    // The CSS box shrinks at once, the buffer when the host's ResizeObserver has run and drawn:
+    // wait until it has caught up (a canvas still `settled` from before may not have yet).
     await page.waitForFunction(
       (before) => {
         const canvas = document.querySelector<HTMLCanvasElement>('.scene-view canvas')!;
-        return canvas.getBoundingClientRect().width < before && canvas.dataset.settled === 'true';
+        const box = canvas.getBoundingClientRect();
+        const ratio = Number(canvas.dataset.pixelRatio);
+        const follows =
+          Math.abs(canvas.width - box.width * ratio) < 1 && Math.abs(canvas.height - box.height * ratio) < 1;
+        return box.width < before && follows && canvas.dataset.settled === 'true';
       },
       wide.width,
       { timeout: 15_000 },
