@@ -14,7 +14,8 @@ import type { Browser, Page } from 'playwright-core';
 import { build, preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 import { fiveQuaternionMedians } from './five-quaternions';
-import { measureKeystrokes, median, type KeystrokeFigures } from './keystroke-script';
+import { measureKeystrokes, type KeystrokeFigures } from './keystroke-script';
+import { median } from './median';
 
 const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
 const PRODUCT = (k: number) => `(1 + j + ${k}k)(1 + i)`;

@@ -11,6 +11,7 @@ import { pathToFileURL } from 'node:url';
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
 import { startTrace, type TraceEvent } from './trace';
+import { median } from './median';
 
 export const FIVE_QUATERNIONS = '(a+bi+cj+dk)(e+fi+gj+hk)(l+mi+nj+ok)(p+qi+rj+sk)(t+ui+vj+wk)';
 /** Six factors, as typed in a trial that left a click waiting 271 ms after the result. */
@@ -112,8 +113,6 @@ export async function measureFiveQuaternions(
   await context.close();
   return { ...figures, longestCpu: longestCpu(events) };
 }
-
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 
 /** The median of each figure over `runs` measurements. */
 export async function fiveQuaternionMedians(

@@ -21,6 +21,7 @@ import { type HostileInput, wholeCorpus } from '../fixtures/hostile-corpus';
 import { launchChromium } from '../browser/chromium';
 import { longestCpu, TASK_CATEGORIES } from './five-quaternions';
 import { startTrace, type TraceEvent } from './trace';
+import { median } from './median';
 
 const RUNS = Number(process.env.RUNS ?? 3);
 const ONLY = process.env.ONLY ? new RegExp(process.env.ONLY, 'i') : null;
@@ -42,8 +43,6 @@ interface PageFigures {
   longestCpu: number;
   click: number;
 }
-
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 
 /**
  * In the page (a string, run as written: tsx would add helpers the page lacks): what counts as an

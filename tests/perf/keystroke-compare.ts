@@ -11,7 +11,8 @@
 import { preview } from 'vite';
 import type { Browser } from 'playwright-core';
 import { launchChromium } from '../browser/chromium';
-import { measureKeystrokes, median, type KeystrokeFigures } from './keystroke-script';
+import { measureKeystrokes, type KeystrokeFigures } from './keystroke-script';
+import { median } from './median';
 
 const ROTATION = (k: number) => `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*`;
 const PRODUCT = (k: number) => `(1 + j + ${k}k)(1 + i)`;

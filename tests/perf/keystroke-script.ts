@@ -2,6 +2,7 @@
 // trace-keystroke.ts: the script the page runs, and the figures read from it and from a trace.
 import type { Page } from 'playwright-core';
 import { startTrace, type TraceEvent } from './trace';
+import { median } from './median';
 
 /** One keystroke as measured in the page. */
 export interface KeyTiming {
@@ -77,9 +78,6 @@ export const keystrokeScript = (expressions: readonly string[], floor = false) =
   probe?.remove();
   return out;
 })()`;
-
-export const median = (values: readonly number[]) =>
-  [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 
 /**
  * The main thread's CPU time per keystroke: the difference of the thread clock between the marks

@@ -19,6 +19,7 @@ import { existsSync } from 'node:fs';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { build, preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
+import { median } from './median';
 
 /** The bench's build folder (see browser-speed.ts). */
 const OUT_DIR = process.env.QLAB_BENCH_OUT ?? 'node_modules/.cache/qlab-bench-dist';
@@ -329,8 +330,6 @@ async function measure(
     await context.close();
   }
 }
-
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
 
 /** The median of the runs, and their range when there were several (NaN: not measured). */
 function cell(values: number[], format: (value: number) => string): string {

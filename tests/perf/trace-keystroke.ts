@@ -10,7 +10,8 @@
 // each part's CPU per key too (sum over the key, median over keys): how the answer's task divides.
 import { preview } from 'vite';
 import { launchChromium } from '../browser/chromium';
-import { keystrokeScript, median, type KeyTiming } from './keystroke-script';
+import { keystrokeScript, type KeyTiming } from './keystroke-script';
+import { median } from './median';
 import { startTrace, type TraceEvent } from './trace';
 
 const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
