@@ -30,6 +30,23 @@ export interface FiveQuaternionFigures {
 }
 
 /**
+ * In the page (a string, run as written): `painted()`, which resolves once the next frame is
+ * painted (a task queued from its rAF runs then), and `when(test)`, which resolves once `test()`
+ * holds, checked at every change of the document (also one still loading, before its body exists).
+ */
+export const IN_PAGE_WAITS = `
+  const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
+  const when = (test) => new Promise((done) => {
+    if (test()) return done();
+    const observer = new MutationObserver(() => {
+      if (!test()) return;
+      observer.disconnect();
+      done();
+    });
+    observer.observe(document, { subtree: true, childList: true, attributes: true, characterData: true });
+  });`;
+
+/**
  * In the page: types `expr`, then waits until the result and then every line are in and painted
  * (a task queued from the next frame's rAF runs once that frame is painted). A string: the page
  * runs it as written.
@@ -42,16 +59,7 @@ const typeAndWait = (expr: string) => `(async () => {
   const input = document.querySelector('[data-testid="expr-input"]');
   const result = document.querySelector('[data-testid="result"]');
   const before = result.getAttribute('data-components');
-  const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
-  const when = (test) => new Promise((done) => {
-    if (test()) return done();
-    const observer = new MutationObserver(() => {
-      if (!test()) return;
-      observer.disconnect();
-      done();
-    });
-    observer.observe(document.body, { subtree: true, childList: true, attributes: true });
-  });
+  ${IN_PAGE_WAITS}
   performance.mark('qlab-five-start');
   const start = performance.now();
   input.value = ${JSON.stringify(expr)};

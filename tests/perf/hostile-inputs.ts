@@ -19,7 +19,7 @@ import { preview } from 'vite';
 import { main } from '../../src/cli/main';
 import { type HostileInput, wholeCorpus } from '../fixtures/hostile-corpus';
 import { launchChromium } from '../browser/chromium';
-import { longestCpu, TASK_CATEGORIES } from './five-quaternions';
+import { IN_PAGE_WAITS, longestCpu, TASK_CATEGORIES } from './five-quaternions';
 import { startTrace, type TraceEvent } from './trace';
 import { median } from './median';
 
@@ -50,7 +50,7 @@ interface PageFigures {
  * the calculation was stopped — and a promise that resolves once such an answer is painted.
  */
 const ANSWERED = `
-  const painted = () => new Promise((done) => requestAnimationFrame(() => setTimeout(done)));
+  ${IN_PAGE_WAITS}
   const answered = (before) => {
     const result = document.querySelector('[data-testid="result"]');
     const error = document.querySelector('[data-testid="error"]');
@@ -63,15 +63,6 @@ const ANSWERED = `
       (status && !status.hidden && /too long|zu lange/i.test(status.textContent))
     );
   };
-  const when = (test) => new Promise((done) => {
-    if (test()) return done();
-    const observer = new MutationObserver(() => {
-      if (!test()) return;
-      observer.disconnect();
-      done();
-    });
-    observer.observe(document, { subtree: true, childList: true, attributes: true, characterData: true });
-  });
   const settled = async () => {
     await when(() => !document.querySelector('.output [aria-busy]'));
     await painted();
