@@ -149,10 +149,11 @@ export function calculate(input: string): Calculation {
 }
 
 /**
- * `calculate(input)` if it needs at most `workLimit` term products of the exact algebra, else null
- * (then nothing of it is kept): for a caller that must answer within a frame or hand the work on.
+ * `calculate(input)` if it needs at most `workLimit` term products of the exact algebra, none of
+ * them begun after `ms` milliseconds, else null (then nothing of it is kept): for a caller that must
+ * answer within a frame or hand the work on.
  * @example calculateWithin('(a+b+c+d)(e+f+g+h)', 10) // null: the expansion takes 16 products
  */
-export function calculateWithin(input: string, workLimit: number): Calculation | null {
-  return metered(workLimit, () => calculate(input));
+export function calculateWithin(input: string, workLimit: number, ms = Infinity): Calculation | null {
+  return metered(workLimit, () => calculate(input), ms);
 }

@@ -1,6 +1,6 @@
 // The bound on the exact algebra's work (src/algebra/scalar/work-meter.ts), which keeps a
 // calculation on the page's thread within a frame.
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { metered, mul, sum, symbol } from '../../src/algebra';
 
 /** (x₁ + … + xₙ): n terms. */
@@ -34,5 +34,31 @@ describe('metered work', () => {
     // after a spent bound, an unmetered multiplication of any size runs
     expect(metered(1, () => mul(sumOf('abc'), sumOf('def')))).toBeNull();
     expect(() => mul(sumOf('abcdefgh'), sumOf('ijklmnop'))).not.toThrow();
+  });
+});
+
+describe('metered time', () => {
+  afterEach(() => vi.restoreAllMocks());
+  /** A clock that reads `step` ms later at each reading. */
+  const ticking = (step: number) => {
+    let now = 0;
+    vi.spyOn(performance, 'now').mockImplementation(() => (now += step));
+  };
+
+  it('refuses a multiplication begun after the time allowed, though within the work', () => {
+    ticking(10); // the bound is set at 10 ms; the products are begun at 20, 30, 40 …
+    expect(metered(Infinity, () => mul(sumOf('ab'), sumOf('cd')), 15)).toEqual(mul(sumOf('ab'), sumOf('cd')));
+    ticking(10);
+    const three = () => mul(mul(sumOf('ab'), sumOf('cd')), sumOf('ef'));
+    expect(metered(Infinity, three, 15)).toBeNull(); // its second product begins at 30 ms
+    expect(metered(Infinity, three, 25)).not.toBeNull();
+  });
+
+  it('keeps an outer bound’s time inside an inner one, and bounds no time outside', () => {
+    ticking(10);
+    const inner = () => metered(Infinity, () => mul(sumOf('ab'), sumOf('cd')), 1000);
+    expect(metered(Infinity, inner, 5)).toBeNull();
+    ticking(1000);
+    expect(() => mul(mul(sumOf('ab'), sumOf('cd')), sumOf('ef'))).not.toThrow();
   });
 });

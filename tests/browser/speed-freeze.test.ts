@@ -237,6 +237,54 @@ describe('calculator: output limits', () => {
     await fresh.page.context().close();
   }, 120_000);
 
+  // Beyond what the page's thread tries itself on opening (thread-cost.ts's PAGE_RUN): 2,000
+  // characters, though only a thousand term products (q read as a real number: q* = q); and more
+  // than its term products, which also take longer than its time.
+  it.each([
+    ['q*'.repeat(1000), '["q^1000"]'],
+    ['matrix((a+bi+cj+dk)^8)', null],
+  ])(
+    'shows %s opened or remembered as the worker answers it typed',
+    async (expr, components) => {
+      const { page, errors } = await openPage(
+        chromium.browser,
+        `/?view=calc&lang=en&expr=${encodeURIComponent(expr)}`,
+      );
+      const shown = async () => {
+        await page.waitForSelector('[data-testid="result"][data-components]', { timeout: 30_000 });
+        await settledPage(page);
+        const status = page.locator('[data-testid="calc-status"]');
+        const result = await page.locator('[data-testid="result"]').getAttribute('data-components');
+        return { result, lines: await shownLines(page), busy: await status.isVisible() };
+      };
+      const opened = await shown();
+      if (components) expect(opened.result).toBe(components);
+      expect(opened.lines.length).toBeGreaterThan(2);
+      expect(opened.busy).toBe(false);
+      // Remembered: the same page without the expression in its URL opens the one last shown.
+      const bare = new URL(page.url());
+      bare.searchParams.delete('expr');
+      await page.goto(bare.href);
+      await expect(shown()).resolves.toEqual(opened);
+      // Typed after another expression: the worker's answer.
+      const input = page.locator('[data-testid="expr-input"]');
+      await input.fill('1 + i');
+      await page.waitForSelector('[data-testid="result"][data-components=\'["1","1","0","0"]\']');
+      await input.fill(expr);
+      await page.waitForFunction(
+        () =>
+          document.querySelector('[data-testid="result"]')?.getAttribute('data-components') !==
+          '["1","1","0","0"]',
+        null,
+        { timeout: 30_000 },
+      );
+      await expect(shown()).resolves.toEqual(opened);
+      expect(errors).toEqual([]);
+      await page.context().close();
+    },
+    120_000,
+  );
+
   it('takes an expression that did not finish last time to the worker on the next visit', async () => {
     const { page, errors } = await openPage(chromium.browser, '/?view=calc&lang=de');
     // As a tab left behind that froze or crashed in the middle of its first calculation.

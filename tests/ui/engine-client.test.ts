@@ -7,6 +7,7 @@ import { createEngineClient, type EngineAnswer } from '../../src/ui/calculator/e
 import { calculate } from '../../src/symbolic';
 import { derivationStepLines } from '../../src/render/latex';
 import { workOut, type LatexOptions } from '../../src/ui/engine/written-output';
+import { UNBOUNDED } from '../../src/ui/calculator/engine/thread-cost';
 
 const OPTIONS = { budgetMs: 3000, staleAfterMs: 50 };
 /** The reading options the LaTeX is asked for. */
@@ -55,6 +56,7 @@ function answerTo(client: ReturnType<typeof createEngineClient>, text: string) {
 
 describe('the engine client', () => {
   afterEach(() => {
+    vi.restoreAllMocks();
     vi.unstubAllGlobals();
     workers.length = 0;
   });
@@ -92,7 +94,7 @@ describe('the engine client', () => {
     const { client, worker } = await withWorker();
     const answered: string[] = [];
     client.request('(1 + i)(1 + j)', LATEX, () => answered.push('(1 + i)(1 + j)'));
-    expect(client.calculateHere('2 + k', Infinity)).toEqual(calculate('2 + k'));
+    expect(client.calculateHere('2 + k', UNBOUNDED)).toEqual(calculate('2 + k'));
     worker.reply(); // late: the student sees 2 + k's answer, which must stay
     expect(answered).toEqual([]);
     client.dispose();
@@ -132,7 +134,7 @@ describe('the engine client', () => {
     const client = createEngineClient(OPTIONS);
     const answered: string[] = [];
     client.request('1 + i', LATEX, () => answered.push('1 + i'));
-    expect(client.calculateHere('2 + j', Infinity)).toEqual(calculate('2 + j'));
+    expect(client.calculateHere('2 + j', UNBOUNDED)).toEqual(calculate('2 + j'));
     await answerTo(createEngineClient(OPTIONS), '1 + i');
     expect(answered).toEqual([]);
     client.dispose();
@@ -142,11 +144,36 @@ describe('the engine client', () => {
     const client = createEngineClient(OPTIONS);
     const text = '(a + bi)(c + dj)';
     // the least bound that holds it: at least the expansion's 2 × 2 term products
+    const within = (work: number) => client.calculateHere(text, { ...UNBOUNDED, work });
     let needed = 0;
-    while (client.calculateHere(text, needed) === null) needed++;
+    while (within(needed) === null) needed++;
     expect(needed).toBeGreaterThanOrEqual(4);
-    expect(client.calculateHere(text, needed)).toEqual(calculate(text));
-    expect(client.calculateHere(text, needed - 1)).toBeNull();
+    expect(within(needed)).toEqual(calculate(text));
+    expect(within(needed - 1)).toBeNull();
+    client.dispose();
+  });
+
+  it('does not try an input longer than the bound, and leaves its kind unjudged', () => {
+    const client = createEngineClient(OPTIONS);
+    const text = '1 + i';
+    expect(client.calculateHere(text, { ...UNBOUNDED, length: text.length })).toEqual(calculate(text));
+    expect(client.cheap('2 + i')).toBe(true);
+    const longer = '1 + i + j';
+    expect(client.calculateHere(longer, { ...UNBOUNDED, length: longer.length - 1 })).toBeNull();
+    expect(client.cheap(longer)).toBe(false); // not seen: the worker's answer will tell
+    client.dispose();
+  });
+
+  it('stops a calculation here that runs past the bound’s time, and calls its kind costly', () => {
+    const client = createEngineClient(OPTIONS);
+    // Each reading of the clock 100 ms after the last: the first multiplication begins after 25 ms.
+    let now = 0;
+    vi.spyOn(performance, 'now').mockImplementation(() => (now += 100));
+    const text = '(a + bi)(c + dj)';
+    expect(client.calculateHere(text, { ...UNBOUNDED, ms: 25 })).toBeNull();
+    expect(client.cheap(text)).toBe(false);
+    vi.restoreAllMocks();
+    expect(client.calculateHere(text, { ...UNBOUNDED, ms: 60_000 })).toEqual(calculate(text));
     client.dispose();
   });
 });

@@ -1,7 +1,14 @@
 // Which keystrokes the calculator answers on the page's thread (src/ui/calculator/engine/thread-cost.ts).
 import { describe, expect, it } from 'vitest';
 import { calculateWithin } from '../../src/symbolic';
-import { CHEAP_MS, CHEAP_WORK, createThreadCost, shapeOf } from '../../src/ui/calculator/engine/thread-cost';
+import {
+  CHEAP_MS,
+  CHEAP_WORK,
+  createThreadCost,
+  PAGE_RUN,
+  shapeOf,
+} from '../../src/ui/calculator/engine/thread-cost';
+import { LIMIT_INPUTS } from '../fixtures/hostile-corpus';
 
 describe('the kind of an expression', () => {
   it('is the same when only a short number changed', () => {
@@ -62,5 +69,17 @@ describe('the work the page’s thread may do', () => {
     expect(shapeOf(`(5-5)${five}`)).toBe(shapeOf(`(5-4)${five}`));
     expect(calculateWithin(`(5-5)${five}`, CHEAP_WORK)).not.toBeNull();
     expect(calculateWithin(`(5-4)${five}`, CHEAP_WORK)).toBeNull();
+  });
+});
+
+describe('the input the page’s thread tries at all', () => {
+  it('holds the course’s longest examples, and not a product of a thousand conjugates', () => {
+    for (const text of [
+      'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*',
+      '(1 + 0i + j + k) · (1 + i + 0j + 0k)',
+    ])
+      expect(text.length).toBeLessThanOrEqual(PAGE_RUN.length);
+    const conjugates = LIMIT_INPUTS.find((input) => input.name === 'q* a thousand times')!.expr;
+    expect(conjugates.length).toBeGreaterThan(PAGE_RUN.length);
   });
 });

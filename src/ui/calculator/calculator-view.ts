@@ -30,7 +30,7 @@ import { attachStepKeys, type StepMove } from './step-player';
 import { createWorking, type WorkingView } from './working';
 import { createEngineClient, type EngineAnswer } from './engine/engine-client';
 import { layOutAhead } from './layout-ahead';
-import { CHEAP_WORK } from './engine/thread-cost';
+import { PAGE_RUN, UNBOUNDED } from './engine/thread-cost';
 import type { WrittenOutput } from '../engine/written-output';
 
 const EXPR_KEY = 'qlab.expr';
@@ -140,12 +140,12 @@ function createBehaviour(
   let busy = 0;
   /**
    * `first`: the page's first derivation, or a hosting deck's expression, here, answered before
-   * returning when it takes at most `work` (the page's first: CHEAP_WORK, so that it is on screen
-   * with the page without a long task; a deck's command: all it takes, since the deck hears one
-   * state per command). A keystroke is answered here too when its expression is of a kind that was
-   * cheap (thread-cost.ts): the worker's round trip would cost more than the calculation.
+   * returning when it fits `bound` (the page's first: PAGE_RUN, so that it is on screen with the
+   * page without a long task; a deck's command: UNBOUNDED, since the deck hears one state per
+   * command). A keystroke is answered here too when its expression is of a kind that was cheap
+   * (thread-cost.ts): the worker's round trip would cost more than the calculation.
    */
-  function update(first = false, work = CHEAP_WORK): void {
+  function update(first = false, bound = PAGE_RUN): void {
     const text = input.textarea.value;
     // An embed is someone else's page: it neither shows nor overwrites what the student typed last
     // (a framing site could otherwise read it through the message API).
@@ -162,9 +162,9 @@ function createBehaviour(
       status.hidden = true;
       save();
       if (remember) safeStorageSet(PENDING_KEY, text);
-      const here = engine.calculateHere(text, work);
+      const here = engine.calculateHere(text, bound);
       if (remember) forgetPending();
-      // More work than a frame's worth (cheap as a kind, not for these values): the worker's.
+      // Beyond the bound (too long to try, or cheap as a kind, not for these values): the worker's.
       if (here) show(here);
       else ask(text);
       return;
@@ -281,7 +281,7 @@ export const mountCalculatorView: MountView = (container, context) => {
       setExpression(expr: string) {
         input.textarea.value = expr;
         state.step = null;
-        behaviour.update(true, Infinity);
+        behaviour.update(true, UNBOUNDED);
       },
       state: () => embedState(state, input.textarea.value),
     };

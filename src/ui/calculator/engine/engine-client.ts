@@ -15,7 +15,7 @@ import {
   type WorkedCalculation,
   type WrittenOutput,
 } from '../../engine/written-output';
-import { createThreadCost } from './thread-cost';
+import { createThreadCost, type ThreadBound } from './thread-cost';
 
 /**
  * What a request ends in: the calculation and its output as text (its LaTeX for the options asked
@@ -41,10 +41,11 @@ export interface EngineClient {
   /** Whether `text` is of a kind the page's thread calculated (or the worker answered) quickly. */
   cheap(text: string): boolean;
   /**
-   * Calculates `text` on the page's thread now, within `workLimit` term products of the algebra
-   * (null if it needs more: then the kind counts as costly); supersedes any request still out.
+   * Calculates `text` on the page's thread now, within `bound` (null if it needs more: then the
+   * kind counts as costly; or if it is longer than the bound, untried); supersedes any request
+   * still out.
    */
-  calculateHere(text: string, workLimit: number): Calculation | null;
+  calculateHere(text: string, bound: ThreadBound): Calculation | null;
   /** Starts the worker ahead of the first request. */
   warm(): void;
   dispose(): void;
@@ -110,10 +111,11 @@ export function createEngineClient(options: EngineOptions): EngineClient {
       });
     },
     cheap: (text) => costs.cheap(text),
-    calculateHere(text, workLimit) {
+    calculateHere(text, bound) {
       newest++;
+      if (text.length > bound.length) return null;
       const start = performance.now();
-      const calculation = calculateWithin(text, workLimit);
+      const calculation = calculateWithin(text, bound.work, bound.ms);
       costs.took(text, calculation ? performance.now() - start : Infinity);
       return calculation;
     },

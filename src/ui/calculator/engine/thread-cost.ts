@@ -3,8 +3,11 @@
 // in between) costs more than a small calculation, so a keystroke that changes only a coefficient
 // is answered on the page, in the frame of the key. Everything else goes to the worker: an
 // expression of a kind not seen yet, or one that was not cheap. A kind is no promise (`(5−5)(…)`
-// is cheaper than `(5−4)(…)`), so the page's own run is also bounded in work (`CHEAP_WORK`) and
-// handed to the worker when it needs more.
+// is cheaper than `(5−4)(…)`), and the page's first derivation has no kind to go by, so the page's
+// own run is bounded (`PAGE_RUN`) and handed to the worker when it needs more: in the algebra's
+// work, in time (code not yet compiled, on a page just opened, takes several times longer per
+// product), and in the input's length (parsing and deriving, which the algebra's meter does not
+// see, grow with it).
 import { tokenize, type Token } from '../../../symbolic';
 
 /**
@@ -19,6 +22,37 @@ export const CHEAP_MS = 16;
  * here; the §3.3 rotation takes 37, a product of four general quaternions 2,102).
  */
 export const CHEAP_WORK = 4000;
+
+/**
+ * Most milliseconds a calculation on the page's thread may take before its next multiplication is
+ * refused: half the longest task aimed at (50 ms), the rest for the page's own drawing. The first
+ * derivation of `(1 + j + k)(1 + i)` takes about 5 ms of it on a page just opened; four letters to
+ * the 8th, in a matrix, 70 ms of its 4,000 products.
+ */
+export const CHEAP_RUN_MS = 50;
+
+/**
+ * Longest input (characters) the page's thread calculates itself: the course's longest example has
+ * 55; a product of a thousand conjugates (2,000) takes 1,000 term products but about 100 ms to read
+ * and derive on a page just opened, none of which the algebra's meter counts.
+ */
+export const CHEAP_LENGTH = 200;
+
+/** What the page's thread may spend on a calculation of its own before the worker takes it. */
+export interface ThreadBound {
+  /** Term products of the exact algebra. */
+  readonly work: number;
+  /** Milliseconds: no multiplication begins after them. */
+  readonly ms: number;
+  /** The input's length, in characters: a longer one is not tried at all. */
+  readonly length: number;
+}
+
+/** The bound of the page's first derivation and of a keystroke's calculation on its thread. */
+export const PAGE_RUN: ThreadBound = { work: CHEAP_WORK, ms: CHEAP_RUN_MS, length: CHEAP_LENGTH };
+
+/** No bound: for a hosting deck's command, which hears one state per command. */
+export const UNBOUNDED: ThreadBound = { work: Infinity, ms: Infinity, length: Infinity };
 
 /**
  * Numbers of up to this many digits are one kind (`7k` and `26k` cost the same); longer ones
