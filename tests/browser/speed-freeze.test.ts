@@ -238,14 +238,14 @@ describe('calculator: output limits', () => {
   }, 120_000);
 
   // Beyond what the page's thread tries itself on opening (thread-cost.ts's PAGE_RUN): 2,000
-  // characters, though only a thousand term products (q read as a real number: q* = q); and more
-  // than its term products, which also take longer than its time.
+  // characters (q read as a real number: q* = q), and more term products, which also take longer
+  // than its time.
   it.each([
-    ['q*'.repeat(1000), '["q^1000"]'],
-    ['matrix((a+bi+cj+dk)^8)', null],
+    { name: 'a thousand conjugates', expr: 'q*'.repeat(1000), components: '["q^1000"]' },
+    { name: 'matrix((a+bi+cj+dk)^8)', expr: 'matrix((a+bi+cj+dk)^8)', components: null },
   ])(
-    'shows %s opened or remembered as the worker answers it typed',
-    async (expr, components) => {
+    'shows $name, opened or remembered, as the worker answers it typed',
+    async ({ expr, components }) => {
       const { page, errors } = await openPage(
         chromium.browser,
         `/?view=calc&lang=en&expr=${encodeURIComponent(expr)}`,

@@ -25,16 +25,18 @@ export const CHEAP_WORK = 4000;
 
 /**
  * Most milliseconds a calculation on the page's thread may take before its next multiplication is
- * refused: half the longest task aimed at (50 ms), the rest for the page's own drawing. The first
- * derivation of `(1 + j + k)(1 + i)` takes about 5 ms of it on a page just opened; four letters to
- * the 8th, in a matrix, 70 ms of its 4,000 products.
+ * refused: half of the 100 ms in which a click must be answered. On a page just opened (code not yet
+ * compiled) the first derivation of `(1 + j + k)(1 + i)` takes about 11 ms; `matrix((a+bi+cj+dk)^8)`
+ * took 74 ms of CPU before its 4,000 products were spent. Measured as wall time, so a slow or busy
+ * machine hands more to the worker.
  */
 export const CHEAP_RUN_MS = 50;
 
 /**
  * Longest input (characters) the page's thread calculates itself: the course's longest example has
- * 55; a product of a thousand conjugates (2,000) takes 1,000 term products but about 100 ms to read
- * and derive on a page just opened, none of which the algebra's meter counts.
+ * 55. Reading and deriving, which the algebra's meter does not count, grow with the length: a
+ * product of a thousand conjugates (2,000 characters, each product of one term by one) took
+ * 122 ms of CPU on a page just opened before its 4,000th term product.
  */
 export const CHEAP_LENGTH = 200;
 
