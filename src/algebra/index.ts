@@ -21,7 +21,7 @@ export { rat, fromDecimalString } from './number/rational';
 export * as rational from './number/rational';
 export { AlgebraError, isAlgebraError } from './number/errors';
 export type { AlgebraErrorCode } from './number/errors';
-export { metered } from './scalar/work-meter';
+export { metered, type TimeLimit } from './scalar/work-meter';
 export {
   MAX_TERMS,
   MAX_TERM_PRODUCTS,

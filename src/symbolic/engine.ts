@@ -1,7 +1,7 @@
 // The calculator's one entry point: text in, a Calculation out (value, derivation, bindings) or an
 // error with its source range. Never throws: parse errors come from the parser as values,
 // evaluation errors as EvalFailures caught here, and any bug as an 'internal-error'.
-import { metered } from '../algebra';
+import { metered, type TimeLimit } from '../algebra';
 import { parse } from './parse/parser';
 import { DERIVATIONS, FUNCTION_TABLE, GRAMMAR } from './functions';
 import type { Statement } from './parse/ast';
@@ -149,11 +149,11 @@ export function calculate(input: string): Calculation {
 }
 
 /**
- * `calculate(input)` if it needs at most `workLimit` term products of the exact algebra, none of
- * them begun after `ms` milliseconds, else null (then nothing of it is kept): for a caller that must
- * answer within a frame or hand the work on.
+ * `calculate(input)` if it needs at most `workLimit` term products of the exact algebra, and, with
+ * `time`, begins none after its time (see `metered`), else null (then nothing of it is kept): for a
+ * caller that must answer within a frame or hand the work on.
  * @example calculateWithin('(a+b+c+d)(e+f+g+h)', 10) // null: the expansion takes 16 products
  */
-export function calculateWithin(input: string, workLimit: number, ms = Infinity): Calculation | null {
-  return metered(workLimit, () => calculate(input), ms);
+export function calculateWithin(input: string, workLimit: number, time?: TimeLimit): Calculation | null {
+  return metered(workLimit, () => calculate(input), time);
 }

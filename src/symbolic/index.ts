@@ -7,6 +7,7 @@ import { tokenize as tokenizeWith, type Token } from './parse/lexer';
 import { GRAMMAR } from './functions';
 
 export { calculate, calculateWithin, type Calculation, type EngineError } from './engine';
+export type { TimeLimit } from '../algebra';
 export type { Warning } from './derive/warnings';
 export type { Derivation, RuleId, Step } from './derive/derivation';
 export type { Display, Unit } from './display/display';

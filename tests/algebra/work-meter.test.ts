@@ -44,21 +44,32 @@ describe('metered time', () => {
     let now = 0;
     vi.spyOn(performance, 'now').mockImplementation(() => (now += step));
   };
+  /** ((a + b)(c + d))(e + f): 4, then 8 term products. */
+  const three = () => mul(mul(sumOf('ab'), sumOf('cd')), sumOf('ef'));
 
   it('refuses a multiplication begun after the time allowed, though within the work', () => {
-    ticking(10); // the bound is set at 10 ms; the products are begun at 20, 30, 40 …
-    expect(metered(Infinity, () => mul(sumOf('ab'), sumOf('cd')), 15)).toEqual(mul(sumOf('ab'), sumOf('cd')));
+    ticking(10); // the bound is set at 10 ms; the clock is read again at 20, 30 …
+    expect(metered(Infinity, three, { ms: 5, after: 0 })).toBeNull();
     ticking(10);
-    const three = () => mul(mul(sumOf('ab'), sumOf('cd')), sumOf('ef'));
-    expect(metered(Infinity, three, 15)).toBeNull(); // its second product begins at 30 ms
-    expect(metered(Infinity, three, 25)).not.toBeNull();
+    expect(metered(Infinity, three, { ms: 15, after: 0 })).toBeNull(); // the second begins at 30 ms
+    ticking(10);
+    expect(metered(Infinity, three, { ms: 25, after: 0 })).toEqual(three());
   });
 
-  it('keeps an outer bound’s time inside an inner one, and bounds no time outside', () => {
+  it('lets a run take its time until it has spent the products given', () => {
     ticking(10);
-    const inner = () => metered(Infinity, () => mul(sumOf('ab'), sumOf('cd')), 1000);
-    expect(metered(Infinity, inner, 5)).toBeNull();
+    expect(metered(Infinity, three, { ms: 5, after: 12 })).toEqual(three());
+    ticking(10);
+    expect(metered(Infinity, three, { ms: 5, after: 11 })).toBeNull(); // the 12th product is late
+    ticking(10);
+    expect(metered(Infinity, three, { ms: 5, after: 4 })).toBeNull();
+  });
+
+  it('bounds no time outside, nor after it', () => {
     ticking(1000);
-    expect(() => mul(mul(sumOf('ab'), sumOf('cd')), sumOf('ef'))).not.toThrow();
+    expect(() => three()).not.toThrow();
+    expect(metered(Infinity, three, { ms: 5, after: 0 })).toBeNull();
+    expect(() => three()).not.toThrow();
+    expect(metered(Infinity, three)).toEqual(three());
   });
 });

@@ -166,14 +166,15 @@ describe('the engine client', () => {
 
   it('stops a calculation here that runs past the bound’s time, and calls its kind costly', () => {
     const client = createEngineClient(OPTIONS);
-    // Each reading of the clock 100 ms after the last: the first multiplication begins after 25 ms.
+    // Each reading of the clock 100 ms after the last: every multiplication begins after 25 ms.
     let now = 0;
     vi.spyOn(performance, 'now').mockImplementation(() => (now += 100));
     const text = '(a + bi)(c + dj)';
-    expect(client.calculateHere(text, { ...UNBOUNDED, ms: 25 })).toBeNull();
+    const within = (after: number) => client.calculateHere(text, { ...UNBOUNDED, time: { ms: 25, after } });
+    expect(within(0)).toBeNull();
     expect(client.cheap(text)).toBe(false);
-    vi.restoreAllMocks();
-    expect(client.calculateHere(text, { ...UNBOUNDED, ms: 60_000 })).toEqual(calculate(text));
+    // Not cut while it has spent fewer products than the bound lets it take its time for.
+    expect(within(Infinity)).toEqual(calculate(text));
     client.dispose();
   });
 });

@@ -115,7 +115,7 @@ export function createEngineClient(options: EngineOptions): EngineClient {
       newest++;
       if (text.length > bound.length) return null;
       const start = performance.now();
-      const calculation = calculateWithin(text, bound.work, bound.ms);
+      const calculation = calculateWithin(text, bound.work, bound.time);
       costs.took(text, calculation ? performance.now() - start : Infinity);
       return calculation;
     },

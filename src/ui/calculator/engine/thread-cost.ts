@@ -8,7 +8,7 @@
 // work, in time (code not yet compiled, on a page just opened, takes several times longer per
 // product), and in the input's length (parsing and deriving, which the algebra's meter does not
 // see, grow with it).
-import { tokenize, type Token } from '../../../symbolic';
+import { tokenize, type TimeLimit, type Token } from '../../../symbolic';
 
 /**
  * A calculation that took at most this long (ms) may run on the page's thread next time: a frame,
@@ -26,11 +26,17 @@ export const CHEAP_WORK = 4000;
 /**
  * Most milliseconds a calculation on the page's thread may take before its next multiplication is
  * refused: half of the 100 ms in which a click must be answered. On a page just opened (code not yet
- * compiled) the first derivation of `(1 + j + k)(1 + i)` takes about 11 ms; `matrix((a+bi+cj+dk)^8)`
- * took 74 ms of CPU before its 4,000 products were spent. Measured as wall time, so a slow or busy
- * machine hands more to the worker.
+ * compiled) `matrix((a+bi+cj+dk)^8)` took 74 ms of CPU before its 4,000 products were spent.
  */
 export const CHEAP_RUN_MS = 50;
+
+/**
+ * Term products a calculation on the page's thread spends before its time counts: the course's
+ * examples take at most 519 (the first derivation of `(1 + j + k)(1 + i)` 37, in about 11 ms on a
+ * page just opened), so a slow or busy machine, whose wall time stretches, never hands them to the
+ * worker for it.
+ */
+export const UNTIMED_WORK = 1000;
 
 /**
  * Longest input (characters) the page's thread calculates itself: the course's longest example has
@@ -44,17 +50,21 @@ export const CHEAP_LENGTH = 200;
 export interface ThreadBound {
   /** Term products of the exact algebra. */
   readonly work: number;
-  /** Milliseconds: no multiplication begins after them. */
-  readonly ms: number;
+  /** Milliseconds, and the term products spent before they count: see `metered`. */
+  readonly time: TimeLimit | undefined;
   /** The input's length, in characters: a longer one is not tried at all. */
   readonly length: number;
 }
 
 /** The bound of the page's first derivation and of a keystroke's calculation on its thread. */
-export const PAGE_RUN: ThreadBound = { work: CHEAP_WORK, ms: CHEAP_RUN_MS, length: CHEAP_LENGTH };
+export const PAGE_RUN: ThreadBound = {
+  work: CHEAP_WORK,
+  time: { ms: CHEAP_RUN_MS, after: UNTIMED_WORK },
+  length: CHEAP_LENGTH,
+};
 
 /** No bound: for a hosting deck's command, which hears one state per command. */
-export const UNBOUNDED: ThreadBound = { work: Infinity, ms: Infinity, length: Infinity };
+export const UNBOUNDED: ThreadBound = { work: Infinity, time: undefined, length: Infinity };
 
 /**
  * Numbers of up to this many digits are one kind (`7k` and `26k` cost the same); longer ones
