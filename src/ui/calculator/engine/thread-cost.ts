@@ -31,10 +31,10 @@ export const CHEAP_WORK = 4000;
 export const CHEAP_RUN_MS = 50;
 
 /**
- * Term products a calculation on the page's thread spends before its time counts: the course's
- * examples take at most 519 (the first derivation of `(1 + j + k)(1 + i)` 37, in about 11 ms on a
- * page just opened), so a slow or busy machine, whose wall time stretches, never hands them to the
- * worker for it.
+ * Term products a calculation on the page's thread spends before its time counts, so that a slow
+ * or busy machine, whose wall time stretches, does not hand a small one to the worker: the first
+ * derivation `(1 + j + k)(1 + i)` takes 37 (about 11 ms on a page just opened), a rotation q·p·q*
+ * 66, a product of three general quaternions 519.
  */
 export const UNTIMED_WORK = 1000;
 
