@@ -3,9 +3,12 @@
 // in between) costs more than a small calculation, so a keystroke that changes only a coefficient
 // is answered on the page, in the frame of the key. Everything else goes to the worker: an
 // expression of a kind not seen yet, or one that was not cheap. A kind is no promise (`(5−5)(…)`
-// is cheaper than `(5−4)(…)`), so the page's own run is also bounded in work (`CHEAP_WORK`) and
-// handed to the worker when it needs more.
-import { tokenize, type Token } from '../../../symbolic';
+// is cheaper than `(5−4)(…)`), and the page's first derivation has no kind to go by, so the page's
+// own run is bounded (`PAGE_RUN`) and handed to the worker when it needs more: in the algebra's
+// work, in time (code not yet compiled, on a page just opened, takes several times longer per
+// product), and in the input's length (parsing and deriving, which the algebra's meter does not
+// see, grow with it).
+import { tokenize, type TimeLimit, type Token } from '../../../symbolic';
 
 /**
  * A calculation that took at most this long (ms) may run on the page's thread next time: a frame,
@@ -19,6 +22,49 @@ export const CHEAP_MS = 16;
  * here; the §3.3 rotation takes 37, a product of four general quaternions 2,102).
  */
 export const CHEAP_WORK = 4000;
+
+/**
+ * Most milliseconds a calculation on the page's thread may take before its next multiplication is
+ * refused: half of the 100 ms in which a click must be answered. On a page just opened (code not yet
+ * compiled) `matrix((a+bi+cj+dk)^8)` took 74 ms of CPU before its 4,000 products were spent.
+ */
+export const CHEAP_RUN_MS = 50;
+
+/**
+ * Term products a calculation on the page's thread spends before its time counts, so that a slow
+ * or busy machine, whose wall time stretches, does not hand a small one to the worker: the first
+ * derivation `(1 + j + k)(1 + i)` takes 37 (about 11 ms on a page just opened), a rotation q·p·q*
+ * 66, a product of three general quaternions 519.
+ */
+export const UNTIMED_WORK = 1000;
+
+/**
+ * Longest input (characters) the page's thread calculates itself: the course's longest example has
+ * 55. Reading and deriving, which the algebra's meter does not count, grow with the length: a
+ * product of a thousand conjugates (2,000 characters, each product of one term by one) took
+ * 122 ms of CPU on a page just opened before its 4,000th term product.
+ */
+export const CHEAP_LENGTH = 200;
+
+/** What the page's thread may spend on a calculation of its own before the worker takes it. */
+export interface ThreadBound {
+  /** Term products of the exact algebra. */
+  readonly work: number;
+  /** Milliseconds, and the term products spent before they count: see `metered`. */
+  readonly time: TimeLimit | undefined;
+  /** The input's length, in characters: a longer one is not tried at all. */
+  readonly length: number;
+}
+
+/** The bound of the page's first derivation and of a keystroke's calculation on its thread. */
+export const PAGE_RUN: ThreadBound = {
+  work: CHEAP_WORK,
+  time: { ms: CHEAP_RUN_MS, after: UNTIMED_WORK },
+  length: CHEAP_LENGTH,
+};
+
+/** No bound: for a hosting deck's command, which hears one state per command. */
+export const UNBOUNDED: ThreadBound = { work: Infinity, time: undefined, length: Infinity };
 
 /**
  * Numbers of up to this many digits are one kind (`7k` and `26k` cost the same); longer ones
