@@ -331,3 +331,36 @@ export const ASSUMED: Assumed = {
   undefinedMacros: new Set([...Object.values(ABSENT_PARAMETERS).flat(), ...ABSENT_DEFINES]),
   values: new Map(Object.values(ZERO_COUNTS).flatMap((names) => names.map((name) => [name, 0] as const))),
 };
+
+/** A character of a word (a name, a number, `x.y`): the space between two of them stays. */
+const WORD = /[\w.]/;
+/** An operator character: the space between two stays too, lest `a - -b` turn into `a--b`. */
+const OPERATOR = /[-+*/%<>=!&|^~?:]/;
+
+/** `line` without its `//` comment and with no space the GLSL tokens around it do not need. */
+function compactLine(line: string): string {
+  const text = line.replace(/\/\/.*$/, '').trim();
+  return text.replace(/\s+/g, (space, at: number) => {
+    const before = text[at - 1]!;
+    const after = text[at + space.length]!;
+    const joins = (kind: RegExp) => kind.test(before) && kind.test(after);
+    return joins(WORD) || joins(OPERATOR) ? ' ' : '';
+  });
+}
+
+/**
+ * `glsl` with the white space and comments the compiler skips taken out: every line that is not a
+ * preprocessor directive {@link compactLine}d, blank lines dropped. Directives (`#define f( a ) …`,
+ * `#include <…>`, `#pragma unroll_loop_start`, which three's WebGLProgram matches as text) keep
+ * their line as it is, bar the indent. Throws on a block comment or a line continued with `\`,
+ * which a line at a time would misread.
+ */
+export function compact(glsl: string): string {
+  if (/\/\*|\\$/m.test(glsl))
+    throw new Error('vite-three-glsl: a block comment or a continued line in three’s GLSL; three.js changed');
+  return glsl
+    .split('\n')
+    .map((line) => (line.trim().startsWith('#') ? line.trim() : compactLine(line)))
+    .filter((line) => line !== '')
+    .join('\n');
+}

@@ -1,6 +1,13 @@
 // A build plugin for vite.config.ts: three.js without the renderer features the scenes never use.
 import type { Plugin } from 'vite';
-import { ABSENT_DEFINES, ABSENT_PARAMETERS, ASSUMED, specialise, ZERO_COUNTS } from './vite-three-glsl.ts';
+import {
+  ABSENT_DEFINES,
+  ABSENT_PARAMETERS,
+  ASSUMED,
+  compact,
+  specialise,
+  ZERO_COUNTS,
+} from './vite-three-glsl.ts';
 import { countOf, replaceExactly } from './vite-exact-edit.ts';
 
 /**
@@ -308,7 +315,7 @@ function glslStrings(code: string): Map<string, string> {
 
 /**
  * ShaderChunk without the chunks nothing reaches, and each kept chunk's GLSL {@link specialise}d to
- * {@link ASSUMED}: reached are the chunks the code outside the ShaderChunk table names
+ * {@link ASSUMED} and {@link compact}ed: reached are the chunks the code outside the ShaderChunk table names
  * (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries, WebGLProgram's prefix), and
  * every chunk a reached chunk `#include`s in a branch that stays, as WebGLProgram resolves them.
  */
@@ -329,7 +336,7 @@ function trimShaderChunk(code: string): string {
     const text = glsl.get(chunkVariable.get(chunk) ?? '');
     if (text === undefined)
       throw new Error(`vite-three-trim: no GLSL found for ShaderChunk.${chunk}; three.js changed`);
-    const specialised = specialise(text, ASSUMED);
+    const specialised = compact(specialise(text, ASSUMED));
     reached.set(chunk, specialised);
     for (const [, include] of specialised.matchAll(/^[ \t]*#include +<([\w\d./]+)>/gm))
       pending.push(include!);

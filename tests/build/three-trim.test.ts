@@ -4,7 +4,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ZERO_COUNTS } from '../../vite-three-glsl';
+import { compact, ZERO_COUNTS } from '../../vite-three-glsl';
 import { KEPT_SHADERS, trimOrbitControls, trimThree } from '../../vite-three-trim';
 import { importFile, importTransformed, type TransformedModule } from './transformed-module';
 
@@ -74,8 +74,12 @@ describe('vite-three-trim on the installed three.js', () => {
       resolveIncludes(vertexShader, ShaderChunk);
       resolveIncludes(fragmentShader, ShaderChunk);
     }
-    // WebGLProgram's own prefix names this one; the tone-mapping operators only a TONE_MAPPING program.
-    expect(ShaderChunk.colorspace_pars_fragment).toBe(before.colorspace_pars_fragment);
+    // WebGLProgram's own prefix names this one (kept whole but for white space, vite-three-glsl's
+    // compact); the tone-mapping operators only a TONE_MAPPING program.
+    expect(ShaderChunk.colorspace_pars_fragment).toBe(compact(before.colorspace_pars_fragment!));
+    expect(ShaderChunk.colorspace_pars_fragment!.length).toBeLessThan(
+      before.colorspace_pars_fragment!.length,
+    );
     expect(ShaderChunk.tonemapping_pars_fragment).toBeUndefined();
     expect(ShaderChunk.meshlambert_frag).toBeUndefined();
     expect(Object.keys(ShaderChunk).length).toBeLessThan(Object.keys(before).length);
@@ -88,7 +92,7 @@ describe('vite-three-trim on the installed three.js', () => {
     const vertex = glsl(three.ShaderLib, chunksOf(three), 'vertex');
     const untrimmedFragment = glsl(untrimmed.ShaderLib, chunksOf(untrimmed), 'fragment');
     // Kept: hemisphere and directional lights, the sprites' map, instancing, transparency.
-    for (const kept of ['getHemisphereLightIrradiance', 'directionalLights[ i ]', '#ifdef USE_MAP', 'OPAQUE'])
+    for (const kept of ['getHemisphereLightIrradiance', 'directionalLights[i]', '#ifdef USE_MAP', 'OPAQUE'])
       expect(fragment).toContain(kept);
     expect(vertex).toContain('#ifdef USE_INSTANCING');
     // Gone: fog, shadows, point, spot and rect-area lights, clipping, tone mapping, env maps.
