@@ -57,10 +57,15 @@ const HEAD = 'var fontMetricsData = {';
 
 /**
  * katex.mjs with `var fontMetricsData = {…};` (a JSON object literal, exactly once) replaced by
- * the decoder and the packed table (of the `fonts` given, else all); blank lines keep the rest of
- * the file on its lines, so KaTeX's source map still holds.
+ * the decoder and the packed table (of the `fonts` given, else all; of the characters `keep`
+ * accepts, else all); blank lines keep the rest of the file on its lines, so KaTeX's source map
+ * still holds.
  */
-export function packKatexMetrics(code: string, fonts?: readonly string[]): string {
+export function packKatexMetrics(
+  code: string,
+  fonts?: readonly string[],
+  keep: (charCode: number) => boolean = () => true,
+): string {
   const at = code.indexOf(HEAD);
   if (at < 0 || code.indexOf(HEAD, at + 1) >= 0) {
     throw new Error('vite-katex-metrics: expected one `var fontMetricsData = {` in katex.mjs; KaTeX changed');
@@ -73,7 +78,12 @@ export function packKatexMetrics(code: string, fonts?: readonly string[]): strin
   if (missing.length > 0) {
     throw new Error(`vite-katex-metrics: katex.mjs has no metrics for ${missing.join(', ')}; KaTeX changed`);
   }
-  const kept = fonts ? Object.fromEntries(fonts.map((font) => [font, metrics[font]!])) : metrics;
+  const kept = Object.fromEntries(
+    (fonts ?? Object.keys(metrics)).map((font) => [
+      font,
+      Object.fromEntries(Object.entries(metrics[font]!).filter(([char]) => keep(Number(char)))),
+    ]),
+  );
   const packed = packFontMetrics(kept);
   const replacement = `${UNPACK_JS.replace(/\n\s*/g, ' ')} var fontMetricsData = unpackFontMetrics(${JSON.stringify(packed)})`;
   const lines = literal.split('\n').length - 1;

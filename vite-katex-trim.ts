@@ -396,6 +396,20 @@ function trimMessages(code: string): string {
   return edits.reduce((text, [find, replace, count]) => replaceInKatex(text, find, replace, count), code);
 }
 
+/**
+ * Whether a character's metrics stay, given the trimmed katex.mjs: KaTeX looks a metric up only for
+ * a character of the LaTeX it is given or one its own code names (a symbol, a delimiter's pieces,
+ * an accent, the `M` it measures unknown letters by). Ours writes Latin and Greek (below U+0400:
+ * the letters, the text latexText lets through); anything beyond stays when the code that is left
+ * names it, as itself or as a `\uXXXX` escape.
+ */
+export function metricsKept(trimmed: string): (charCode: number) => boolean {
+  const named = new Set<number>();
+  for (const [, hex] of trimmed.matchAll(/\\u([0-9a-fA-F]{4})/g)) named.add(parseInt(hex!, 16));
+  for (const char of trimmed) named.add(char.codePointAt(0)!);
+  return (charCode) => charCode < 0x400 || named.has(charCode);
+}
+
 /** katex.mjs trimmed (and its font metrics packed, vite-katex-metrics.ts); lines stay where they were. */
 export function trimKatex(code: string): string {
   const functions = trimDefinitions(code, 'defineFunction({', new Set(KEPT_COMMANDS), 60);
@@ -407,7 +421,8 @@ export function trimKatex(code: string): string {
     throw new Error(`vite-katex-trim: KaTeX defines no ${unknown.join(', ')} any more; KaTeX changed`);
   }
   const symbols = trimAccentedLetters(trimSymbols(macros.code, new Set(KEPT_MATH_SYMBOLS)));
-  return packKatexMetrics(trimMessages(trimSettingsHelp(trimPaths(symbols))), KEPT_FONTS);
+  const trimmed = trimMessages(trimSettingsHelp(trimPaths(symbols)));
+  return packKatexMetrics(trimmed, KEPT_FONTS, metricsKept(trimmed));
 }
 
 /** The plugin: {@link trimKatex} on KaTeX's ES module, in the production build only. */

@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import ts from 'typescript';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { katexOptions } from '../../src/render/katex-settings';
-import { KEPT_COMMANDS, trimKatex } from '../../vite-katex-trim';
+import { KEPT_COMMANDS, metricsKept, trimKatex } from '../../vite-katex-trim';
 import { katexCorpus } from './katex-corpus';
 import { importFile, importTransformed, type TransformedModule } from './transformed-module';
 
@@ -184,6 +184,17 @@ describe('vite-katex-trim on the installed KaTeX', () => {
     // no kept command sets a dropped font; should one ever, the message says why it has no metrics
     expect(code).toMatch(/"Font metrics not found for font: " \+ font \+ "\. \(KaTeX is trimmed/);
     expect(code).not.toContain('Fraktur-Regular|');
+  });
+
+  it('keeps the metrics of Latin and Greek and of the characters KaTeX’s code still names', () => {
+    const keep = metricsKept(trimKatex(original));
+    // letters, umlauts, Greek; the surd of \sqrt, the minus sign, the norm bars, ⟨ ⟩ of \left
+    for (const char of 'aZäß§θΩ√−‖⟨⟩∑⋅') expect(keep(char.codePointAt(0)!), char).toBe(true);
+    // the symbols of trimmed commands (\oplus, \forall, \hbar, \aleph)
+    for (const char of '⊕∀ℏℵ') expect(keep(char.codePointAt(0)!), char).toBe(false);
+    // the packed table: 20 187 characters with every metric of the kept fonts, 12 862 without
+    const packed = /unpackFontMetrics\("([^"]*)"\)/.exec(trimKatex(original))![1]!;
+    expect(packed.length).toBeLessThan(13_500);
   });
 
   it('keeps the settings’ types, defaults and processors, not the help of KaTeX’s command line', () => {
