@@ -315,9 +315,10 @@ function glslStrings(code: string): Map<string, string> {
 
 /**
  * ShaderChunk without the chunks nothing reaches, and each kept chunk's GLSL {@link specialise}d to
- * {@link ASSUMED} and {@link compact}ed: reached are the chunks the code outside the ShaderChunk table names
- * (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries, WebGLProgram's prefix), and
- * every chunk a reached chunk `#include`s in a branch that stays, as WebGLProgram resolves them.
+ * {@link ASSUMED} and {@link compact}ed: reached are the chunks the code outside the ShaderChunk
+ * table names (`ShaderChunk.x`, `ShaderChunk[ 'x' ]`: the kept ShaderLib entries, WebGLProgram's
+ * prefix), and every chunk a reached chunk `#include`s in a branch that stays, as WebGLProgram
+ * resolves them.
  */
 function trimShaderChunk(code: string): string {
   const { start, end, body } = objectLiteral(code, 'ShaderChunk');
