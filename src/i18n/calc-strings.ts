@@ -59,6 +59,8 @@ export const calc = {
   },
   showInScene: { de: 'Als Drehung in 3D ansehen', en: 'See this rotation in 3D' },
   openInCalculator: { de: 'Im Rechner öffnen', en: 'Open in the calculator' },
+  /** The link that opens "Check my working" (src/ui/check/) with the expression in the input. */
+  checkWorking: { de: 'Rechnung prüfen', en: 'Check my working' },
 } satisfies Record<string, Bilingual>;
 
 /** Fills `{name}` placeholders. */

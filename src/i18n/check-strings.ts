@@ -47,8 +47,6 @@ export const check = {
   },
   openCalculator: { de: 'Aufgabe im Rechner öffnen', en: 'Open the task in the calculator' },
   atPosition: { de: 'an Stelle', en: 'at position' },
-  /** The calculator's button that opens the check view with its expression. */
-  calculatorButton: { de: 'Rechnung prüfen', en: 'Check my working' },
   // The chapters' exercises
   exercise: { de: 'Übung', en: 'Exercise' },
   exerciseOpen: { de: 'Selbst rechnen und prüfen', en: 'Work it out and check it' },

@@ -1,7 +1,6 @@
 // What a student or lecturer takes away: the derivation as LaTeX (an align* block for Beamer), as an
 // SVG or PNG picture for slides, the share/embed dialog, and the presentation mode.
 import { calc } from '../../i18n/calc-strings';
-import { check } from '../../i18n/check-strings';
 import type { Lang } from '../../i18n/lang';
 import { share } from '../../i18n/share-strings';
 import { shell } from '../../i18n/shell-strings';
@@ -91,7 +90,7 @@ export function createOutputActions(lang: Lang, presenting: boolean, source: Act
   const checkLink = h(
     'a',
     { class: 'copy check-link', 'data-testid': 'calc-check' },
-    check.calculatorButton[lang],
+    calc.checkWorking[lang],
   );
   const pointCheck = () => checkLink.setAttribute('href', `?${checkQuery(source.expression(), lang)}`);
   for (const event of ['pointerenter', 'focus', 'click', 'auxclick'])
