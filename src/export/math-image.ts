@@ -7,6 +7,7 @@
 import type { Derivation } from '../symbolic';
 import { derivationToLatex, type DerivationLatexOptions } from '../render/latex';
 import { renderMath } from '../render/katex';
+import { canvasToBlob } from './canvas-png';
 import { katexCss, usedFontFamilies } from './katex-css';
 
 export interface MathImageOptions {
@@ -105,16 +106,6 @@ export async function svgToPng(svg: string, options: PngOptions = {}): Promise<B
   if (!ctx) throw new Error('no 2D canvas');
   ctx.drawImage(image, 0, 0, canvas.width, canvas.height);
   return canvasToBlob(canvas);
-}
-
-/** The canvas as a PNG Blob. */
-export function canvasToBlob(canvas: HTMLCanvasElement): Promise<Blob> {
-  return new Promise((resolve, reject) =>
-    canvas.toBlob(
-      (blob) => (blob ? resolve(blob) : reject(new Error('the canvas gave no PNG'))),
-      'image/png',
-    ),
-  );
 }
 
 export async function latexToPng(latex: string, options: MathImageOptions & PngOptions = {}): Promise<Blob> {

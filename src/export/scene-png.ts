@@ -4,7 +4,7 @@
  * three.js' WebGLRenderer and camera it calls, so this module does not import three.js (only
  * src/scene does); the renderer must have been made with preserveDrawingBuffer (ours is).
  */
-import { canvasToBlob } from './math-image';
+import { canvasToBlob } from './canvas-png';
 
 export interface SnapshotRenderer<S, C> {
   readonly domElement: HTMLCanvasElement;

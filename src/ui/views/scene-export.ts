@@ -1,5 +1,7 @@
 // "PNG" on every 3D view: the picture rendered once more at a slide's or poster's resolution.
-import { downloadBlob, exportCanvasPng, shortFileName } from '../../export';
+// Not the folder's index: it would bring math-image.ts, and with it KaTeX and the engine, into every 3D view.
+import { downloadBlob, shortFileName } from '../../export/download';
+import { exportCanvasPng } from '../../export/scene-png';
 import type { Lang } from '../../i18n/lang';
 import { common } from '../../i18n/views-strings';
 import { hostOf } from '../../scene/host-registry';
