@@ -3,27 +3,10 @@
 // keys are the bench's (keystroke-script.ts). The sampling profiler slows the script it samples
 // (a key's task took about three times its traced CPU time): read the shares, not the times.
 // A diagnostic for speed work (`npx tsx tests/perf/profile-keystroke.ts [dist-dir] [expr-kind]`).
-import { preview } from 'vite';
-import { launchChromium } from '../browser/chromium';
+import { openKeystrokePage } from './keystroke-page';
 import { keystrokeScript, type KeyTiming } from './keystroke-script';
 
-const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
-const kind = process.argv[3] ?? 'rotation';
-const EXPR = (k: number) =>
-  kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
-
-const server = await preview({
-  logLevel: 'error',
-  build: { outDir: dir },
-  preview: { port: 0, host: '127.0.0.1' },
-});
-const base = server.resolvedUrls!.local[0]!;
-const chromium = await launchChromium();
-const page = await chromium.browser.newPage();
-if (process.env.STILL) await page.emulateMedia({ reducedMotion: 'reduce' });
-await page.goto(`${base}?view=calc&lang=de&expr=${encodeURIComponent(EXPR(6))}`);
-await page.waitForSelector('[data-testid="result"][data-components]');
-await page.waitForTimeout(1500);
+const { page, expr: EXPR, close } = await openKeystrokePage(process.argv.slice(2));
 const cdp = await page.context().newCDPSession(page);
 await cdp.send('Performance.enable');
 await cdp.send('Profiler.enable');
@@ -61,5 +44,4 @@ profile.samples!.forEach((id, i) => {
   .sort((a, b) => b[1] - a[1])
   .slice(0, 30)
   .forEach(([k, v]) => console.log((v / 20).toFixed(2), k));
-await chromium.close();
-server.httpServer.close();
+await close();

@@ -8,30 +8,19 @@
 // their costliest events). A build instrumented for the occasion with pairs of
 // `performance.mark('NAME-s')` / `performance.mark('NAME-e')` around parts of the key's work gets
 // each part's CPU per key too (sum over the key, median over keys): how the answer's task divides.
-import { preview } from 'vite';
-import { launchChromium } from '../browser/chromium';
+import { openKeystrokePage } from './keystroke-page';
 import { keystrokeScript, type KeyTiming } from './keystroke-script';
 import { median } from './median';
 import { startTrace, type TraceEvent } from './trace';
 
-const dir = process.argv[2] ?? 'node_modules/.cache/qlab-bench-dist';
-const kind = process.argv[3] ?? 'rotation';
 const KEYS = 20;
-const EXPR = (k: number) =>
-  kind === 'rotation' ? `q = cos(30°) - 0,5k; p = 2j + ${k}k; q · p · q*` : `(1 + j + ${k}k)(1 + i)`;
-
-const server = await preview({
-  logLevel: 'error',
-  build: { outDir: dir },
-  preview: { port: 0, host: '127.0.0.1' },
+const {
+  page,
+  expr: EXPR,
+  close,
+} = await openKeystrokePage(process.argv.slice(2), {
+  viewport: { width: 1280, height: 800 },
 });
-const chromium = await launchChromium();
-const context = await chromium.browser.newContext({ viewport: { width: 1280, height: 800 } });
-const page = await context.newPage();
-if (process.env.STILL) await page.emulateMedia({ reducedMotion: 'reduce' });
-await page.goto(`${server.resolvedUrls!.local[0]!}?view=calc&lang=de&expr=${encodeURIComponent(EXPR(6))}`);
-await page.waitForSelector('[data-testid="result"][data-components]');
-await page.waitForTimeout(1500);
 const stopTrace = await startTrace<TraceEvent>(page, [
   'devtools.timeline',
   'disabled-by-default-devtools.timeline',
@@ -45,8 +34,7 @@ const keys = await page.evaluate<KeyTiming[]>(
 );
 const wall = keys.map((k) => k.ms);
 const events = await stopTrace();
-await chromium.close();
-server.httpServer.close();
+await close();
 
 const threadName = new Map<string, string>();
 for (const e of events)
