@@ -357,6 +357,27 @@ function trimPaths(code: string): string {
   return replaceInKatex(withStub, 'path[this.pathName]', 'trimmedPath(this.pathName)', 2);
 }
 
+/**
+ * No command that stays draws a stretchy accent or brace (`\widehat`, `\overbrace`: an SVG drawn
+ * to the width of what it covers): `\hat` never stretches, and no kept command makes a brace. Where
+ * the accent and the sub- and superscript builders would draw one, a stub throws; the SVG and
+ * MathML builders, their tables and the brace builders go with the calls. Runs after
+ * {@link trimDefinitions}, which leaves one call of each.
+ */
+function trimStretchy(code: string): string {
+  const stub = `function trimmedStretchy() { throw new Error("KaTeX: stretchy accents and braces are trimmed ${TRIM_NOTE}"); }`;
+  const edits: [string, string][] = [
+    ['var wideAccentLabels = new Set(["widehat", "widecheck", "widetilde", "utilde"]);', stub],
+    ['accentBody = stretchySvg(group, options);', 'accentBody = trimmedStretchy();'],
+    ['group.isStretchy ? stretchyMathML(group.label) :', 'group.isStretchy ? trimmedStretchy() :'],
+    [
+      'return isSup === base.isOver ? htmlBuilder$3 : null;',
+      'return isSup === base.isOver ? trimmedStretchy() : null;',
+    ],
+  ];
+  return edits.reduce((text, [find, replace]) => replaceInKatex(text, find, replace), code);
+}
+
 /** A help-text property of KaTeX's settings schema, on one line of its own. */
 const SETTINGS_HELP =
   /^ {4}(?:description|cli|cliDescription|cliDefault|cliProcessor): (?:"(?:[^"\\]|\\.)*"(?: \+ "(?:[^"\\]|\\.)*")*|false|\[\]|parseFloat|parseInt|[^\n{]*=>[^\n{]*),?$/;
@@ -421,7 +442,7 @@ export function trimKatex(code: string): string {
     throw new Error(`vite-katex-trim: KaTeX defines no ${unknown.join(', ')} any more; KaTeX changed`);
   }
   const symbols = trimAccentedLetters(trimSymbols(macros.code, new Set(KEPT_MATH_SYMBOLS)));
-  const trimmed = trimMessages(trimSettingsHelp(trimPaths(symbols)));
+  const trimmed = trimMessages(trimSettingsHelp(trimPaths(trimStretchy(symbols))));
   return packKatexMetrics(trimmed, KEPT_FONTS, metricsKept(trimmed));
 }
 

@@ -180,6 +180,9 @@ describe('vite-katex-trim on the installed KaTeX', () => {
     expect(code).not.toContain('widehat1:');
     expect(code.match(/trimmedPath\(this\.pathName\)/g)).toHaveLength(2);
     expect(code).not.toContain('path[this.pathName]');
+    // nor a stretchy accent or brace: their builders' calls throw, and the bundler drops the builders
+    expect(code.match(/trimmedStretchy\(\)/g)).toHaveLength(4);
+    expect(code).not.toContain('accentBody = stretchySvg(');
     expect(code).toContain('Size4-Regular|');
     // no kept command sets a dropped font; should one ever, the message says why it has no metrics
     expect(code).toMatch(/"Font metrics not found for font: " \+ font \+ "\. \(KaTeX is trimmed/);
