@@ -6,8 +6,13 @@ import { katexWoff2Only } from './vite-katex-fonts.ts';
 import { moduleWorkerWithSharedChunks } from './vite-module-worker.ts';
 import { trims } from './vite-trims.ts';
 
-/** The modules of the engine chunk: src/symbolic but its checker, and src/algebra. */
-const ENGINE = /\/src\/(algebra\/|symbolic\/(?!checker\.ts|check\/(working|slips)\.ts))/;
+/**
+ * The modules of the engine chunk: src/symbolic but its checker, src/algebra, and the LaTeX printer
+ * of src/render (not KaTeX's wrapper, the Beamer slides, the JSON and text formats), which every
+ * page and worker that loads the engine loads too.
+ */
+const ENGINE =
+  /\/src\/(algebra\/|symbolic\/(?!checker\.ts|check\/(working|slips)\.ts)|render\/(?!katex|beamer|line-break|tex-measure|json|text|index))/;
 
 const page = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 
