@@ -43,6 +43,8 @@ export default defineConfig({
           groups: [
             { name: 'limits', test: /\/src\/symbolic\/parse\/limits\.ts$/, priority: 2 },
             { name: 'engine', test: ENGINE, priority: 1 },
+            // KaTeX as a chunk of its own name, not merged into whichever module shares its loaders.
+            { name: 'katex', test: /\/node_modules\/katex\//, priority: 1 },
           ],
         },
       },
