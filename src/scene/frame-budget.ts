@@ -11,12 +11,46 @@ export const MAX_FPS = 30;
 export const MIN_FRAME_INTERVAL_MS = 1000 / MAX_FPS - 2;
 
 /**
- * Resolution scales, full first; the canvas' pixel ratio is the device's times the scale. Not below
- * 0.6: under SwiftShader half the resolution saved only a quarter of a frame's cost (the triangles
- * cost more than the pixels), and at 0.5 the labels blur and the path's tick dots vanish on a
- * 1920×1080 projector.
+ * One step of the resolution: the canvas' pixel ratio is the device's times `scale`, and lower still
+ * if the drawing buffer would have more than `maxPixels` pixels.
  */
-export const RESOLUTION_SCALES: readonly number[] = [1, 0.75, 0.6];
+export interface ResolutionStep {
+  readonly scale: number;
+  readonly maxPixels: number;
+}
+
+/**
+ * The steps the governor goes down when frames are slow, full resolution first. Under SwiftShader a
+ * frame's cost grows with its pixels (about 24 ms per million at 1920 × 1080, measured in the
+ * interpolation view; 1454 × 872 CSS pixels there against 590 × 478 on a laptop), so a large canvas
+ * needs a lower scale than a small one: after the scale reaches 0.6, two pixel budgets follow. Not
+ * below 0.6 of a small canvas: at 0.5 the labels blur and the path's tick dots vanish. The last
+ * budget is about what a laptop's canvas has at 0.6 (101 000 pixels), so a larger canvas, whose
+ * scene is drawn larger, never has fewer pixels per label or dot than a laptop's at 0.6.
+ */
+export const RESOLUTION_STEPS: readonly ResolutionStep[] = [
+  { scale: 1, maxPixels: Infinity },
+  { scale: 0.75, maxPixels: Infinity },
+  { scale: 0.6, maxPixels: Infinity },
+  { scale: 0.6, maxPixels: 250_000 },
+  { scale: 0.6, maxPixels: 140_000 },
+];
+
+/**
+ * The pixel ratio of a `width` × `height` CSS-pixel canvas at `step` on a device of `deviceRatio`:
+ * the device's times the step's scale, lowered so that the buffer keeps to the step's pixel budget.
+ */
+export function bufferRatio(
+  deviceRatio: number,
+  width: number,
+  height: number,
+  step: ResolutionStep,
+): number {
+  const scaled = deviceRatio * step.scale;
+  const area = width * height;
+  if (area * scaled * scaled <= step.maxPixels) return scaled;
+  return Math.sqrt(step.maxPixels / area);
+}
 
 export interface ResolutionGovernorOptions {
   /** A frame interval above this is slow (default 1000/20: fewer than 20 frames per second). */
@@ -30,10 +64,10 @@ export interface ResolutionGovernorOptions {
 }
 
 export interface ResolutionGovernor {
-  /** The current entry of {@link RESOLUTION_SCALES}. */
-  readonly scale: number;
+  /** The current entry of {@link RESOLUTION_STEPS}. */
+  readonly step: ResolutionStep;
   /**
-   * Records the interval between two frames drawn in a row (ms); returns true when `scale` changed.
+   * Records the interval between two frames drawn in a row (ms); returns true when `step` changed.
    * A single frame four times slower than `slowMs` lowers the scale at once.
    */
   record(intervalMs: number): boolean;
@@ -59,7 +93,7 @@ export function createResolutionGovernor(options: ResolutionGovernorOptions = {}
   const lower = (): boolean => {
     samples.length = 0;
     fastWindows = 0;
-    if (level === RESOLUTION_SCALES.length - 1) return false;
+    if (level === RESOLUTION_STEPS.length - 1) return false;
     if (justRaised) patience *= 2;
     justRaised = false;
     level++;
@@ -67,8 +101,8 @@ export function createResolutionGovernor(options: ResolutionGovernorOptions = {}
   };
 
   return {
-    get scale() {
-      return RESOLUTION_SCALES[level]!;
+    get step() {
+      return RESOLUTION_STEPS[level]!;
     },
     record(intervalMs) {
       if (intervalMs > 4 * slowMs) return lower();

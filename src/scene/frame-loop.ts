@@ -7,8 +7,13 @@
  * paints its answer without waiting for a frame of the scene (under software WebGL the main thread
  * waits for every drawn frame to be rasterized).
  */
-import type * as THREE from 'three';
-import { MIN_FRAME_INTERVAL_MS, createInputYield, createResolutionGovernor } from './frame-budget';
+import * as THREE from 'three';
+import {
+  MIN_FRAME_INTERVAL_MS,
+  bufferRatio,
+  createInputYield,
+  createResolutionGovernor,
+} from './frame-budget';
 
 /** One animation step: gets the milliseconds since the last frame, returns whether to keep animating. */
 export type AnimationStep = (deltaMs: number) => boolean;
@@ -119,14 +124,22 @@ function animationRunner() {
   };
 }
 
-/** The pixel ratio, lowered or raised by the resolution governor as frame intervals are recorded. */
+/**
+ * The pixel ratio of a canvas of the given CSS size, lowered or raised by the resolution governor as
+ * frame intervals are recorded (its steps cap the buffer's pixels, so the ratio depends on the size).
+ */
 function followFrameTimes(renderer: THREE.WebGLRenderer) {
   const governor = createResolutionGovernor();
-  const pixelRatio = () => Math.min(window.devicePixelRatio, 2) * governor.scale;
+  const size = new THREE.Vector2();
+  const pixelRatio = (width: number, height: number) =>
+    bufferRatio(Math.min(window.devicePixelRatio, 2), width, height, governor.step);
   return {
     pixelRatio,
     record(intervalMs: number) {
-      if (governor.record(intervalMs)) renderer.setPixelRatio(pixelRatio());
+      if (!governor.record(intervalMs)) return;
+      renderer.getSize(size);
+      const ratio = pixelRatio(size.x, size.y);
+      if (ratio !== renderer.getPixelRatio()) renderer.setPixelRatio(ratio);
     },
     reset: () => governor.reset(),
   };

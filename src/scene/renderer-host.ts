@@ -109,7 +109,7 @@ export function createRendererHost(
   const resize = () => {
     const { clientWidth: w, clientHeight: h } = container;
     if (w === 0 || h === 0) return;
-    const ratio = loop.pixelRatio();
+    const ratio = loop.pixelRatio(w, h);
     if (renderer.getPixelRatio() !== ratio) renderer.setPixelRatio(ratio);
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
