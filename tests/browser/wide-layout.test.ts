@@ -4,6 +4,7 @@
 // in an embed the layout is the one it always was (views.css, "Wide screens").
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
+import { RESOLUTION_STEPS, bufferRatio } from '../../src/scene/frame-budget';
 import { openPage, saveScreenshot, useChromium } from './page';
 
 const chromium = useChromium();
@@ -52,6 +53,10 @@ function pictures(page: Page) {
           width: canvas.width,
           height: canvas.height,
           ratio: Number(canvas.dataset.pixelRatio),
+          // the whole CSS pixels the host sizes the buffer from, and the device's ratio
+          cssWidth: canvas.clientWidth,
+          cssHeight: canvas.clientHeight,
+          deviceRatio: window.devicePixelRatio,
         },
       };
     }),
@@ -94,14 +99,19 @@ function longestLines(page: Page, selector: string) {
 }
 
 /**
- * The renderer follows its canvas: the drawing buffer is the CSS size times the pixel ratio, to the
- * pixel (the host sizes it from the container's whole pixels, CSS may lay out fractions of one).
+ * The renderer follows its canvas: the drawing buffer is the CSS size times the pixel ratio the host
+ * reports, to the pixel (the host sizes it from the container's whole pixels, CSS may lay out
+ * fractions of one), and that ratio is one the resolution policy gives a canvas of this size (the
+ * device's times a step's scale, or less to keep to the step's pixel budget: frame-budget.ts).
  */
 function expectBufferFollows({ width, height, buffer }: Awaited<ReturnType<typeof pictures>>[number]) {
   if (!buffer) return; // the Hamilton triangle is an SVG
-  expect(buffer.ratio).toBeGreaterThan(0);
   expect(Math.abs(buffer.width - width * buffer.ratio)).toBeLessThan(1);
   expect(Math.abs(buffer.height - height * buffer.ratio)).toBeLessThan(1);
+  const allowed = RESOLUTION_STEPS.map((step) =>
+    bufferRatio(buffer.deviceRatio, buffer.cssWidth, buffer.cssHeight, step),
+  );
+  expect(allowed.some((ratio) => Math.abs(ratio - buffer.ratio) < 1e-9)).toBe(true);
 }
 
 const horizontalOverflow = (page: Page) =>
@@ -167,6 +177,20 @@ describe('the scene views at 1920 × 1080', () => {
     expect(narrow.width).toBeGreaterThanOrEqual(0.55 * 1500);
     expect(narrow.y + narrow.height).toBeLessThanOrEqual(900);
     expectBufferFollows(narrow);
+  });
+
+  it('while the interpolation view plays, the buffer follows the pixel ratio its frame times give', async () => {
+    // Under SwiftShader (as here) its frames are slow at 1920 × 1080 and the governor lowers the
+    // ratio, down to the pixel budgets; on faster graphics it may stay at full resolution. Either
+    // way the buffer is the canvas' size times the ratio the host reports, which the policy allows.
+    const { page, errors } = await openPage(chromium.browser, '/?view=interpolation&lang=en', { viewport });
+    await page.waitForFunction(
+      () => Number(document.querySelector<HTMLCanvasElement>('.scene-view canvas')?.dataset.frames) >= 40,
+      null,
+      { timeout: 45_000 },
+    );
+    expectBufferFollows((await pictures(page))[0]!);
+    expect(errors).toEqual([]);
   });
 
   it('leaves ?present=1 and the embeds as they were', async () => {
