@@ -12,14 +12,11 @@ export const MIN_FRAME_INTERVAL_MS = 1000 / MAX_FPS - 2;
 
 /**
  * One step of the resolution: the canvas' pixel ratio is the device's times `scale`, and lower still
- * if the drawing buffer would have more than `maxPixels` pixels. `coarse`: scenes may draw small
- * things with fewer triangles (a dot two or three buffer pixels across looks the same with 8 faces
- * as with 64, and under SwiftShader the interpolation view's 100 tick dots cost a fifth of a frame).
+ * if the drawing buffer would have more than `maxPixels` pixels.
  */
 export interface ResolutionStep {
   readonly scale: number;
   readonly maxPixels: number;
-  readonly coarse: boolean;
 }
 
 /**
@@ -32,11 +29,11 @@ export interface ResolutionStep {
  * scene is drawn larger, never has fewer pixels per label or dot than a laptop's at 0.6.
  */
 export const RESOLUTION_STEPS: readonly ResolutionStep[] = [
-  { scale: 1, maxPixels: Infinity, coarse: false },
-  { scale: 0.75, maxPixels: Infinity, coarse: false },
-  { scale: 0.6, maxPixels: Infinity, coarse: true },
-  { scale: 0.6, maxPixels: 250_000, coarse: true },
-  { scale: 0.6, maxPixels: 140_000, coarse: true },
+  { scale: 1, maxPixels: Infinity },
+  { scale: 0.75, maxPixels: Infinity },
+  { scale: 0.6, maxPixels: Infinity },
+  { scale: 0.6, maxPixels: 250_000 },
+  { scale: 0.6, maxPixels: 140_000 },
 ];
 
 /**

@@ -135,7 +135,6 @@ function followFrameTimes(renderer: THREE.WebGLRenderer) {
     bufferRatio(Math.min(window.devicePixelRatio, 2), width, height, governor.step);
   return {
     pixelRatio,
-    coarse: () => governor.step.coarse,
     record(intervalMs: number) {
       if (!governor.record(intervalMs)) return;
       renderer.getSize(size);
@@ -203,8 +202,6 @@ export function createFrameLoop(renderer: THREE.WebGLRenderer, draw: () => void)
   return {
     request,
     pixelRatio: resolution.pixelRatio,
-    /** True while frames are slow enough for small things to be drawn coarser (see `ResolutionStep`). */
-    coarse: resolution.coarse,
     setAnimation: (next: AnimationStep | null) => {
       animation.set(next);
       resolution.reset();

@@ -76,7 +76,6 @@ interface Lane {
   readonly plane: THREE.Group;
   readonly sphere: THREE.Mesh;
   traced: THREE.Mesh;
-  ticks: THREE.InstancedMesh | null;
   path: Vec3[];
   statics: THREE.Group;
 }
@@ -123,27 +122,6 @@ function throttle(run: () => void, ms: number) {
   return ask;
 }
 
-/** A method's lane at place `i` of a 2 × 2 grid (so the four fit a screen-shaped box), paths not yet built. */
-function makeLane(
-  method: InterpolationMethod,
-  i: number,
-  sphereGeometry: THREE.BufferGeometry,
-  label: THREE.Object3D,
-): Lane & { readonly label: THREE.Object3D } {
-  const centre = vec3(((i % 2) - 0.5) * SPACING, 0, (0.5 - Math.floor(i / 2)) * SPACING);
-  const sphere = new THREE.Mesh(
-    sphereGeometry,
-    material(0x9aa8b8, { transparent: true, opacity: 0.12, depthWrite: false }),
-  );
-  sphere.scale.setScalar(NOSE.x);
-  toThreeVector3(centre, sphere.position);
-  const plane = makeAirplane(NOSE.x * 0.92, 0xe8e4dc, METHOD_COLORS[method]);
-  toThreeVector3(centre, plane.position);
-  toThreeVector3(addVec3(centre, vec3(0, 0, -1.6)), label.position);
-  const empty = { traced: new THREE.Mesh(), ticks: null, path: [], statics: new THREE.Group() };
-  return { method, centre, plane, sphere, label, ...empty };
-}
-
 export function createInterpolationScene(
   container: HTMLElement,
   frames: Keyframes,
@@ -158,15 +136,24 @@ export function createInterpolationScene(
   const { scene, host } = stage;
   const sphereGeometry = new THREE.SphereGeometry(1, 24, 16);
   const dot = new THREE.SphereGeometry(0.045, 8, 5);
-  // while frames are slow (host.coarse), the tick dots are octahedra: 8 triangles instead of 64
-  const coarseDot = new THREE.OctahedronGeometry(0.05);
   const key = new THREE.SphereGeometry(0.09, 10, 7);
 
   let current = frames;
-  const lanes = INTERPOLATION_METHODS.map((method, i) => {
-    const lane = makeLane(method, i, sphereGeometry, makeLabel(options.names[method], ink, 0.36));
-    scene.add(lane.sphere, lane.plane, lane.label);
-    return lane;
+  const lanes: Lane[] = INTERPOLATION_METHODS.map((method, i) => {
+    // a 2 × 2 grid, so the four fit a screen-shaped box
+    const centre = vec3(((i % 2) - 0.5) * SPACING, 0, (0.5 - Math.floor(i / 2)) * SPACING);
+    const sphere = new THREE.Mesh(
+      sphereGeometry,
+      material(0x9aa8b8, { transparent: true, opacity: 0.12, depthWrite: false }),
+    );
+    sphere.scale.setScalar(NOSE.x);
+    toThreeVector3(centre, sphere.position);
+    const plane = makeAirplane(NOSE.x * 0.92, 0xe8e4dc, METHOD_COLORS[method]);
+    toThreeVector3(centre, plane.position);
+    const label = makeLabel(options.names[method], ink, 0.36);
+    toThreeVector3(addVec3(centre, vec3(0, 0, -1.6)), label.position);
+    scene.add(sphere, plane, label);
+    return { method, centre, plane, sphere, traced: new THREE.Mesh(), path: [], statics: new THREE.Group() };
   });
 
   const buildPaths = () => {
@@ -180,8 +167,7 @@ export function createInterpolationScene(
       lane.traced = makeTube(lane.path, METHOD_COLORS[lane.method], 0.035, 1, 6);
       lane.statics.add(lane.traced);
       // Tick dots and key markers as two instanced meshes (two draw calls instead of dozens).
-      const ticks = new THREE.InstancedMesh(dotShape(), material(METHOD_COLORS[lane.method]), TICKS + 1);
-      lane.ticks = ticks;
+      const ticks = new THREE.InstancedMesh(dot, material(METHOD_COLORS[lane.method]), TICKS + 1);
       const place = new THREE.Matrix4();
       for (let k = 0; k <= TICKS; k++) {
         const p = lane.path[Math.round((k / TICKS) * SAMPLES)]!;
@@ -197,8 +183,6 @@ export function createInterpolationScene(
     }
   };
 
-  const dotShape = () => (host.coarse ? coarseDot : dot);
-
   let shownT = 0;
   const orientation = createQuat(); // reused every frame
   const publish = orientationsPublisher(container, lanes);
@@ -207,7 +191,6 @@ export function createInterpolationScene(
     for (const lane of lanes) {
       toThreeQuaternion(orientationAtTo(orientation, current, lane.method, t), lane.plane.quaternion);
       showTubePrefix(lane.traced, t);
-      if (lane.ticks) lane.ticks.geometry = dotShape();
     }
     publish();
     host.requestRender();
@@ -251,7 +234,6 @@ export function createInterpolationScene(
       stage.dispose();
       sphereGeometry.dispose();
       dot.dispose();
-      coarseDot.dispose();
       key.dispose();
     },
   };

@@ -24,11 +24,6 @@ export interface RendererHost {
   readonly setAnimation: (step: AnimationStep | null) => void;
   /** True between webglcontextlost and webglcontextrestored. */
   readonly contextLost: boolean;
-  /**
-   * True while frames are so slow that the resolution is at its lowest scale: an animation step may
-   * then draw small things (dots) with fewer triangles (see `ResolutionStep` in frame-budget.ts).
-   */
-  readonly coarse: boolean;
   dispose(): void;
 }
 
@@ -152,9 +147,6 @@ export function createRendererHost(
     setAnimation: loop.setAnimation,
     get contextLost() {
       return lost;
-    },
-    get coarse() {
-      return loop.coarse();
     },
     dispose() {
       loop.dispose();

@@ -95,14 +95,6 @@ describe('pixel budget', () => {
           );
   });
 
-  it('draws small things coarser only from the lowest scale on, where a dot is a few pixels', () => {
-    expect(RESOLUTION_STEPS.map((step) => step.coarse)).toEqual(
-      RESOLUTION_STEPS.map((step) => step.scale <= 0.6),
-    );
-    expect(RESOLUTION_STEPS[0]!.coarse).toBe(false);
-    expect(last.coarse).toBe(true);
-  });
-
   it('scales by the device ratio while the buffer keeps to the budget', () => {
     expect(bufferRatio(1, ...projector, full!)).toBe(1);
     expect(bufferRatio(2, ...laptop, full!)).toBe(2);
