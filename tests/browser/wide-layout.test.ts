@@ -204,7 +204,8 @@ describe('the scene views at 1920 × 1080', () => {
       expect(errors).toEqual([]);
       await page.context().close();
     }
-  });
+    // two pages, each with WebGL under SwiftShader: near a minute on a busy machine
+  }, 120_000);
 });
 
 describe('the scene views at 1280 × 800', () => {
