@@ -27,11 +27,24 @@ export interface ListOptions extends Omit<RenderOptions, 'marks'> {
  */
 const previousItems = new WeakMap<HTMLElement, Map<string, HTMLElement>>();
 
-/** One item of a rendering: what it shows (`key`), and how to fill an item to show it. */
+/** One item of a rendering: what it shows (`key`), and how to make an item show it. */
 interface Entry {
   readonly key: string;
   readonly kind: 'stage' | 'step';
+  /** What the item says of itself (class, rule, current step): set with the rendering, always. */
+  mark(item: HTMLElement): void;
+  /** What it shows: the costly part (removing the old math, putting the new in). */
   fill(item: HTMLElement): void;
+}
+
+/**
+ * How a rendering fills its items: `typesetter` typesets their lines, and refills an item later
+ * whose position `unseen` says was out of sight before this rendering (it keeps its old content,
+ * `aria-busy`, until idle or near: see `LineTypesetter.refill`). Without, all now.
+ */
+export interface ListFilling {
+  readonly typesetter: LineTypesetter;
+  readonly unseen?: (position: number) => boolean;
 }
 
 /** Makes `list`'s children exactly `items`, touching only the positions that differ. */
@@ -48,9 +61,10 @@ function reconcile(list: HTMLElement, items: readonly HTMLElement[]): void {
  * the same position refilled (a changed coefficient changes the lines in place), else a new one.
  * A refilled item keeps what the browser knows of it: a new item under `content-visibility: auto`
  * (lazy-steps.css) costs its frame a second layout of the page, to find out that it is in sight.
+ * An item reused at its position out of sight may be refilled later (`filling.unseen`).
  * Returns the items and those filled now.
  */
-function placeItems(list: HTMLElement, entries: readonly Entry[]) {
+function placeItems(list: HTMLElement, entries: readonly Entry[], filling?: ListFilling) {
   const previous = previousItems.get(list) ?? new Map<string, HTMLElement>();
   const old = [...list.children] as HTMLElement[];
   const items: (HTMLElement | undefined)[] = entries.map((entry) => {
@@ -66,10 +80,14 @@ function placeItems(list: HTMLElement, entries: readonly Entry[]) {
     if (!item) {
       const there = old[index];
       const same = there && free.has(there) && there.classList.contains('stage') === (entry.kind === 'stage');
-      item = same ? there : h('li');
-      free.delete(item);
-      entry.fill(item);
-      filled.push(item);
+      const reused: HTMLElement = same ? there : h('li');
+      free.delete(reused);
+      entry.mark(reused);
+      const later = !!same && filling?.unseen?.(index) === true;
+      if (filling) filling.typesetter.refill(reused, () => entry.fill(reused), later);
+      else entry.fill(reused);
+      if (!later) filled.push(reused);
+      item = reused;
     }
     kept.set(entry.key, item);
     items[index] = item;
@@ -78,28 +96,28 @@ function placeItems(list: HTMLElement, entries: readonly Entry[]) {
   return { items: items as HTMLElement[], filled };
 }
 
-/** Fills `item` with a step: its line of working in `math`, and its explanation. */
-function fillStep(item: HTMLElement, math: HTMLElement, rule: string, explanation: string, current: boolean) {
+/** Marks `item` as a step (`current`: the one-step reading's current one). */
+function markStep(item: HTMLElement, rule: string, current: boolean) {
   item.className = current ? 'step current' : 'step';
   item.dataset.testid = 'step';
   item.dataset.rule = rule;
   if (current) item.setAttribute('aria-current', 'step');
   else item.removeAttribute('aria-current');
-  item.replaceChildren(math, h('p', { class: 'step-explanation' }, explanation));
 }
 
 /**
  * Renders steps 1..shown of `derivation` into `list` (an <ol>), the last shown one marked current.
- * Returns the items that are new or changed in this rendering (the others were kept from the last
- * one). With `typesetter`, new lines other than the current one wait for it (call its `flush` once
- * the list is in the document); without, every line is typeset before this returns. `written`: the
- * lines and their formulas as the worker wrote them for these options (else written here).
+ * Returns the items filled in this rendering (the others were kept from the last one, or wait for
+ * their refill). With `filling`, new lines other than the current one wait for its typesetter (call
+ * its `flush` once the list is in the document); without, every line is typeset before this
+ * returns. `written`: the lines and their formulas as the worker wrote them for these options (else
+ * written here).
  */
 export function renderDerivationList(
   list: HTMLElement,
   derivation: Derivation,
   options: ListOptions,
-  typesetter?: LineTypesetter,
+  filling?: ListFilling,
   written?: Pick<WrittenOutput, 'lines' | 'formulas'>,
 ): HTMLElement[] {
   const renderOptions: RenderOptions = { ...options, marks: 'html' };
@@ -119,10 +137,8 @@ export function renderDerivationList(
       entries.push({
         key: `stage ${index} ${stageTitle}`,
         kind: 'stage',
-        fill: (item) => {
-          item.className = 'stage';
-          item.textContent = stageTitle;
-        },
+        mark: (item) => (item.className = 'stage'),
+        fill: (item) => (item.textContent = stageTitle),
       });
     }
     stage = stageTitle ?? stage;
@@ -133,15 +149,17 @@ export function renderDerivationList(
     entries.push({
       key: `${current} ${step.rule} ${explanation} ${latex}`,
       kind: 'step',
+      mark: (item) => markStep(item, step.rule, current),
       fill: (item) => {
         const math = h('div', { class: 'step-math' });
+        const typesetter = filling?.typesetter;
         if (typesetter) typesetter.line(math, latex, options.lang, current, written?.formulas[index]);
         else typesetLine(math, latex, options.lang);
-        fillStep(item, math, step.rule, explanation, current);
+        item.replaceChildren(math, h('p', { class: 'step-explanation' }, explanation));
       },
     });
   });
-  const { items, filled } = placeItems(list, entries);
+  const { items, filled } = placeItems(list, entries, filling);
   reconcile(list, items);
   return filled;
 }

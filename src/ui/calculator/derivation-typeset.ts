@@ -75,10 +75,17 @@ export interface LineTypesetter {
    */
   line(math: HTMLElement, line: string, lang: Lang, now: boolean, formulas?: LineFormulas): void;
   /**
+   * Fills `item` (a list's item, in the document) with `fill`: now unless `later`, else it keeps
+   * what it shows, `aria-busy`, until the page is idle, it comes near the viewport, or the page is
+   * printed (a key then removes and builds only the items in sight). Either way the item's fill
+   * asked for before is given up: the latest wins.
+   */
+  refill(item: HTMLElement, fill: () => void, later: boolean): void;
+  /**
    * Typesets the queued lines that are in sight now, once they are in the document, as many as a
    * budget allows (a long one its first pieces); the others follow in idle slices, those in sight
-   * or as they scroll near first. `inSight` tells which are (default: measured, which lays the changed page
-   * out once more before its frame).
+   * or as they scroll near first, as do the items to refill. `inSight` tells which are (default:
+   * measured, which lays the changed page out once more before its frame).
    */
   flush(inSight?: (box: HTMLElement) => boolean): void;
   dispose(): void;
@@ -125,30 +132,87 @@ function nearLines(run: (boxes: HTMLElement[]) => void): IntersectionObserver | 
 }
 
 /**
+ * Watches the items waiting for a refill while they show their old content: one that a jump
+ * (End, a drag of the scrollbar) or a shift of the lines above brings into sight is refilled in
+ * the animation frame that would show it, before its paint (the observer of `nearLines` tells only
+ * after that frame). `refill` is given the waiting items in the viewport.
+ */
+function watchStale(stale: () => HTMLElement[], refill: (items: HTMLElement[]) => void) {
+  let frame = 0;
+  const options = { capture: true, passive: true };
+  const stop = () => {
+    if (frame) cancelAnimationFrame(frame);
+    frame = 0;
+    removeEventListener('scroll', soon, options);
+  };
+  const check = () => {
+    frame = 0;
+    const items = stale();
+    if (items.length === 0) return stop();
+    // All read before any is refilled (a refill between two reads would lay the page out per item).
+    const seen = items.filter((item) => item.isConnected && inViewport(item));
+    if (seen.length > 0) refill(seen);
+  };
+  function soon() {
+    if (!frame) frame = requestAnimationFrame(check);
+  }
+  return {
+    /** Checks in the next frame, and in each frame that scrolls while items wait. */
+    watch() {
+      if (typeof requestAnimationFrame !== 'function') return;
+      soon();
+      addEventListener('scroll', soon, options);
+    },
+    stop,
+  };
+}
+
+/** Work waiting for the page to be idle: a line's formulas, or an item's refill. */
+type Waiting = Job | { readonly refill: () => void };
+
+/**
  * `typesetDone`: told of the lines typeset, once they are in the document (their width can then be
- * checked). A line waiting is marked `aria-busy`; the waiting lines are typeset in the order of the
- * document, those in sight or near first.
+ * checked). A line waiting is marked `aria-busy`, as is an item waiting for its refill; the waiting
+ * work is done in the order it was asked for (the document's), that in sight or near first.
  */
 export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void): LineTypesetter {
-  const waiting = new Map<HTMLElement, Job>();
-  /** Lines in sight or scrolled near: their pieces go before the others. */
+  const waiting = new Map<HTMLElement, Waiting>();
+  /** Lines and items in sight or scrolled near: their work goes before the others. */
   const first = new Set<HTMLElement>();
+  /** While an item is refilled: the lines its fill typeset at once (else `null`). */
+  let refilling: HTMLElement[] | null = null;
   const forget = (box: HTMLElement) => {
     waiting.delete(box);
     first.delete(box);
     near?.unobserve(box);
   };
-  /** One piece of the first line waiting; false when none is left. */
+  /** Refills a waiting item now; the lines its fill queued go next. */
+  const refillNow = (item: HTMLElement, fill: () => void) => {
+    forget(item);
+    item.removeAttribute('aria-busy');
+    refilling = [];
+    try {
+      fill();
+    } finally {
+      const typeset = refilling;
+      refilling = null;
+      if (typeset.length > 0) typesetDone(typeset);
+    }
+  };
+  /** One piece of the first line waiting, or one refill; false when none is left. */
   const step = (): boolean => {
     const [box] = first.size > 0 ? first : waiting.keys();
     if (!box) return false;
-    const job = waiting.get(box);
-    if (!job || !box.isConnected) {
+    const work = waiting.get(box);
+    if (!work || !box.isConnected) {
       forget(box);
       return true;
     }
-    typesetNext(box, job);
-    if (job.done === job.formulas.length) done(box);
+    if ('refill' in work) refillNow(box, work.refill);
+    else {
+      typesetNext(box, work);
+      if (work.done === work.formulas.length) done(box);
+    }
     return true;
   };
   const done = (box: HTMLElement) => {
@@ -166,6 +230,13 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     for (const box of boxes) if (waiting.has(box)) first.add(box);
     if (boxes.length) slices.runNow();
   });
+  const staleItems = () => [...waiting].flatMap(([box, work]) => ('refill' in work ? [box] : []));
+  // In sight: refilled before the frame, their lines too (the few of a viewport: no budget).
+  const stale = watchStale(staleItems, (items) => {
+    for (const item of items) refillNow(item, (waiting.get(item) as { refill: () => void }).refill);
+    for (const [box, job] of [...waiting])
+      if (!('refill' in job) && items.some((item) => item.contains(box))) finish(box, job);
+  });
   // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.
   const all = () => {
     while (step());
@@ -177,17 +248,32 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       if (!job) return;
       if (cachedJob(job) || (now && job.formulas.length === 1)) {
         while (job.done < job.formulas.length) typesetNext(math, job);
+        refilling?.push(math);
         return;
       }
       math.setAttribute('aria-busy', 'true');
       waiting.set(math, job);
-      if (now) first.add(math);
+      // A line of an item refilled in idle time goes next: the item is in, its line not yet.
+      if (now || refilling) first.add(math);
+      if (refilling) near?.observe(math);
+    },
+    refill(item, fill, later) {
+      // A refill asked for before, not done yet: this one replaces it.
+      if (waiting.has(item)) {
+        forget(item);
+        item.removeAttribute('aria-busy');
+      }
+      if (!later) return fill();
+      item.setAttribute('aria-busy', 'true');
+      waiting.set(item, { refill: fill });
     },
     flush(inSight = measured) {
       // The lines no longer in the document were replaced by a newer keystroke.
       for (const box of waiting.keys()) if (!box.isConnected) forget(box);
       // All read before any is written (a line put in between would lay the page out per line).
-      const seen = [...waiting].filter(([box]) => inSight(box));
+      const seen = [...waiting].filter(
+        (entry): entry is [HTMLElement, Job] => !('refill' in entry[1]) && inSight(entry[0]),
+      );
       // The whole lines in sight go in now, as many as IN_SIGHT_MS allows; a long line's pieces, and
       // the lines that did not fit, first in the slices (the first of them before this frame too).
       const start = performance.now();
@@ -196,12 +282,14 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
         else first.add(box);
       }
       for (const box of waiting.keys()) near?.observe(box);
+      if (staleItems().length > 0) stale.watch();
       if (first.size > 0) slices.runNow();
       else slices.start();
     },
     dispose() {
       removeEventListener('beforeprint', all);
       slices.stop();
+      stale.stop();
       for (const box of [...waiting.keys()]) forget(box);
       near?.disconnect();
     },

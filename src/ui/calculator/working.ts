@@ -28,22 +28,26 @@ export interface WorkingView {
 }
 
 /**
- * Which lines of the new rendering of `list` are in sight, read from the old one's positions
- * before it changes (a layout at most of what changed since the last frame, such as the input's
- * message, not of the new lines; measured after the change, the new lines would be laid out once
- * more before the frame). A new line takes the place of the
- * old one at its position; a line past the old list's end is measured when that end was in sight.
- * Undefined on the first rendering: nothing to read from.
+ * Which lines of the new rendering of `list` are in sight (`box`), read from the old one's
+ * positions before it changes (a layout at most of what changed since the last frame, such as the
+ * input's message, not of the new lines; measured after the change, the new lines would be laid out
+ * once more before the frame). A new line takes the place of the old one at its position; a line
+ * past the old list's end is measured when that end was in sight. `unseen`: the old item at a
+ * position was out of sight (its refill may wait). Undefined on the first rendering: nothing to
+ * read from.
  */
-function sightByPosition(list: HTMLElement): ((box: HTMLElement) => boolean) | undefined {
+function sightByPosition(list: HTMLElement) {
   const before = [...list.children].map(inViewport);
   if (before.length === 0) return undefined;
   let after: Map<Element, number> | undefined; // the new list's positions, read once
-  return (box) => {
-    after ??= new Map([...list.children].map((item, at) => [item, at]));
-    const item = box.parentElement;
-    const at = item ? (after.get(item) ?? -1) : -1;
-    return before[at] ?? (before.at(-1) === true && inViewport(item ?? box));
+  return {
+    box: (box: HTMLElement) => {
+      after ??= new Map([...list.children].map((item, at) => [item, at]));
+      const item = box.parentElement;
+      const at = item ? (after.get(item) ?? -1) : -1;
+      return before[at] ?? (before.at(-1) === true && inViewport(item ?? box));
+    },
+    unseen: (at: number) => before[at] === false,
   };
 }
 
@@ -57,19 +61,19 @@ export function createWorking(lang: Lang, scroll: boolean, move: (move: StepMove
     elements: [player.element, steps],
     show(derivation, render, { shown, context }, written) {
       // (In step mode the current step is scrolled to: the old positions say nothing then.)
-      const inSight = shown === undefined ? sightByPosition(steps) : undefined;
+      const sight = shown === undefined ? sightByPosition(steps) : undefined;
       const made = renderDerivationList(
         steps,
         derivation,
         { ...render, shown, context },
-        typesetter,
+        { typesetter, unseen: sight?.unseen },
         latexFor(written, render),
       );
       const boxes = made.flatMap((item) => [...item.querySelectorAll<HTMLElement>('.step-math')]);
       // (A line still waiting is checked once the typesetter has put it in.)
       overflow.measureLater(boxes.filter((box) => !box.hasAttribute('aria-busy')));
       if (scroll) steps.querySelector('.current')?.scrollIntoView({ block: 'nearest' });
-      typesetter.flush(inSight);
+      typesetter.flush(sight?.box);
       player.element.hidden = shown === undefined;
       if (shown !== undefined) player.show(shown, derivation.steps.length);
     },
