@@ -110,7 +110,7 @@ describe('the line typesetter', async () => {
   it('puts cheap lines in sight all in before the frame, and none out of sight', () => {
     formulaMs = 1;
     const { typesetter, boxes } = queued(10);
-    const inSight = new Set(boxes.slice(2, 7));
+    const inSight = new Set<HTMLElement>(boxes.slice(2, 7));
     typesetter.flush((b) => inSight.has(b));
     expect(boxes.map((b) => b.typeset.length)).toEqual([0, 0, 1, 1, 1, 1, 1, 0, 0, 0]);
     expect(clock).toBe(5);

@@ -186,18 +186,19 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     first.delete(box);
     near?.unobserve(box);
   };
+  /** No longer waiting: its work is done, or given up for newer work. */
+  const release = (box: HTMLElement) => {
+    forget(box);
+    box.removeAttribute('aria-busy');
+  };
   /** Refills a waiting item now; the lines its fill queued go next. */
   const refillNow = (item: HTMLElement, fill: () => void) => {
-    forget(item);
-    item.removeAttribute('aria-busy');
+    release(item);
     refilling = [];
-    try {
-      fill();
-    } finally {
-      const typeset = refilling;
-      refilling = null;
-      if (typeset.length > 0) typesetDone(typeset);
-    }
+    fill();
+    const typeset = refilling;
+    refilling = null;
+    if (typeset.length > 0) typesetDone(typeset);
   };
   /** One piece of the first line waiting, or one refill; false when none is left. */
   const step = (): boolean => {
@@ -216,8 +217,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     return true;
   };
   const done = (box: HTMLElement) => {
-    forget(box);
-    box.removeAttribute('aria-busy');
+    release(box);
     typesetDone([box]);
   };
   /** Typesets all of a waiting line now. */
@@ -237,11 +237,13 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     for (const [box, job] of [...waiting])
       if (!('refill' in job) && items.some((item) => item.contains(box))) finish(box, job);
   });
-  // Printing (or saving as PDF) shows every line: the ones still waiting are typeset first.
+  // Printing (or saving as PDF) shows every line, and a copy of the page's text (select all) takes
+  // every line: the ones still waiting are typeset first, the items refilled.
   const all = () => {
     while (step());
   };
-  addEventListener('beforeprint', all);
+  const everything = ['beforeprint', 'copy'];
+  for (const event of everything) addEventListener(event, all);
   return {
     line(math, line, lang, now, formulas) {
       const job = jobFor(math, line, lang, formulas);
@@ -259,10 +261,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     },
     refill(item, fill, later) {
       // A refill asked for before, not done yet: this one replaces it.
-      if (waiting.has(item)) {
-        forget(item);
-        item.removeAttribute('aria-busy');
-      }
+      if (waiting.has(item)) release(item);
       if (!later) return fill();
       item.setAttribute('aria-busy', 'true');
       waiting.set(item, { refill: fill });
@@ -287,7 +286,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       else slices.start();
     },
     dispose() {
-      removeEventListener('beforeprint', all);
+      for (const event of everything) removeEventListener(event, all);
       slices.stop();
       stale.stop();
       for (const box of [...waiting.keys()]) forget(box);
