@@ -3,9 +3,12 @@
 // be left stale, none may be seen stale, and what is read at once (the result's components, step
 // mode's current step) is the new answer's. Each is compared with a page opened on the new
 // expression: what the working must show.
+import { createRequire } from 'node:module';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { openPage, useChromium } from './page';
+
+const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 const chromium = useChromium();
 
@@ -141,5 +144,42 @@ describe('calculator: the steps out of sight after a keystroke', () => {
     await settled(page);
     expect(await items(page)).toEqual(await items(fresh.page));
     expect([...errors, ...fresh.errors]).toEqual([]);
+  });
+
+  it('leave the page without serious accessibility violations while they wait (axe-core)', async () => {
+    const { page, errors } = await opened('', ROTATION(6));
+    await page.addScriptTag({ path: axePath });
+    // axe starts in the answer's task, while the items out of sight still wait for their refill.
+    const { stale, violations } = await page.evaluate((expr) => {
+      interface Violation {
+        id: string;
+        impact: string | null;
+        nodes: { target: string[] }[];
+      }
+      const axe = (window as unknown as { axe: { run(d: Document): Promise<{ violations: Violation[] }> } })
+        .axe;
+      return new Promise<{ stale: number; violations: string[] }>((done) => {
+        const observer = new MutationObserver(() => {
+          observer.disconnect();
+          const stale = document.querySelectorAll('.steps > li[aria-busy]').length;
+          void axe.run(document).then((result) =>
+            done({
+              stale,
+              violations: result.violations
+                .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+                .map((v) => `${v.id} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
+            }),
+          );
+        });
+        const result = document.querySelector('[data-testid="result"]')!;
+        observer.observe(result, { attributes: true, attributeFilter: ['data-components'] });
+        const input = document.querySelector<HTMLTextAreaElement>('[data-testid="expr-input"]')!;
+        input.value = expr;
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+      });
+    }, ROTATION(10));
+    expect(stale).toBeGreaterThan(3);
+    expect(violations).toEqual([]);
+    expect(errors).toEqual([]);
   });
 });
