@@ -2,7 +2,8 @@
 // after the changed coefficient), and KaTeX, the layout and the paint of 16 new lines take ten
 // times a frame. Only the few lines in sight need to be there in the next frame: those are
 // typeset first, as many as a budget allows before the frame and the rest right after it, the
-// others when the page is idle or when they scroll near, whichever is first. A long line is
+// others when the page is idle or when they scroll near, whichever is first. So are the items out
+// of sight whose line a key changed (`refill`): they keep the old working meanwhile, unrendered. A long line is
 // typeset as pieces (../engine/line-pieces.ts), a few per task, so that no task holds the page
 // for longer than about a frame, whatever the size of the derivation.
 import type { Lang } from '../../i18n/lang';
