@@ -83,7 +83,8 @@ function placeItems(list: HTMLElement, entries: readonly Entry[], filling?: List
       const reused: HTMLElement = same ? there : h('li');
       free.delete(reused);
       entry.mark(reused);
-      const later = !!same && filling?.unseen?.(index) === true;
+      // (A stage's title costs nothing to change: only a step's math is worth putting off.)
+      const later = !!same && entry.kind === 'step' && filling?.unseen?.(index) === true;
       if (filling) filling.typesetter.refill(reused, () => entry.fill(reused), later);
       else entry.fill(reused);
       if (!later) filled.push(reused);
