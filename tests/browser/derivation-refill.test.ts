@@ -146,6 +146,38 @@ describe('calculator: the steps out of sight after a keystroke', () => {
     expect([...errors, ...fresh.errors]).toEqual([]);
   });
 
+  it('are refilled before a copy that selects them, not for a copy in the field', async () => {
+    const { page, errors } = await opened('', ROTATION(6));
+    // Both copies in the answer's task, while the items out of sight wait.
+    const waiting = await page.evaluate(
+      (expr) =>
+        new Promise<{ inField: number; selected: number }>((done) => {
+          const busy = () => document.querySelectorAll('.steps > li[aria-busy]').length;
+          const input = document.querySelector<HTMLTextAreaElement>('[data-testid="expr-input"]')!;
+          const observer = new MutationObserver(() => {
+            observer.disconnect();
+            input.select();
+            input.dispatchEvent(new Event('copy', { bubbles: true }));
+            const inField = busy();
+            getSelection()!.selectAllChildren(document.querySelector('.steps')!);
+            document.dispatchEvent(new Event('copy', { bubbles: true }));
+            done({ inField, selected: busy() });
+          });
+          const result = document.querySelector('[data-testid="result"]')!;
+          observer.observe(result, { attributes: true, attributeFilter: ['data-components'] });
+          input.value = expr;
+          input.dispatchEvent(new Event('input', { bubbles: true }));
+        }),
+      ROTATION(11),
+    );
+    expect(waiting.inField).toBeGreaterThan(3);
+    expect(waiting.selected).toBe(0);
+    const copied = await items(page);
+    const fresh = await opened('', ROTATION(11));
+    expect(copied).toEqual(await items(fresh.page));
+    expect([...errors, ...fresh.errors]).toEqual([]);
+  });
+
   it('leave the page without serious accessibility violations while they wait (axe-core)', async () => {
     const { page, errors } = await opened('', ROTATION(6));
     await page.addScriptTag({ path: axePath });

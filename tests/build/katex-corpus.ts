@@ -101,13 +101,17 @@ export function generatedExpressions(count: number): string[] {
   return fc.sample(generatedExpr, { seed: 20261222, numRuns: count });
 }
 
-/** The corpus, each formula once (`generated`: how many generated expressions). */
-export function katexCorpus(generated = 60): Formula[] {
-  const exprs = [
+/** Every expression the course gives: the chapters' examples and exercises, the paper's examples. */
+export function courseExpressions(): string[] {
+  return [
     ...blocks.flatMap((b) => (b.type === 'example' ? [b.expr] : b.type === 'exercise' ? [b.task] : [])),
     ...PAPER_EXAMPLES.map((example) => example.expr),
-    ...generatedExpressions(generated),
   ];
+}
+
+/** The corpus, each formula once (`generated`: how many generated expressions). */
+export function katexCorpus(generated = 60): Formula[] {
+  const exprs = [...courseExpressions(), ...generatedExpressions(generated)];
   const solutions = blocks.flatMap((b) => (b.type === 'exercise' ? b.solution : []));
   const all = [
     ...chapterFormulas(),

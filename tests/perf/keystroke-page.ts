@@ -35,7 +35,8 @@ export async function openKeystrokePage(
   if (process.env.STILL) await page.emulateMedia({ reducedMotion: 'reduce' });
   await page.goto(`${server.resolvedUrls!.local[0]!}?view=calc&lang=de&expr=${encodeURIComponent(expr(6))}`);
   await page.waitForSelector('[data-testid="result"][data-components]');
-  await page.waitForTimeout(1500);
+  // every line typeset and every step refilled (none left aria-busy)
+  await page.waitForFunction(() => !document.querySelector('.output [aria-busy]'), null, { timeout: 30_000 });
   return {
     page,
     expr,

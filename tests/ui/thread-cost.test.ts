@@ -8,6 +8,7 @@ import {
   PAGE_RUN,
   shapeOf,
 } from '../../src/ui/calculator/engine/thread-cost';
+import { courseExpressions } from '../build/katex-corpus';
 import { LIMIT_INPUTS } from '../fixtures/hostile-corpus';
 
 describe('the kind of an expression', () => {
@@ -73,12 +74,10 @@ describe('the work the page’s thread may do', () => {
 });
 
 describe('the input the page’s thread tries at all', () => {
-  it('holds the course’s longest examples, and not a product of a thousand conjugates', () => {
-    for (const text of [
-      'q = cos(30°) - 0,5k; p = 2j + 6k; q · p · q*',
-      '(1 + 0i + j + k) · (1 + i + 0j + 0k)',
-    ])
-      expect(text.length).toBeLessThanOrEqual(PAGE_RUN.length);
+  it('holds every expression of the course, and not a product of a thousand conjugates', () => {
+    const course = courseExpressions();
+    expect(course.length).toBeGreaterThan(20);
+    for (const text of course) expect(text.length).toBeLessThanOrEqual(PAGE_RUN.length);
     const conjugates = LIMIT_INPUTS.find((input) => input.name === 'q* a thousand times')!.expr;
     expect(conjugates.length).toBeGreaterThan(PAGE_RUN.length);
   });

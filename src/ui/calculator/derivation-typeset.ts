@@ -168,6 +168,24 @@ function watchStale(stale: () => HTMLElement[], refill: (items: HTMLElement[]) =
   };
 }
 
+/**
+ * Printing (or saving as PDF) shows every line, and a copy of the page's text (select all) takes
+ * every line selected: `all` puts in what still waits (`waiting`) before either. A copy in the
+ * expression's field selects none of them, and waits for nothing. Returns how to stop.
+ */
+function beforeTakingAll(waiting: () => Iterable<HTMLElement>, all: () => void): () => void {
+  const copied = () => {
+    const selection = getSelection();
+    if (selection && [...waiting()].some((box) => selection.containsNode(box, true))) all();
+  };
+  addEventListener('beforeprint', all);
+  addEventListener('copy', copied);
+  return () => {
+    removeEventListener('beforeprint', all);
+    removeEventListener('copy', copied);
+  };
+}
+
 /** Work waiting for the page to be idle: a line's formulas, or an item's refill. */
 type Waiting = Job | { readonly refill: () => void };
 
@@ -238,13 +256,12 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
     for (const [box, job] of [...waiting])
       if (!('refill' in job) && items.some((item) => item.contains(box))) finish(box, job);
   });
-  // Printing (or saving as PDF) shows every line, and a copy of the page's text (select all) takes
-  // every line: the ones still waiting are typeset first, the items refilled.
-  const all = () => {
-    while (step());
-  };
-  const everything = ['beforeprint', 'copy'];
-  for (const event of everything) addEventListener(event, all);
+  const stopTaking = beforeTakingAll(
+    () => waiting.keys(),
+    () => {
+      while (step());
+    },
+  );
   return {
     line(math, line, lang, now, formulas) {
       const job = jobFor(math, line, lang, formulas);
@@ -287,7 +304,7 @@ export function createLineTypesetter(typesetDone: (boxes: HTMLElement[]) => void
       else slices.start();
     },
     dispose() {
-      for (const event of everything) removeEventListener(event, all);
+      stopTaking();
       slices.stop();
       stale.stop();
       for (const box of [...waiting.keys()]) forget(box);

@@ -40,7 +40,7 @@ export const UNTIMED_WORK = 1000;
 
 /**
  * Longest input (characters) the page's thread calculates itself: the course's longest example has
- * 55. Reading and deriving, which the algebra's meter does not count, grow with the length: a
+ * 59. Reading and deriving, which the algebra's meter does not count, grow with the length: a
  * product of a thousand conjugates (2,000 characters, each product of one term by one) took
  * 122 ms of CPU on a page just opened before its 4,000th term product.
  */
