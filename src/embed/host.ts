@@ -30,7 +30,7 @@ export interface ConnectOptions {
   readonly origin?: string;
   /** How often to ask a not yet answering embed for its state (ms). */
   readonly pollMs?: number;
-  /** How many times to ask before giving up. */
+  /** How many times to ask before giving up (default 3,000: five minutes at the default pollMs). */
   readonly maxPolls?: number;
   readonly window?: HostWindow;
 }
@@ -81,9 +81,11 @@ export function connectEmbed(frame: FrameLike, options: ConnectOptions = {}): Em
   };
   win.addEventListener('message', onMessage);
 
-  // The embed answers get-state as soon as its view is mounted; ask until it does.
+  // The embed answers get-state as soon as its view is mounted; ask until it does. Not only for
+  // seconds: on a slow lecture-room PC (or a deck opened before the app's server answers) the view
+  // can take longer, and an embed that never answered is never stepped by the deck's keys.
   let polls = 0;
-  const maxPolls = options.maxPolls ?? 100;
+  const maxPolls = options.maxPolls ?? 3000;
   const poll = win.setInterval(() => {
     if (++polls > maxPolls) win.clearInterval(poll);
     else post({ type: 'qlab:get-state' });

@@ -84,6 +84,18 @@ describe('connectEmbed', () => {
     expect(host.listenerCount).toBe(0);
   });
 
+  it('asks for five minutes by default, ten times a second, before it gives up', () => {
+    const host = new FakeHostWindow();
+    const frameWindow = new FakePostTarget();
+    connectEmbed({ src: `${EMBED}/`, contentWindow: frameWindow }, { window: host });
+    // an embed that mounts after 60 s (600 polls) is still asked, and would answer
+    for (let i = 0; i < 600; i++) host.tick();
+    expect(host.activeTimers).toBe(1);
+    for (let i = 0; i < 2401; i++) host.tick();
+    expect(host.activeTimers).toBe(0);
+    expect(frameWindow.posted).toHaveLength(1 + 3000);
+  });
+
   it('talks to a file:// embed (origin "null") with "*"', () => {
     const host = new FakeHostWindow();
     const frameWindow = new FakePostTarget();
